@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(clod VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+option(CLOD_NATIVE "Tune for the building machine (-march=native)" OFF)
+option(CLOD_BUILD_TESTS "Build the test suite" ON)
+option(CLOD_BUILD_BENCH "Build the Google Benchmark kernels" ON)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED)
+
+# The revision goes into run.json; it is read at configure time and on every build.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE CLOD_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT CLOD_GIT_REVISION)
+  set(CLOD_GIT_REVISION "unknown")
+endif()
+configure_file(src/core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/clod/version.hpp @ONLY)
+
+add_library(clod_warnings INTERFACE)
+target_compile_options(clod_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
+if(CLOD_NATIVE)
+  target_compile_options(clod_warnings INTERFACE -march=native)
+endif()
+
+add_subdirectory(src)
+
+file(GLOB_RECURSE CLOD_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(clod ${CLOD_CLI_SOURCES})
+target_link_libraries(clod PRIVATE clod_all CLI11::CLI11)
+
+if(CLOD_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(CLOD_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

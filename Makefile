@@ -1,0 +1,40 @@
+# Thin wrapper: the build is CMake, the tests are ctest. See README.md.
+BUILD ?= build
+JOBS ?= $(shell nproc 2>/dev/null || echo 2)
+CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
+
+.PHONY: all deps configure build demo test test-slow bench format tidy clean
+
+all: build
+
+deps:
+	@if [ "$$(id -u)" -eq 0 ]; then scripts/install-deps; else scripts/install-deps || true; fi
+
+$(BUILD)/CMakeCache.txt:
+	cmake -S . -B $(BUILD) $(CMAKE_FLAGS)
+
+configure: $(BUILD)/CMakeCache.txt
+
+build: deps configure
+	cmake --build $(BUILD) -j $(JOBS)
+
+demo: build
+	$(BUILD)/bin/clod demo
+
+test: build
+	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) -LE slow
+
+test-slow: build
+	ctest --test-dir $(BUILD) --output-on-failure -L slow
+
+bench: build
+	scripts/bench-workload $(BUILD)/bin/clod
+
+format:
+	clang-format -i $$(git ls-files '*.cpp' '*.hpp')
+
+tidy: configure
+	clang-tidy -p $(BUILD) --quiet $$(git ls-files 'src/*.cpp')
+
+clean:
+	rm -rf $(BUILD)

@@ -1,0 +1,6 @@
+find_package(benchmark REQUIRED)
+file(GLOB CLOD_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(CLOD_BENCH_SOURCES)
+  add_executable(clod_bench ${CLOD_BENCH_SOURCES})
+  target_link_libraries(clod_bench PRIVATE clod_all benchmark::benchmark benchmark::benchmark_main)
+endif()

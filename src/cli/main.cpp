@@ -1,0 +1,32 @@
+// The `clod` executable: parses the command line (CLI11) and hands over to one subcommand.
+#include <cstdio>
+#include <exception>
+
+#include "cli/commands.hpp"
+#include "clod/version.hpp"
+#include "core/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"clod: an open discrete element method engine for soil-tool interaction"};
+  app.set_version_flag("--version", std::string("clod ") + clod::kVersion + " (" +
+                                        clod::kGitRevision + ")");
+  app.require_subcommand(1);
+  clod::cli::CommandContext ctx;
+  // One line per command; keep the list in the order `clod --help` shows it.
+  clod::cli::add_run_command(app, ctx);
+  clod::cli::add_check_command(app, ctx);
+  clod::cli::add_demo_command(app, ctx);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  } catch (const clod::InputError& e) {
+    std::fprintf(stderr, "clod: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "clod: error: %s\n", e.what());
+    return 1;
+  }
+  return ctx.exit_code;
+}

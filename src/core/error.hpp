@@ -1,0 +1,33 @@
+#pragma once
+// Input errors are values at the edges: they carry the file, line and key they are about.
+#include <stdexcept>
+#include <string>
+
+namespace clod {
+
+/// Where in an input file something is; line 0 means "not known" (e.g. a command-line override).
+struct SourceLocation {
+  std::string file;
+  int line = 0;
+  int column = 0;
+};
+
+/// A problem in the user's input. Printed as one line; `clod` exits with code 2.
+class InputError : public std::runtime_error {
+ public:
+  InputError(SourceLocation where, std::string key, std::string message);
+  const SourceLocation& where() const { return where_; }
+  const std::string& key() const { return key_; }
+  const std::string& message() const { return message_; }
+
+ private:
+  SourceLocation where_;
+  std::string key_;
+  std::string message_;
+};
+
+/// "file:line: key: message" (line omitted when unknown, key omitted when empty).
+std::string format_input_error(const SourceLocation& where, const std::string& key,
+                               const std::string& message);
+
+}  // namespace clod

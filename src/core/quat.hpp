@@ -1,0 +1,46 @@
+#pragma once
+// Unit quaternion for body orientation (body frame -> world frame), w first.
+#include <cmath>
+
+#include "core/vec3.hpp"
+
+namespace clod {
+
+struct Quat {
+  double w = 1.0, x = 0.0, y = 0.0, z = 0.0;
+  constexpr bool operator==(const Quat&) const = default;
+};
+
+constexpr Quat operator*(const Quat& a, const Quat& b) {
+  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
+          a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
+          a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+}
+constexpr Quat conj(const Quat& q) { return {q.w, -q.x, -q.y, -q.z}; }
+
+inline Quat normalized(const Quat& q) {
+  const double n = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+  return {q.w / n, q.x / n, q.y / n, q.z / n};
+}
+
+/// Rotates v from the body frame to the world frame.
+constexpr Vec3 rotate(const Quat& q, const Vec3& v) {
+  // v' = v + 2 w (u x v) + 2 u x (u x v), u the vector part.
+  const Vec3 u{q.x, q.y, q.z};
+  const Vec3 t = 2.0 * cross(u, v);
+  return v + q.w * t + cross(u, t);
+}
+/// Rotates v from the world frame to the body frame.
+constexpr Vec3 rotate_inverse(const Quat& q, const Vec3& v) { return rotate(conj(q), v); }
+
+/// The rotation by the vector phi (axis phi/|phi|, angle |phi|), exact exponential map.
+inline Quat from_rotation_vector(const Vec3& phi) {
+  const double angle = norm(phi);
+  if (angle < 1e-300) return {};
+  const double half = 0.5 * angle;
+  const double s = std::sin(half) / angle;
+  return {std::cos(half), phi.x * s, phi.y * s, phi.z * s};
+}
+
+}  // namespace clod
