@@ -21,6 +21,22 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
+# OpenCV: Debian's per-module packages (libopencv-imgproc-dev, libopencv-imgcodecs-dev) ship the
+# headers and libraries, but OpenCVConfig.cmake only comes with the much larger libopencv-dev;
+# use the config when present, else find the three modules directly.
+find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs)
+if(NOT OpenCV_FOUND)
+  find_path(CLOD_OPENCV_INCLUDE opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
+  add_library(clod_opencv INTERFACE)
+  target_include_directories(clod_opencv SYSTEM INTERFACE ${CLOD_OPENCV_INCLUDE})
+  foreach(module core imgproc imgcodecs)
+    find_library(CLOD_OPENCV_${module} opencv_${module} REQUIRED)
+    target_link_libraries(clod_opencv INTERFACE ${CLOD_OPENCV_${module}})
+  endforeach()
+  set(OpenCV_LIBS clod_opencv)
+  set(OpenCV_INCLUDE_DIRS ${CLOD_OPENCV_INCLUDE})
+endif()
+find_package(Boost REQUIRED)
 
 # The revision goes into run.json; it is read at configure time and on every build.
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
@@ -31,7 +47,10 @@ endif()
 configure_file(src/core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/clod/version.hpp @ONLY)
 
 add_library(clod_warnings INTERFACE)
-target_compile_options(clod_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
+target_compile_options(clod_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror
+  # sqrt without the errno fallback call, and selects between FP values without assuming that a
+  # trap could be observed: IEEE results are unchanged, but the contact batches vectorise.
+  -fno-math-errno -fno-trapping-math)
 if(CLOD_NATIVE)
   target_compile_options(clod_warnings INTERFACE -march=native)
 endif()

@@ -39,3 +39,4 @@ foreach(script ${CLOD_VALIDATION_TESTS})
     set_tests_properties(validation.${name} PROPERTIES LABELS validation TIMEOUT 900)
   endif()
 endforeach()
+

@@ -13,5 +13,8 @@ struct CommandContext {
 void add_run_command(CLI::App& app, CommandContext& ctx);
 void add_check_command(CLI::App& app, CommandContext& ctx);
 void add_demo_command(CLI::App& app, CommandContext& ctx);
+void add_field_command(CLI::App& app, CommandContext& ctx);
+void add_profile_command(CLI::App& app, CommandContext& ctx);
+void add_opener_command(CLI::App& app, CommandContext& ctx);
 
 }  // namespace clod::cli

@@ -20,8 +20,8 @@ constexpr Quat operator*(const Quat& a, const Quat& b) {
 constexpr Quat conj(const Quat& q) { return {q.w, -q.x, -q.y, -q.z}; }
 
 inline Quat normalized(const Quat& q) {
-  const double n = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
-  return {q.w / n, q.x / n, q.y / n, q.z / n};
+  const double inv = 1.0 / std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+  return {q.w * inv, q.x * inv, q.y * inv, q.z * inv};
 }
 
 /// Rotates v from the body frame to the world frame.
@@ -34,10 +34,17 @@ constexpr Vec3 rotate(const Quat& q, const Vec3& v) {
 /// Rotates v from the world frame to the body frame.
 constexpr Vec3 rotate_inverse(const Quat& q, const Vec3& v) { return rotate(conj(q), v); }
 
-/// The rotation by the vector phi (axis phi/|phi|, angle |phi|), exact exponential map.
+/// The rotation by the vector phi (axis phi/|phi|, angle |phi|), the exact exponential map.
+/// Small angles use the Taylor series of cos(a/2) and sin(a/2)/a (error below 1e-16 for
+/// |phi| < 1e-2), which avoids a square root and two transcendental calls per body and step.
 inline Quat from_rotation_vector(const Vec3& phi) {
-  const double angle = norm(phi);
-  if (angle < 1e-300) return {};
+  const double a2 = norm2(phi);
+  if (a2 < 1e-4) {
+    const double c = 1.0 - a2 / 8.0 + a2 * a2 / 384.0;
+    const double s = 0.5 - a2 / 48.0 + a2 * a2 / 3840.0;
+    return {c, phi.x * s, phi.y * s, phi.z * s};
+  }
+  const double angle = std::sqrt(a2);
   const double half = 0.5 * angle;
   const double s = std::sin(half) / angle;
   return {std::cos(half), phi.x * s, phi.y * s, phi.z * s};

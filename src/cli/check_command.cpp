@@ -1,0 +1,75 @@
+// `clod check SCENARIO.yaml [--set KEY=VALUE ...]`: validate and print what the run would be.
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
+#include "contact/pair_table.hpp"
+#include "engine/simulation.hpp"
+#include "io/scenario_yaml.hpp"
+
+namespace clod::cli {
+namespace {
+
+std::string bytes(double b) {
+  if (b < 1024.0 * 1024.0) return fmt::format("{:.0f} KiB", b / 1024.0);
+  if (b < 1024.0 * 1024.0 * 1024.0) return fmt::format("{:.1f} MiB", b / (1024.0 * 1024.0));
+  return fmt::format("{:.2f} GiB", b / (1024.0 * 1024.0 * 1024.0));
+}
+
+}  // namespace
+
+void add_check_command(CLI::App& app, CommandContext& ctx) {
+  struct Args {
+    std::string scenario;
+    std::vector<std::string> overrides;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand("check", "Validate a scenario and print its numbers");
+  cmd->add_option("scenario", args->scenario, "Scenario file (YAML)")->required();
+  cmd->add_option("--set", args->overrides, "Override a scenario key")->take_all();
+  cmd->callback([args, &ctx] {
+    const ScenarioLoad load = load_scenario(args->scenario, args->overrides);
+    const Scenario& sc = load.scenario;
+    const Simulation sim(sc);
+    const TimeStepReport& ts = sim.time_step_report();
+    std::printf("scenario        %s (digest %s)\n", args->scenario.c_str(), sc.digest.c_str());
+    std::printf("bodies          %zu (spheres %zu), templates %zu, materials %zu, geometries %zu\n",
+                sim.bodies().size(), sim.spheres().size(), sc.templates.size(), sc.materials.size(),
+                sc.geometries.size());
+    std::printf("smallest sphere %.4g m\n", ts.smallest_radius);
+    std::printf("Rayleigh step   %.4g s\n", ts.rayleigh);
+    std::printf("time step       %.4g s = %.3f of Rayleigh (%s)\n", sim.dt(),
+                ts.rayleigh > 0 ? sim.dt() / ts.rayleigh : 0.0,
+                sc.simulation.time_step > 0 ? "given" : "rayleigh_fraction");
+    std::printf("Hertz time      %.4g s at %.3g m/s (%.1f steps per contact)\n", ts.hertz, ts.speed,
+                ts.hertz / sim.dt());
+    std::printf("duration        %.6g s = %lld steps\n", sc.simulation.duration,
+                static_cast<long long>(std::llround(sc.simulation.duration / sim.dt())));
+    std::printf("neighbour skin  %.4g m, %zu candidate pairs, %zu wall pairs at the start\n",
+                sim.neighbors().skin(), sim.pairs().size(), sim.wall_pairs().size());
+    for (const InteractionSpec& i : sc.interactions) {
+      const PairLaw& law = sim.laws()(i.material_a, i.material_b);
+      std::printf("pair %-10s %-10s E* %.4g Pa, G* %.4g Pa, e %.3g, mu %.3g, mu_r %.3g\n",
+                  sc.materials[static_cast<std::size_t>(i.material_a)].name.c_str(),
+                  sc.materials[static_cast<std::size_t>(i.material_b)].name.c_str(), law.hertz.e_star,
+                  law.hertz.g_star, i.restitution, i.friction, i.rolling_friction);
+    }
+    // Memory: the stores' element sizes times counts, pairs at the current count.
+    const double body_bytes = 5 * 24 + 32 + 8 + 24 + 8 + 24 + 8 + 4 + 8 + 4;
+    const double sphere_bytes = 4 * 24 + 8 + 4 + 4 + 8 + 2 * 24 + 24;
+    const double pair_bytes = 4 + 1 + 3 * 24 + 2 * 4;
+    const double total = body_bytes * static_cast<double>(sim.bodies().size()) +
+                         sphere_bytes * static_cast<double>(sim.spheres().size()) +
+                         pair_bytes * static_cast<double>(sim.pairs().size() + sim.wall_pairs().size());
+    std::printf("memory          about %s for the stores\n", bytes(total).c_str());
+    for (const auto& w : load.warnings) print_warning(w);
+    for (const auto& w : sim.warnings()) print_warning(w);
+    std::printf("ok\n");
+    ctx.exit_code = 0;
+  });
+}
+
+}  // namespace clod::cli

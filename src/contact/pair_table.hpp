@@ -1,0 +1,41 @@
+#pragma once
+// The interaction table bound to contact laws: one PairLaw per ordered material pair, built once at
+// setup from the Scenario. The hot loop indexes it by (material_i, material_j) and sees plain data.
+#include <vector>
+
+#include "contact/hertz_mindlin.hpp"
+#include "model/scenario.hpp"
+
+namespace clod {
+
+struct PairLaw {
+  HertzMindlinParams hertz;
+  RollingModel rolling = RollingModel::none;
+  double rolling_friction = 0.0;  ///< mu_r
+  bool rolling_limiter = false;
+  double range = 0.0;  ///< m: the pair interacts while the gap is below this (0 = when touching)
+  bool defined = false;
+};
+
+class PairTable {
+ public:
+  PairTable() = default;
+  /// Every material is a row; pairs absent from the scenario stay undefined (defined == false).
+  static PairTable build(const Scenario& scenario);
+
+  const PairLaw& operator()(int a, int b) const { return laws_[a * count_ + b]; }
+  int material_count() const { return count_; }
+  /// Largest `range` of any defined pair (m).
+  double max_range() const { return max_range_; }
+
+ private:
+  int count_ = 0;
+  double max_range_ = 0.0;
+  std::vector<PairLaw> laws_;
+};
+
+/// Effective moduli of two materials, MODELS.md section 0.
+double effective_youngs(const MaterialSpec& a, const MaterialSpec& b);
+double effective_shear(const MaterialSpec& a, const MaterialSpec& b);
+
+}  // namespace clod

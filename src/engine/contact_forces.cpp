@@ -1,0 +1,284 @@
+#include "engine/contact_forces.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <limits>
+
+#include "engine/contact_batch.hpp"
+
+namespace clod {
+namespace {
+
+constexpr std::int64_t kBlock = 64;  ///< spheres per work item
+constexpr double kNoLimit = std::numeric_limits<double>::infinity();
+using F = ContactBatch::Field;
+
+inline void put3(ContactBatch& b, F field, std::size_t k, const Vec3& v) {
+  b.f[field][k] = v.x;
+  b.f[field + 1][k] = v.y;
+  b.f[field + 2][k] = v.z;
+}
+
+inline Vec3 get3(const ContactBatch& b, F field, std::size_t k) {
+  return {b.f[field][k], b.f[field + 1][k], b.f[field + 2][k]};
+}
+
+/// Starts a row with its law; keeps the batch's mixed/limiter flags.
+inline std::size_t begin_row(ContactBatch& b, std::int32_t index, std::int32_t owner, const PairLaw* law) {
+  const std::size_t k = b.size++;
+  b.index[k] = index;
+  b.owner[k] = owner;
+  b.law[k] = law;
+  b.mixed = b.mixed || law != b.law[0];
+  b.limiter = b.limiter || law->rolling_limiter;
+  return k;
+}
+
+/// Per-row law parameters, needed only when the rows' laws differ.
+void fill_laws(ContactBatch& b) {
+  if (!b.mixed) return;
+  for (std::size_t k = 0; k < b.size; ++k) {
+    const PairLaw& law = *b.law[k];
+    b.f[F::kEStar][k] = law.hertz.e_star;
+    b.f[F::kGStar][k] = law.hertz.g_star;
+    b.f[F::kDamping][k] = law.hertz.damping;
+    b.f[F::kTanRatio][k] = law.hertz.tangential_ratio;
+    b.f[F::kFriction][k] = law.hertz.friction;
+    b.f[F::kClamp][k] = law.hertz.clamp_tension ? 0.0 : -kNoLimit;
+    b.f[F::kMuRoll][k] = law.rolling == RollingModel::standard ? law.rolling_friction : 0.0;
+  }
+}
+
+inline void reset(ContactBatch& b) {
+  b.size = 0;
+  b.mixed = false;
+  b.limiter = false;
+}
+
+}  // namespace
+
+void evaluate_contacts(const ForceStage& st) {
+  const BodyStore& bodies = *st.bodies;
+  SphereStore& spheres = *st.spheres;
+  SpherePairs& pairs = *st.pairs;
+  WallPairs& walls = *st.walls;
+  const PairTable& laws = *st.laws;
+  const Primitive* prims = st.primitives->data();
+  const Vec3* prim_vel = st.primitive_velocity->data();
+  std::vector<ContactBatch>& scratch = *st.scratch;
+
+  const auto n = static_cast<std::int64_t>(spheres.size());
+  const Vec3* x = spheres.position.data();
+  const Vec3* d = spheres.offset.data();
+  const double* spin_rate = bodies.spin_rate.data();
+  const Vec3* inv_i = bodies.inv_inertia.data();
+  Vec3* f_out = spheres.force.data();
+  Vec3* t_out = spheres.torque.data();
+
+  const std::int32_t* pb = pairs.begin.data();
+  const std::int32_t* pj = pairs.j.data();
+  std::uint8_t* active = pairs.active.data();
+  Vec3* xi = pairs.tangential.data();
+  PairLoad* load_j = pairs.load_j.data();
+  const SphereHot* hot = spheres.hot.data();
+
+  const std::int32_t* wb = walls.begin.data();
+  const std::int32_t* wp = walls.primitive.data();
+  std::uint8_t* wactive = walls.active.data();
+  Vec3* wxi = walls.tangential.data();
+  Vec3* wforce = walls.force.data();
+  Vec3* wpoint = walls.point.data();
+
+  const double hdt = st.history_dt;
+  const double dt = st.dt;
+  const bool single = st.single_spheres;
+  // The rolling limiter's cap |w| / (dt / I) for body b.
+  auto limit_of = [&](std::int32_t bb) {
+    return dt > 0.0 ? spin_rate[bb] / (inv_i[bb].x * dt) : kNoLimit;
+  };
+
+  const std::int64_t blocks = (n + kBlock - 1) / kBlock;
+  const int threads = omp_get_max_threads();
+  if (scratch.size() < 2 * static_cast<std::size_t>(threads)) {
+    scratch.resize(2 * static_cast<std::size_t>(threads));
+  }
+
+#pragma omp parallel for schedule(dynamic, 4) if (n >= st.parallel_min)
+  for (std::int64_t blk = 0; blk < blocks; ++blk) {
+    const std::int64_t i0 = blk * kBlock, i1 = std::min(n, i0 + kBlock);
+    ContactBatch& bp = scratch[2 * static_cast<std::size_t>(omp_get_thread_num())];
+    ContactBatch& bw = scratch[2 * static_cast<std::size_t>(omp_get_thread_num()) + 1];
+    Vec3 f_acc[kBlock], t_acc[kBlock];
+
+    // Evaluates the collected pair rows and adds them, in row order, to their spheres.
+    auto flush_pairs = [&] {
+      fill_laws(bp);
+      batch_pair_geometry(bp);
+      if (!single) {
+        // Clumps: the rolling lever is the distance from the body's centre of mass to the contact.
+        for (std::size_t k = 0; k < bp.size; ++k) {
+          const Vec3 nrm = get3(bp, F::kNx, k);
+          const std::int32_t i = bp.owner[k], j = pj[bp.index[k]];
+          bp.f[F::kRollI][k] = norm(d[i] - bp.f[F::kLeverI][k] * nrm);
+          bp.f[F::kRollJ][k] = norm(d[j] + bp.f[F::kLeverJ][k] * nrm);
+        }
+      }
+      batch_hertz_mindlin(bp, hdt);
+      for (std::size_t k = 0; k < bp.size; ++k) {
+        const std::int32_t p = bp.index[k];
+        const auto local = static_cast<std::size_t>(bp.owner[k] - i0);
+        const Vec3 force = get3(bp, F::kFx, k);
+        f_acc[local] += force;
+        t_acc[local] += get3(bp, F::kTix, k);
+        xi[p] = get3(bp, F::kXix, k);
+        load_j[p] = {-force, get3(bp, F::kTjx, k)};
+        active[p] = 1;
+      }
+      reset(bp);
+    };
+    auto flush_walls = [&] {
+      fill_laws(bw);
+      batch_hertz_mindlin(bw, hdt);
+      for (std::size_t k = 0; k < bw.size; ++k) {
+        const std::int32_t q = bw.index[k];
+        const std::int32_t i = bw.owner[k];
+        const auto local = static_cast<std::size_t>(i - i0);
+        const Vec3 force = get3(bw, F::kFx, k);
+        f_acc[local] += force;
+        t_acc[local] += get3(bw, F::kTix, k);
+        wxi[q] = get3(bw, F::kXix, k);
+        wforce[q] = -force;
+        wpoint[q] = x[i] - bw.f[F::kLeverI][k] * get3(bw, F::kNx, k);
+        wactive[q] = 1;
+      }
+      reset(bw);
+    };
+
+    // 1. Sphere pairs: collect the touching ones in pair order, evaluate in batches.
+    reset(bp);
+    for (std::int64_t i = i0; i < i1; ++i) {
+      f_acc[i - i0] = Vec3{};
+      t_acc[i - i0] = Vec3{};
+      const SphereHot hi = hot[i];
+      for (std::int32_t p = pb[i]; p < pb[i + 1]; ++p) {
+        const SphereHot& hj = hot[pj[p]];
+        const Vec3 dx = hi.position - hj.position;
+        const double dist2 = norm2(dx);
+        const PairLaw& law = laws(hi.material, hj.material);
+        const double reach = hi.radius + hj.radius + law.range;
+        if (dist2 >= reach * reach) {
+          if (active[p]) {
+            // Leaves contact: the spring and the load on j go back to zero.
+            active[p] = 0;
+            xi[p] = Vec3{};
+            load_j[p] = PairLoad{};
+          }
+          continue;
+        }
+        if (bp.size == ContactBatch::kCapacity) flush_pairs();
+        const std::size_t k = begin_row(bp, p, static_cast<std::int32_t>(i), &law);
+        put3(bp, F::kDx, k, dx);
+        bp.f[F::kDist2][k] = dist2;
+        bp.f[F::kRi][k] = hi.radius;
+        bp.f[F::kRj][k] = hj.radius;
+        bp.f[F::kInvMi][k] = hi.inv_mass;
+        bp.f[F::kInvMj][k] = hj.inv_mass;
+        put3(bp, F::kDvx, k, hi.velocity - hj.velocity);
+        put3(bp, F::kWix, k, hi.angular_velocity);
+        put3(bp, F::kWjx, k, hj.angular_velocity);
+        put3(bp, F::kSix, k, hi.spin_direction);
+        put3(bp, F::kSjx, k, hj.spin_direction);
+        bp.f[F::kLimitI][k] = law.rolling_limiter ? limit_of(hi.body) : kNoLimit;
+        bp.f[F::kLimitJ][k] = law.rolling_limiter ? limit_of(hj.body) : kNoLimit;
+        put3(bp, F::kXix, k, xi[p]);
+      }
+    }
+    flush_pairs();
+
+    // 2. Wall contacts: the distance depends on the primitive's kind, so it is computed here.
+    reset(bw);
+    for (std::int64_t i = i0; i < i1; ++i) {
+      const SphereHot& hi = hot[i];
+      const double ri = hi.radius;
+      for (std::int32_t q = wb[i]; q < wb[i + 1]; ++q) {
+        const Primitive& prim = prims[wp[q]];
+        const PairLaw& law = laws(hi.material, prim.material);
+        const double reach = ri + law.range;
+        const WallDistance wd = wall_distance(prim, hi.position, reach);
+        if (!wd.found || wd.gap >= reach) {
+          if (wactive[q]) {
+            wactive[q] = 0;
+            wxi[q] = Vec3{};
+          }
+          continue;
+        }
+        if (bw.size == ContactBatch::kCapacity) flush_walls();
+        const double overlap = ri - wd.gap;
+        const double lever = ri - 0.5 * overlap;
+        const std::size_t k = begin_row(bw, q, static_cast<std::int32_t>(i), &law);
+        put3(bw, F::kNx, k, wd.normal);
+        bw.f[F::kOverlap][k] = overlap;
+        bw.f[F::kLeverI][k] = lever;
+        bw.f[F::kLeverJ][k] = 0.0;
+        bw.f[F::kRollI][k] = single ? lever : norm(d[i] - lever * wd.normal);
+        bw.f[F::kRollJ][k] = 0.0;
+        bw.f[F::kREff][k] = ri;
+        bw.f[F::kMEff][k] = 1.0 / hi.inv_mass;
+        put3(bw, F::kDvx, k, hi.velocity - prim_vel[wp[q]]);
+        put3(bw, F::kWix, k, hi.angular_velocity);
+        put3(bw, F::kWjx, k, Vec3{});
+        put3(bw, F::kSix, k, hi.spin_direction);
+        put3(bw, F::kSjx, k, Vec3{});
+        bw.f[F::kLimitI][k] = law.rolling_limiter ? limit_of(hi.body) : kNoLimit;
+        bw.f[F::kLimitJ][k] = kNoLimit;
+        put3(bw, F::kXix, k, wxi[q]);
+      }
+    }
+    flush_walls();
+    for (std::int64_t i = i0; i < i1; ++i) {
+      f_out[i] = f_acc[i - i0];
+      t_out[i] = t_acc[i - i0];
+    }
+  }
+
+  // The j side, in increasing pair order for every sphere (loads are zero where not in contact).
+  const std::int32_t* jb = pairs.j_begin.data();
+  const std::int32_t* jp = pairs.j_pairs.data();
+#pragma omp parallel for schedule(static) if (n >= st.parallel_min)
+  for (std::int64_t s = 0; s < n; ++s) {
+    Vec3 f_sum = f_out[s], t_sum = t_out[s];
+    for (std::int32_t k = jb[s]; k < jb[s + 1]; ++k) {
+      const PairLoad& l = load_j[jp[k]];
+      f_sum += l.force;
+      t_sum += l.torque;
+    }
+    f_out[s] = f_sum;
+    t_out[s] = t_sum;
+  }
+}
+
+void reduce_to_bodies(const SphereStore& spheres, BodyStore& bodies, bool single_spheres,
+                      std::int64_t parallel_min) {
+  const auto n = static_cast<std::int64_t>(bodies.size());
+  if (single_spheres) {
+#pragma omp parallel for schedule(static) if (n >= parallel_min)
+    for (std::int64_t b = 0; b < n; ++b) {
+      bodies.force[b] = spheres.force[b];
+      bodies.torque[b] = spheres.torque[b];
+    }
+    return;
+  }
+#pragma omp parallel for schedule(static) if (n >= parallel_min)
+  for (std::int64_t b = 0; b < n; ++b) {
+    Vec3 f, t;
+    for (std::int32_t s = bodies.sphere_begin[b]; s < bodies.sphere_begin[b + 1]; ++s) {
+      f += spheres.force[s];
+      t += spheres.torque[s] + cross(spheres.offset[s], spheres.force[s]);
+    }
+    bodies.force[b] = f;
+    bodies.torque[b] = t;
+  }
+}
+
+}  // namespace clod

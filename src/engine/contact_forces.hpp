@@ -1,0 +1,40 @@
+#pragma once
+// The force stage: every candidate pair and wall pair evaluated with its material pair's law.
+// Pairs are grouped by their first sphere, so each thread owns whole spheres: forces on i are
+// summed in pair order in registers, those on j are stored per pair and gathered by j in pair
+// order afterwards. No atomics, no allocation, and the same bits for any thread count.
+#include <vector>
+
+#include "contact/pair_table.hpp"
+#include "engine/contact_batch.hpp"
+#include "geometry/primitives.hpp"
+#include "state/contact_store.hpp"
+#include "state/stores.hpp"
+
+namespace clod {
+
+/// What the force stage reads and writes: plain views, no back-pointer to the simulation.
+struct ForceStage {
+  const BodyStore* bodies = nullptr;
+  SphereStore* spheres = nullptr;
+  SpherePairs* pairs = nullptr;
+  WallPairs* walls = nullptr;
+  const std::vector<Primitive>* primitives = nullptr;
+  const std::vector<Vec3>* primitive_velocity = nullptr;  ///< m/s, translation of each primitive
+  const PairTable* laws = nullptr;
+  double history_dt = 0.0;  ///< s; 0 evaluates forces without advancing the springs (set-up)
+  double dt = 0.0;          ///< s, for the optional rolling limiter
+  bool single_spheres = false;  ///< every body is one sphere centred on its centre of mass
+  std::vector<ContactBatch>* scratch = nullptr;  ///< per-thread batches, reused across steps
+  std::int64_t parallel_min = 4096;  ///< fewest spheres worth a thread team
+};
+
+/// Evaluates all contacts; leaves the contact force and torque of every sphere in
+/// spheres.force / spheres.torque.
+void evaluate_contacts(const ForceStage& stage);
+
+/// Sums sphere forces onto their bodies (torque about the centre of mass).
+void reduce_to_bodies(const SphereStore& spheres, BodyStore& bodies, bool single_spheres,
+                      std::int64_t parallel_min);
+
+}  // namespace clod

@@ -1,0 +1,119 @@
+#pragma once
+// The simulation: owns every store (no globals), sets itself up from a validated Scenario and
+// advances by a named pipeline of stages (DESIGN.md "Data flow"):
+//   kick+drift -> spheres from bodies -> neighbour update (if needed) -> contacts -> bodies -> kick
+//   -> loads. Output happens only between steps, by observers reading the stores.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "contact/pair_table.hpp"
+#include "engine/contact_batch.hpp"
+#include "engine/time_step.hpp"
+#include "geometry/primitives.hpp"
+#include "model/scenario.hpp"
+#include "neighbor/neighbor_list.hpp"
+#include "state/contact_store.hpp"
+#include "state/stores.hpp"
+
+namespace clod {
+
+/// Force and torque that the particles exert on one geometry.
+struct GeometryLoad {
+  Vec3 force;   ///< N
+  Vec3 torque;  ///< N m about the geometry's torque point
+};
+
+/// Peak and mean of |F| on one geometry, over every step (not only the sampled ones).
+struct LoadStats {
+  double peak = 0.0;       ///< N
+  double peak_time = 0.0;  ///< s
+  double sum = 0.0;        ///< N, sum of |F| over the steps with |F| > 0
+  std::int64_t active_steps = 0;
+  double mean() const { return active_steps > 0 ? sum / static_cast<double>(active_steps) : 0.0; }
+};
+
+enum class Stage : int { integrate, neighbor, contacts, bodies, loads, count };
+const char* stage_name(Stage s);
+
+class Simulation {
+ public:
+  /// Builds the stores from a validated scenario. Throws InputError for a bad time step.
+  explicit Simulation(const Scenario& scenario);
+
+  void step();
+  void run_steps(std::int64_t steps) {
+    for (std::int64_t k = 0; k < steps; ++k) step();
+  }
+
+  /// Evaluates the contacts again at the current state without advancing any history (for
+  /// benchmarks and diagnostics); forces and loads are refreshed.
+  void recompute_contacts();
+
+  double time() const { return time_; }
+  std::int64_t step_count() const { return step_; }
+  double dt() const { return dt_; }
+  const TimeStepReport& time_step_report() const { return time_report_; }
+  const Scenario& scenario() const { return scenario_; }
+
+  const BodyStore& bodies() const { return bodies_; }
+  const SphereStore& spheres() const { return spheres_; }
+  const SpherePairs& pairs() const { return pairs_; }
+  const WallPairs& wall_pairs() const { return walls_; }
+  const std::vector<Primitive>& primitives() const { return primitives_; }
+  const PairTable& laws() const { return laws_; }
+  const NeighborList& neighbors() const { return neighbors_; }
+
+  const std::vector<GeometryLoad>& loads() const { return loads_; }
+  const std::vector<LoadStats>& load_stats() const { return load_stats_; }
+  const std::vector<std::string>& warnings() const { return warnings_; }
+  /// Wall-clock seconds spent in each stage so far.
+  const std::array<double, static_cast<int>(Stage::count)>& stage_seconds() const { return stage_seconds_; }
+
+  // Diagnostics, computed on demand from the current state (deterministic sums).
+  double kinetic_energy() const;
+  /// Elastic energy of the normal Hertz springs (J).
+  double elastic_energy() const;
+  std::int64_t contact_count() const;
+  double max_overlap() const;
+  /// Largest normal force of any contact, sphere or wall (N).
+  double max_normal_force() const;
+
+ private:
+  void setup_bodies();
+  void setup_geometries();
+  void kick_drift();
+  void kick();
+  void update_spheres();
+  void rebuild_neighbors();
+  void compute_contacts(double history_dt);
+  void accumulate_loads();
+
+  Scenario scenario_;
+  TimeStepReport time_report_;
+  double dt_ = 0.0;
+  double time_ = 0.0;
+  std::int64_t step_ = 0;
+  bool single_spheres_ = true;
+
+  PairTable laws_;
+  RangeTable ranges_;
+  BodyStore bodies_;
+  SphereStore spheres_;
+  SpherePairs pairs_;
+  WallPairs walls_;
+  std::vector<Primitive> primitives_;
+  std::vector<Vec3> primitive_velocity_;
+  NeighborList neighbors_;
+  std::int64_t heavy_min_;  ///< fewest spheres for a parallel contact loop
+  std::int64_t light_min_;  ///< fewest elements for a parallel light loop
+  std::vector<ContactBatch> batches_;  ///< scratch of the force stage, reused
+
+  std::vector<GeometryLoad> loads_;
+  std::vector<LoadStats> load_stats_;
+  std::vector<std::string> warnings_;
+  std::array<double, static_cast<int>(Stage::count)> stage_seconds_{};
+};
+
+}  // namespace clod

@@ -1,0 +1,106 @@
+#include "engine/time_step.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "contact/pair_table.hpp"
+
+namespace clod {
+
+double rayleigh_time(double radius, double density, double shear_modulus, double poisson) {
+  return M_PI * radius * std::sqrt(density / shear_modulus) / (0.1631 * poisson + 0.8766);
+}
+
+double hertz_contact_time(double m_eff, double r_eff, double e_star, double speed) {
+  return 2.87 * std::pow(m_eff * m_eff / (r_eff * e_star * e_star * speed), 0.2);
+}
+
+TimeStepReport choose_time_step(const Scenario& sc) {
+  TimeStepReport rep;
+  rep.rayleigh = std::numeric_limits<double>::infinity();
+  rep.smallest_radius = std::numeric_limits<double>::infinity();
+  // Templates that are used (by particles); a template present but unused still counts: factories
+  // of later issues create bodies from templates during the run.
+  for (const TemplateSpec& t : sc.templates) {
+    const MaterialSpec& m = sc.materials[static_cast<std::size_t>(t.material)];
+    for (const SphereSpec& s : t.spheres) {
+      rep.rayleigh = std::min(rep.rayleigh, rayleigh_time(s.radius, m.density, m.shear_modulus, m.poisson));
+      rep.smallest_radius = std::min(rep.smallest_radius, s.radius);
+    }
+  }
+  if (!std::isfinite(rep.rayleigh)) {
+    rep.rayleigh = 0.0;
+    rep.time_step = sc.simulation.time_step;
+    return rep;
+  }
+  const bool explicit_step = sc.simulation.time_step > 0.0;
+  rep.time_step = explicit_step ? sc.simulation.time_step : sc.simulation.rayleigh_fraction * rep.rayleigh;
+  const double fraction = rep.time_step / rep.rayleigh;
+  if (fraction > 1.0) {
+    throw InputError(sc.where("simulation.time_step"), "simulation.time_step",
+                     fmt::format("time step {:.4g} s is above the Rayleigh limit {:.4g} s (ratio "
+                                 "{:.3f}); use at most 0.3 of it, e.g. {{rayleigh_fraction: 0.2}}",
+                                 rep.time_step, rep.rayleigh, fraction));
+  }
+  if (fraction > 0.3) {
+    rep.warnings.push_back(format_input_error(
+        sc.where("simulation.time_step"), "simulation.time_step",
+        fmt::format("{:.4g} s is {:.2f} of the Rayleigh step {:.4g} s (above 0.3)", rep.time_step,
+                    fraction, rep.rayleigh)));
+  }
+
+  // Hertz contact time of the stiffest, lightest pair at the largest expected speed.
+  double speed = sc.simulation.max_speed;
+  if (speed <= 0.0) {
+    for (const ParticleSpec& p : sc.particles) speed = std::max(speed, norm(p.velocity));
+    if (speed <= 0.0) speed = 1.0;
+  }
+  rep.speed = speed;
+  // Every pair that can meet: sphere-sphere pairs of any two templates whose materials interact,
+  // and spheres on every wall material they interact with (R* = r, m* = m).
+  struct Piece {
+    double radius, mass;
+    int material;
+  };
+  std::vector<Piece> pieces;
+  for (const TemplateSpec& t : sc.templates) {
+    const MaterialSpec& m = sc.materials[static_cast<std::size_t>(t.material)];
+    double mass = 0.0;
+    for (const SphereSpec& s : t.spheres) mass += m.density * 4.0 / 3.0 * M_PI * s.radius * s.radius * s.radius;
+    for (const SphereSpec& s : t.spheres) pieces.push_back({s.radius, mass, t.material});
+  }
+  auto interacts = [&](int a, int b) {
+    for (const InteractionSpec& i : sc.interactions) {
+      if ((i.material_a == a && i.material_b == b) || (i.material_a == b && i.material_b == a)) return true;
+    }
+    return false;
+  };
+  double t_h = std::numeric_limits<double>::infinity();
+  for (std::size_t a = 0; a < pieces.size(); ++a) {
+    const MaterialSpec& ma = sc.materials[static_cast<std::size_t>(pieces[a].material)];
+    for (std::size_t b = a; b < pieces.size(); ++b) {
+      if (!interacts(pieces[a].material, pieces[b].material)) continue;
+      const MaterialSpec& mb = sc.materials[static_cast<std::size_t>(pieces[b].material)];
+      const double m_eff = pieces[a].mass * pieces[b].mass / (pieces[a].mass + pieces[b].mass);
+      const double r_eff = pieces[a].radius * pieces[b].radius / (pieces[a].radius + pieces[b].radius);
+      t_h = std::min(t_h, hertz_contact_time(m_eff, r_eff, effective_youngs(ma, mb), speed));
+    }
+    for (const GeometrySpec& g : sc.geometries) {
+      if (g.is_virtual || !interacts(pieces[a].material, g.material)) continue;
+      const MaterialSpec& mw = sc.materials[static_cast<std::size_t>(g.material)];
+      t_h = std::min(t_h, hertz_contact_time(pieces[a].mass, pieces[a].radius, effective_youngs(ma, mw), speed));
+    }
+  }
+  rep.hertz = t_h;
+  if (rep.time_step > 0.1 * t_h) {
+    rep.warnings.push_back(fmt::format(
+        "fewer than 10 steps ({:.1f}) fit in the Hertz contact time {:.4g} s at {:.3g} m/s",
+        t_h / rep.time_step, t_h, speed));
+  }
+  return rep;
+}
+
+}  // namespace clod

@@ -1,0 +1,28 @@
+#pragma once
+// Critical time steps, MODELS.md section 6.
+#include <string>
+#include <vector>
+
+#include "model/scenario.hpp"
+
+namespace clod {
+
+/// Rayleigh step T_R = pi R sqrt(rho/G) / (0.1631 nu + 0.8766) (s).
+double rayleigh_time(double radius, double density, double shear_modulus, double poisson);
+/// Hertz contact duration T_H = 2.87 (m*^2 / (R* E*^2 v))^{1/5} (s).
+double hertz_contact_time(double m_eff, double r_eff, double e_star, double speed);
+
+struct TimeStepReport {
+  double rayleigh = 0.0;      ///< s, smallest Rayleigh step over the spheres present
+  double hertz = 0.0;         ///< s, shortest Hertz contact time at `speed` (0 if not computed)
+  double speed = 0.0;         ///< m/s, largest expected impact speed used for `hertz`
+  double time_step = 0.0;     ///< s, the step the run uses
+  double smallest_radius = 0.0;
+  std::vector<std::string> warnings;
+};
+
+/// Chooses dt (explicit or a Rayleigh fraction) and checks it. Throws InputError, naming
+/// simulation.time_step, when dt exceeds the Rayleigh step.
+TimeStepReport choose_time_step(const Scenario& scenario);
+
+}  // namespace clod

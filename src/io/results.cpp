@@ -1,0 +1,186 @@
+#include "io/results.hpp"
+
+#include <fmt/format.h>
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numeric>
+#include <stdexcept>
+
+#include "clod/version.hpp"
+
+namespace clod {
+namespace fs = std::filesystem;
+
+std::string utc_now() {
+  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+std::size_t peak_memory_bytes() {
+  rusage usage{};
+  if (getrusage(RUSAGE_SELF, &usage) != 0) return 0;
+  return static_cast<std::size_t>(usage.ru_maxrss) * 1024;  // Linux reports kilobytes
+}
+
+ResultsWriter::ResultsWriter(std::string directory, const Simulation& sim, const RunInfo& info)
+    : dir_(std::move(directory)) {
+  fs::create_directories(dir_);
+  write_run_json(sim, info, false);
+  timeseries_ = std::fopen((dir_ + "/timeseries.csv").c_str(), "w");
+  if (!timeseries_) throw std::runtime_error(fmt::format("cannot write {}/timeseries.csv", dir_));
+  std::string header =
+      "time,bodies,spheres,contacts,kinetic_energy,max_overlap,bonds_formed,bonds_intact,"
+      "bonds_broken";
+  for (const GeometrySpec& g : sim.scenario().geometries) {
+    for (const char* c : {"fx", "fy", "fz", "f", "tx", "ty", "tz"}) header += fmt::format(",{}.{}", g.name, c);
+  }
+  header += ",elastic_energy,max_normal_force\n";
+  std::fputs(header.c_str(), timeseries_);
+  if (sim.scenario().output.vtk_every > 0.0) {
+    const std::string vtk = dir_ + "/vtk";
+    // Frames of an earlier run in the same folder would mix into the series: remove them.
+    if (fs::exists(vtk)) {
+      for (const auto& e : fs::directory_iterator(vtk)) {
+        const auto ext = e.path().extension();
+        if (ext == ".vtu" || ext == ".pvd") fs::remove(e.path());
+      }
+    }
+    fs::create_directories(vtk);
+    particle_series_ = std::make_unique<VtkSeries>(vtk, "particles");
+    for (const GeometrySpec& g : sim.scenario().geometries) {
+      if (!g.is_virtual) geometry_series_.emplace_back(vtk, g.name);
+    }
+  }
+}
+
+ResultsWriter::~ResultsWriter() {
+  if (timeseries_) std::fclose(timeseries_);
+}
+
+void ResultsWriter::sample(const Simulation& sim) {
+  std::string row = fmt::format("{:.9g},{},{},{},{:.9g},{:.9g},0,0,0", sim.time(), sim.bodies().size(),
+                                sim.spheres().size(), sim.contact_count(), sim.kinetic_energy(),
+                                sim.max_overlap());
+  for (const GeometryLoad& l : sim.loads()) {
+    row += fmt::format(",{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}", l.force.x, l.force.y,
+                       l.force.z, norm(l.force), l.torque.x, l.torque.y, l.torque.z);
+  }
+  row += fmt::format(",{:.9g},{:.9g}\n", sim.elastic_energy(), sim.max_normal_force());
+  std::fputs(row.c_str(), timeseries_);
+}
+
+void ResultsWriter::vtk_frame(const Simulation& sim) {
+  if (!particle_series_) return;
+  const std::string file = fmt::format("particles_{:06d}.vtu", vtk_index_);
+  write_particles_vtu(dir_ + "/vtk/" + file, sim);
+  particle_series_->add(sim.time(), file);
+  std::size_t k = 0;
+  for (std::size_t g = 0; g < sim.scenario().geometries.size(); ++g) {
+    const GeometrySpec& spec = sim.scenario().geometries[g];
+    if (spec.is_virtual) continue;
+    const std::string gfile = fmt::format("{}_{:06d}.vtu", spec.name, vtk_index_);
+    write_geometry_vtu(dir_ + "/vtk/" + gfile, sim, static_cast<int>(g));
+    geometry_series_[k++].add(sim.time(), gfile);
+  }
+  ++vtk_index_;
+}
+
+void write_final_csv(const std::string& path, const Simulation& sim) {
+  const BodyStore& b = sim.bodies();
+  std::vector<std::size_t> order(b.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t c) { return b.id[a] < b.id[c]; });
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(fmt::format("cannot write {}", path));
+  out << "id,template,material,mass,scale,x,y,z,vx,vy,vz,wx,wy,wz,qw,qx,qy,qz\n";
+  const Scenario& sc = sim.scenario();
+  for (std::size_t k : order) {
+    const TemplateSpec& t = sc.templates[static_cast<std::size_t>(b.template_index[k])];
+    const Vec3 &x = b.position[k], &v = b.velocity[k], &w = b.angular_velocity[k];
+    const Quat& q = b.orientation[k];
+    out << fmt::format(
+        "{},{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
+        "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n",
+        b.id[k], t.name, sc.materials[static_cast<std::size_t>(t.material)].name, b.mass[k],
+        b.scale[k], x.x, x.y, x.z, v.x, v.y, v.z, w.x, w.y, w.z, q.w, q.x, q.y, q.z);
+  }
+}
+
+void ResultsWriter::write_run_json(const Simulation& sim, const RunInfo& info, bool finished) const {
+  using nlohmann::json;
+  const Scenario& sc = sim.scenario();
+  json j;
+  j["clod_version"] = kVersion;
+  j["git_revision"] = kGitRevision;
+  j["status"] = finished ? "finished" : "running";
+  j["command_line"] = info.command_line;
+  j["scenario"] = sc.source_file;
+  j["scenario_digest"] = sc.digest;
+  j["seed"] = sc.simulation.seed;
+  j["threads"] = info.threads;
+  j["dt"] = sim.dt();
+  j["rayleigh_time_step"] = sim.time_step_report().rayleigh;
+  j["duration"] = sc.simulation.duration;
+  j["bodies"] = sim.bodies().size();
+  j["spheres"] = sim.spheres().size();
+  j["neighbor_skin"] = sim.neighbors().skin();
+  j["started"] = info.started;
+  if (finished) {
+    j["finished"] = info.finished;
+    j["steps"] = info.steps;
+    j["simulated_time"] = sim.time();
+    j["wall_seconds"] = info.wall_seconds;
+    j["body_steps_per_second"] =
+        info.wall_seconds > 0.0
+            ? static_cast<double>(sim.bodies().size()) * static_cast<double>(info.steps) / info.wall_seconds
+            : 0.0;
+    j["neighbor_builds"] = sim.neighbors().stats().builds;
+    json stages;
+    for (int s = 0; s < static_cast<int>(Stage::count); ++s) {
+      stages[stage_name(static_cast<Stage>(s))] = sim.stage_seconds()[static_cast<std::size_t>(s)];
+    }
+    j["stage_seconds"] = stages;
+    j["peak_memory_bytes"] = info.peak_memory_bytes;
+  }
+  std::ofstream out(dir_ + "/run.json");
+  out << j.dump(2) << "\n";
+}
+
+void ResultsWriter::finish(const Simulation& sim, const RunInfo& info) {
+  if (timeseries_) {
+    std::fclose(timeseries_);
+    timeseries_ = nullptr;
+  }
+  write_final_csv(dir_ + "/final.csv", sim);
+  using nlohmann::json;
+  json s;
+  json geos = json::object();
+  for (std::size_t g = 0; g < sim.scenario().geometries.size(); ++g) {
+    const LoadStats& l = sim.load_stats()[g];
+    geos[sim.scenario().geometries[g].name] = {{"peak_force", l.peak},
+                                               {"peak_time", l.peak_time},
+                                               {"mean_force", l.mean()},
+                                               {"active_steps", l.active_steps}};
+  }
+  s["geometries"] = geos;
+  s["bonds"] = {{"formed", 0}, {"intact", 0}, {"broken", 0}, {"broken_percent", nullptr}};
+  s["final_kinetic_energy"] = sim.kinetic_energy();
+  s["final_time"] = sim.time();
+  s["steps"] = sim.step_count();
+  s["warnings"] = sim.warnings();
+  std::ofstream out(dir_ + "/summary.json");
+  out << s.dump(2) << "\n";
+  write_run_json(sim, info, true);
+}
+
+}  // namespace clod

@@ -1,0 +1,56 @@
+#pragma once
+// The results folder of one run (DESIGN.md "Results folder"): run.json, timeseries.csv,
+// summary.json, final.csv and vtk/. Observers: they read the simulation between steps only.
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/simulation.hpp"
+#include "io/vtk.hpp"
+
+namespace clod {
+
+/// How a run was made, for run.json.
+struct RunInfo {
+  std::string command_line;
+  int threads = 1;
+  std::string started;   ///< ISO 8601, UTC
+  std::string finished;  ///< ISO 8601, UTC; empty while running
+  double wall_seconds = 0.0;
+  std::int64_t steps = 0;
+  std::size_t peak_memory_bytes = 0;
+};
+
+class ResultsWriter {
+ public:
+  /// Creates the folder (and vtk/ when VTK is on), writes run.json with status "running".
+  ResultsWriter(std::string directory, const Simulation& sim, const RunInfo& info);
+  ~ResultsWriter();
+  ResultsWriter(const ResultsWriter&) = delete;
+  ResultsWriter& operator=(const ResultsWriter&) = delete;
+
+  void sample(const Simulation& sim);     ///< one timeseries.csv row
+  void vtk_frame(const Simulation& sim);  ///< particles and every geometry
+  /// final.csv, summary.json and the finished run.json.
+  void finish(const Simulation& sim, const RunInfo& info);
+  const std::string& directory() const { return dir_; }
+
+ private:
+  void write_run_json(const Simulation& sim, const RunInfo& info, bool finished) const;
+
+  std::string dir_;
+  std::FILE* timeseries_ = nullptr;
+  int vtk_index_ = 0;
+  std::unique_ptr<VtkSeries> particle_series_;
+  std::vector<VtkSeries> geometry_series_;
+};
+
+/// final.csv alone (used by the writer; public for tests).
+void write_final_csv(const std::string& path, const Simulation& sim);
+/// Current UTC time as ISO 8601.
+std::string utc_now();
+/// Peak resident set size of this process (bytes), 0 when unknown.
+std::size_t peak_memory_bytes();
+
+}  // namespace clod

@@ -1,0 +1,371 @@
+#include "io/scenario_yaml.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <set>
+#include <unordered_set>
+
+#include "io/particle_csv.hpp"
+#include "io/yaml_reader.hpp"
+
+namespace clod {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string resolve_path(const std::string& scenario_file, const std::string& path) {
+  if (fs::path(path).is_absolute() || scenario_file.empty()) return path;
+  return (fs::path(scenario_file).parent_path() / path).string();
+}
+
+void parse_simulation(const YamlValue& v, Scenario& sc) {
+  v.expect_map({"duration", "time_step", "gravity", "seed", "skin", "max_speed", "parallel_min"});
+  auto duration = v["duration"];
+  sc.simulation.duration = duration.as_double();
+  if (sc.simulation.duration <= 0.0) duration.fail("must be > 0 (s)");
+  if (auto ts = v.optional("time_step")) {
+    if (ts->is_map()) {
+      ts->expect_map({"rayleigh_fraction"});
+      auto f = (*ts)["rayleigh_fraction"];
+      sc.simulation.rayleigh_fraction = f.as_double();
+      sc.simulation.time_step = 0.0;
+      if (sc.simulation.rayleigh_fraction <= 0.0) f.fail("must be > 0");
+    } else {
+      sc.simulation.time_step = ts->as_double();
+      if (sc.simulation.time_step <= 0.0) ts->fail("must be > 0 (s), or {rayleigh_fraction: f}");
+    }
+  }
+  sc.simulation.gravity = v.get_vec3("gravity", sc.simulation.gravity);
+  if (auto seed = v.optional("seed")) {
+    const std::int64_t s = seed->as_int();
+    if (s < 0) seed->fail("must be >= 0");
+    sc.simulation.seed = static_cast<std::uint64_t>(s);
+  }
+  if (auto skin = v.optional("skin")) {
+    sc.simulation.skin = skin->as_double();
+    if (sc.simulation.skin <= 0.0) skin->fail("must be > 0 (m)");
+  }
+  if (auto pm = v.optional("parallel_min")) {
+    sc.simulation.parallel_min = pm->as_int();
+    if (sc.simulation.parallel_min < 1) pm->fail("must be >= 1 (spheres)");
+  }
+  if (auto speed = v.optional("max_speed")) {
+    sc.simulation.max_speed = speed->as_double();
+    if (sc.simulation.max_speed <= 0.0) speed->fail("must be > 0 (m/s)");
+  }
+}
+
+void parse_materials(const YamlValue& v, Scenario& sc) {
+  for (auto& [name, m] : v.entries()) {
+    m.expect_map({"density", "poisson", "youngs_modulus", "shear_modulus"});
+    MaterialSpec spec;
+    spec.name = name;
+    spec.where = m.where();
+    auto density = m["density"];
+    spec.density = density.as_double();
+    if (spec.density <= 0.0) density.fail("must be > 0 (kg/m^3)");
+    auto poisson = m["poisson"];
+    spec.poisson = poisson.as_double();
+    if (!(spec.poisson > -1.0 && spec.poisson < 0.5)) poisson.fail("must lie in (-1, 0.5)");
+    const auto e = m.optional("youngs_modulus");
+    const auto g = m.optional("shear_modulus");
+    if (e && g) g->fail("give youngs_modulus or shear_modulus, not both");
+    if (!e && !g) m.fail("needs youngs_modulus or shear_modulus (Pa)");
+    if (e) {
+      spec.youngs_modulus = e->as_double();
+      if (spec.youngs_modulus <= 0.0) e->fail("must be > 0 (Pa)");
+      spec.shear_modulus = spec.youngs_modulus / (2.0 * (1.0 + spec.poisson));
+    } else {
+      spec.shear_modulus = g->as_double();
+      if (spec.shear_modulus <= 0.0) g->fail("must be > 0 (Pa)");
+      spec.youngs_modulus = 2.0 * spec.shear_modulus * (1.0 + spec.poisson);
+    }
+    sc.materials.push_back(spec);
+  }
+}
+
+int material_index(const Scenario& sc, const YamlValue& v) {
+  const std::string name = v.as_string();
+  const int k = sc.find_material(name);
+  if (k < 0) {
+    std::vector<std::string> names;
+    for (const auto& m : sc.materials) names.push_back(m.name);
+    const std::string near = nearest_key(name, names);
+    v.fail(fmt::format("unknown material '{}'{}", name,
+                       near.empty() ? std::string() : fmt::format("; did you mean '{}'?", near)));
+  }
+  return k;
+}
+
+void parse_interactions(const YamlValue& v, Scenario& sc) {
+  std::set<std::pair<int, int>> seen;
+  for (const YamlValue& row : v.items()) {
+    row.expect_map({"pair", "restitution", "friction", "rolling_friction", "rolling_model",
+                    "clamp_tension", "rolling_limiter"});
+    InteractionSpec spec;
+    spec.where = row.where();
+    auto pair = row["pair"];
+    const auto names = pair.items();
+    if (names.size() != 2) pair.fail("expected two material names, e.g. [soil, steel]");
+    spec.material_a = material_index(sc, names[0]);
+    spec.material_b = material_index(sc, names[1]);
+    const auto key = std::minmax(spec.material_a, spec.material_b);
+    if (!seen.insert(key).second) pair.fail("this pair is given twice");
+    auto e = row["restitution"];
+    spec.restitution = e.as_double();
+    if (!(spec.restitution > 0.0 && spec.restitution <= 1.0)) e.fail("must lie in (0, 1]");
+    if (auto f = row.optional("friction")) {
+      spec.friction = f->as_double();
+      if (spec.friction < 0.0) f->fail("must be >= 0");
+    }
+    if (auto f = row.optional("rolling_friction")) {
+      spec.rolling_friction = f->as_double();
+      if (spec.rolling_friction < 0.0) f->fail("must be >= 0");
+    }
+    if (auto m = row.optional("rolling_model")) {
+      const std::string s = m->as_string();
+      if (s == "standard") {
+        spec.rolling_model = RollingModel::standard;
+      } else if (s == "none") {
+        spec.rolling_model = RollingModel::none;
+      } else {
+        const std::string near = nearest_key(s, {"standard", "none"});
+        m->fail(fmt::format("unknown rolling model '{}' (known: standard, none){}", s,
+                            near.empty() ? "" : fmt::format("; did you mean '{}'?", near)));
+      }
+    }
+    spec.clamp_tension = row.get_bool("clamp_tension", false);
+    spec.rolling_limiter = row.get_bool("rolling_limiter", false);
+    sc.interactions.push_back(spec);
+  }
+}
+
+void parse_templates(const YamlValue& v, Scenario& sc) {
+  for (auto& [name, t] : v.entries()) {
+    t.expect_map({"material", "spheres"});
+    TemplateSpec spec;
+    spec.name = name;
+    spec.where = t.where();
+    spec.material = material_index(sc, t["material"]);
+    auto spheres = t["spheres"];
+    const auto list = spheres.items();
+    if (list.empty()) spheres.fail("a template needs at least one sphere");
+    for (const YamlValue& s : list) {
+      s.expect_map({"center", "radius"});
+      SphereSpec sp;
+      sp.center = s.get_vec3("center", Vec3{});
+      auto r = s["radius"];
+      sp.radius = r.as_double();
+      if (sp.radius <= 0.0) r.fail("must be > 0 (m)");
+      spec.spheres.push_back(sp);
+    }
+    if (spec.spheres.size() > 1) {
+      spheres.fail("multi-sphere templates (clumps) are not supported yet: give one sphere");
+    }
+    sc.templates.push_back(spec);
+  }
+}
+
+int template_index(const Scenario& sc, const YamlValue& v) {
+  const std::string name = v.as_string();
+  std::vector<std::string> names;
+  for (std::size_t k = 0; k < sc.templates.size(); ++k) {
+    if (sc.templates[k].name == name) return static_cast<int>(k);
+    names.push_back(sc.templates[k].name);
+  }
+  const std::string near = nearest_key(name, names);
+  v.fail(fmt::format("unknown template '{}'{}", name,
+                     near.empty() ? std::string() : fmt::format("; did you mean '{}'?", near)));
+}
+
+/// Ids are the bodies' stable global ids (they key the contact history): no two may be equal.
+void check_new_ids(Scenario& sc, std::size_t first, std::unordered_set<std::int64_t>& seen,
+                   const std::string& explicit_key) {
+  for (std::size_t k = first; k < sc.particles.size(); ++k) {
+    const ParticleSpec& p = sc.particles[k];
+    if (p.id < 0 || seen.insert(p.id).second) continue;
+    throw InputError(p.where, explicit_key.empty() ? "id" : explicit_key,
+                     fmt::format("particle id {} is used twice; ids must be unique", p.id));
+  }
+}
+
+void parse_particle_source(const YamlValue& p, Scenario& sc, std::unordered_set<std::int64_t>& seen) {
+  const std::size_t first = sc.particles.size();
+  if (p.has("file")) {
+    p.expect_map({"file", "template"});
+    const int t = template_index(sc, p["template"]);
+    auto file = p["file"];
+    read_particle_csv(resolve_path(sc.source_file, file.as_string()), t, file.where(), file.path(),
+                      sc.particles);
+    check_new_ids(sc, first, seen, "");
+    return;
+  }
+  p.expect_map({"template", "position", "velocity", "angular_velocity", "id"});
+  ParticleSpec spec;
+  spec.where = p.where();
+  spec.template_index = template_index(sc, p["template"]);
+  spec.position = p["position"].as_vec3();
+  spec.velocity = p.get_vec3("velocity", Vec3{});
+  spec.angular_velocity = p.get_vec3("angular_velocity", Vec3{});
+  if (auto id = p.optional("id")) {
+    spec.id = id->as_int();
+    if (spec.id < 0) id->fail("must be >= 0");
+    spec.where = id->where();
+  }
+  sc.particles.push_back(spec);
+  check_new_ids(sc, first, seen, p.path() + ".id");
+}
+
+Vec3 unit(const YamlValue& parent, const std::string& key, const Vec3& fallback) {
+  const Vec3 a = parent.get_vec3(key, fallback);
+  if (norm(a) <= 0.0) parent[key].fail("must not be the zero vector");
+  return normalized(a);
+}
+
+void parse_geometries(const YamlValue& v, Scenario& sc) {
+  for (auto& [name, g] : v.entries()) {
+    g.expect_map({"plane", "box", "cylinder", "material", "virtual", "torque_point"});
+    GeometrySpec spec;
+    spec.name = name;
+    spec.where = g.where();
+    spec.is_virtual = g.get_bool("virtual", false);
+    int shapes = 0;
+    if (auto p = g.optional("plane")) {
+      ++shapes;
+      p->expect_map({"point", "normal"});
+      PlaneSpec s;
+      s.point = p->get_vec3("point", Vec3{});
+      s.normal = unit(*p, "normal", {0, 0, 1});
+      spec.shape = s;
+      spec.torque_point = s.point;
+    }
+    if (auto b = g.optional("box")) {
+      ++shapes;
+      b->expect_map({"min", "max", "open_top"});
+      BoxSpec s;
+      s.min = (*b)["min"].as_vec3();
+      s.max = (*b)["max"].as_vec3();
+      s.open_top = b->get_bool("open_top", false);
+      if (!(s.max.x > s.min.x && s.max.y > s.min.y && s.max.z > s.min.z)) {
+        (*b)["max"].fail("every component of max must exceed min");
+      }
+      spec.shape = s;
+      spec.torque_point = 0.5 * (s.min + s.max);
+    }
+    if (auto c = g.optional("cylinder")) {
+      ++shapes;
+      c->expect_map({"center", "axis", "radius", "length"});
+      CylinderSpec s;
+      s.center = c->get_vec3("center", Vec3{});
+      s.axis = unit(*c, "axis", {0, 0, 1});
+      auto r = (*c)["radius"];
+      s.radius = r.as_double();
+      if (s.radius <= 0.0) r.fail("must be > 0 (m)");
+      s.length = c->get_double("length", 0.0);
+      if (s.length < 0.0) (*c)["length"].fail("must be >= 0 (0 = infinite)");
+      spec.shape = s;
+      spec.torque_point = s.center;
+    }
+    if (shapes != 1) g.fail("give exactly one shape: plane, box or cylinder");
+    if (auto m = g.optional("material")) {
+      spec.material = material_index(sc, *m);
+    } else if (!spec.is_virtual) {
+      g.fail("a geometry that particles touch needs a material (or virtual: true)");
+    }
+    spec.torque_point = g.get_vec3("torque_point", spec.torque_point);
+    sc.geometries.push_back(spec);
+  }
+}
+
+void parse_output(const YamlValue& v, Scenario& sc) {
+  v.expect_map({"timeseries_every", "vtk_every", "checkpoint_every"});
+  auto nonneg = [&](const char* key, double& out) {
+    if (auto x = v.optional(key)) {
+      out = x->as_double();
+      if (out < 0.0) x->fail("must be >= 0 (s; 0 = off)");
+    }
+  };
+  nonneg("timeseries_every", sc.output.timeseries_every);
+  nonneg("vtk_every", sc.output.vtk_every);
+  nonneg("checkpoint_every", sc.output.checkpoint_every);
+  if (sc.output.checkpoint_every > 0.0) {
+    v["checkpoint_every"].fail("checkpoints are not implemented yet; use 0");
+  }
+}
+
+/// Every material that particles are made of must meet every other such material and every
+/// material of a geometry they can touch: the table must say how (no mixing rules).
+void check_pairs(const YamlValue& root, const Scenario& sc) {
+  std::set<int> particle_materials, wall_materials;
+  for (const TemplateSpec& t : sc.templates) particle_materials.insert(t.material);
+  for (const GeometrySpec& g : sc.geometries) {
+    if (!g.is_virtual) wall_materials.insert(g.material);
+  }
+  std::set<std::pair<int, int>> given;
+  for (const InteractionSpec& i : sc.interactions) given.insert(std::minmax(i.material_a, i.material_b));
+  auto require = [&](int a, int b, const std::string& why) {
+    if (given.count(std::minmax(a, b))) return;
+    const SourceLocation where = root.has("interactions") ? root["interactions"].where()
+                                                          : SourceLocation{sc.source_file, 0, 0};
+    throw InputError(where, "interactions",
+                     fmt::format("no interaction for the pair [{}, {}] ({}); add "
+                                 "{{pair: [{}, {}], restitution: ..., friction: ...}}",
+                                 sc.materials[static_cast<std::size_t>(a)].name,
+                                 sc.materials[static_cast<std::size_t>(b)].name, why,
+                                 sc.materials[static_cast<std::size_t>(a)].name,
+                                 sc.materials[static_cast<std::size_t>(b)].name));
+  };
+  for (int a : particle_materials) {
+    for (int b : particle_materials) {
+      if (a <= b) require(a, b, "particles of both materials exist");
+    }
+    for (int w : wall_materials) require(a, w, "particles can touch a geometry of the second");
+  }
+}
+
+}  // namespace
+
+ScenarioLoad load_scenario_text(const std::string& text, const std::string& name,
+                                const std::vector<std::string>& overrides) {
+  YamlDocument doc = YamlDocument::load_string(text, name);
+  for (const std::string& o : overrides) doc.apply_override(o);
+  ScenarioLoad out;
+  Scenario& sc = out.scenario;
+  sc.source_file = name;
+  sc.digest = fnv1a_hex(doc.resolved_text());
+  const YamlValue root = doc.root();
+  root.expect_map({"simulation", "materials", "interactions", "templates", "particles",
+                   "geometries", "output"});
+  parse_simulation(root["simulation"], sc);
+  parse_materials(root["materials"], sc);
+  if (auto v = root.optional("interactions")) parse_interactions(*v, sc);
+  if (auto v = root.optional("templates")) parse_templates(*v, sc);
+  if (auto v = root.optional("particles")) {
+    std::unordered_set<std::int64_t> seen;
+    if (v->is_sequence()) {
+      for (const YamlValue& p : v->items()) parse_particle_source(p, sc, seen);
+    } else {
+      parse_particle_source(*v, sc, seen);
+    }
+  }
+  if (auto v = root.optional("geometries")) parse_geometries(*v, sc);
+  if (auto v = root.optional("output")) parse_output(*v, sc);
+  check_pairs(root, sc);
+  sc.locations = doc.locations();
+  return out;
+}
+
+ScenarioLoad load_scenario(const std::string& file, const std::vector<std::string>& overrides) {
+  std::ifstream in(file);
+  if (!in) throw InputError(SourceLocation{file, 0, 0}, "", "cannot open the scenario file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return load_scenario_text(text.str(), file, overrides);
+}
+
+}  // namespace clod

@@ -1,0 +1,31 @@
+#pragma once
+// VTK XML unstructured grids (.vtu, appended raw binary, UInt64 headers) and .pvd series, the
+// formats ParaView opens directly (VTK file-format documentation, "XML File Formats").
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "engine/simulation.hpp"
+
+namespace clod {
+
+/// One time series of .vtu files with a .pvd index, rewritten after every frame so that a run
+/// stopped early still leaves a readable series.
+class VtkSeries {
+ public:
+  VtkSeries(std::string directory, std::string name) : dir_(std::move(directory)), name_(std::move(name)) {}
+  /// Records that `file` (relative to the directory) holds time `time`, and rewrites the .pvd.
+  void add(double time, const std::string& file);
+  const std::string& name() const { return name_; }
+
+ private:
+  std::string dir_, name_;
+  std::vector<std::pair<double, std::string>> frames_;
+};
+
+/// Spheres as VTK vertices with point data: radius, velocity, angular_velocity, id (body id).
+void write_particles_vtu(const std::string& path, const Simulation& sim);
+/// The surfaces of one geometry (analytic walls tessellated) with its force as field data.
+void write_geometry_vtu(const std::string& path, const Simulation& sim, int geometry);
+
+}  // namespace clod

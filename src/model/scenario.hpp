@@ -1,0 +1,127 @@
+#pragma once
+// The parsed and validated input of one run: plain structs in SI units, no strings in the hot path
+// (names are kept for output and messages only). Built by io/scenario_yaml.cpp from a YAML file, or
+// directly in C++ by the study commands and tests.
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "core/error.hpp"
+#include "core/parallel.hpp"
+#include "core/quat.hpp"
+#include "core/vec3.hpp"
+
+namespace clod {
+
+/// Rolling resistance model of a material pair (MODELS.md section 2).
+enum class RollingModel : std::uint8_t { none, standard };
+
+struct MaterialSpec {
+  std::string name;
+  double density = 0.0;         ///< kg/m^3
+  double poisson = 0.0;         ///< Poisson's ratio, in (-1, 0.5)
+  double youngs_modulus = 0.0;  ///< Pa; E = 2 G (1 + nu)
+  double shear_modulus = 0.0;   ///< Pa
+  SourceLocation where;
+};
+
+/// One row of the symmetric interaction table (MODELS.md section 0). Every pair that can meet
+/// must be given; nothing is averaged.
+struct InteractionSpec {
+  int material_a = 0;
+  int material_b = 0;
+  double restitution = 0.5;       ///< coefficient of restitution e, in (0, 1]
+  double friction = 0.0;          ///< static (sliding) friction coefficient mu_s
+  double rolling_friction = 0.0;  ///< rolling friction coefficient mu_r
+  RollingModel rolling_model = RollingModel::standard;
+  bool clamp_tension = false;     ///< forbid a tensile normal force (changes the achieved e)
+  bool rolling_limiter = false;   ///< cap the standard rolling torque at I |w| / dt
+  SourceLocation where;
+};
+
+struct SphereSpec {
+  Vec3 center;         ///< m, in the template's frame
+  double radius = 0.0; ///< m
+};
+
+struct TemplateSpec {
+  std::string name;
+  int material = 0;
+  std::vector<SphereSpec> spheres;
+  SourceLocation where;
+};
+
+struct ParticleSpec {
+  int template_index = 0;
+  std::int64_t id = -1;  ///< global id; -1 = assigned in order
+  Vec3 position;          ///< m, centre of mass
+  Vec3 velocity;          ///< m/s
+  Vec3 angular_velocity;  ///< rad/s, world frame
+  Quat orientation;
+  SourceLocation where;
+};
+
+struct PlaneSpec {
+  Vec3 point;
+  Vec3 normal{0, 0, 1};  ///< unit, towards the particles
+};
+struct BoxSpec {
+  Vec3 min, max;
+  bool open_top = false;  ///< no face at z = max.z
+};
+/// Inside wall of a cylinder (no caps), centred at `center`; infinite when length <= 0.
+struct CylinderSpec {
+  Vec3 center;
+  Vec3 axis{0, 0, 1};  ///< unit
+  double radius = 0.0;  ///< m
+  double length = 0.0;  ///< m
+};
+using ShapeSpec = std::variant<PlaneSpec, BoxSpec, CylinderSpec>;
+
+struct GeometrySpec {
+  std::string name;
+  ShapeSpec shape;
+  int material = -1;            ///< -1 only for a virtual geometry
+  bool is_virtual = false;      ///< no contact; serves factories and measurements
+  Vec3 torque_point;            ///< m; loads' torque is taken about this point
+  SourceLocation where;
+};
+
+struct SimulationSpec {
+  double duration = 0.0;             ///< s
+  double time_step = 0.0;            ///< s; 0 = use rayleigh_fraction
+  double rayleigh_fraction = 0.2;    ///< dt = f T_R when time_step == 0
+  Vec3 gravity{0, 0, -9.81};         ///< m/s^2
+  std::uint64_t seed = 1;
+  double skin = 0.0;                 ///< m, neighbour-list skin; 0 = a tenth of the smallest diameter
+  double max_speed = 0.0;            ///< m/s for the Hertz contact-time check; 0 = from initial state
+  std::int64_t parallel_min = kDefaultParallelMin;  ///< fewest spheres for an OpenMP team
+};
+
+struct OutputSpec {
+  double timeseries_every = 0.0;  ///< s; 0 = every step... see docs (0 means 100 rows per run)
+  double vtk_every = 0.0;         ///< s; 0 = no VTK
+  double checkpoint_every = 0.0;  ///< s; 0 = no checkpoints
+};
+
+struct Scenario {
+  std::string source_file;  ///< the YAML file, for messages and run.json
+  std::string digest;       ///< hex digest of the resolved input (after --set overrides)
+  SimulationSpec simulation;
+  OutputSpec output;
+  std::vector<MaterialSpec> materials;
+  std::vector<InteractionSpec> interactions;
+  std::vector<TemplateSpec> templates;
+  std::vector<ParticleSpec> particles;
+  std::vector<GeometrySpec> geometries;
+  /// Where each parsed key stood ("simulation.time_step" -> file:line), for later messages.
+  std::map<std::string, SourceLocation> locations;
+
+  SourceLocation where(const std::string& key) const;
+  int find_material(const std::string& name) const;  ///< -1 if absent
+};
+
+}  // namespace clod

@@ -1,0 +1,327 @@
+#include "neighbor/neighbor_list.hpp"
+
+#include "core/parallel.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace clod {
+namespace {
+
+struct OldPair {
+  std::uint64_t lo, hi;
+  Vec3 tangential;  ///< in the orientation lo -> hi
+  bool operator<(const OldPair& o) const { return lo < o.lo || (lo == o.lo && hi < o.hi); }
+};
+
+struct OldWall {
+  std::uint64_t key;
+  std::int32_t primitive;
+  Vec3 tangential;
+  bool operator<(const OldWall& o) const {
+    return key < o.key || (key == o.key && primitive < o.primitive);
+  }
+};
+
+}  // namespace
+
+double RangeTable::max() const {
+  double m = 0.0;
+  for (double r : range) m = std::max(m, r);
+  return m;
+}
+
+std::int32_t NeighborList::Grid::index(const Vec3& x) const {
+  auto clampi = [](double v, std::int32_t n) {
+    const auto k = static_cast<std::int64_t>(std::floor(v));
+    return static_cast<std::int32_t>(std::clamp<std::int64_t>(k, 0, n - 1));
+  };
+  const std::int32_t i = clampi((x.x - lo.x) / cell, nx);
+  const std::int32_t j = clampi((x.y - lo.y) / cell, ny);
+  const std::int32_t k = clampi((x.z - lo.z) / cell, nz);
+  return (k * ny + j) * nx + i;
+}
+
+bool NeighborList::needs_rebuild(const SphereStore& spheres) const {
+  const std::size_t n = spheres.size();
+  if (reference_.size() != n) return true;
+  const double limit2 = 0.25 * skin_ * skin_;
+  const Vec3* x = spheres.position.data();
+  const Vec3* x0 = reference_.data();
+  int exceeded = 0;
+#pragma omp parallel for schedule(static) reduction(| : exceeded) if (static_cast<std::int64_t>(n) >= kLightLoopFactor * parallel_min_)
+  for (std::size_t s = 0; s < n; ++s) {
+    exceeded |= norm2(x[s] - x0[s]) > limit2 ? 1 : 0;
+  }
+  return exceeded != 0;
+}
+
+NeighborList::Grid NeighborList::make_grid(const SphereStore& spheres, double cell) const {
+  Grid g;
+  Vec3 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
+          std::numeric_limits<double>::max()};
+  Vec3 hi = -lo;
+  for (const Vec3& x : spheres.position) {
+    lo = {std::min(lo.x, x.x), std::min(lo.y, x.y), std::min(lo.z, x.z)};
+    hi = {std::max(hi.x, x.x), std::max(hi.y, x.y), std::max(hi.z, x.z)};
+  }
+  if (spheres.size() == 0) lo = hi = Vec3{};
+  // Cap the cell count at a few per sphere so that a stray particle far away cannot make the
+  // grid huge; the cells then grow, which is correct, only slower.
+  const double max_cells = std::max(64.0, 4.0 * static_cast<double>(spheres.size()));
+  const Vec3 span = hi - lo;
+  for (;;) {
+    const double nx = std::floor(span.x / cell) + 1, ny = std::floor(span.y / cell) + 1,
+                 nz = std::floor(span.z / cell) + 1;
+    if (nx * ny * nz <= max_cells) {
+      g.nx = static_cast<std::int32_t>(nx);
+      g.ny = static_cast<std::int32_t>(ny);
+      g.nz = static_cast<std::int32_t>(nz);
+      break;
+    }
+    cell *= 1.25;
+  }
+  g.lo = lo;
+  g.cell = cell;
+  return g;
+}
+
+namespace {
+
+/// Spreads the low 21 bits of v so that two zero bits separate each (for 3-D Morton codes).
+std::uint64_t spread_bits(std::uint64_t v) {
+  v &= 0x1fffff;
+  v = (v | v << 32) & 0x1f00000000ffffULL;
+  v = (v | v << 16) & 0x1f0000ff0000ffULL;
+  v = (v | v << 8) & 0x100f00f00f00f00fULL;
+  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+  v = (v | v << 2) & 0x1249249249249249ULL;
+  return v;
+}
+
+}  // namespace
+
+void NeighborList::sort_bodies(BodyStore& bodies, SphereStore& spheres, const Grid& grid) {
+  // Bodies in Morton (Z-order) order of their cells: neighbours in all three directions end up
+  // near each other in memory, which keeps the force stage's reads of a pair's second sphere in
+  // cache (a plain x-fastest cell order puts the neighbours above a sphere a whole layer away).
+  const std::size_t n = bodies.size();
+  std::vector<std::pair<std::uint64_t, std::int32_t>> keyed(n);
+  for (std::size_t b = 0; b < n; ++b) {
+    const std::int32_t c = grid.index(bodies.position[b]);
+    const auto cx = static_cast<std::uint64_t>(c % grid.nx);
+    const auto cy = static_cast<std::uint64_t>((c / grid.nx) % grid.ny);
+    const auto cz = static_cast<std::uint64_t>(c / (grid.nx * grid.ny));
+    const std::uint64_t key = spread_bits(cx) | spread_bits(cy) << 1 | spread_bits(cz) << 2;
+    keyed[b] = {key, static_cast<std::int32_t>(b)};
+  }
+  std::sort(keyed.begin(), keyed.end());  // (key, index) pairs are unique: a deterministic order
+  std::vector<std::int32_t> order(n);
+  bool identity = true;
+  for (std::size_t b = 0; b < n; ++b) {
+    order[b] = keyed[b].second;
+    identity = identity && order[b] == static_cast<std::int32_t>(b);
+  }
+  if (!identity) reorder_bodies(bodies, spheres, order);
+}
+
+void NeighborList::build_pairs(const SphereStore& spheres, SpherePairs& pairs, const Grid& grid,
+                               const RangeTable& ranges) {
+  const std::size_t n = spheres.size();
+  const std::size_t cells = static_cast<std::size_t>(grid.nx) * grid.ny * grid.nz;
+  cell_start_.assign(cells + 1, 0);
+  cell_of_.resize(n);
+  for (std::size_t s = 0; s < n; ++s) {
+    cell_of_[s] = grid.index(spheres.position[s]);
+    ++cell_start_[static_cast<std::size_t>(cell_of_[s]) + 1];
+  }
+  for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
+  cell_items_.resize(n);
+  {
+    std::vector<std::int32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+    for (std::size_t s = 0; s < n; ++s) {
+      cell_items_[static_cast<std::size_t>(fill[static_cast<std::size_t>(cell_of_[s])]++)] =
+          static_cast<std::int32_t>(s);
+    }
+  }
+
+  const int threads = static_cast<std::int64_t>(n) >= parallel_min_ ? omp_get_max_threads() : 1;
+  thread_j_.resize(static_cast<std::size_t>(threads));
+  thread_count_.resize(static_cast<std::size_t>(threads));
+  const double skin = skin_;
+  const Vec3* x = spheres.position.data();
+  const double* r = spheres.radius.data();
+  const std::int32_t* mat = spheres.material.data();
+  const std::int32_t* body = spheres.body.data();
+  std::vector<std::size_t> chunk(static_cast<std::size_t>(threads) + 1);
+  for (int t = 0; t <= threads; ++t) chunk[static_cast<std::size_t>(t)] = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads);
+
+#pragma omp parallel num_threads(threads)
+  {
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    std::vector<std::int32_t>& js = thread_j_[t];
+    std::vector<std::int32_t>& counts = thread_count_[t];
+    js.clear();
+    counts.clear();
+    for (std::size_t i = chunk[t]; i < chunk[t + 1]; ++i) {
+      const std::int32_t ci = cell_of_[i];
+      const std::int32_t cx = ci % grid.nx, cy = (ci / grid.nx) % grid.ny, cz = ci / (grid.nx * grid.ny);
+      const std::size_t before = js.size();
+      for (std::int32_t dz = -1; dz <= 1; ++dz) {
+        const std::int32_t z = cz + dz;
+        if (z < 0 || z >= grid.nz) continue;
+        for (std::int32_t dy = -1; dy <= 1; ++dy) {
+          const std::int32_t y = cy + dy;
+          if (y < 0 || y >= grid.ny) continue;
+          for (std::int32_t dx = -1; dx <= 1; ++dx) {
+            const std::int32_t xx = cx + dx;
+            if (xx < 0 || xx >= grid.nx) continue;
+            const auto c = static_cast<std::size_t>((z * grid.ny + y) * grid.nx + xx);
+            for (std::int32_t q = cell_start_[c]; q < cell_start_[c + 1]; ++q) {
+              const std::int32_t j = cell_items_[static_cast<std::size_t>(q)];
+              if (j <= static_cast<std::int32_t>(i) || body[j] == body[i]) continue;
+              const double cut = r[i] + r[j] + ranges(mat[i], mat[j]) + skin;
+              if (norm2(x[i] - x[j]) < cut * cut) js.push_back(j);
+            }
+          }
+        }
+      }
+      // Increasing j: a deterministic order that also walks memory forward.
+      std::sort(js.begin() + static_cast<std::ptrdiff_t>(before), js.end());
+      const std::size_t m = js.size() - before;
+      counts.push_back(static_cast<std::int32_t>(m));
+    }
+  }
+
+  // Concatenate the threads' lists in order: the result does not depend on the thread count.
+  pairs.begin.assign(n + 1, 0);
+  std::size_t total = 0;
+  for (int t = 0; t < threads; ++t) {
+    const auto& counts = thread_count_[static_cast<std::size_t>(t)];
+    for (std::size_t k = 0; k < counts.size(); ++k) {
+      const std::size_t i = chunk[static_cast<std::size_t>(t)] + k;
+      pairs.begin[i] = static_cast<std::int32_t>(total);
+      total += static_cast<std::size_t>(counts[k]);
+    }
+  }
+  pairs.begin[n] = static_cast<std::int32_t>(total);
+  pairs.j.resize(total);
+  for (int t = 0; t < threads; ++t) {
+    const auto& js = thread_j_[static_cast<std::size_t>(t)];
+    const std::size_t start = chunk[static_cast<std::size_t>(t)] < n
+                                  ? static_cast<std::size_t>(pairs.begin[chunk[static_cast<std::size_t>(t)]])
+                                  : total;
+    std::copy(js.begin(), js.end(), pairs.j.begin() + static_cast<std::ptrdiff_t>(start));
+  }
+  pairs.active.assign(total, 0);
+  pairs.tangential.assign(total, Vec3{});
+  pairs.load_j.assign(total, PairLoad{});
+
+  // j-side index, pairs in increasing order for every j.
+  pairs.j_begin.assign(n + 1, 0);
+  for (std::size_t p = 0; p < total; ++p) ++pairs.j_begin[static_cast<std::size_t>(pairs.j[p]) + 1];
+  for (std::size_t s = 0; s < n; ++s) pairs.j_begin[s + 1] += pairs.j_begin[s];
+  pairs.j_pairs.resize(total);
+  std::vector<std::int32_t> fill(pairs.j_begin.begin(), pairs.j_begin.end() - 1);
+  for (std::size_t p = 0; p < total; ++p) {
+    pairs.j_pairs[static_cast<std::size_t>(fill[static_cast<std::size_t>(pairs.j[p])]++)] =
+        static_cast<std::int32_t>(p);
+  }
+}
+
+void NeighborList::build_walls(const SphereStore& spheres, WallPairs& walls,
+                               const std::vector<Primitive>& primitives,
+                               const RangeTable& ranges) const {
+  const std::size_t n = spheres.size();
+  walls.begin.assign(n + 1, 0);
+  walls.primitive.clear();
+  for (std::size_t s = 0; s < n; ++s) {
+    walls.begin[s] = static_cast<std::int32_t>(walls.primitive.size());
+    for (std::size_t w = 0; w < primitives.size(); ++w) {
+      const Primitive& p = primitives[w];
+      const double reach = spheres.radius[s] + ranges(spheres.material[s], p.material) + skin_;
+      const WallDistance d = wall_distance(p, spheres.position[s], reach);
+      if (d.found && d.gap < reach) walls.primitive.push_back(static_cast<std::int32_t>(w));
+    }
+  }
+  walls.begin[n] = static_cast<std::int32_t>(walls.primitive.size());
+  const std::size_t total = walls.primitive.size();
+  walls.active.assign(total, 0);
+  walls.tangential.assign(total, Vec3{});
+  walls.force.resize(total);
+  walls.point.resize(total);
+}
+
+void NeighborList::build(BodyStore& bodies, SphereStore& spheres, SpherePairs& pairs,
+                         WallPairs& walls, const std::vector<Primitive>& primitives,
+                         const RangeTable& ranges, bool reorder) {
+  // 1. Save the histories of the contacts alive now, keyed by stable sphere keys.
+  std::vector<OldPair> old_pairs;
+  for (std::size_t i = 0; i + 1 < pairs.begin.size(); ++i) {
+    for (std::int32_t p = pairs.begin[i]; p < pairs.begin[i + 1]; ++p) {
+      if (!pairs.active[static_cast<std::size_t>(p)]) continue;
+      const std::uint64_t ki = spheres.key[i];
+      const std::uint64_t kj = spheres.key[static_cast<std::size_t>(pairs.j[static_cast<std::size_t>(p)])];
+      const Vec3 xi = pairs.tangential[static_cast<std::size_t>(p)];
+      old_pairs.push_back(ki < kj ? OldPair{ki, kj, xi} : OldPair{kj, ki, -xi});
+    }
+  }
+  std::sort(old_pairs.begin(), old_pairs.end());
+  std::vector<OldWall> old_walls;
+  for (std::size_t s = 0; s + 1 < walls.begin.size(); ++s) {
+    for (std::int32_t w = walls.begin[s]; w < walls.begin[s + 1]; ++w) {
+      if (!walls.active[static_cast<std::size_t>(w)]) continue;
+      old_walls.push_back({spheres.key[s], walls.primitive[static_cast<std::size_t>(w)],
+                           walls.tangential[static_cast<std::size_t>(w)]});
+    }
+  }
+  std::sort(old_walls.begin(), old_walls.end());
+
+  // 2. Grid, locality sort, lists.
+  double r_max = 0.0;
+  for (double r : spheres.radius) r_max = std::max(r_max, r);
+  const double cell = 2.0 * r_max + ranges.max() + skin_;
+  const Grid grid = make_grid(spheres, cell > 0.0 ? cell : 1.0);
+  if (reorder) sort_bodies(bodies, spheres, grid);
+  build_pairs(spheres, pairs, grid, ranges);
+  build_walls(spheres, walls, primitives, ranges);
+
+  // 3. Carry the histories over.
+  if (!old_pairs.empty()) {
+    for (std::size_t i = 0; i + 1 < pairs.begin.size(); ++i) {
+      for (std::int32_t p = pairs.begin[i]; p < pairs.begin[i + 1]; ++p) {
+        const std::uint64_t ki = spheres.key[i];
+        const std::uint64_t kj = spheres.key[static_cast<std::size_t>(pairs.j[static_cast<std::size_t>(p)])];
+        const OldPair probe{std::min(ki, kj), std::max(ki, kj), {}};
+        const auto it = std::lower_bound(old_pairs.begin(), old_pairs.end(), probe);
+        if (it != old_pairs.end() && it->lo == probe.lo && it->hi == probe.hi) {
+          pairs.tangential[static_cast<std::size_t>(p)] = ki < kj ? it->tangential : -it->tangential;
+          pairs.active[static_cast<std::size_t>(p)] = 1;
+        }
+      }
+    }
+  }
+  if (!old_walls.empty()) {
+    for (std::size_t s = 0; s + 1 < walls.begin.size(); ++s) {
+      for (std::int32_t w = walls.begin[s]; w < walls.begin[s + 1]; ++w) {
+        const OldWall probe{spheres.key[s], walls.primitive[static_cast<std::size_t>(w)], {}};
+        const auto it = std::lower_bound(old_walls.begin(), old_walls.end(), probe);
+        if (it != old_walls.end() && it->key == probe.key && it->primitive == probe.primitive) {
+          walls.tangential[static_cast<std::size_t>(w)] = it->tangential;
+          walls.active[static_cast<std::size_t>(w)] = 1;
+        }
+      }
+    }
+  }
+
+  reference_ = spheres.position;
+  ++stats_.builds;
+  stats_.pairs = pairs.size();
+  stats_.wall_pairs = walls.size();
+  stats_.cells = static_cast<std::size_t>(grid.nx) * grid.ny * grid.nz;
+}
+
+}  // namespace clod

@@ -1,0 +1,66 @@
+#pragma once
+// Verlet neighbour lists with a skin, built on a uniform cell grid (Allen & Tildesley, Computer
+// Simulation of Liquids, ch. 5). A rebuild also sorts the bodies by cell so that neighbours are
+// near in memory, and carries every contact's history over by the stable sphere keys.
+#include <cstdint>
+#include <vector>
+
+#include "geometry/primitives.hpp"
+#include "state/contact_store.hpp"
+#include "state/stores.hpp"
+
+namespace clod {
+
+/// Per material pair, how far beyond touching a pair interacts (m); row-major, count x count.
+struct RangeTable {
+  int count = 0;
+  std::vector<double> range;
+  double operator()(int a, int b) const { return range[static_cast<std::size_t>(a * count + b)]; }
+  double max() const;
+};
+
+struct NeighborStats {
+  std::int64_t builds = 0;
+  std::size_t pairs = 0;
+  std::size_t wall_pairs = 0;
+  std::size_t cells = 0;
+};
+
+class NeighborList {
+ public:
+  /// `parallel_min`: the fewest spheres for which builds and checks use the OpenMP team.
+  explicit NeighborList(double skin, std::int64_t parallel_min = 4096)
+      : skin_(skin), parallel_min_(parallel_min) {}
+
+  double skin() const { return skin_; }
+  /// True once any sphere has moved more than half the skin since the last build.
+  bool needs_rebuild(const SphereStore& spheres) const;
+  /// Rebuilds pairs and wall pairs; with `reorder` it first sorts the bodies by cell (which
+  /// renumbers bodies and spheres). Histories of pairs still in the list are kept.
+  void build(BodyStore& bodies, SphereStore& spheres, SpherePairs& pairs, WallPairs& walls,
+             const std::vector<Primitive>& primitives, const RangeTable& ranges, bool reorder);
+  const NeighborStats& stats() const { return stats_; }
+
+ private:
+  struct Grid {
+    Vec3 lo;
+    double cell = 1.0;
+    std::int32_t nx = 1, ny = 1, nz = 1;
+    std::int32_t index(const Vec3& x) const;
+  };
+  Grid make_grid(const SphereStore& spheres, double cell) const;
+  void sort_bodies(BodyStore& bodies, SphereStore& spheres, const Grid& grid);
+  void build_pairs(const SphereStore& spheres, SpherePairs& pairs, const Grid& grid,
+                   const RangeTable& ranges);
+  void build_walls(const SphereStore& spheres, WallPairs& walls,
+                   const std::vector<Primitive>& primitives, const RangeTable& ranges) const;
+
+  double skin_;
+  std::int64_t parallel_min_;
+  std::vector<Vec3> reference_;  ///< sphere positions at the last build
+  std::vector<std::int32_t> cell_start_, cell_items_, cell_of_;
+  std::vector<std::vector<std::int32_t>> thread_j_, thread_count_;
+  NeighborStats stats_;
+};
+
+}  // namespace clod

@@ -1,0 +1,74 @@
+#pragma once
+// The per-body and per-sphere state, struct of arrays. Indices are local and change when the
+// engine reorders for locality; `id` (bodies) and `key` (spheres) are stable and global.
+#include <cstdint>
+#include <vector>
+
+#include "core/quat.hpp"
+#include "core/vec3.hpp"
+
+namespace clod {
+
+/// Rigid bodies: a single sphere or (later) a clump. Hot fields first.
+struct BodyStore {
+  std::vector<Vec3> position;          ///< m, centre of mass
+  std::vector<Vec3> velocity;          ///< m/s
+  std::vector<Vec3> angular_velocity;  ///< rad/s, world frame
+  std::vector<Vec3> force;             ///< N, total contact force this step
+  std::vector<Vec3> torque;            ///< N m, about the centre of mass, world frame
+  std::vector<Quat> orientation;       ///< body -> world
+  std::vector<Vec3> spin_direction;    ///< w / |w| (0 when w = 0), refreshed with w each step
+  std::vector<double> spin_rate;       ///< |w|, rad/s
+  std::vector<double> inv_mass;        ///< 1/kg
+  std::vector<Vec3> inv_inertia;       ///< 1/(kg m^2), principal, body frame
+  std::vector<double> mass;            ///< kg
+  std::vector<Vec3> inertia;           ///< kg m^2, principal, body frame
+  std::vector<double> scale;           ///< size factor applied to the template
+  std::vector<std::int32_t> template_index;
+  std::vector<std::int64_t> id;        ///< global id, stable for the whole run
+  std::vector<std::int32_t> sphere_begin;  ///< CSR: spheres of body b are [sphere_begin[b], [b+1])
+
+  std::size_t size() const { return position.size(); }
+};
+
+/// What the force stage reads of a sphere as the second partner of a pair, packed into two cache
+/// lines and refreshed from the stores once per step (one random access per neighbour instead of
+/// one per array).
+struct alignas(64) SphereHot {
+  Vec3 position;          ///< m
+  double radius = 0.0;    ///< m
+  Vec3 velocity;          ///< m/s, of the sphere's centre
+  double inv_mass = 0.0;  ///< 1/kg, of its body
+  Vec3 angular_velocity;  ///< rad/s, of its body
+  Vec3 spin_direction;    ///< w / |w| of its body
+  std::int32_t material = 0;
+  std::int32_t body = 0;
+};
+static_assert(sizeof(SphereHot) == 128, "SphereHot is meant to fill two cache lines");
+
+/// The spheres that make up the bodies, ordered by body.
+struct SphereStore {
+  std::vector<Vec3> position;       ///< m, world
+  std::vector<Vec3> velocity;       ///< m/s, velocity of the sphere's centre (v + w x d)
+  std::vector<Vec3> offset;         ///< m, d = centre - body centre of mass, world frame
+  std::vector<Vec3> local_offset;   ///< m, the same in the body frame
+  std::vector<double> radius;       ///< m
+  std::vector<std::int32_t> body;
+  std::vector<std::int32_t> material;
+  std::vector<std::uint64_t> key;   ///< (body id << 8) | component: stable contact-history key
+  std::vector<Vec3> force;          ///< N, contact force on the sphere this step
+  std::vector<Vec3> torque;         ///< N m, contact torque about the sphere's centre
+  std::vector<SphereHot> hot;       ///< packed copy for the force stage (derived, per step)
+
+  std::size_t size() const { return position.size(); }
+};
+
+inline std::uint64_t sphere_key(std::int64_t body_id, int component) {
+  return (static_cast<std::uint64_t>(body_id) << 8) | static_cast<std::uint64_t>(component);
+}
+
+/// Reorders every array of the stores so that new body b is old body order[b]; spheres follow
+/// their bodies. `order` is a permutation of [0, bodies.size()).
+void reorder_bodies(BodyStore& bodies, SphereStore& spheres, const std::vector<std::int32_t>& order);
+
+}  // namespace clod

@@ -1,0 +1,71 @@
+#pragma once
+// Scenarios built in C++ for the engine tests (no YAML): one material "glass" unless told,
+// one-sphere templates, explicit particles.
+#include <cstdint>
+#include <string>
+
+#include "model/scenario.hpp"
+
+namespace clod::test {
+
+inline MaterialSpec make_material(const std::string& name, double density, double youngs,
+                                  double poisson) {
+  MaterialSpec m;
+  m.name = name;
+  m.density = density;
+  m.poisson = poisson;
+  m.youngs_modulus = youngs;
+  m.shear_modulus = youngs / (2.0 * (1.0 + poisson));
+  return m;
+}
+
+/// A scenario with one material (index 0) meeting itself, and no particles yet.
+inline Scenario one_material(double restitution, double friction, double rolling_friction = 0.0,
+                             double youngs = 1.0e7, double density = 2500.0, double poisson = 0.3) {
+  Scenario sc;
+  sc.source_file = "test.yaml";
+  sc.simulation.duration = 1.0;
+  sc.simulation.gravity = {0, 0, -9.81};
+  sc.materials.push_back(make_material("glass", density, youngs, poisson));
+  InteractionSpec row;
+  row.material_a = 0;
+  row.material_b = 0;
+  row.restitution = restitution;
+  row.friction = friction;
+  row.rolling_friction = rolling_friction;
+  sc.interactions.push_back(row);
+  return sc;
+}
+
+/// Adds a one-sphere template of `radius` made of material 0; returns its index.
+inline int add_ball(Scenario& sc, double radius, const std::string& name = "ball") {
+  TemplateSpec t;
+  t.name = name;
+  t.material = 0;
+  t.spheres.push_back({Vec3{}, radius});
+  sc.templates.push_back(t);
+  return static_cast<int>(sc.templates.size()) - 1;
+}
+
+inline void add_particle(Scenario& sc, int template_index, const Vec3& x, const Vec3& v = {},
+                         const Vec3& w = {}, std::int64_t id = -1) {
+  ParticleSpec p;
+  p.template_index = template_index;
+  p.id = id;
+  p.position = x;
+  p.velocity = v;
+  p.angular_velocity = w;
+  sc.particles.push_back(p);
+}
+
+inline void add_geometry(Scenario& sc, const std::string& name, const ShapeSpec& shape,
+                         const Vec3& torque_point = {}) {
+  GeometrySpec g;
+  g.name = name;
+  g.shape = shape;
+  g.material = 0;
+  g.torque_point = torque_point;
+  sc.geometries.push_back(g);
+}
+
+}  // namespace clod::test

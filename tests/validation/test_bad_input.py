@@ -1,0 +1,129 @@
+#!/usr/bin/env python3
+"""Bad input (DESIGN.md: "Errors: one clear line naming the file, line and key, exit 2").
+
+Each variant of scenarios/bad_input_base.yaml spoils one thing. `clod run` must exit with 2, print
+exactly one line on stderr that names the file, the line and the key (plus what is wrong), and write
+no results folder; an existing results folder must be left untouched. Warnings (a time step above
+0.3 of the Rayleigh step, explicitly placed spheres that overlap) must not stop the run (exit 0)
+and must be said on stderr.
+"""
+import os
+import re
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import clodtest as ct
+
+t = ct.Test(__doc__)
+BASE = ct.read_text(ct.scenario_path("bad_input_base.yaml"))
+GOOD_CSV = "id,x,y,z\n1,0,0,0.02\n2,0.05,0,0.02\n"
+ct.write_text(t.path("good.csv"), GOOD_CSV)
+ct.write_text(t.path("bad.csv"), "id,x,y,z\n1,0,0,0.02\n2,0.05,abc,0.02\n")
+ct.write_text(t.path("base.yaml"), BASE)
+
+
+def variant(name, old, new):
+    assert old in BASE, old
+    return ct.write_text(t.path(name + ".yaml"), BASE.replace(old, new, 1))
+
+
+def line_of(path, marker):
+    for k, line in enumerate(ct.read_text(path).splitlines(), 1):
+        if marker in line:
+            return k
+    raise ValueError(marker)
+
+
+def run(scenario, out, sets=()):
+    args = ["run", scenario, "--out", out]
+    for s in sets:
+        args += ["--set", s]
+    return t.run(args)
+
+
+def expect_error(name, scenario, key, marker=None, says=(), sets=(), where=None):
+    """exit 2, one stderr line 'clod: error: WHERE:LINE: KEY: ...' containing every text in `says`;
+    WHERE is the scenario (or `where`), LINE the line holding `marker` (no line when marker is None)."""
+    out = t.path("out_" + name)
+    r = run(scenario, out, sets)
+    lines = r.stderr.strip().splitlines()
+    msg = lines[0] if lines else ""
+    print("        %s -> exit %d: %s" % (name, r.returncode, r.stderr.strip()))
+    file = where or scenario
+    prefix = "clod: error: " + file
+    if marker is not None:
+        prefix += ":%d" % line_of(file, marker)
+    prefix += ": " + (key + ": " if key else "")
+    t.check(r.returncode == 2, "%s: exit code 2 (got %d)" % (name, r.returncode))
+    t.check(len(lines) == 1, "%s: one line on stderr (got %d)" % (name, len(lines)))
+    t.check(msg.startswith(prefix), "%s: the line starts with '%s'" % (name, prefix))
+    for s in says:
+        t.check(s in msg, "%s: the line says '%s'" % (name, s))
+    t.check(not os.path.exists(out), "%s: no results folder written" % name)
+
+
+# One case per acceptance item of the issue.
+expect_error("unknown_key", variant("unknown_key", "friction: 0.3,", "frictoin: 0.3,"),
+             "interactions.0.frictoin", "frictoin", ["unknown key", "did you mean 'friction'"])
+missing_pair = variant("missing_pair", "  floor: {plane: {point: [0, 0, 0], normal: [0, 0, 1]}, material: glass}",
+                       "  floor: {plane: {point: [0, 0, 0], normal: [0, 0, 1]}, material: steel}")
+missing_pair = ct.write_text(missing_pair, ct.read_text(missing_pair).replace(
+    "interactions:", "  steel: {density: 7800, poisson: 0.3, youngs_modulus: 2.0e11}\ninteractions:"))
+expect_error("missing_pair", missing_pair, "interactions", "- {pair: [glass, glass]", ["glass, steel"])
+expect_error("zero_radius", variant("zero_radius", "radius: 0.01", "radius: 0"),
+             "templates.ball.spheres.0.radius", "radius: 0", ["must be > 0"])
+expect_error("negative_radius", variant("negative_radius", "radius: 0.01", "radius: -0.01"),
+             "templates.ball.spheres.0.radius", "radius: -0.01", ["must be > 0"])
+expect_error("negative_density", variant("negative_density", "density: 2500", "density: -2500"),
+             "materials.glass.density", "density: -2500", ["must be > 0"])
+expect_error("negative_modulus", variant("negative_modulus", "youngs_modulus: 1.0e7", "youngs_modulus: -1.0e7"),
+             "materials.glass.youngs_modulus", "youngs_modulus: -1.0e7", ["must be > 0"])
+expect_error("negative_shear_modulus", variant("negative_shear_modulus", "youngs_modulus: 1.0e7",
+                                                "shear_modulus: -4.0e6"),
+             "materials.glass.shear_modulus", "shear_modulus: -4.0e6", ["must be > 0"])
+for nu in ("0.5", "-1.0", "0.7"):
+    expect_error("poisson_" + nu, variant("poisson_" + nu, "poisson: 0.25", "poisson: " + nu),
+                 "materials.glass.poisson", "poisson: " + nu, ["(-1, 0.5)"])
+expect_error("non_numeric", variant("non_numeric", "duration: 1.0e-3", "duration: 1.0e-3s"),
+             "simulation.duration", "duration: 1.0e-3s", ["expected a number", "1.0e-3s"])
+particles_block = "  - {template: ball, id: 1, position: [0, 0, 0.02]}\n  - {template: ball, id: 2, position: [0.05, 0, 0.02]}"
+expect_error("missing_csv", variant("missing_csv", particles_block, "  - {file: nothere.csv, template: ball}"),
+             "particles.0.file", "nothere.csv", ["nothere.csv"])
+bad_csv = variant("bad_csv", particles_block, "  - {file: bad.csv, template: ball}")
+expect_error("bad_csv_row", bad_csv, "y", "abc", ["expected a number", "abc"], where=t.path("bad.csv"))
+expect_error("time_step_above_rayleigh", variant("rayleigh", "time_step: 1.0e-5", "time_step: 1.0e-3"),
+             "simulation.time_step", "time_step: 1.0e-3", ["Rayleigh"])
+expect_error("unknown_set_key", t.path("base.yaml"), "simulation.durration", None,
+             ["did you mean 'duration'"], sets=["simulation.durration=0.1"], where="--set simulation.durration")
+expect_error("unknown_set_section", t.path("base.yaml"), "simulashun", None,
+             ["did you mean 'simulation'"], sets=["simulashun.duration=0.1"], where="--set simulashun.duration")
+expect_error("yaml_syntax", variant("yaml_syntax", "gravity: [0, 0, -9.81]", "gravity: [0, 0, -9.81]]"),
+             "", "gravity: [0, 0, -9.81]]", ["YAML syntax error"])
+
+# Warnings: the run goes on.
+warn = variant("warn_rayleigh", "time_step: 1.0e-5", "time_step: 4.0e-4")
+r = run(warn, t.path("out_warn_rayleigh"))
+print("        warn_rayleigh -> exit %d: %s" % (r.returncode, r.stderr.strip().splitlines()[:1]))
+t.check(r.returncode == 0, "dt 0.47 of the Rayleigh step: exit 0 (got %d)" % r.returncode)
+t.check(re.search(r"warning: .*warn_rayleigh\.yaml:%d: simulation\.time_step: .*above 0\.3"
+                  % line_of(warn, "time_step: 4.0e-4"), r.stderr) is not None,
+        "dt 0.47 of the Rayleigh step: a warning naming file, line and simulation.time_step")
+overlap = variant("overlap", "position: [0.05, 0, 0.02]", "position: [0.015, 0, 0.02]")
+r = run(overlap, t.path("out_overlap"))
+print("        overlap -> exit %d: %s" % (r.returncode, r.stderr.strip().splitlines()[:1]))
+t.check(r.returncode == 0, "overlapping spheres: exit 0 (got %d)" % r.returncode)
+t.check(re.search(r"warning: .*overlap.*1-2", r.stderr) is not None,
+        "overlapping spheres: a warning naming the ids (1-2)")
+
+# An existing results folder is left as it was when the input is bad.
+out = t.path("existing")
+os.makedirs(out)
+ct.write_text(os.path.join(out, "run.json"), '{"old": true}\n')
+ct.write_text(os.path.join(out, "timeseries.csv"), "old\n")
+before = {f: (ct.read_text(os.path.join(out, f)), os.stat(os.path.join(out, f)).st_mtime_ns) for f in os.listdir(out)}
+for bad in ("zero_radius", "rayleigh", "bad_csv"):
+    r = run(t.path(bad + ".yaml"), out)
+    after = {f: (ct.read_text(os.path.join(out, f)), os.stat(os.path.join(out, f)).st_mtime_ns) for f in os.listdir(out)}
+    t.check(r.returncode == 2 and after == before, "%s into an existing results folder: exit %d, folder untouched"
+            % (bad, r.returncode))
+t.finish()

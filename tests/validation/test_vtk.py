@@ -1,0 +1,101 @@
+#!/usr/bin/env python3
+"""VTK output (DESIGN.md results folder): vtk/particles.pvd and particles_NNNNNN.vtu, and one
+series per geometry, readable by VTK itself (vtkXMLUnstructuredGridReader; the .pvd collection is
+plain XML, read with ElementTree as ParaView would).
+
+Checks: a frame at t = 0 and every vtk_every (and the last step); the .pvd timesteps match each
+frame's TimeValue; each particle frame has one point per sphere with point arrays radius (1
+component), velocity (3), angular_velocity (3) and id (1); the last frame equals final.csv exactly
+(positions, velocities, spins, ids; the radius of each template); the box geometry is its five
+faces (open top) spanning min..max, the plane a quad through its point with its normal.
+"""
+import math
+import os
+import sys
+import xml.etree.ElementTree as ET
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import clodtest as ct
+
+try:
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+except ImportError as e:  # python3-vtk9 installs for the system Python
+    print("FAILED  cannot import vtk (%s); run with /usr/bin/python3 with python3-vtk9" % e)
+    sys.exit(1)
+
+DURATION, EVERY = 0.05, 0.01
+RADIUS = {"small": 0.004, "large": 0.006}
+t = ct.Test(__doc__)
+res = t.run_scenario("vtk_output.yaml", "vtk", sets=["output.vtk_every=%r" % EVERY,
+                                                      "simulation.duration=%r" % DURATION])
+vtk_dir = res.file("vtk")
+
+
+def read_pvd(name):
+    root = ET.parse(os.path.join(vtk_dir, name + ".pvd")).getroot()
+    return [(float(d.get("timestep")), d.get("file")) for d in root.iter("DataSet")]
+
+
+def read_vtu(file):
+    reader = vtk.vtkXMLUnstructuredGridReader()
+    reader.SetFileName(os.path.join(vtk_dir, file))
+    reader.Update()
+    return reader.GetOutput()
+
+
+def time_value(grid):
+    return grid.GetFieldData().GetArray("TimeValue").GetValue(0)
+
+
+frames = read_pvd("particles")
+dt = res.run_info["dt"]
+expected = round(DURATION / EVERY) + 1
+t.check(len(frames) == expected, "particles.pvd lists %d frames (expected %d)" % (len(frames), expected))
+t.check(all(os.path.isfile(os.path.join(vtk_dir, f)) for _, f in frames), "every listed .vtu exists")
+t.check(frames[0][0] == 0.0 and abs(frames[-1][0] - DURATION) < 1.5 * dt,
+        "frames from t = 0 to t = %.6g (duration %g)" % (frames[-1][0], DURATION))
+final = {int(b["id"]): b for b in res.final}
+for k, (step_time, file) in enumerate(frames):
+    g = read_vtu(file)
+    pd = g.GetPointData()
+    ok = g.GetNumberOfPoints() == res.run_info["spheres"] and g.GetNumberOfCells() == g.GetNumberOfPoints()
+    for name, comps in (("radius", 1), ("velocity", 3), ("angular_velocity", 3), ("id", 1)):
+        a = pd.GetArray(name)
+        ok = ok and a is not None and a.GetNumberOfComponents() == comps and a.GetNumberOfTuples() == g.GetNumberOfPoints()
+    ok = ok and math.isclose(time_value(g), step_time, rel_tol=1e-8, abs_tol=1e-15)
+    t.check(ok, "%s: %d points, arrays radius/velocity/angular_velocity/id with 1/3/3/1 components, "
+            "TimeValue %.6g = pvd timestep" % (file, g.GetNumberOfPoints(), time_value(g)))
+
+g = read_vtu(frames[-1][1])
+pd = g.GetPointData()
+ids = vtk_to_numpy(pd.GetArray("id"))
+pts = vtk_to_numpy(g.GetPoints().GetData())
+arrays = {n: vtk_to_numpy(pd.GetArray(n)) for n in ("radius", "velocity", "angular_velocity")}
+t.check(sorted(ids.tolist()) == sorted(final), "last frame ids %s = final.csv ids" % sorted(ids.tolist()))
+worst = 0.0
+for k, i in enumerate(ids):
+    b = final[int(i)]
+    want = np.array([b["x"], b["y"], b["z"], b["vx"], b["vy"], b["vz"], b["wx"], b["wy"], b["wz"],
+                     RADIUS[b["template"]]])
+    got = np.concatenate([pts[k], arrays["velocity"][k], arrays["angular_velocity"][k], [arrays["radius"][k]]])
+    worst = max(worst, float(np.abs(got - want).max()))
+t.check(worst == 0.0, "last frame = final.csv (positions, velocities, spins, radii): largest "
+        "difference %.3g" % worst)
+
+bin_frames = read_pvd("bin")
+t.check(len(bin_frames) == len(frames), "bin.pvd lists %d frames" % len(bin_frames))
+box = read_vtu(bin_frames[-1][1])
+cells = [box.GetCellType(c) for c in range(box.GetNumberOfCells())]
+bounds = box.GetBounds()
+t.check(cells == [vtk.VTK_QUAD] * 5, "bin: 5 quads (open top), got %d cells of types %s" % (len(cells), set(cells)))
+t.check(np.allclose(bounds, [0, 0.05, 0, 0.05, 0, 0.1], atol=1e-12), "bin: bounds %s = box min..max" % (bounds,))
+lid = read_vtu(read_pvd("lid")[-1][1])
+p = vtk_to_numpy(lid.GetPoints().GetData())
+normal = np.cross(p[1] - p[0], p[2] - p[1])
+normal /= np.linalg.norm(normal)
+t.check(lid.GetNumberOfCells() == 1 and np.allclose(p.mean(axis=0), [0.025, 0.025, 0.1], atol=1e-12)
+        and abs(abs(normal[2]) - 1) < 1e-12, "lid: one quad centred on the plane's point, normal %s" % normal)
+t.finish()
