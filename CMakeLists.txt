@@ -38,13 +38,16 @@ if(NOT OpenCV_FOUND)
 endif()
 find_package(Boost REQUIRED)
 
-# The revision goes into run.json; it is read at configure time and on every build.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE CLOD_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT CLOD_GIT_REVISION)
-  set(CLOD_GIT_REVISION "unknown")
-endif()
-configure_file(src/core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/clod/version.hpp @ONLY)
+# The revision goes into run.json: the header is regenerated on every build (cmake/version.cmake).
+set(CLOD_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/clod/version.hpp)
+add_custom_target(clod_version ALL
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUTPUT=${CLOD_VERSION_HEADER}
+          -DVERSION=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake
+  BYPRODUCTS ${CLOD_VERSION_HEADER}
+  COMMENT "clod version header")
+execute_process(COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                -DOUTPUT=${CLOD_VERSION_HEADER} -DVERSION=${PROJECT_VERSION}
+                -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake)
 
 add_library(clod_warnings INTERFACE)
 target_compile_options(clod_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror
@@ -59,6 +62,7 @@ add_subdirectory(src)
 
 file(GLOB_RECURSE CLOD_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(clod ${CLOD_CLI_SOURCES})
+add_dependencies(clod clod_version)
 target_link_libraries(clod PRIVATE clod_all CLI11::CLI11)
 
 if(CLOD_BUILD_TESTS)

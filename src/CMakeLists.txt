@@ -13,6 +13,7 @@ function(clod_room name)
       target_link_libraries(${target} PUBLIC clod_${dep})
     endforeach()
     target_compile_definitions(${target} PUBLIC CLOD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+    add_dependencies(${target} clod_version)  # clod/version.hpp is regenerated every build
   else()
     add_library(${target} INTERFACE)
     target_include_directories(${target} INTERFACE ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)

@@ -12,7 +12,7 @@ namespace clod {
 
 /// A fixed-capacity batch of sphere-sphere or sphere-wall contacts, one array per scalar. The
 /// capacity is a compile-time constant so that every field is a constant offset from one base:
-/// filling a row is one store per value. About 40 KiB: it stays in L1/L2.
+/// filling a row is one store per value. About 30 KiB, so that it stays in the L1 cache.
 struct ContactBatch {
   static constexpr std::size_t kCapacity = 128;
   enum Field : int {

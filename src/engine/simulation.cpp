@@ -262,10 +262,10 @@ void Simulation::update_spheres() {
     for (std::int64_t k = 0; k < n; ++k) {
       spheres_.position[k] = bodies_.position[k];
       spheres_.velocity[k] = bodies_.velocity[k];
-      hot[k] = {bodies_.position[k],         spheres_.radius[k],
-                bodies_.velocity[k],         bodies_.inv_mass[k],
-                bodies_.angular_velocity[k], bodies_.spin_direction[k],
-                spheres_.material[k],        static_cast<std::int32_t>(k)};
+      hot[k] = {bodies_.position[k],   spheres_.radius[k],
+                bodies_.velocity[k],   spheres_.material[k],
+                static_cast<std::int32_t>(k), bodies_.inv_mass[k],
+                bodies_.angular_velocity[k],  bodies_.spin_direction[k]};
     }
     return;
   }
@@ -276,10 +276,10 @@ void Simulation::update_spheres() {
       spheres_.offset[s] = offset;
       spheres_.position[s] = bodies_.position[k] + offset;
       spheres_.velocity[s] = bodies_.velocity[k] + cross(bodies_.angular_velocity[k], offset);
-      hot[s] = {spheres_.position[s],        spheres_.radius[s],
-                spheres_.velocity[s],        bodies_.inv_mass[k],
-                bodies_.angular_velocity[k], bodies_.spin_direction[k],
-                spheres_.material[s],        static_cast<std::int32_t>(k)};
+      hot[s] = {spheres_.position[s],  spheres_.radius[s],
+                spheres_.velocity[s],  spheres_.material[s],
+                static_cast<std::int32_t>(k), bodies_.inv_mass[k],
+                bodies_.angular_velocity[k],  bodies_.spin_direction[k]};
     }
   }
 }

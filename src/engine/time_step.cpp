@@ -32,7 +32,14 @@ TimeStepReport choose_time_step(const Scenario& sc) {
     }
   }
   if (!std::isfinite(rep.rayleigh)) {
+    // No spheres at all: there is no Rayleigh step to take a fraction of.
     rep.rayleigh = 0.0;
+    rep.smallest_radius = 0.0;
+    if (sc.simulation.time_step <= 0.0) {
+      throw InputError(sc.where("simulation"), "simulation.time_step",
+                       "there are no templates to take a Rayleigh step from: give the time step in "
+                       "seconds");
+    }
     rep.time_step = sc.simulation.time_step;
     return rep;
   }

@@ -200,9 +200,14 @@ void parse_particle_source(const YamlValue& p, Scenario& sc, std::unordered_set<
     p.expect_map({"file", "template"});
     const int t = template_index(sc, p["template"]);
     auto file = p["file"];
-    read_particle_csv(resolve_path(sc.source_file, file.as_string()), t, file.where(), file.path(),
-                      sc.particles);
+    const std::string path = resolve_path(sc.source_file, file.as_string());
+    read_particle_csv(path, t, file.where(), file.path(), sc.particles);
     check_new_ids(sc, first, seen, "");
+    // The digest says what the run was made from: the particle file's bytes count too.
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream bytes;
+    bytes << in.rdbuf();
+    sc.digest = fnv1a_hex(sc.digest + fnv1a_hex(bytes.str()));
     return;
   }
   p.expect_map({"template", "position", "velocity", "angular_velocity", "id"});
@@ -284,15 +289,15 @@ void parse_geometries(const YamlValue& v, Scenario& sc) {
 
 void parse_output(const YamlValue& v, Scenario& sc) {
   v.expect_map({"timeseries_every", "vtk_every", "checkpoint_every"});
-  auto nonneg = [&](const char* key, double& out) {
+  auto nonneg = [&](const char* key, double& out, const char* zero) {
     if (auto x = v.optional(key)) {
       out = x->as_double();
-      if (out < 0.0) x->fail("must be >= 0 (s; 0 = off)");
+      if (out < 0.0) x->fail(fmt::format("must be >= 0 (s; 0 = {})", zero));
     }
   };
-  nonneg("timeseries_every", sc.output.timeseries_every);
-  nonneg("vtk_every", sc.output.vtk_every);
-  nonneg("checkpoint_every", sc.output.checkpoint_every);
+  nonneg("timeseries_every", sc.output.timeseries_every, "a hundredth of the duration");
+  nonneg("vtk_every", sc.output.vtk_every, "no VTK");
+  nonneg("checkpoint_every", sc.output.checkpoint_every, "no checkpoints");
   if (sc.output.checkpoint_every > 0.0) {
     v["checkpoint_every"].fail("checkpoints are not implemented yet; use 0");
   }

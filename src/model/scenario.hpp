@@ -102,7 +102,7 @@ struct SimulationSpec {
 };
 
 struct OutputSpec {
-  double timeseries_every = 0.0;  ///< s; 0 = every step... see docs (0 means 100 rows per run)
+  double timeseries_every = 0.0;  ///< s between timeseries rows; 0 = a hundredth of the duration
   double vtk_every = 0.0;         ///< s; 0 = no VTK
   double checkpoint_every = 0.0;  ///< s; 0 = no checkpoints
 };

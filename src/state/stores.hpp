@@ -35,14 +35,16 @@ struct BodyStore {
 /// lines and refreshed from the stores once per step (one random access per neighbour instead of
 /// one per array).
 struct alignas(64) SphereHot {
+  // First cache line: all that the distance test needs, and the velocity.
   Vec3 position;          ///< m
   double radius = 0.0;    ///< m
   Vec3 velocity;          ///< m/s, of the sphere's centre
+  std::int32_t material = 0;
+  std::int32_t body = 0;
+  // Second cache line: read only for pairs in contact.
   double inv_mass = 0.0;  ///< 1/kg, of its body
   Vec3 angular_velocity;  ///< rad/s, of its body
   Vec3 spin_direction;    ///< w / |w| of its body
-  std::int32_t material = 0;
-  std::int32_t body = 0;
 };
 static_assert(sizeof(SphereHot) == 128, "SphereHot is meant to fill two cache lines");
 
