@@ -13,7 +13,8 @@ namespace {
 
 std::unique_ptr<clod::Simulation> reference_bed() {
   const std::string file = std::string(CLOD_SOURCE_DIR) + "/examples/bench/settled_bed.yaml";
-  if (!std::filesystem::exists(std::string(CLOD_SOURCE_DIR) + "/../shared/bench/settled_bed_20000.csv")) {
+  if (!std::filesystem::exists(std::string(CLOD_SOURCE_DIR) +
+                               "/../shared/bench/settled_bed_20000.csv")) {
     return nullptr;
   }
   return std::make_unique<clod::Simulation>(clod::load_scenario(file).scenario);
@@ -64,7 +65,8 @@ void BM_PairScan(benchmark::State& state) {
     for (std::size_t i = 0; i + 1 < pairs.begin.size(); ++i) {
       const clod::SphereHot& hi = hot[i];
       for (std::int32_t p = pairs.begin[i]; p < pairs.begin[i + 1]; ++p) {
-        const clod::SphereHot& hj = hot[static_cast<std::size_t>(pairs.j[static_cast<std::size_t>(p)])];
+        const clod::SphereHot& hj =
+            hot[static_cast<std::size_t>(pairs.j[static_cast<std::size_t>(p)])];
         const double reach = hi.radius + hj.radius;
         touching += clod::norm2(hi.position - hj.position) < reach * reach ? 1 : 0;
       }

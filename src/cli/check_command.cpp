@@ -54,16 +54,18 @@ void add_check_command(CLI::App& app, CommandContext& ctx) {
       const PairLaw& law = sim.laws()(i.material_a, i.material_b);
       std::printf("pair %-10s %-10s E* %.4g Pa, G* %.4g Pa, e %.3g, mu %.3g, mu_r %.3g\n",
                   sc.materials[static_cast<std::size_t>(i.material_a)].name.c_str(),
-                  sc.materials[static_cast<std::size_t>(i.material_b)].name.c_str(), law.hertz.e_star,
-                  law.hertz.g_star, i.restitution, i.friction, i.rolling_friction);
+                  sc.materials[static_cast<std::size_t>(i.material_b)].name.c_str(),
+                  law.hertz.e_star, law.hertz.g_star, i.restitution, i.friction,
+                  i.rolling_friction);
     }
     // Memory: the stores' element sizes times counts, pairs at the current count.
     const double body_bytes = 5 * 24 + 32 + 8 + 24 + 8 + 24 + 8 + 4 + 8 + 4;
     const double sphere_bytes = 4 * 24 + 8 + 4 + 4 + 8 + 2 * 24 + 24;
     const double pair_bytes = 4 + 1 + 3 * 24 + 2 * 4;
-    const double total = body_bytes * static_cast<double>(sim.bodies().size()) +
-                         sphere_bytes * static_cast<double>(sim.spheres().size()) +
-                         pair_bytes * static_cast<double>(sim.pairs().size() + sim.wall_pairs().size());
+    const double total =
+        body_bytes * static_cast<double>(sim.bodies().size()) +
+        sphere_bytes * static_cast<double>(sim.spheres().size()) +
+        pair_bytes * static_cast<double>(sim.pairs().size() + sim.wall_pairs().size());
     std::printf("memory          about %s for the stores\n", bytes(total).c_str());
     for (const auto& w : load.warnings) print_warning(w);
     for (const auto& w : sim.warnings()) print_warning(w);

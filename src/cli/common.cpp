@@ -10,7 +10,9 @@
 
 namespace clod::cli {
 
-void print_warning(const std::string& message) { std::fprintf(stderr, "clod: warning: %s\n", message.c_str()); }
+void print_warning(const std::string& message) {
+  std::fprintf(stderr, "clod: warning: %s\n", message.c_str());
+}
 
 std::string command_line_of(const std::string& command, const std::string& scenario,
                             const std::vector<std::string>& overrides, const std::string& out) {
@@ -27,10 +29,13 @@ int run_and_report(const Scenario& scenario, const std::vector<std::string>& war
   for (const auto& w : sim.warnings()) print_warning(w);
   const auto steps = static_cast<long long>(std::llround(scenario.simulation.duration / sim.dt()));
   if (!quiet) {
-    std::fprintf(stderr, "clod: %zu bodies, %zu geometries, dt %.4g s (%.3f of Rayleigh), %lld steps, %d threads -> %s\n",
-                 sim.bodies().size(), scenario.geometries.size(), sim.dt(),
-                 sim.time_step_report().rayleigh > 0 ? sim.dt() / sim.time_step_report().rayleigh : 0.0,
-                 steps, omp_get_max_threads(), out_dir.c_str());
+    std::fprintf(
+        stderr,
+        "clod: %zu bodies, %zu geometries, dt %.4g s (%.3f of Rayleigh), %lld steps, %d threads -> "
+        "%s\n",
+        sim.bodies().size(), scenario.geometries.size(), sim.dt(),
+        sim.time_step_report().rayleigh > 0 ? sim.dt() / sim.time_step_report().rayleigh : 0.0,
+        steps, omp_get_max_threads(), out_dir.c_str());
   }
   RunOptions opt;
   opt.out_dir = out_dir;
@@ -39,7 +44,8 @@ int run_and_report(const Scenario& scenario, const std::vector<std::string>& war
   const RunReport rep = run_to_end(sim, opt);
   if (!quiet) {
     std::fprintf(stderr, "clod: done, %lld steps in %.2f s (%.3g body-steps/s); results in %s\n",
-                 static_cast<long long>(rep.steps), rep.wall_seconds, rep.body_steps_per_second, out_dir.c_str());
+                 static_cast<long long>(rep.steps), rep.wall_seconds, rep.body_steps_per_second,
+                 out_dir.c_str());
   }
   return 0;
 }

@@ -25,12 +25,15 @@ void add_demo_command(CLI::App& app, CommandContext& ctx) {
       ->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "No progress output");
   cmd->callback([args, &ctx] {
-    std::fprintf(stderr, "clod demo: %d soil spheres (r = 2 mm) poured into the study's 300 x 50 x 100 mm bin\n",
-                 args->demo.particles);
+    std::fprintf(
+        stderr,
+        "clod demo: %d soil spheres (r = 2 mm) poured into the study's 300 x 50 x 100 mm bin\n",
+        args->demo.particles);
     ctx.exit_code = run_and_report(demo_scenario(args->demo), {}, args->out, args->quiet,
                                    "clod demo --out " + args->out);
     if (ctx.exit_code == 0) {
-      std::printf("results:    %s/ (run.json, timeseries.csv, summary.json, final.csv)\n", args->out.c_str());
+      std::printf("results:    %s/ (run.json, timeseries.csv, summary.json, final.csv)\n",
+                  args->out.c_str());
       std::printf("ParaView:   paraview %s/vtk/particles.pvd  (and %s/vtk/bin.pvd for the bin)\n",
                   args->out.c_str(), args->out.c_str());
     }

@@ -8,8 +8,8 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"clod: an open discrete element method engine for soil-tool interaction"};
-  app.set_version_flag("--version", std::string("clod ") + clod::kVersion + " (" +
-                                        clod::kGitRevision + ")");
+  app.set_version_flag("--version",
+                       std::string("clod ") + clod::kVersion + " (" + clod::kGitRevision + ")");
   app.require_subcommand(1);
   clod::cli::CommandContext ctx;
   // One line per command; keep the list in the order `clod --help` shows it.

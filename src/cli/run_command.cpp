@@ -25,7 +25,8 @@ void add_run_command(CLI::App& app, CommandContext& ctx) {
   CLI::App* cmd = app.add_subcommand("run", "Run a scenario file and write a results folder");
   cmd->add_option("scenario", args->scenario, "Scenario file (YAML)")->required();
   cmd->add_option("--out", args->out, "Results folder (default: results/<scenario name>)");
-  cmd->add_option("--set", args->overrides, "Override a scenario key, e.g. simulation.duration=0.02")
+  cmd->add_option("--set", args->overrides,
+                  "Override a scenario key, e.g. simulation.duration=0.02")
       ->take_all();
   cmd->add_option("--threads", args->threads, "OpenMP threads (default: all cores)")
       ->check(CLI::Range(1, 1024));
@@ -40,7 +41,8 @@ void add_run_command(CLI::App& app, CommandContext& ctx) {
     const ScenarioLoad load = load_scenario(args->scenario, args->overrides);
     const std::string out =
         args->out.empty()
-            ? (std::filesystem::path("results") / std::filesystem::path(args->scenario).stem()).string()
+            ? (std::filesystem::path("results") / std::filesystem::path(args->scenario).stem())
+                  .string()
             : args->out;
     ctx.exit_code = run_and_report(load.scenario, load.warnings, out, args->quiet,
                                    command_line_of("run", args->scenario, args->overrides, out));

@@ -10,21 +10,22 @@
 namespace clod {
 
 struct HertzMindlinParams {
-  double e_star = 0.0;           ///< Pa, effective Young's modulus E*
-  double g_star = 0.0;           ///< Pa, effective shear modulus G*
-  double damping = 0.0;          ///< -2 sqrt(5/6) beta >= 0, beta = ln e / sqrt(ln^2 e + pi^2)
-  double tangential_ratio = 0.0; ///< sqrt(S_t / S_n) = sqrt(4 G* / E*), so sqrt(S_t m*) is one multiply
-  double friction = 0.0;         ///< mu_s
-  bool clamp_tension = false;    ///< forbid F_n < 0
+  double e_star = 0.0;   ///< Pa, effective Young's modulus E*
+  double g_star = 0.0;   ///< Pa, effective shear modulus G*
+  double damping = 0.0;  ///< -2 sqrt(5/6) beta >= 0, beta = ln e / sqrt(ln^2 e + pi^2)
+  double tangential_ratio =
+      0.0;                ///< sqrt(S_t / S_n) = sqrt(4 G* / E*), so sqrt(S_t m*) is one multiply
+  double friction = 0.0;  ///< mu_s
+  bool clamp_tension = false;  ///< forbid F_n < 0
 };
 
 /// The kinematics of one contact, as the law sees it.
 struct ContactKinematics {
-  Vec3 normal;          ///< unit, from body j to body i
-  double overlap;       ///< m, > 0 in contact
-  double r_eff;         ///< m, R*
-  double m_eff;         ///< kg, m* of the whole bodies
-  Vec3 velocity;        ///< m/s, relative velocity of i with respect to j at the contact point
+  Vec3 normal;     ///< unit, from body j to body i
+  double overlap;  ///< m, > 0 in contact
+  double r_eff;    ///< m, R*
+  double m_eff;    ///< kg, m* of the whole bodies
+  Vec3 velocity;   ///< m/s, relative velocity of i with respect to j at the contact point
 };
 
 struct ContactForce {

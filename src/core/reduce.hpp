@@ -13,7 +13,7 @@ double deterministic_sum(std::size_t n, Term&& term, std::int64_t parallel_min =
   constexpr std::size_t kBlock = 2048;
   const std::size_t blocks = (n + kBlock - 1) / kBlock;
   std::vector<double> partial(blocks, 0.0);
-#pragma omp parallel for schedule(static) if (static_cast<std::int64_t>(n) >= parallel_min)
+#pragma omp parallel for schedule(static) if (static_cast <std::int64_t>(n) >= parallel_min)
   for (std::size_t b = 0; b < blocks; ++b) {
     double s = 0.0;
     const std::size_t end = (b + 1) * kBlock < n ? (b + 1) * kBlock : n;

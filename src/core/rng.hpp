@@ -14,7 +14,8 @@ constexpr std::uint64_t mix64(std::uint64_t z) {
 }
 
 /// A 64-bit random word for (seed, stream, counter).
-constexpr std::uint64_t random_bits(std::uint64_t seed, std::uint64_t stream, std::uint64_t counter) {
+constexpr std::uint64_t random_bits(std::uint64_t seed, std::uint64_t stream,
+                                    std::uint64_t counter) {
   return mix64(mix64(mix64(seed + 0x9e3779b97f4a7c15ULL) ^ (stream * 0xd1b54a32d192ed03ULL)) ^
                (counter * 0x8cb92ba72f3d8dd7ULL + 0x632be59bd9b4e019ULL));
 }

@@ -62,7 +62,8 @@ template <bool kMixed, bool kLimiter>
     const double e_star = kMixed ? lv.e_star[k] : e0;
     const double g_star = kMixed ? lv.g_star[k] : g0;
     const double damping = kMixed ? lv.damping[k] : d0;
-    const double ex = f[ContactBatch::kNx][k], ey = f[ContactBatch::kNy][k], ez = f[ContactBatch::kNz][k];
+    const double ex = f[ContactBatch::kNx][k], ey = f[ContactBatch::kNy][k],
+                 ez = f[ContactBatch::kNz][k];
     const double a = f[ContactBatch::kLeverI][k], c = f[ContactBatch::kLeverJ][k];
     // Relative velocity at the contact point: v_i + w_i x l_i - v_j - w_j x l_j with
     // l_i = -a n, l_j = c n, i.e. dv - (a w_i + c w_j) x n.
@@ -85,7 +86,8 @@ template <bool kMixed, bool kLimiter>
 
     // Tangential: the spring turned into the tangent plane keeping its length, then incremented.
     const double vtx = vx - vn * ex, vty = vy - vn * ey, vtz = vz - vn * ez;
-    const double qx = f[ContactBatch::kXix][k], qy = f[ContactBatch::kXiy][k], qz = f[ContactBatch::kXiz][k];
+    const double qx = f[ContactBatch::kXix][k], qy = f[ContactBatch::kXiy][k],
+                 qz = f[ContactBatch::kXiz][k];
     const double q_len2 = qx * qx + qy * qy + qz * qz;
     const double q_n = qx * ex + qy * ey + qz * ez;
     const double px = qx - q_n * ex, py = qy - q_n * ey, pz = qz - q_n * ez;
@@ -112,12 +114,15 @@ template <bool kMixed, bool kLimiter>
     f[ContactBatch::kFx][k] = Fx;
     f[ContactBatch::kFy][k] = Fy;
     f[ContactBatch::kFz][k] = Fz;
-    // Torques of the contact force about each centre: l_i x F = -a (n x F), l_j x (-F) = -c (n x F).
+    // Torques of the contact force about each centre: l_i x F = -a (n x F), l_j x (-F) = -c (n x
+    // F).
     const double cx = ey * Fz - ez * Fy, cy = ez * Fx - ex * Fz, cz = ex * Fy - ey * Fx;
     // Standard rolling resistance (type A): -mu_r |F_ne| R w/|w| on each body, optionally capped.
     const double roll = (kMixed ? lv.mu_roll[k] : r0) * fne;
-    const double mi = std::min(roll * f[ContactBatch::kRollI][k], kLimiter ? f[ContactBatch::kLimitI][k] : kInf);
-    const double mj = std::min(roll * f[ContactBatch::kRollJ][k], kLimiter ? f[ContactBatch::kLimitJ][k] : kInf);
+    const double mi =
+        std::min(roll * f[ContactBatch::kRollI][k], kLimiter ? f[ContactBatch::kLimitI][k] : kInf);
+    const double mj =
+        std::min(roll * f[ContactBatch::kRollJ][k], kLimiter ? f[ContactBatch::kLimitJ][k] : kInf);
     f[ContactBatch::kTix][k] = -a * cx - mi * f[ContactBatch::kSix][k];
     f[ContactBatch::kTiy][k] = -a * cy - mi * f[ContactBatch::kSiy][k];
     f[ContactBatch::kTiz][k] = -a * cz - mi * f[ContactBatch::kSiz][k];
@@ -132,8 +137,9 @@ template <bool kMixed, bool kLimiter>
 CLOD_MULTIVERSION void batch_hertz_mindlin(ContactBatch& b, double history_dt) {
   if (b.size == 0) return;
   if (b.mixed) {
-    const LawView lv{b.f[ContactBatch::kEStar], b.f[ContactBatch::kGStar], b.f[ContactBatch::kDamping],
-                     b.f[ContactBatch::kTanRatio], b.f[ContactBatch::kFriction], b.f[ContactBatch::kClamp],
+    const LawView lv{b.f[ContactBatch::kEStar],    b.f[ContactBatch::kGStar],
+                     b.f[ContactBatch::kDamping],  b.f[ContactBatch::kTanRatio],
+                     b.f[ContactBatch::kFriction], b.f[ContactBatch::kClamp],
                      b.f[ContactBatch::kMuRoll]};
     if (b.limiter) {
       hertz_rows<true, true>(b, history_dt, lv);
@@ -145,8 +151,13 @@ CLOD_MULTIVERSION void batch_hertz_mindlin(ContactBatch& b, double history_dt) {
   const PairLaw& law = *b.law[0];
   const double clamp = law.hertz.clamp_tension ? 0.0 : -std::numeric_limits<double>::infinity();
   const double mu_roll = law.rolling == RollingModel::standard ? law.rolling_friction : 0.0;
-  const LawView lv{&law.hertz.e_star, &law.hertz.g_star, &law.hertz.damping, &law.hertz.tangential_ratio,
-                   &law.hertz.friction, &clamp, &mu_roll};
+  const LawView lv{&law.hertz.e_star,
+                   &law.hertz.g_star,
+                   &law.hertz.damping,
+                   &law.hertz.tangential_ratio,
+                   &law.hertz.friction,
+                   &clamp,
+                   &mu_roll};
   if (b.limiter) {
     hertz_rows<false, true>(b, history_dt, lv);
   } else {

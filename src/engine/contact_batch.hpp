@@ -18,14 +18,61 @@ struct ContactBatch {
   enum Field : int {
     // pairs: dx = x_i - x_j and dist2 in; the normal, overlap and levers are derived.
     // walls: the normal, overlap, levers, R* and m* are given directly.
-    kDx, kDy, kDz, kDist2, kRi, kRj, kInvMi, kInvMj,
-    kNx, kNy, kNz, kOverlap, kLeverI, kLeverJ, kRollI, kRollJ, kREff, kMEff,
-    kDvx, kDvy, kDvz, kWix, kWiy, kWiz, kWjx, kWjy, kWjz,
-    kSix, kSiy, kSiz, kSjx, kSjy, kSjz, kLimitI, kLimitJ,
-    kXix, kXiy, kXiz,  // tangential spring, in and out
-    kFx, kFy, kFz, kTix, kTiy, kTiz, kTjx, kTjy, kTjz,
+    kDx,
+    kDy,
+    kDz,
+    kDist2,
+    kRi,
+    kRj,
+    kInvMi,
+    kInvMj,
+    kNx,
+    kNy,
+    kNz,
+    kOverlap,
+    kLeverI,
+    kLeverJ,
+    kRollI,
+    kRollJ,
+    kREff,
+    kMEff,
+    kDvx,
+    kDvy,
+    kDvz,
+    kWix,
+    kWiy,
+    kWiz,
+    kWjx,
+    kWjy,
+    kWjz,
+    kSix,
+    kSiy,
+    kSiz,
+    kSjx,
+    kSjy,
+    kSjz,
+    kLimitI,
+    kLimitJ,
+    kXix,
+    kXiy,
+    kXiz,  // tangential spring, in and out
+    kFx,
+    kFy,
+    kFz,
+    kTix,
+    kTiy,
+    kTiz,
+    kTjx,
+    kTjy,
+    kTjz,
     // per-contact law (filled only when the batch mixes material pairs)
-    kEStar, kGStar, kDamping, kTanRatio, kFriction, kClamp, kMuRoll,
+    kEStar,
+    kGStar,
+    kDamping,
+    kTanRatio,
+    kFriction,
+    kClamp,
+    kMuRoll,
     kFieldCount
   };
   alignas(64) double f[kFieldCount][kCapacity];
@@ -33,8 +80,8 @@ struct ContactBatch {
   std::int32_t owner[kCapacity];  ///< sphere i of each row
   const PairLaw* law[kCapacity];  ///< the row's law
   std::size_t size = 0;
-  bool mixed = false;      ///< rows have different laws (then the law fields are filled)
-  bool limiter = false;    ///< some row uses the rolling limiter (then kLimitI/J are filled)
+  bool mixed = false;    ///< rows have different laws (then the law fields are filled)
+  bool limiter = false;  ///< some row uses the rolling limiter (then kLimitI/J are filled)
 };
 
 /// Pairs only: normal, overlap, levers r - delta/2 (also set as the rolling levers, right for

@@ -25,7 +25,8 @@ inline Vec3 get3(const ContactBatch& b, F field, std::size_t k) {
 }
 
 /// Starts a row with its law; keeps the batch's mixed/limiter flags.
-inline std::size_t begin_row(ContactBatch& b, std::int32_t index, std::int32_t owner, const PairLaw* law) {
+inline std::size_t begin_row(ContactBatch& b, std::int32_t index, std::int32_t owner,
+                             const PairLaw* law) {
   const std::size_t k = b.size++;
   b.index[k] = index;
   b.owner[k] = owner;

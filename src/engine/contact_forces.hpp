@@ -22,11 +22,11 @@ struct ForceStage {
   const std::vector<Primitive>* primitives = nullptr;
   const std::vector<Vec3>* primitive_velocity = nullptr;  ///< m/s, translation of each primitive
   const PairTable* laws = nullptr;
-  double history_dt = 0.0;  ///< s; 0 evaluates forces without advancing the springs (set-up)
-  double dt = 0.0;          ///< s, for the optional rolling limiter
+  double history_dt = 0.0;      ///< s; 0 evaluates forces without advancing the springs (set-up)
+  double dt = 0.0;              ///< s, for the optional rolling limiter
   bool single_spheres = false;  ///< every body is one sphere centred on its centre of mass
   std::vector<ContactBatch>* scratch = nullptr;  ///< per-thread batches, reused across steps
-  std::int64_t parallel_min = 4096;  ///< fewest spheres worth a thread team
+  std::int64_t parallel_min = 4096;              ///< fewest spheres worth a thread team
 };
 
 /// Evaluates all contacts; leaves the contact force and torque of every sphere in

@@ -32,7 +32,8 @@ double default_skin(const Scenario& sc) {
   if (sc.simulation.skin > 0.0) return sc.simulation.skin;
   double r_min = 0.0;
   for (const TemplateSpec& t : sc.templates) {
-    for (const SphereSpec& s : t.spheres) r_min = r_min > 0.0 ? std::min(r_min, s.radius) : s.radius;
+    for (const SphereSpec& s : t.spheres)
+      r_min = r_min > 0.0 ? std::min(r_min, s.radius) : s.radius;
   }
   return r_min > 0.0 ? 0.2 * r_min : 1e-3;  // a tenth of the smallest diameter
 }
@@ -41,12 +42,18 @@ double default_skin(const Scenario& sc) {
 
 const char* stage_name(Stage s) {
   switch (s) {
-    case Stage::integrate: return "integrate";
-    case Stage::neighbor: return "neighbor";
-    case Stage::contacts: return "contacts";
-    case Stage::bodies: return "bodies";
-    case Stage::loads: return "loads";
-    case Stage::count: break;
+    case Stage::integrate:
+      return "integrate";
+    case Stage::neighbor:
+      return "neighbor";
+    case Stage::contacts:
+      return "contacts";
+    case Stage::bodies:
+      return "bodies";
+    case Stage::loads:
+      return "loads";
+    case Stage::count:
+      break;
   }
   return "?";
 }
@@ -78,12 +85,13 @@ Simulation::Simulation(const Scenario& scenario)
   for (std::size_t i = 0; i + 1 < pairs_.begin.size(); ++i) {
     for (std::int32_t p = pairs_.begin[i]; p < pairs_.begin[i + 1]; ++p) {
       const auto j = static_cast<std::size_t>(pairs_.j[static_cast<std::size_t>(p)]);
-      const double gap = norm(spheres_.position[i] - spheres_.position[j]) -
-                         spheres_.radius[i] - spheres_.radius[j];
+      const double gap = norm(spheres_.position[i] - spheres_.position[j]) - spheres_.radius[i] -
+                         spheres_.radius[j];
       if (gap < 0.0) {
         if (++count <= 5) {
-          overlapping.push_back(fmt::format("{}-{}", bodies_.id[static_cast<std::size_t>(spheres_.body[i])],
-                                            bodies_.id[static_cast<std::size_t>(spheres_.body[j])]));
+          overlapping.push_back(
+              fmt::format("{}-{}", bodies_.id[static_cast<std::size_t>(spheres_.body[i])],
+                          bodies_.id[static_cast<std::size_t>(spheres_.body[j])]));
         }
       }
     }
@@ -91,8 +99,9 @@ Simulation::Simulation(const Scenario& scenario)
   if (count > 0) {
     std::string list;
     for (const auto& s : overlapping) list += (list.empty() ? "" : ", ") + s;
-    warnings_.push_back(fmt::format("particles: {} pairs of spheres overlap at the start (ids {}{})",
-                                    count, list, count > overlapping.size() ? ", ..." : ""));
+    warnings_.push_back(
+        fmt::format("particles: {} pairs of spheres overlap at the start (ids {}{})", count, list,
+                    count > overlapping.size() ? ", ..." : ""));
   }
   // The forces at t = 0 for the first half kick: each spring as if it had loaded for one step
   // (so that a contact sliding from the start is on its Coulomb cone), then the springs are put
@@ -262,10 +271,9 @@ void Simulation::update_spheres() {
     for (std::int64_t k = 0; k < n; ++k) {
       spheres_.position[k] = bodies_.position[k];
       spheres_.velocity[k] = bodies_.velocity[k];
-      hot[k] = {bodies_.position[k],   spheres_.radius[k],
-                bodies_.velocity[k],   spheres_.material[k],
-                static_cast<std::int32_t>(k), bodies_.inv_mass[k],
-                bodies_.angular_velocity[k],  bodies_.spin_direction[k]};
+      hot[k] = {bodies_.position[k],         spheres_.radius[k],           bodies_.velocity[k],
+                spheres_.material[k],        static_cast<std::int32_t>(k), bodies_.inv_mass[k],
+                bodies_.angular_velocity[k], bodies_.spin_direction[k]};
     }
     return;
   }
@@ -276,10 +284,9 @@ void Simulation::update_spheres() {
       spheres_.offset[s] = offset;
       spheres_.position[s] = bodies_.position[k] + offset;
       spheres_.velocity[s] = bodies_.velocity[k] + cross(bodies_.angular_velocity[k], offset);
-      hot[s] = {spheres_.position[s],  spheres_.radius[s],
-                spheres_.velocity[s],  spheres_.material[s],
-                static_cast<std::int32_t>(k), bodies_.inv_mass[k],
-                bodies_.angular_velocity[k],  bodies_.spin_direction[k]};
+      hot[s] = {spheres_.position[s],        spheres_.radius[s],           spheres_.velocity[s],
+                spheres_.material[s],        static_cast<std::int32_t>(k), bodies_.inv_mass[k],
+                bodies_.angular_velocity[k], bodies_.spin_direction[k]};
     }
   }
 }
@@ -326,7 +333,8 @@ void Simulation::accumulate_loads() {
     if (!walls_.active[k]) continue;
     const Primitive& p = primitives_[static_cast<std::size_t>(walls_.primitive[k])];
     GeometryLoad& l = loads_[static_cast<std::size_t>(p.geometry)];
-    const Vec3 arm = walls_.point[k] - scenario_.geometries[static_cast<std::size_t>(p.geometry)].torque_point;
+    const Vec3 arm =
+        walls_.point[k] - scenario_.geometries[static_cast<std::size_t>(p.geometry)].torque_point;
     l.force += walls_.force[k];
     l.torque += cross(arm, walls_.force[k]);
   }
@@ -373,37 +381,46 @@ void Simulation::step() {
 
 double Simulation::kinetic_energy() const {
   const BodyStore& b = bodies_;
-  return deterministic_sum(b.size(), [&](std::size_t k) {
-    const Vec3 wb = rotate_inverse(b.orientation[k], b.angular_velocity[k]);
-    return 0.5 * b.mass[k] * norm2(b.velocity[k]) + 0.5 * dot(wb, cmul(b.inertia[k], wb));
-  }, light_min_);
+  return deterministic_sum(
+      b.size(),
+      [&](std::size_t k) {
+        const Vec3 wb = rotate_inverse(b.orientation[k], b.angular_velocity[k]);
+        return 0.5 * b.mass[k] * norm2(b.velocity[k]) + 0.5 * dot(wb, cmul(b.inertia[k], wb));
+      },
+      light_min_);
 }
 
 double Simulation::elastic_energy() const {
-  const double pair_energy = deterministic_sum(spheres_.size(), [&](std::size_t i) {
-    double e = 0.0;
-    for (std::int32_t p = pairs_.begin[i]; p < pairs_.begin[i + 1]; ++p) {
-      if (!pairs_.active[static_cast<std::size_t>(p)]) continue;
-      const auto j = static_cast<std::size_t>(pairs_.j[static_cast<std::size_t>(p)]);
-      const double overlap = spheres_.radius[i] + spheres_.radius[j] -
-                             norm(spheres_.position[i] - spheres_.position[j]);
-      const double r_eff = spheres_.radius[i] * spheres_.radius[j] / (spheres_.radius[i] + spheres_.radius[j]);
-      if (overlap > 0.0) {
-        e += hertz_normal_energy(laws_(spheres_.material[i], spheres_.material[j]).hertz.e_star, r_eff, overlap);
-      }
-    }
-    for (std::int32_t k = walls_.begin[i]; k < walls_.begin[i + 1]; ++k) {
-      if (!walls_.active[static_cast<std::size_t>(k)]) continue;
-      const Primitive& prim = primitives_[static_cast<std::size_t>(walls_.primitive[static_cast<std::size_t>(k)])];
-      const WallDistance wd = wall_distance(prim, spheres_.position[i], spheres_.radius[i]);
-      const double overlap = spheres_.radius[i] - wd.gap;
-      if (wd.found && overlap > 0.0) {
-        e += hertz_normal_energy(laws_(spheres_.material[i], prim.material).hertz.e_star,
-                                 spheres_.radius[i], overlap);
-      }
-    }
-    return e;
-  }, heavy_min_);
+  const double pair_energy = deterministic_sum(
+      spheres_.size(),
+      [&](std::size_t i) {
+        double e = 0.0;
+        for (std::int32_t p = pairs_.begin[i]; p < pairs_.begin[i + 1]; ++p) {
+          if (!pairs_.active[static_cast<std::size_t>(p)]) continue;
+          const auto j = static_cast<std::size_t>(pairs_.j[static_cast<std::size_t>(p)]);
+          const double overlap = spheres_.radius[i] + spheres_.radius[j] -
+                                 norm(spheres_.position[i] - spheres_.position[j]);
+          const double r_eff =
+              spheres_.radius[i] * spheres_.radius[j] / (spheres_.radius[i] + spheres_.radius[j]);
+          if (overlap > 0.0) {
+            e += hertz_normal_energy(laws_(spheres_.material[i], spheres_.material[j]).hertz.e_star,
+                                     r_eff, overlap);
+          }
+        }
+        for (std::int32_t k = walls_.begin[i]; k < walls_.begin[i + 1]; ++k) {
+          if (!walls_.active[static_cast<std::size_t>(k)]) continue;
+          const Primitive& prim =
+              primitives_[static_cast<std::size_t>(walls_.primitive[static_cast<std::size_t>(k)])];
+          const WallDistance wd = wall_distance(prim, spheres_.position[i], spheres_.radius[i]);
+          const double overlap = spheres_.radius[i] - wd.gap;
+          if (wd.found && overlap > 0.0) {
+            e += hertz_normal_energy(laws_(spheres_.material[i], prim.material).hertz.e_star,
+                                     spheres_.radius[i], overlap);
+          }
+        }
+        return e;
+      },
+      heavy_min_);
   return pair_energy;
 }
 
@@ -425,7 +442,8 @@ double Simulation::max_overlap() const {
     }
     for (std::int32_t k = walls_.begin[i]; k < walls_.begin[i + 1]; ++k) {
       if (!walls_.active[static_cast<std::size_t>(k)]) continue;
-      const Primitive& prim = primitives_[static_cast<std::size_t>(walls_.primitive[static_cast<std::size_t>(k)])];
+      const Primitive& prim =
+          primitives_[static_cast<std::size_t>(walls_.primitive[static_cast<std::size_t>(k)])];
       const WallDistance wd = wall_distance(prim, spheres_.position[i], spheres_.radius[i]);
       if (wd.found) m = std::max(m, spheres_.radius[i] - wd.gap);
     }
@@ -444,9 +462,11 @@ double Simulation::max_normal_force() const {
     }
     for (std::int32_t k = walls_.begin[i]; k < walls_.begin[i + 1]; ++k) {
       if (!walls_.active[static_cast<std::size_t>(k)]) continue;
-      const Primitive& prim = primitives_[static_cast<std::size_t>(walls_.primitive[static_cast<std::size_t>(k)])];
+      const Primitive& prim =
+          primitives_[static_cast<std::size_t>(walls_.primitive[static_cast<std::size_t>(k)])];
       const WallDistance wd = wall_distance(prim, spheres_.position[i], spheres_.radius[i]);
-      if (wd.found) m = std::max(m, std::fabs(dot(walls_.force[static_cast<std::size_t>(k)], wd.normal)));
+      if (wd.found)
+        m = std::max(m, std::fabs(dot(walls_.force[static_cast<std::size_t>(k)], wd.normal)));
     }
   }
   return m;

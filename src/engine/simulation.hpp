@@ -69,7 +69,9 @@ class Simulation {
   const std::vector<LoadStats>& load_stats() const { return load_stats_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
   /// Wall-clock seconds spent in each stage so far.
-  const std::array<double, static_cast<int>(Stage::count)>& stage_seconds() const { return stage_seconds_; }
+  const std::array<double, static_cast<int>(Stage::count)>& stage_seconds() const {
+    return stage_seconds_;
+  }
 
   // Diagnostics, computed on demand from the current state (deterministic sums).
   double kinetic_energy() const;
@@ -106,8 +108,8 @@ class Simulation {
   std::vector<Primitive> primitives_;
   std::vector<Vec3> primitive_velocity_;
   NeighborList neighbors_;
-  std::int64_t heavy_min_;  ///< fewest spheres for a parallel contact loop
-  std::int64_t light_min_;  ///< fewest elements for a parallel light loop
+  std::int64_t heavy_min_;             ///< fewest spheres for a parallel contact loop
+  std::int64_t light_min_;             ///< fewest elements for a parallel light loop
   std::vector<ContactBatch> batches_;  ///< scratch of the force stage, reused
 
   std::vector<GeometryLoad> loads_;

@@ -27,7 +27,8 @@ TimeStepReport choose_time_step(const Scenario& sc) {
   for (const TemplateSpec& t : sc.templates) {
     const MaterialSpec& m = sc.materials[static_cast<std::size_t>(t.material)];
     for (const SphereSpec& s : t.spheres) {
-      rep.rayleigh = std::min(rep.rayleigh, rayleigh_time(s.radius, m.density, m.shear_modulus, m.poisson));
+      rep.rayleigh =
+          std::min(rep.rayleigh, rayleigh_time(s.radius, m.density, m.shear_modulus, m.poisson));
       rep.smallest_radius = std::min(rep.smallest_radius, s.radius);
     }
   }
@@ -44,7 +45,8 @@ TimeStepReport choose_time_step(const Scenario& sc) {
     return rep;
   }
   const bool explicit_step = sc.simulation.time_step > 0.0;
-  rep.time_step = explicit_step ? sc.simulation.time_step : sc.simulation.rayleigh_fraction * rep.rayleigh;
+  rep.time_step =
+      explicit_step ? sc.simulation.time_step : sc.simulation.rayleigh_fraction * rep.rayleigh;
   const double fraction = rep.time_step / rep.rayleigh;
   if (fraction > 1.0) {
     throw InputError(sc.where("simulation.time_step"), "simulation.time_step",
@@ -76,12 +78,14 @@ TimeStepReport choose_time_step(const Scenario& sc) {
   for (const TemplateSpec& t : sc.templates) {
     const MaterialSpec& m = sc.materials[static_cast<std::size_t>(t.material)];
     double mass = 0.0;
-    for (const SphereSpec& s : t.spheres) mass += m.density * 4.0 / 3.0 * M_PI * s.radius * s.radius * s.radius;
+    for (const SphereSpec& s : t.spheres)
+      mass += m.density * 4.0 / 3.0 * M_PI * s.radius * s.radius * s.radius;
     for (const SphereSpec& s : t.spheres) pieces.push_back({s.radius, mass, t.material});
   }
   auto interacts = [&](int a, int b) {
     for (const InteractionSpec& i : sc.interactions) {
-      if ((i.material_a == a && i.material_b == b) || (i.material_a == b && i.material_b == a)) return true;
+      if ((i.material_a == a && i.material_b == b) || (i.material_a == b && i.material_b == a))
+        return true;
     }
     return false;
   };
@@ -92,13 +96,15 @@ TimeStepReport choose_time_step(const Scenario& sc) {
       if (!interacts(pieces[a].material, pieces[b].material)) continue;
       const MaterialSpec& mb = sc.materials[static_cast<std::size_t>(pieces[b].material)];
       const double m_eff = pieces[a].mass * pieces[b].mass / (pieces[a].mass + pieces[b].mass);
-      const double r_eff = pieces[a].radius * pieces[b].radius / (pieces[a].radius + pieces[b].radius);
+      const double r_eff =
+          pieces[a].radius * pieces[b].radius / (pieces[a].radius + pieces[b].radius);
       t_h = std::min(t_h, hertz_contact_time(m_eff, r_eff, effective_youngs(ma, mb), speed));
     }
     for (const GeometrySpec& g : sc.geometries) {
       if (g.is_virtual || !interacts(pieces[a].material, g.material)) continue;
       const MaterialSpec& mw = sc.materials[static_cast<std::size_t>(g.material)];
-      t_h = std::min(t_h, hertz_contact_time(pieces[a].mass, pieces[a].radius, effective_youngs(ma, mw), speed));
+      t_h = std::min(t_h, hertz_contact_time(pieces[a].mass, pieces[a].radius,
+                                             effective_youngs(ma, mw), speed));
     }
   }
   rep.hertz = t_h;

@@ -13,10 +13,10 @@ double rayleigh_time(double radius, double density, double shear_modulus, double
 double hertz_contact_time(double m_eff, double r_eff, double e_star, double speed);
 
 struct TimeStepReport {
-  double rayleigh = 0.0;      ///< s, smallest Rayleigh step over the spheres present
-  double hertz = 0.0;         ///< s, shortest Hertz contact time at `speed` (0 if not computed)
-  double speed = 0.0;         ///< m/s, largest expected impact speed used for `hertz`
-  double time_step = 0.0;     ///< s, the step the run uses
+  double rayleigh = 0.0;   ///< s, smallest Rayleigh step over the spheres present
+  double hertz = 0.0;      ///< s, shortest Hertz contact time at `speed` (0 if not computed)
+  double speed = 0.0;      ///< m/s, largest expected impact speed used for `hertz`
+  double time_step = 0.0;  ///< s, the step the run uses
   double smallest_radius = 0.0;
   std::vector<std::string> warnings;
 };

@@ -19,13 +19,13 @@ struct Primitive {
   double half_u = 0;  ///< m, rectangle half extent along u
   double half_v = 0;  ///< m, rectangle half extent along v
   double radius = 0;  ///< m, cylinder radius
-  double half_length = 0;  ///< m, cylinder half length; <= 0 infinite
+  double half_length = 0;     ///< m, cylinder half length; <= 0 infinite
   std::int32_t geometry = 0;  ///< owning geometry
   std::int32_t material = 0;
 };
 
-/// The nearest point of a primitive to a sphere centre: `gap` is the distance from the centre to the
-/// surface along `normal` (unit, from the wall towards the centre). `found` is false where the
+/// The nearest point of a primitive to a sphere centre: `gap` is the distance from the centre to
+/// the surface along `normal` (unit, from the wall towards the centre). `found` is false where the
 /// primitive cannot touch the centre (behind a plane or outside a cylinder's mantle by more than
 /// `reach`, beyond a cylinder's end, on its axis).
 struct WallDistance {

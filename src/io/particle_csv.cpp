@@ -61,7 +61,8 @@ void read_particle_csv(const std::string& path, int template_index, const Source
       if (column[k] < 0) continue;
       const auto c = static_cast<std::size_t>(column[k]);
       if (c >= cells.size()) {
-        throw InputError(SourceLocation{path, line_no, 0}, names[k], "the row is missing this column");
+        throw InputError(SourceLocation{path, line_no, 0}, names[k],
+                         "the row is missing this column");
       }
       std::size_t used = 0;
       double value = 0.0;

@@ -42,7 +42,8 @@ ResultsWriter::ResultsWriter(std::string directory, const Simulation& sim, const
       "time,bodies,spheres,contacts,kinetic_energy,max_overlap,bonds_formed,bonds_intact,"
       "bonds_broken";
   for (const GeometrySpec& g : sim.scenario().geometries) {
-    for (const char* c : {"fx", "fy", "fz", "f", "tx", "ty", "tz"}) header += fmt::format(",{}.{}", g.name, c);
+    for (const char* c : {"fx", "fy", "fz", "f", "tx", "ty", "tz"})
+      header += fmt::format(",{}.{}", g.name, c);
   }
   header += ",elastic_energy,max_normal_force\n";
   std::fputs(header.c_str(), timeseries_);
@@ -68,9 +69,9 @@ ResultsWriter::~ResultsWriter() {
 }
 
 void ResultsWriter::sample(const Simulation& sim) {
-  std::string row = fmt::format("{:.9g},{},{},{},{:.9g},{:.9g},0,0,0", sim.time(), sim.bodies().size(),
-                                sim.spheres().size(), sim.contact_count(), sim.kinetic_energy(),
-                                sim.max_overlap());
+  std::string row = fmt::format("{:.9g},{},{},{},{:.9g},{:.9g},0,0,0", sim.time(),
+                                sim.bodies().size(), sim.spheres().size(), sim.contact_count(),
+                                sim.kinetic_energy(), sim.max_overlap());
   for (const GeometryLoad& l : sim.loads()) {
     row += fmt::format(",{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}", l.force.x, l.force.y,
                        l.force.z, norm(l.force), l.torque.x, l.torque.y, l.torque.z);
@@ -99,7 +100,8 @@ void write_final_csv(const std::string& path, const Simulation& sim) {
   const BodyStore& b = sim.bodies();
   std::vector<std::size_t> order(b.size());
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t c) { return b.id[a] < b.id[c]; });
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t c) { return b.id[a] < b.id[c]; });
   std::ofstream out(path);
   if (!out) throw std::runtime_error(fmt::format("cannot write {}", path));
   out << "id,template,material,mass,scale,x,y,z,vx,vy,vz,wx,wy,wz,qw,qx,qy,qz\n";
@@ -116,7 +118,8 @@ void write_final_csv(const std::string& path, const Simulation& sim) {
   }
 }
 
-void ResultsWriter::write_run_json(const Simulation& sim, const RunInfo& info, bool finished) const {
+void ResultsWriter::write_run_json(const Simulation& sim, const RunInfo& info,
+                                   bool finished) const {
   using nlohmann::json;
   const Scenario& sc = sim.scenario();
   json j;
@@ -140,10 +143,10 @@ void ResultsWriter::write_run_json(const Simulation& sim, const RunInfo& info, b
     j["steps"] = info.steps;
     j["simulated_time"] = sim.time();
     j["wall_seconds"] = info.wall_seconds;
-    j["body_steps_per_second"] =
-        info.wall_seconds > 0.0
-            ? static_cast<double>(sim.bodies().size()) * static_cast<double>(info.steps) / info.wall_seconds
-            : 0.0;
+    j["body_steps_per_second"] = info.wall_seconds > 0.0
+                                     ? static_cast<double>(sim.bodies().size()) *
+                                           static_cast<double>(info.steps) / info.wall_seconds
+                                     : 0.0;
     j["neighbor_builds"] = sim.neighbors().stats().builds;
     json stages;
     for (int s = 0; s < static_cast<int>(Stage::count); ++s) {

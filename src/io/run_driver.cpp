@@ -29,7 +29,8 @@ std::string format_duration(double s) {
 /// Progress: on a terminal, one line rewritten twice a second; otherwise a line every 10 s.
 class Progress {
  public:
-  Progress(bool quiet, double after) : quiet_(quiet), after_(after), tty_(isatty(fileno(stderr)) != 0) {}
+  Progress(bool quiet, double after)
+      : quiet_(quiet), after_(after), tty_(isatty(fileno(stderr)) != 0) {}
   void update(const Simulation& sim, std::int64_t total_steps, double start, bool last) {
     if (quiet_) return;
     const double now = omp_get_wtime();
@@ -40,12 +41,15 @@ class Progress {
     if (last && !shown_) return;  // a short run: the closing line says it all
     last_ = now;
     shown_ = true;
-    const double frac = static_cast<double>(sim.step_count()) / static_cast<double>(std::max<std::int64_t>(1, total_steps));
-    const double rate = static_cast<double>(sim.bodies().size()) * static_cast<double>(sim.step_count() - first_step_) /
+    const double frac = static_cast<double>(sim.step_count()) /
+                        static_cast<double>(std::max<std::int64_t>(1, total_steps));
+    const double rate = static_cast<double>(sim.bodies().size()) *
+                        static_cast<double>(sim.step_count() - first_step_) /
                         std::max(1e-9, elapsed);
     const double eta = frac > 0 ? elapsed * (1.0 - frac) / frac : NAN;
-    const std::string line = fmt::format("t = {:.6g} s ({:5.1f} %)  step {}  {:.3g} body-steps/s  ETA {}",
-                                         sim.time(), 100.0 * frac, sim.step_count(), rate, format_duration(eta));
+    const std::string line =
+        fmt::format("t = {:.6g} s ({:5.1f} %)  step {}  {:.3g} body-steps/s  ETA {}", sim.time(),
+                    100.0 * frac, sim.step_count(), rate, format_duration(eta));
     if (tty_) {
       std::fprintf(stderr, "\r%s   %s", line.c_str(), last ? "\n" : "");
     } else {
@@ -71,7 +75,7 @@ RunReport run_to_end(Simulation& sim, const RunOptions& opt) {
   const double dt = sim.dt();
   const std::int64_t total = std::max<std::int64_t>(1, std::llround(sc.simulation.duration / dt));
   const double ts_every = sc.output.timeseries_every > 0.0 ? sc.output.timeseries_every
-                                                             : sc.simulation.duration / 100.0;
+                                                           : sc.simulation.duration / 100.0;
   const std::int64_t sample_every = every_steps(ts_every, dt);
   const std::int64_t vtk_every = every_steps(sc.output.vtk_every, dt);
 
@@ -99,7 +103,8 @@ RunReport run_to_end(Simulation& sim, const RunOptions& opt) {
   rep.wall_seconds = omp_get_wtime() - start;
   rep.steps = sim.step_count() - first;
   rep.body_steps_per_second = rep.wall_seconds > 0
-                                  ? static_cast<double>(sim.bodies().size()) * static_cast<double>(rep.steps) / rep.wall_seconds
+                                  ? static_cast<double>(sim.bodies().size()) *
+                                        static_cast<double>(rep.steps) / rep.wall_seconds
                                   : 0.0;
   info.finished = utc_now();
   info.wall_seconds = rep.wall_seconds;

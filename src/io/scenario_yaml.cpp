@@ -6,8 +6,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <set>
+#include <sstream>
 #include <unordered_set>
 
 #include "io/particle_csv.hpp"
@@ -194,7 +194,8 @@ void check_new_ids(Scenario& sc, std::size_t first, std::unordered_set<std::int6
   }
 }
 
-void parse_particle_source(const YamlValue& p, Scenario& sc, std::unordered_set<std::int64_t>& seen) {
+void parse_particle_source(const YamlValue& p, Scenario& sc,
+                           std::unordered_set<std::int64_t>& seen) {
   const std::size_t first = sc.particles.size();
   if (p.has("file")) {
     p.expect_map({"file", "template"});
@@ -312,7 +313,8 @@ void check_pairs(const YamlValue& root, const Scenario& sc) {
     if (!g.is_virtual) wall_materials.insert(g.material);
   }
   std::set<std::pair<int, int>> given;
-  for (const InteractionSpec& i : sc.interactions) given.insert(std::minmax(i.material_a, i.material_b));
+  for (const InteractionSpec& i : sc.interactions)
+    given.insert(std::minmax(i.material_a, i.material_b));
   auto require = [&](int a, int b, const std::string& why) {
     if (given.count(std::minmax(a, b))) return;
     const SourceLocation where = root.has("interactions") ? root["interactions"].where()

@@ -59,7 +59,8 @@ class VtuWriter {
     for (const auto& n : point_data) out << tag(find(n));
     out << "</PointData>\n<CellData>\n";
     for (const auto& n : cell_data) out << tag(find(n));
-    out << "</CellData>\n<Points>\n" << tag(find("Points")) << "</Points>\n<Cells>\n"
+    out << "</CellData>\n<Points>\n"
+        << tag(find("Points")) << "</Points>\n<Cells>\n"
         << tag(find("connectivity")) << tag(find("offsets")) << tag(find("types"))
         << "</Cells>\n</Piece>\n</UnstructuredGrid>\n<AppendedData encoding=\"raw\">\n_";
     for (const auto& a : arrays_) {
@@ -179,7 +180,8 @@ void write_geometry_vtu(const std::string& path, const Simulation& sim, int geom
         const double t0 = 2.0 * M_PI * k / segments, t1 = 2.0 * M_PI * (k + 1) / segments;
         const Vec3 r0 = p.radius * (std::cos(t0) * e1 + std::sin(t0) * e2);
         const Vec3 r1 = p.radius * (std::cos(t1) * e1 + std::sin(t1) * e2);
-        quad(p.origin + r0 - h * a, p.origin + r1 - h * a, p.origin + r1 + h * a, p.origin + r0 + h * a);
+        quad(p.origin + r0 - h * a, p.origin + r1 - h * a, p.origin + r1 + h * a,
+             p.origin + r0 + h * a);
       }
     }
   }

@@ -13,7 +13,8 @@ namespace clod {
 /// stopped early still leaves a readable series.
 class VtkSeries {
  public:
-  VtkSeries(std::string directory, std::string name) : dir_(std::move(directory)), name_(std::move(name)) {}
+  VtkSeries(std::string directory, std::string name)
+      : dir_(std::move(directory)), name_(std::move(name)) {}
   /// Records that `file` (relative to the directory) holds time `time`, and rewrites the .pvd.
   void add(double time, const std::string& file);
   const std::string& name() const { return name_; }

@@ -57,7 +57,8 @@ SourceLocation YamlDocument::location_of(const YAML::Node& node, const std::stri
   for (const std::string& o : overridden_) {
     if (path == o || path.rfind(o + ".", 0) == 0) return SourceLocation{"--set " + o, 0, 0};
   }
-  if (const auto c = created_.find(path); c != created_.end()) return SourceLocation{"--set " + c->second, 0, 0};
+  if (const auto c = created_.find(path); c != created_.end())
+    return SourceLocation{"--set " + c->second, 0, 0};
   SourceLocation loc{file_, 0, 0};
   if (node) {
     const YAML::Mark m = node.Mark();
@@ -71,7 +72,9 @@ SourceLocation YamlDocument::location_of(const YAML::Node& node, const std::stri
 
 SourceLocation YamlValue::where() const { return doc_->location_of(node_, path_); }
 
-void YamlValue::fail(const std::string& message) const { throw InputError(where(), path_, message); }
+void YamlValue::fail(const std::string& message) const {
+  throw InputError(where(), path_, message);
+}
 
 void YamlValue::expect_map(std::initializer_list<const char*> allowed) const {
   std::vector<std::string> keys;
@@ -130,7 +133,8 @@ std::vector<std::pair<std::string, YamlValue>> YamlValue::entries() const {
   for (const auto& kv : node_) {
     const std::string key = kv.first.as<std::string>();
     out.emplace_back(key, YamlValue(*doc_, kv.second, join_path(path_, key)));
-    doc_->locations()[out.back().second.path()] = doc_->location_of(kv.first, out.back().second.path());
+    doc_->locations()[out.back().second.path()] =
+        doc_->location_of(kv.first, out.back().second.path());
   }
   return out;
 }
@@ -153,7 +157,8 @@ double YamlValue::as_double() const {
 
 std::int64_t YamlValue::as_int() const {
   const double v = as_double();
-  if (v != std::floor(v) || std::fabs(v) > 9.0e15) fail(fmt::format("expected a whole number, got '{}'", node_.Scalar()));
+  if (v != std::floor(v) || std::fabs(v) > 9.0e15)
+    fail(fmt::format("expected a whole number, got '{}'", node_.Scalar()));
   return static_cast<std::int64_t>(v);
 }
 
@@ -245,10 +250,12 @@ void YamlDocument::apply_override(const std::string& assignment) {
       } catch (const std::exception&) {
         throw InputError(here, key, fmt::format("'{}' indexes a list: use a number", parts[k]));
       }
-      if (idx >= cur.size()) throw InputError(here, key, fmt::format("index {} is past the end of the list", idx));
+      if (idx >= cur.size())
+        throw InputError(here, key, fmt::format("index {} is past the end of the list", idx));
       chain.push_back(cur[idx]);
     } else if (cur.IsScalar()) {
-      throw InputError(here, key, fmt::format("'{}' is a value: it has no keys below it", parts[k - 1]));
+      throw InputError(here, key,
+                       fmt::format("'{}' is a value: it has no keys below it", parts[k - 1]));
     } else {
       if (!cur[parts[k]]) {
         cur[parts[k]] = YAML::Node(YAML::NodeType::Map);
@@ -261,8 +268,9 @@ void YamlDocument::apply_override(const std::string& assignment) {
   }
   YAML::Node last = chain.back();
   if (last.IsScalar()) {
-    throw InputError(here, key, fmt::format("'{}' is a value: it has no keys below it",
-                                            parts.size() >= 2 ? parts[parts.size() - 2] : key));
+    throw InputError(here, key,
+                     fmt::format("'{}' is a value: it has no keys below it",
+                                 parts.size() >= 2 ? parts[parts.size() - 2] : key));
   }
   if (last.IsSequence()) {
     std::size_t idx = 0;

@@ -44,7 +44,7 @@ class YamlValue {
   void expect_map(const std::vector<std::string>& allowed) const;
   YamlValue operator[](const std::string& key) const;  ///< fails when absent
   std::optional<YamlValue> optional(const std::string& key) const;
-  std::vector<YamlValue> items() const;  ///< elements of a sequence
+  std::vector<YamlValue> items() const;                            ///< elements of a sequence
   std::vector<std::pair<std::string, YamlValue>> entries() const;  ///< a map in file order
 
   double as_double() const;

@@ -37,14 +37,14 @@ struct InteractionSpec {
   double friction = 0.0;          ///< static (sliding) friction coefficient mu_s
   double rolling_friction = 0.0;  ///< rolling friction coefficient mu_r
   RollingModel rolling_model = RollingModel::standard;
-  bool clamp_tension = false;     ///< forbid a tensile normal force (changes the achieved e)
-  bool rolling_limiter = false;   ///< cap the standard rolling torque at I |w| / dt
+  bool clamp_tension = false;    ///< forbid a tensile normal force (changes the achieved e)
+  bool rolling_limiter = false;  ///< cap the standard rolling torque at I |w| / dt
   SourceLocation where;
 };
 
 struct SphereSpec {
-  Vec3 center;         ///< m, in the template's frame
-  double radius = 0.0; ///< m
+  Vec3 center;          ///< m, in the template's frame
+  double radius = 0.0;  ///< m
 };
 
 struct TemplateSpec {
@@ -56,7 +56,7 @@ struct TemplateSpec {
 
 struct ParticleSpec {
   int template_index = 0;
-  std::int64_t id = -1;  ///< global id; -1 = assigned in order
+  std::int64_t id = -1;   ///< global id; -1 = assigned in order
   Vec3 position;          ///< m, centre of mass
   Vec3 velocity;          ///< m/s
   Vec3 angular_velocity;  ///< rad/s, world frame
@@ -75,7 +75,7 @@ struct BoxSpec {
 /// Inside wall of a cylinder (no caps), centred at `center`; infinite when length <= 0.
 struct CylinderSpec {
   Vec3 center;
-  Vec3 axis{0, 0, 1};  ///< unit
+  Vec3 axis{0, 0, 1};   ///< unit
   double radius = 0.0;  ///< m
   double length = 0.0;  ///< m
 };
@@ -84,20 +84,20 @@ using ShapeSpec = std::variant<PlaneSpec, BoxSpec, CylinderSpec>;
 struct GeometrySpec {
   std::string name;
   ShapeSpec shape;
-  int material = -1;            ///< -1 only for a virtual geometry
-  bool is_virtual = false;      ///< no contact; serves factories and measurements
-  Vec3 torque_point;            ///< m; loads' torque is taken about this point
+  int material = -1;        ///< -1 only for a virtual geometry
+  bool is_virtual = false;  ///< no contact; serves factories and measurements
+  Vec3 torque_point;        ///< m; loads' torque is taken about this point
   SourceLocation where;
 };
 
 struct SimulationSpec {
-  double duration = 0.0;             ///< s
-  double time_step = 0.0;            ///< s; 0 = use rayleigh_fraction
-  double rayleigh_fraction = 0.2;    ///< dt = f T_R when time_step == 0
-  Vec3 gravity{0, 0, -9.81};         ///< m/s^2
+  double duration = 0.0;           ///< s
+  double time_step = 0.0;          ///< s; 0 = use rayleigh_fraction
+  double rayleigh_fraction = 0.2;  ///< dt = f T_R when time_step == 0
+  Vec3 gravity{0, 0, -9.81};       ///< m/s^2
   std::uint64_t seed = 1;
-  double skin = 0.0;                 ///< m, neighbour-list skin; 0 = a tenth of the smallest diameter
-  double max_speed = 0.0;            ///< m/s for the Hertz contact-time check; 0 = from initial state
+  double skin = 0.0;       ///< m, neighbour-list skin; 0 = a tenth of the smallest diameter
+  double max_speed = 0.0;  ///< m/s for the Hertz contact-time check; 0 = from initial state
   std::int64_t parallel_min = kDefaultParallelMin;  ///< fewest spheres for an OpenMP team
 };
 

@@ -52,7 +52,9 @@ bool NeighborList::needs_rebuild(const SphereStore& spheres) const {
   const Vec3* x = spheres.position.data();
   const Vec3* x0 = reference_.data();
   int exceeded = 0;
-#pragma omp parallel for schedule(static) reduction(| : exceeded) if (static_cast<std::int64_t>(n) >= kLightLoopFactor * parallel_min_)
+#pragma omp parallel for schedule(static) \
+    reduction(|                           \
+              : exceeded) if (static_cast <std::int64_t>(n) >= kLightLoopFactor * parallel_min_)
   for (std::size_t s = 0; s < n; ++s) {
     exceeded |= norm2(x[s] - x0[s]) > limit2 ? 1 : 0;
   }
@@ -157,7 +159,9 @@ void NeighborList::build_pairs(const SphereStore& spheres, SpherePairs& pairs, c
   const std::int32_t* mat = spheres.material.data();
   const std::int32_t* body = spheres.body.data();
   std::vector<std::size_t> chunk(static_cast<std::size_t>(threads) + 1);
-  for (int t = 0; t <= threads; ++t) chunk[static_cast<std::size_t>(t)] = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads);
+  for (int t = 0; t <= threads; ++t)
+    chunk[static_cast<std::size_t>(t)] =
+        n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads);
 
 #pragma omp parallel num_threads(threads)
   {
@@ -168,7 +172,8 @@ void NeighborList::build_pairs(const SphereStore& spheres, SpherePairs& pairs, c
     counts.clear();
     for (std::size_t i = chunk[t]; i < chunk[t + 1]; ++i) {
       const std::int32_t ci = cell_of_[i];
-      const std::int32_t cx = ci % grid.nx, cy = (ci / grid.nx) % grid.ny, cz = ci / (grid.nx * grid.ny);
+      const std::int32_t cx = ci % grid.nx, cy = (ci / grid.nx) % grid.ny,
+                         cz = ci / (grid.nx * grid.ny);
       const std::size_t before = js.size();
       for (std::int32_t dz = -1; dz <= 1; ++dz) {
         const std::int32_t z = cz + dz;
@@ -211,9 +216,10 @@ void NeighborList::build_pairs(const SphereStore& spheres, SpherePairs& pairs, c
   pairs.j.resize(total);
   for (int t = 0; t < threads; ++t) {
     const auto& js = thread_j_[static_cast<std::size_t>(t)];
-    const std::size_t start = chunk[static_cast<std::size_t>(t)] < n
-                                  ? static_cast<std::size_t>(pairs.begin[chunk[static_cast<std::size_t>(t)]])
-                                  : total;
+    const std::size_t start =
+        chunk[static_cast<std::size_t>(t)] < n
+            ? static_cast<std::size_t>(pairs.begin[chunk[static_cast<std::size_t>(t)]])
+            : total;
     std::copy(js.begin(), js.end(), pairs.j.begin() + static_cast<std::ptrdiff_t>(start));
   }
   pairs.active.assign(total, 0);
@@ -264,7 +270,8 @@ void NeighborList::build(BodyStore& bodies, SphereStore& spheres, SpherePairs& p
     for (std::int32_t p = pairs.begin[i]; p < pairs.begin[i + 1]; ++p) {
       if (!pairs.active[static_cast<std::size_t>(p)]) continue;
       const std::uint64_t ki = spheres.key[i];
-      const std::uint64_t kj = spheres.key[static_cast<std::size_t>(pairs.j[static_cast<std::size_t>(p)])];
+      const std::uint64_t kj =
+          spheres.key[static_cast<std::size_t>(pairs.j[static_cast<std::size_t>(p)])];
       const Vec3 xi = pairs.tangential[static_cast<std::size_t>(p)];
       old_pairs.push_back(ki < kj ? OldPair{ki, kj, xi} : OldPair{kj, ki, -xi});
     }
@@ -294,11 +301,13 @@ void NeighborList::build(BodyStore& bodies, SphereStore& spheres, SpherePairs& p
     for (std::size_t i = 0; i + 1 < pairs.begin.size(); ++i) {
       for (std::int32_t p = pairs.begin[i]; p < pairs.begin[i + 1]; ++p) {
         const std::uint64_t ki = spheres.key[i];
-        const std::uint64_t kj = spheres.key[static_cast<std::size_t>(pairs.j[static_cast<std::size_t>(p)])];
+        const std::uint64_t kj =
+            spheres.key[static_cast<std::size_t>(pairs.j[static_cast<std::size_t>(p)])];
         const OldPair probe{std::min(ki, kj), std::max(ki, kj), {}};
         const auto it = std::lower_bound(old_pairs.begin(), old_pairs.end(), probe);
         if (it != old_pairs.end() && it->lo == probe.lo && it->hi == probe.hi) {
-          pairs.tangential[static_cast<std::size_t>(p)] = ki < kj ? it->tangential : -it->tangential;
+          pairs.tangential[static_cast<std::size_t>(p)] =
+              ki < kj ? it->tangential : -it->tangential;
           pairs.active[static_cast<std::size_t>(p)] = 1;
         }
       }

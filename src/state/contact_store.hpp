@@ -17,24 +17,24 @@ struct PairLoad {
 };
 
 struct SpherePairs {
-  std::vector<std::int32_t> begin;   ///< CSR over spheres i: pairs [begin[i], begin[i+1])
-  std::vector<std::int32_t> j;       ///< second sphere
-  std::vector<std::uint8_t> active;  ///< in contact at the last evaluation
-  std::vector<Vec3> tangential;      ///< m, Hertz-Mindlin tangential spring xi (history)
-  std::vector<PairLoad> load_j;      ///< force and torque on j (zero where not active)
-  std::vector<std::int32_t> j_begin; ///< CSR over spheres j: j_pairs[j_begin[j] .. j_begin[j+1])
-  std::vector<std::int32_t> j_pairs; ///< pair indices with this sphere second, increasing
+  std::vector<std::int32_t> begin;    ///< CSR over spheres i: pairs [begin[i], begin[i+1])
+  std::vector<std::int32_t> j;        ///< second sphere
+  std::vector<std::uint8_t> active;   ///< in contact at the last evaluation
+  std::vector<Vec3> tangential;       ///< m, Hertz-Mindlin tangential spring xi (history)
+  std::vector<PairLoad> load_j;       ///< force and torque on j (zero where not active)
+  std::vector<std::int32_t> j_begin;  ///< CSR over spheres j: j_pairs[j_begin[j] .. j_begin[j+1])
+  std::vector<std::int32_t> j_pairs;  ///< pair indices with this sphere second, increasing
 
   std::size_t size() const { return j.size(); }
 };
 
 struct WallPairs {
-  std::vector<std::int32_t> begin;     ///< CSR over spheres
-  std::vector<std::int32_t> primitive; ///< wall primitive index
+  std::vector<std::int32_t> begin;      ///< CSR over spheres
+  std::vector<std::int32_t> primitive;  ///< wall primitive index
   std::vector<std::uint8_t> active;
-  std::vector<Vec3> tangential;        ///< m, history
-  std::vector<Vec3> force;             ///< N, force the particle exerts on the wall (where active)
-  std::vector<Vec3> point;             ///< m, contact point (where active)
+  std::vector<Vec3> tangential;  ///< m, history
+  std::vector<Vec3> force;       ///< N, force the particle exerts on the wall (where active)
+  std::vector<Vec3> point;       ///< m, contact point (where active)
 
   std::size_t size() const { return primitive.size(); }
 };

@@ -6,13 +6,15 @@ namespace {
 template <typename T>
 void permute(std::vector<T>& values, const std::vector<std::int32_t>& order) {
   std::vector<T> out(values.size());
-  for (std::size_t k = 0; k < order.size(); ++k) out[k] = values[static_cast<std::size_t>(order[k])];
+  for (std::size_t k = 0; k < order.size(); ++k)
+    out[k] = values[static_cast<std::size_t>(order[k])];
   values.swap(out);
 }
 
 }  // namespace
 
-void reorder_bodies(BodyStore& bodies, SphereStore& spheres, const std::vector<std::int32_t>& order) {
+void reorder_bodies(BodyStore& bodies, SphereStore& spheres,
+                    const std::vector<std::int32_t>& order) {
   const std::size_t n = bodies.size();
   // Sphere order follows body order.
   std::vector<std::int32_t> sphere_order;

@@ -25,7 +25,7 @@ struct BodyStore {
   std::vector<Vec3> inertia;           ///< kg m^2, principal, body frame
   std::vector<double> scale;           ///< size factor applied to the template
   std::vector<std::int32_t> template_index;
-  std::vector<std::int64_t> id;        ///< global id, stable for the whole run
+  std::vector<std::int64_t> id;            ///< global id, stable for the whole run
   std::vector<std::int32_t> sphere_begin;  ///< CSR: spheres of body b are [sphere_begin[b], [b+1])
 
   std::size_t size() const { return position.size(); }
@@ -36,9 +36,9 @@ struct BodyStore {
 /// one per array).
 struct alignas(64) SphereHot {
   // First cache line: all that the distance test needs, and the velocity.
-  Vec3 position;          ///< m
-  double radius = 0.0;    ///< m
-  Vec3 velocity;          ///< m/s, of the sphere's centre
+  Vec3 position;        ///< m
+  double radius = 0.0;  ///< m
+  Vec3 velocity;        ///< m/s, of the sphere's centre
   std::int32_t material = 0;
   std::int32_t body = 0;
   // Second cache line: read only for pairs in contact.
@@ -50,17 +50,17 @@ static_assert(sizeof(SphereHot) == 128, "SphereHot is meant to fill two cache li
 
 /// The spheres that make up the bodies, ordered by body.
 struct SphereStore {
-  std::vector<Vec3> position;       ///< m, world
-  std::vector<Vec3> velocity;       ///< m/s, velocity of the sphere's centre (v + w x d)
-  std::vector<Vec3> offset;         ///< m, d = centre - body centre of mass, world frame
-  std::vector<Vec3> local_offset;   ///< m, the same in the body frame
-  std::vector<double> radius;       ///< m
+  std::vector<Vec3> position;      ///< m, world
+  std::vector<Vec3> velocity;      ///< m/s, velocity of the sphere's centre (v + w x d)
+  std::vector<Vec3> offset;        ///< m, d = centre - body centre of mass, world frame
+  std::vector<Vec3> local_offset;  ///< m, the same in the body frame
+  std::vector<double> radius;      ///< m
   std::vector<std::int32_t> body;
   std::vector<std::int32_t> material;
-  std::vector<std::uint64_t> key;   ///< (body id << 8) | component: stable contact-history key
-  std::vector<Vec3> force;          ///< N, contact force on the sphere this step
-  std::vector<Vec3> torque;         ///< N m, contact torque about the sphere's centre
-  std::vector<SphereHot> hot;       ///< packed copy for the force stage (derived, per step)
+  std::vector<std::uint64_t> key;  ///< (body id << 8) | component: stable contact-history key
+  std::vector<Vec3> force;         ///< N, contact force on the sphere this step
+  std::vector<Vec3> torque;        ///< N m, contact torque about the sphere's centre
+  std::vector<SphereHot> hot;      ///< packed copy for the force stage (derived, per step)
 
   std::size_t size() const { return position.size(); }
 };
@@ -71,6 +71,7 @@ inline std::uint64_t sphere_key(std::int64_t body_id, int component) {
 
 /// Reorders every array of the stores so that new body b is old body order[b]; spheres follow
 /// their bodies. `order` is a permutation of [0, bodies.size()).
-void reorder_bodies(BodyStore& bodies, SphereStore& spheres, const std::vector<std::int32_t>& order);
+void reorder_bodies(BodyStore& bodies, SphereStore& spheres,
+                    const std::vector<std::int32_t>& order);
 
 }  // namespace clod

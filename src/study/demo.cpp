@@ -47,7 +47,8 @@ Scenario demo_scenario(const DemoOptions& o) {
 
   // A loose lattice above the floor with a little random jitter: the spheres fall and settle.
   const double pitch = 2.4 * r;
-  const int nx = static_cast<int>((0.3 - 2 * pitch) / pitch), ny = static_cast<int>((0.05 - 2 * pitch) / pitch);
+  const int nx = static_cast<int>((0.3 - 2 * pitch) / pitch),
+            ny = static_cast<int>((0.05 - 2 * pitch) / pitch);
   CounterRng rng(o.seed, 1);
   for (int k = 0; k < o.particles; ++k) {
     const int layer = k / (nx * ny), in_layer = k % (nx * ny);

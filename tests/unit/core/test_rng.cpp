@@ -24,7 +24,7 @@ TEST(CounterRng, UniformMomentsAndRange) {
   }
   const double mean = sum / n;
   const double var = sum2 / n - mean * mean;
-  EXPECT_NEAR(mean, 0.5, 3e-3);         // sigma of the mean: 0.29/sqrt(n) = 6.5e-4
+  EXPECT_NEAR(mean, 0.5, 3e-3);  // sigma of the mean: 0.29/sqrt(n) = 6.5e-4
   EXPECT_NEAR(var, 1.0 / 12.0, 1.5e-3);
 }
 

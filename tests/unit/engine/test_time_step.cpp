@@ -111,11 +111,11 @@ TEST(TimeStep, WarnsWhenFewerThanTenStepsFitInAHertzContact) {
   EXPECT_EQ(choose_time_step(sc).speed, 5.0);
 }
 
-// Regression test (the bug is fixed): choose_time_step computes the Hertz contact time of like-material sphere pairs only
-// (time_step.cpp: effective_youngs(m, m), m* = m/2, R* = r/2), although its comment promises
-// "the stiffest, lightest pair". A sphere on a stiff wall (R* = r, m* = m, E* about twice the
-// soil-soil value against steel) has a shorter contact, so the "fewer than 10 steps" warning is
-// computed from a contact time 15 % too long here.
+// Regression test (the bug is fixed): choose_time_step computes the Hertz contact time of
+// like-material sphere pairs only (time_step.cpp: effective_youngs(m, m), m* = m/2, R* = r/2),
+// although its comment promises "the stiffest, lightest pair". A sphere on a stiff wall (R* = r, m*
+// = m, E* about twice the soil-soil value against steel) has a shorter contact, so the "fewer than
+// 10 steps" warning is computed from a contact time 15 % too long here.
 TEST(TimeStep, HertzContactTimeIncludesWallPairs) {
   Scenario sc = one_material(0.5, 0.3, 0.0, 1.0e8);
   add_ball(sc, 2e-3);

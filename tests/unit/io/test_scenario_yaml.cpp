@@ -349,9 +349,10 @@ TEST(ScenarioYaml, ParticlesFromACsvFileNextToTheScenario) {
   fs::remove_all(dir);
 }
 
-// Regression test (the bug is fixed): particle ids are not checked for uniqueness (scenario_yaml.cpp, parse_particle_source and
-// read_particle_csv). The id is the body's stable global id: contact history is keyed by it
-// (sphere_key) and final.csv is sorted by it, so two bodies with one id share their history keys.
+// Regression test (the bug is fixed): particle ids are not checked for uniqueness
+// (scenario_yaml.cpp, parse_particle_source and read_particle_csv). The id is the body's stable
+// global id: contact history is keyed by it (sphere_key) and final.csv is sorted by it, so two
+// bodies with one id share their history keys.
 TEST(ScenarioYaml, DuplicateParticleIdsAreAnInputError) {
   const std::string text = edited("  - {template: pebble, position: [0.05, 0.02, 0.03]}",
                                   "  - {template: pebble, position: [0.05, 0.02, 0.03], id: 7}");

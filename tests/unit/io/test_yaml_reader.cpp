@@ -160,9 +160,10 @@ TEST(ApplyOverride, BadAssignmentsAreInputErrors) {
   EXPECT_EQ(doc.root()["interactions"].items().size(), 2u);
 }
 
-// Regression test (the bug is fixed): YamlDocument::apply_override indexes a scalar node with operator[], and yaml-cpp throws
-// YAML::BadSubscript, not an InputError: `clod run s.yaml --set simulation.duration.unit=s` exits
-// with code 1 and a yaml-cpp message instead of code 2 and the --set key.
+// Regression test (the bug is fixed): YamlDocument::apply_override indexes a scalar node with
+// operator[], and yaml-cpp throws YAML::BadSubscript, not an InputError: `clod run s.yaml --set
+// simulation.duration.unit=s` exits with code 1 and a yaml-cpp message instead of code 2 and the
+// --set key.
 TEST(ApplyOverride, KeyBelowAScalarIsAnInputError) {
   // simulation.duration is a number: it has no keys below it.
   YamlDocument doc = YamlDocument::load_string(kDoc, "o.yaml");
