@@ -16,6 +16,14 @@ double effective_shear(const MaterialSpec& a, const MaterialSpec& b) {
 }
 
 PairTable PairTable::build(const Scenario& scenario) {
+  // Largest sphere of each material: bounds R* of its pairs and of its wall contacts.
+  std::vector<double> r_max(scenario.materials.size(), 0.0);
+  for (const TemplateSpec& t : scenario.templates) {
+    for (const SphereSpec& s : t.spheres) {
+      double& r = r_max[static_cast<std::size_t>(t.material)];
+      r = std::max(r, s.radius);
+    }
+  }
   PairTable table;
   table.count_ = static_cast<int>(scenario.materials.size());
   table.laws_.assign(static_cast<std::size_t>(table.count_ * table.count_), PairLaw{});
@@ -32,7 +40,16 @@ PairTable PairTable::build(const Scenario& scenario) {
     law.rolling = row.rolling_friction > 0.0 ? row.rolling_model : RollingModel::none;
     law.rolling_friction = row.rolling_friction;
     law.rolling_limiter = row.rolling_limiter;
+    law.rolling_damping = row.rolling_damping;
+    law.cohesive = row.cohesion == CohesionModel::jkr;
     law.range = 0.0;
+    if (law.cohesive) {
+      law.jkr = jkr_params(law.hertz.e_star, row.surface_energy);
+      const double r = std::max(r_max[static_cast<std::size_t>(row.material_a)],
+                                r_max[static_cast<std::size_t>(row.material_b)]);
+      law.range = -jkr_cutoff_overlap(law.jkr, r);
+    }
+    law.extended = law.cohesive || law.rolling == RollingModel::epsd;
     law.defined = true;
     table.laws_[static_cast<std::size_t>(row.material_a * table.count_ + row.material_b)] = law;
     table.laws_[static_cast<std::size_t>(row.material_b * table.count_ + row.material_a)] = law;

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "contact/hertz_mindlin.hpp"
+#include "contact/jkr.hpp"
 #include "model/scenario.hpp"
 
 namespace clod {
@@ -13,6 +14,11 @@ struct PairLaw {
   RollingModel rolling = RollingModel::none;
   double rolling_friction = 0.0;  ///< mu_r
   bool rolling_limiter = false;
+  double rolling_damping = 0.0;  ///< eta of the type C dashpot
+  bool cohesive = false;         ///< JKR cohesion (gamma may be 0: then exactly Hertz-Mindlin)
+  JkrParams jkr;
+  /// JKR or type C: the pair's rows take the extended arithmetic of the force stage.
+  bool extended = false;
   double range = 0.0;  ///< m: the pair interacts while the gap is below this (0 = when touching)
   bool defined = false;
 };
@@ -21,6 +27,8 @@ class PairTable {
  public:
   PairTable() = default;
   /// Every material is a row; pairs absent from the scenario stay undefined (defined == false).
+  /// A cohesive pair's `range` is -delta_c at the largest R* its spheres can have (the largest
+  /// template sphere of either material, the R* of a sphere on a wall).
   static PairTable build(const Scenario& scenario);
 
   const PairLaw& operator()(int a, int b) const { return laws_[a * count_ + b]; }

@@ -32,4 +32,32 @@ inline Vec3 rolling_standard(double mu_r, double fn_elastic, double lever, const
   return spin.direction * (-magnitude);
 }
 
+/// Type C (elastic-plastic spring-dashpot, EPSD; Ai et al. 2011) rolling resistance, MODELS.md
+/// section 2: the spring M_k (N m, history in the orientation i -> j) is turned into the current
+/// tangent plane keeping its length, then loaded by -k_r w_r dt with w_r = w_i - w_j less its
+/// component along n, k_r = 2.25 k_n mu_r^2 R*^2; capped at mu_r R* F_n (then no dashpot), else a
+/// dashpot -eta 2 sqrt(I_r k_r) w_r is added. Returns the torque on body i (body j gets the
+/// opposite). `k_n` (N/m) is 4/3 E* sqrt(R* delta) (JKR: 4/3 E* a); `fn` (N) the normal force of
+/// the cap, the elastic repulsive part as for sliding friction; `i_r` (kg m^2) is
+/// [1/(I_i + m_i r_i^2) + 1/(I_j + m_j r_j^2)]^-1.
+inline Vec3 rolling_epsd(double mu_r, double eta, double k_n, double r_eff, double fn, double i_r,
+                         const Vec3& n, const Vec3& w_rel, double dt, Vec3& spring) {
+  const Vec3 w_r = w_rel - dot(w_rel, n) * n;
+  const double len2 = norm2(spring);
+  if (len2 > 0.0) {
+    const Vec3 projected = spring - dot(spring, n) * n;
+    const double proj2 = norm2(projected);
+    spring = proj2 > 0.0 ? projected * std::sqrt(len2 / proj2) : Vec3{};
+  }
+  const double k_r = 2.25 * k_n * mu_r * mu_r * r_eff * r_eff;
+  spring -= k_r * dt * w_r;
+  const double cap = mu_r * r_eff * fn;
+  const double m2 = norm2(spring);
+  if (m2 > cap * cap) {
+    spring = spring * (cap / std::sqrt(m2));
+    return spring;
+  }
+  return spring - (eta * 2.0 * std::sqrt(i_r * k_r)) * w_r;
+}
+
 }  // namespace clod

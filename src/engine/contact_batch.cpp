@@ -47,9 +47,24 @@ struct LawView {
   const double* friction;
   const double* clamp;  ///< lower bound of the normal force: 0 or -inf
   const double* mu_roll;
+  // extended rows
+  const double* jkr_c;
+  const double* jkr_att;
+  const double* jkr_cut;
+  const double* jkr_start;
+  const double* mu_roll_c;
+  const double* roll_damp;
 };
 
-template <bool kMixed, bool kLimiter>
+/// One Newton step on f(x) = x^4/R* - c x - delta for x = sqrt(a) (MODELS.md section 3).
+[[gnu::always_inline]] inline double jkr_newton(double x, double inv_r, double c, double d) {
+  const double x2 = x * x;
+  const double f = x2 * x2 * inv_r - c * x - d;
+  const double df = 4.0 * x2 * x * inv_r - c;
+  return x - f / df;
+}
+
+template <bool kMixed, bool kLimiter, bool kExtended>
 [[gnu::always_inline]] inline void hertz_rows(ContactBatch& b, double hdt, const LawView& lv) {
   auto& f = b.f;
   const std::size_t n = b.size;
@@ -57,6 +72,15 @@ template <bool kMixed, bool kLimiter>
   // A uniform law is read into registers before the loop (stores to the batch could alias it).
   const double e0 = lv.e_star[0], g0 = lv.g_star[0], d0 = lv.damping[0], t0 = lv.tan_ratio[0],
                mu0 = lv.friction[0], c0 = lv.clamp[0], r0 = lv.mu_roll[0];
+  [[maybe_unused]] double jc0 = 0, ja0 = 0, jx0 = 0, js0 = 0, rc0 = 0, rd0 = 0;
+  if constexpr (kExtended) {
+    jc0 = lv.jkr_c[0];
+    ja0 = lv.jkr_att[0];
+    jx0 = lv.jkr_cut[0];
+    js0 = lv.jkr_start[0];
+    rc0 = lv.mu_roll_c[0];
+    rd0 = lv.roll_damp[0];
+  }
 #pragma GCC ivdep
   for (std::size_t k = 0; k < n; ++k) {
     const double e_star = kMixed ? lv.e_star[k] : e0;
@@ -76,12 +100,53 @@ template <bool kMixed, bool kLimiter>
 
     // Normal (MODELS.md 1): Hertz spring and EDEM damping.
     const double ov = f[ContactBatch::kOverlap][k];
-    const double root = std::sqrt(f[ContactBatch::kREff][k] * ov);
-    const double fne = (4.0 / 3.0) * e_star * root * ov;
+    double root = std::sqrt(f[ContactBatch::kREff][k] * ov);
+    double fne = (4.0 / 3.0) * e_star * root * ov;
+    [[maybe_unused]] bool touching = true;
+    [[maybe_unused]] double fatt = 0.0;
+    if constexpr (kExtended) {
+      // JKR (MODELS.md 3): the contact radius a = x^2 by Newton from above onto the stable root,
+      // the repulsive part 4 E* a^3/(3 R*) = 4/3 E* a (a^2/R*) and the attraction 2 c E* a^{3/2}.
+      // With c = 0 the row keeps a = sqrt(R* delta), the repulsive part is Hertz's to the bit and
+      // the attraction is zero.
+      const double jc = kMixed ? f[ContactBatch::kJkrC][k] : jc0;
+      const double r = f[ContactBatch::kREff][k];
+      const double cbr = f[ContactBatch::kCbrtR][k];
+      const double dcut = (kMixed ? f[ContactBatch::kJkrCut][k] : jx0) * cbr;
+      const bool cohesive = jc > 0.0;
+      const double d = std::max(ov, dcut);
+      const double inv_r = 1.0 / r;
+      double x = std::max((kMixed ? f[ContactBatch::kJkrStart][k] : js0) * cbr,
+                          std::sqrt(std::sqrt(2.0 * r * std::max(d, 0.0))));
+      // kJkrNewtonIterations (12) steps, written out so that the row loop stays vectorised.
+      x = jkr_newton(x, inv_r, jc, d);
+      x = jkr_newton(x, inv_r, jc, d);
+      x = jkr_newton(x, inv_r, jc, d);
+      x = jkr_newton(x, inv_r, jc, d);
+      x = jkr_newton(x, inv_r, jc, d);
+      x = jkr_newton(x, inv_r, jc, d);
+      x = jkr_newton(x, inv_r, jc, d);
+      x = jkr_newton(x, inv_r, jc, d);
+      x = jkr_newton(x, inv_r, jc, d);
+      x = jkr_newton(x, inv_r, jc, d);
+      x = jkr_newton(x, inv_r, jc, d);
+      x = jkr_newton(x, inv_r, jc, d);
+      const double radius = cohesive ? x * x : root;
+      const double hertz_overlap = cohesive ? radius * radius * inv_r : ov;
+      root = radius;
+      fne = (4.0 / 3.0) * e_star * root * hertz_overlap;
+      fatt = cohesive ? (kMixed ? f[ContactBatch::kJkrAtt][k] : ja0) * (x * x * x) : 0.0;
+      touching = !cohesive || ov >= dcut;
+    }
     const double s_n = 2.0 * e_star * root;
     const double sqrt_sm = std::sqrt(s_n * f[ContactBatch::kMEff][k]);
     const double vn = vx * ex + vy * ey + vz * ez;
-    double fn = fne - damping * sqrt_sm * vn;
+    double fn;
+    if constexpr (kExtended) {
+      fn = (fne - fatt) - damping * sqrt_sm * vn;
+    } else {
+      fn = fne - damping * sqrt_sm * vn;
+    }
     fn = std::max(fn, kMixed ? lv.clamp[k] : c0);  // the floor is 0 with clamp_tension, else -inf
 
     // Tangential: the spring turned into the tangent plane keeping its length, then incremented.
@@ -106,11 +171,25 @@ template <bool kMixed, bool kLimiter>
     const double fty = sliding ? ftey * ratio : ftey - damp_t * vty;
     const double ftz = sliding ? ftez * ratio : ftez - damp_t * vtz;
     const double inv_st = -1.0 / (s_t > 0.0 ? s_t : 1.0);
-    f[ContactBatch::kXix][k] = sliding ? ftx * inv_st : zx;
-    f[ContactBatch::kXiy][k] = sliding ? fty * inv_st : zy;
-    f[ContactBatch::kXiz][k] = sliding ? ftz * inv_st : zz;
+    const double xix = sliding ? ftx * inv_st : zx;
+    const double xiy = sliding ? fty * inv_st : zy;
+    const double xiz = sliding ? ftz * inv_st : zz;
 
-    const double Fx = fn * ex + ftx, Fy = fn * ey + fty, Fz = fn * ez + ftz;
+    double Fx = fn * ex + ftx, Fy = fn * ey + fty, Fz = fn * ez + ftz;
+    if constexpr (kExtended) {
+      // Beyond the JKR cut-off the row is no contact: nothing acts and the springs are cleared.
+      f[ContactBatch::kXix][k] = touching ? xix : 0.0;
+      f[ContactBatch::kXiy][k] = touching ? xiy : 0.0;
+      f[ContactBatch::kXiz][k] = touching ? xiz : 0.0;
+      Fx = touching ? Fx : 0.0;
+      Fy = touching ? Fy : 0.0;
+      Fz = touching ? Fz : 0.0;
+      f[ContactBatch::kActive][k] = touching ? 1.0 : 0.0;
+    } else {
+      f[ContactBatch::kXix][k] = xix;
+      f[ContactBatch::kXiy][k] = xiy;
+      f[ContactBatch::kXiz][k] = xiz;
+    }
     f[ContactBatch::kFx][k] = Fx;
     f[ContactBatch::kFy][k] = Fy;
     f[ContactBatch::kFz][k] = Fz;
@@ -123,12 +202,99 @@ template <bool kMixed, bool kLimiter>
         std::min(roll * f[ContactBatch::kRollI][k], kLimiter ? f[ContactBatch::kLimitI][k] : kInf);
     const double mj =
         std::min(roll * f[ContactBatch::kRollJ][k], kLimiter ? f[ContactBatch::kLimitJ][k] : kInf);
-    f[ContactBatch::kTix][k] = -a * cx - mi * f[ContactBatch::kSix][k];
-    f[ContactBatch::kTiy][k] = -a * cy - mi * f[ContactBatch::kSiy][k];
-    f[ContactBatch::kTiz][k] = -a * cz - mi * f[ContactBatch::kSiz][k];
-    f[ContactBatch::kTjx][k] = -c * cx - mj * f[ContactBatch::kSjx][k];
-    f[ContactBatch::kTjy][k] = -c * cy - mj * f[ContactBatch::kSjy][k];
-    f[ContactBatch::kTjz][k] = -c * cz - mj * f[ContactBatch::kSjz][k];
+    double tix = -a * cx - mi * f[ContactBatch::kSix][k];
+    double tiy = -a * cy - mi * f[ContactBatch::kSiy][k];
+    double tiz = -a * cz - mi * f[ContactBatch::kSiz][k];
+    double tjx = -c * cx - mj * f[ContactBatch::kSjx][k];
+    double tjy = -c * cy - mj * f[ContactBatch::kSjy][k];
+    double tjz = -c * cz - mj * f[ContactBatch::kSjz][k];
+    if constexpr (kExtended) {
+      // Type C rolling (MODELS.md 2): relative rolling rate without its twist part, the spring
+      // turned into the tangent plane keeping its length and loaded, capped at mu_r R* F_ne.
+      const double mur = kMixed ? f[ContactBatch::kMuRollC][k] : rc0;
+      const bool epsd = mur > 0.0;
+      const double r = f[ContactBatch::kREff][k];
+      const double wrx0 = f[ContactBatch::kWix][k] - f[ContactBatch::kWjx][k];
+      const double wry0 = f[ContactBatch::kWiy][k] - f[ContactBatch::kWjy][k];
+      const double wrz0 = f[ContactBatch::kWiz][k] - f[ContactBatch::kWjz][k];
+      const double wn = wrx0 * ex + wry0 * ey + wrz0 * ez;
+      const double wrx = wrx0 - wn * ex, wry = wry0 - wn * ey, wrz = wrz0 - wn * ez;
+      const double mx = f[ContactBatch::kMkx][k], my = f[ContactBatch::kMky][k],
+                   mz = f[ContactBatch::kMkz][k];
+      const double m_len2 = mx * mx + my * my + mz * mz;
+      const double m_n = mx * ex + my * ey + mz * ez;
+      const double ux = mx - m_n * ex, uy = my - m_n * ey, uz = mz - m_n * ez;
+      const double u_len2 = ux * ux + uy * uy + uz * uz;
+      const double m_scale = u_len2 > 0.0 ? std::sqrt(m_len2 / (u_len2 > 0.0 ? u_len2 : 1.0)) : 0.0;
+      const double k_r = 2.25 * ((4.0 / 3.0) * e_star * root) * mur * mur * r * r;
+      const double kdt = k_r * hdt;
+      double mkx = ux * m_scale - kdt * wrx, mky = uy * m_scale - kdt * wry,
+             mkz = uz * m_scale - kdt * wrz;
+      const double cap = mur * r * fne;
+      const double mk_len2 = mkx * mkx + mky * mky + mkz * mkz;
+      const bool rolling_slip = mk_len2 > cap * cap;
+      const double cap_ratio = cap / std::sqrt(rolling_slip ? mk_len2 : 1.0);
+      // I_r = [1/(I_i + m_i r_i^2) + 1/(I_j + m_j r_j^2)]^-1; a wall (1/I_j = 1/m_j = 0) adds 0.
+      auto reduced = [](double inv_i, double inv_m, double lever) {
+        return inv_i / (1.0 + inv_i * lever * lever / (inv_m > 0.0 ? inv_m : 1.0));
+      };
+      const double inv_ir = reduced(f[ContactBatch::kInvIi][k], f[ContactBatch::kInvMi][k],
+                                    f[ContactBatch::kRollI][k]) +
+                            reduced(f[ContactBatch::kInvIj][k], f[ContactBatch::kInvMj][k],
+                                    f[ContactBatch::kRollJ][k]);
+      const double dash = (kMixed ? f[ContactBatch::kRollDamp][k] : rd0) * 2.0 *
+                          std::sqrt(k_r / (inv_ir > 0.0 ? inv_ir : 1.0));
+      mkx = rolling_slip ? mkx * cap_ratio : mkx;
+      mky = rolling_slip ? mky * cap_ratio : mky;
+      mkz = rolling_slip ? mkz * cap_ratio : mkz;
+      const double mrx = rolling_slip ? mkx : mkx - dash * wrx;
+      const double mry = rolling_slip ? mky : mky - dash * wry;
+      const double mrz = rolling_slip ? mkz : mkz - dash * wrz;
+      const bool on = epsd && touching;
+      f[ContactBatch::kMkx][k] = on ? mkx : 0.0;
+      f[ContactBatch::kMky][k] = on ? mky : 0.0;
+      f[ContactBatch::kMkz][k] = on ? mkz : 0.0;
+      tix = on ? tix + mrx : tix;
+      tiy = on ? tiy + mry : tiy;
+      tiz = on ? tiz + mrz : tiz;
+      tjx = on ? tjx - mrx : tjx;
+      tjy = on ? tjy - mry : tjy;
+      tjz = on ? tjz - mrz : tjz;
+      tix = touching ? tix : 0.0;
+      tiy = touching ? tiy : 0.0;
+      tiz = touching ? tiz : 0.0;
+      tjx = touching ? tjx : 0.0;
+      tjy = touching ? tjy : 0.0;
+      tjz = touching ? tjz : 0.0;
+    }
+    f[ContactBatch::kTix][k] = tix;
+    f[ContactBatch::kTiy][k] = tiy;
+    f[ContactBatch::kTiz][k] = tiz;
+    f[ContactBatch::kTjx][k] = tjx;
+    f[ContactBatch::kTjy][k] = tjy;
+    f[ContactBatch::kTjz][k] = tjz;
+  }
+}
+
+/// R*^{1/3} of every row (scalar: cbrt does not vectorise without fast-math) and, for rows
+/// without type C, zero rolling springs and inertias so that the masked lanes read defined data.
+void prepare_extended(ContactBatch& b) {
+  for (std::size_t k = 0; k < b.size; ++k) {
+    b.f[ContactBatch::kCbrtR][k] = std::cbrt(b.f[ContactBatch::kREff][k]);
+    if (b.law[k]->rolling != RollingModel::epsd) {
+      b.f[ContactBatch::kMkx][k] = b.f[ContactBatch::kMky][k] = b.f[ContactBatch::kMkz][k] = 0.0;
+      b.f[ContactBatch::kInvIi][k] = b.f[ContactBatch::kInvIj][k] = 0.0;
+    }
+  }
+}
+
+template <bool kMixed, bool kExtended>
+[[gnu::always_inline]] inline void dispatch_limiter(ContactBatch& b, double hdt,
+                                                    const LawView& lv) {
+  if (b.limiter) {
+    hertz_rows<kMixed, true, kExtended>(b, hdt, lv);
+  } else {
+    hertz_rows<kMixed, false, kExtended>(b, hdt, lv);
   }
 }
 
@@ -136,32 +302,43 @@ template <bool kMixed, bool kLimiter>
 
 CLOD_MULTIVERSION void batch_hertz_mindlin(ContactBatch& b, double history_dt) {
   if (b.size == 0) return;
+  if (b.extended) prepare_extended(b);
   if (b.mixed) {
-    const LawView lv{b.f[ContactBatch::kEStar],    b.f[ContactBatch::kGStar],
-                     b.f[ContactBatch::kDamping],  b.f[ContactBatch::kTanRatio],
-                     b.f[ContactBatch::kFriction], b.f[ContactBatch::kClamp],
-                     b.f[ContactBatch::kMuRoll]};
-    if (b.limiter) {
-      hertz_rows<true, true>(b, history_dt, lv);
+    const LawView lv{
+        b.f[ContactBatch::kEStar],    b.f[ContactBatch::kGStar],    b.f[ContactBatch::kDamping],
+        b.f[ContactBatch::kTanRatio], b.f[ContactBatch::kFriction], b.f[ContactBatch::kClamp],
+        b.f[ContactBatch::kMuRoll],   b.f[ContactBatch::kJkrC],     b.f[ContactBatch::kJkrAtt],
+        b.f[ContactBatch::kJkrCut],   b.f[ContactBatch::kJkrStart], b.f[ContactBatch::kMuRollC],
+        b.f[ContactBatch::kRollDamp]};
+    if (b.extended) {
+      dispatch_limiter<true, true>(b, history_dt, lv);
     } else {
-      hertz_rows<true, false>(b, history_dt, lv);
+      dispatch_limiter<true, false>(b, history_dt, lv);
     }
     return;
   }
   const PairLaw& law = *b.law[0];
   const double clamp = law.hertz.clamp_tension ? 0.0 : -std::numeric_limits<double>::infinity();
   const double mu_roll = law.rolling == RollingModel::standard ? law.rolling_friction : 0.0;
+  const double mu_roll_c = law.rolling == RollingModel::epsd ? law.rolling_friction : 0.0;
+  const double jkr_c = law.cohesive ? law.jkr.c : 0.0;
   const LawView lv{&law.hertz.e_star,
                    &law.hertz.g_star,
                    &law.hertz.damping,
                    &law.hertz.tangential_ratio,
                    &law.hertz.friction,
                    &clamp,
-                   &mu_roll};
-  if (b.limiter) {
-    hertz_rows<false, true>(b, history_dt, lv);
+                   &mu_roll,
+                   &jkr_c,
+                   &law.jkr.attraction,
+                   &law.jkr.cutoff_factor,
+                   &law.jkr.start_factor,
+                   &mu_roll_c,
+                   &law.rolling_damping};
+  if (b.extended) {
+    dispatch_limiter<false, true>(b, history_dt, lv);
   } else {
-    hertz_rows<false, false>(b, history_dt, lv);
+    dispatch_limiter<false, false>(b, history_dt, lv);
   }
 }
 

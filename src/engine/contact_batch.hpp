@@ -73,6 +73,22 @@ struct ContactBatch {
     kFriction,
     kClamp,
     kMuRoll,
+    // Extended rows (JKR cohesion, type C rolling; read only when `extended` is set). The
+    // geometry of every row in an extended batch:
+    kCbrtR,   ///< R*^{1/3}, for the JKR cut-off and Newton start (set by batch_hertz_mindlin)
+    kActive,  ///< out: 1 in contact, 0 beyond the JKR cut-off (then every output is zero)
+    kMkx,
+    kMky,
+    kMkz,    ///< type C rolling spring M_k (N m), in and out
+    kInvIi,  ///< 1/(kg m^2), body i (type C rows only)
+    kInvIj,  ///< 1/(kg m^2), body j; 0 for a wall (type C rows only)
+    // per-contact extended law (filled only when the batch mixes material pairs)
+    kJkrC,      ///< JkrParams::c (0 = no cohesion)
+    kJkrAtt,    ///< JkrParams::attraction
+    kJkrCut,    ///< JkrParams::cutoff_factor
+    kJkrStart,  ///< JkrParams::start_factor
+    kMuRollC,   ///< mu_r of type C (0 = no type C)
+    kRollDamp,  ///< eta of the type C dashpot
     kFieldCount
   };
   alignas(64) double f[kFieldCount][kCapacity];
@@ -80,15 +96,20 @@ struct ContactBatch {
   std::int32_t owner[kCapacity];  ///< sphere i of each row
   const PairLaw* law[kCapacity];  ///< the row's law
   std::size_t size = 0;
-  bool mixed = false;    ///< rows have different laws (then the law fields are filled)
-  bool limiter = false;  ///< some row uses the rolling limiter (then kLimitI/J are filled)
+  bool mixed = false;     ///< rows have different laws (then the law fields are filled)
+  bool limiter = false;   ///< some row uses the rolling limiter (then kLimitI/J are filled)
+  bool extended = false;  ///< some row has JKR cohesion or type C rolling (PairLaw::extended)
 };
 
 /// Pairs only: normal, overlap, levers r - delta/2 (also set as the rolling levers, right for
 /// bodies of one sphere), R* and m* from dx, dist2, radii and inverse masses.
 void batch_pair_geometry(ContactBatch& b);
 /// Hertz-Mindlin with the tangential spring and standard rolling resistance (MODELS.md 1-2) on
-/// every row; `history_dt` advances the springs (0 = set-up evaluation).
+/// every row; `history_dt` advances the springs (0 = set-up evaluation). A batch with `extended`
+/// set also evaluates JKR cohesion (MODELS.md 3: the force on the contact radius, damping and
+/// stiffness on it, friction capped by the repulsive part, nothing beyond the cut-off, kActive
+/// out) and type C rolling (MODELS.md 2, spring kMk); a row without either gives the same bits
+/// in both paths, so the batch's composition never changes a result.
 void batch_hertz_mindlin(ContactBatch& b, double history_dt);
 
 }  // namespace clod

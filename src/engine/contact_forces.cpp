@@ -33,6 +33,7 @@ inline std::size_t begin_row(ContactBatch& b, std::int32_t index, std::int32_t o
   b.law[k] = law;
   b.mixed = b.mixed || law != b.law[0];
   b.limiter = b.limiter || law->rolling_limiter;
+  b.extended = b.extended || law->extended;
   return k;
 }
 
@@ -49,12 +50,61 @@ void fill_laws(ContactBatch& b) {
     b.f[F::kClamp][k] = law.hertz.clamp_tension ? 0.0 : -kNoLimit;
     b.f[F::kMuRoll][k] = law.rolling == RollingModel::standard ? law.rolling_friction : 0.0;
   }
+  if (!b.extended) return;
+  for (std::size_t k = 0; k < b.size; ++k) {
+    const PairLaw& law = *b.law[k];
+    b.f[F::kJkrC][k] = law.cohesive ? law.jkr.c : 0.0;
+    b.f[F::kJkrAtt][k] = law.jkr.attraction;
+    b.f[F::kJkrCut][k] = law.jkr.cutoff_factor;
+    b.f[F::kJkrStart][k] = law.jkr.start_factor;
+    b.f[F::kMuRollC][k] = law.rolling == RollingModel::epsd ? law.rolling_friction : 0.0;
+    b.f[F::kRollDamp][k] = law.rolling_damping;
+  }
+}
+
+/// One sphere-wall contact as a batch row: the law of every kind of wall (analytic primitives,
+/// triangle meshes) is this row, evaluated by the batch like a pair whose second body is fixed
+/// (R* = r, m* = m, no rolling torque on the wall). `gap` is the distance from the sphere centre
+/// to the wall along `normal` (unit, from the wall to the centre); `offset` the sphere's centre
+/// from its body's centre of mass; `limit` the rolling limiter's cap.
+inline void put_wall_row(ContactBatch& b, std::int32_t q, std::int32_t i, const PairLaw& law,
+                         const SphereHot& hi, const Vec3& offset, bool single, const Vec3& normal,
+                         double gap, const Vec3& wall_velocity, const Vec3& spring,
+                         const Vec3& rolling_spring, double limit) {
+  const double ri = hi.radius;
+  const double overlap = ri - gap;
+  const double lever = ri - 0.5 * overlap;
+  const std::size_t k = begin_row(b, q, i, &law);
+  put3(b, F::kNx, k, normal);
+  b.f[F::kOverlap][k] = overlap;
+  b.f[F::kLeverI][k] = lever;
+  b.f[F::kLeverJ][k] = 0.0;
+  b.f[F::kRollI][k] = single ? lever : norm(offset - lever * normal);
+  b.f[F::kRollJ][k] = 0.0;
+  b.f[F::kREff][k] = ri;
+  b.f[F::kMEff][k] = 1.0 / hi.inv_mass;
+  put3(b, F::kDvx, k, hi.velocity - wall_velocity);
+  put3(b, F::kWix, k, hi.angular_velocity);
+  put3(b, F::kWjx, k, Vec3{});
+  put3(b, F::kSix, k, hi.spin_direction);
+  put3(b, F::kSjx, k, Vec3{});
+  b.f[F::kLimitI][k] = limit;
+  b.f[F::kLimitJ][k] = kNoLimit;
+  put3(b, F::kXix, k, spring);
+  if (law.rolling == RollingModel::epsd) {
+    put3(b, F::kMkx, k, rolling_spring);
+    b.f[F::kInvMi][k] = hi.inv_mass;
+    b.f[F::kInvMj][k] = 0.0;
+    b.f[F::kInvIi][k] = hi.inv_inertia;
+    b.f[F::kInvIj][k] = 0.0;
+  }
 }
 
 inline void reset(ContactBatch& b) {
   b.size = 0;
   b.mixed = false;
   b.limiter = false;
+  b.extended = false;
 }
 
 }  // namespace
@@ -81,6 +131,7 @@ void evaluate_contacts(const ForceStage& st) {
   const std::int32_t* pj = pairs.j.data();
   std::uint8_t* active = pairs.active.data();
   Vec3* xi = pairs.tangential.data();
+  Vec3* mk = pairs.rolling.data();
   PairLoad* load_j = pairs.load_j.data();
   const SphereHot* hot = spheres.hot.data();
 
@@ -88,6 +139,7 @@ void evaluate_contacts(const ForceStage& st) {
   const std::int32_t* wp = walls.primitive.data();
   std::uint8_t* wactive = walls.active.data();
   Vec3* wxi = walls.tangential.data();
+  Vec3* wmk = walls.rolling.data();
   Vec3* wforce = walls.force.data();
   Vec3* wpoint = walls.point.data();
 
@@ -136,6 +188,14 @@ void evaluate_contacts(const ForceStage& st) {
         load_j[p] = {-force, get3(bp, F::kTjx, k)};
         active[p] = 1;
       }
+      if (bp.extended) {
+        // Beyond the JKR cut-off a row is no contact (its outputs are zero); type C springs.
+        for (std::size_t k = 0; k < bp.size; ++k) {
+          const std::int32_t p = bp.index[k];
+          active[p] = bp.f[F::kActive][k] != 0.0 ? 1 : 0;
+          mk[p] = get3(bp, F::kMkx, k);
+        }
+      }
       reset(bp);
     };
     auto flush_walls = [&] {
@@ -152,6 +212,13 @@ void evaluate_contacts(const ForceStage& st) {
         wforce[q] = -force;
         wpoint[q] = x[i] - bw.f[F::kLeverI][k] * get3(bw, F::kNx, k);
         wactive[q] = 1;
+      }
+      if (bw.extended) {
+        for (std::size_t k = 0; k < bw.size; ++k) {
+          const std::int32_t q = bw.index[k];
+          wactive[q] = bw.f[F::kActive][k] != 0.0 ? 1 : 0;
+          wmk[q] = get3(bw, F::kMkx, k);
+        }
       }
       reset(bw);
     };
@@ -173,6 +240,7 @@ void evaluate_contacts(const ForceStage& st) {
             // Leaves contact: the spring and the load on j go back to zero.
             active[p] = 0;
             xi[p] = Vec3{};
+            mk[p] = Vec3{};
             load_j[p] = PairLoad{};
           }
           continue;
@@ -193,6 +261,11 @@ void evaluate_contacts(const ForceStage& st) {
         bp.f[F::kLimitI][k] = law.rolling_limiter ? limit_of(hi.body) : kNoLimit;
         bp.f[F::kLimitJ][k] = law.rolling_limiter ? limit_of(hj.body) : kNoLimit;
         put3(bp, F::kXix, k, xi[p]);
+        if (law.rolling == RollingModel::epsd) {
+          put3(bp, F::kMkx, k, mk[p]);
+          bp.f[F::kInvIi][k] = hi.inv_inertia;
+          bp.f[F::kInvIj][k] = hj.inv_inertia;
+        }
       }
     }
     flush_pairs();
@@ -211,29 +284,14 @@ void evaluate_contacts(const ForceStage& st) {
           if (wactive[q]) {
             wactive[q] = 0;
             wxi[q] = Vec3{};
+            wmk[q] = Vec3{};
           }
           continue;
         }
         if (bw.size == ContactBatch::kCapacity) flush_walls();
-        const double overlap = ri - wd.gap;
-        const double lever = ri - 0.5 * overlap;
-        const std::size_t k = begin_row(bw, q, static_cast<std::int32_t>(i), &law);
-        put3(bw, F::kNx, k, wd.normal);
-        bw.f[F::kOverlap][k] = overlap;
-        bw.f[F::kLeverI][k] = lever;
-        bw.f[F::kLeverJ][k] = 0.0;
-        bw.f[F::kRollI][k] = single ? lever : norm(d[i] - lever * wd.normal);
-        bw.f[F::kRollJ][k] = 0.0;
-        bw.f[F::kREff][k] = ri;
-        bw.f[F::kMEff][k] = 1.0 / hi.inv_mass;
-        put3(bw, F::kDvx, k, hi.velocity - prim_vel[wp[q]]);
-        put3(bw, F::kWix, k, hi.angular_velocity);
-        put3(bw, F::kWjx, k, Vec3{});
-        put3(bw, F::kSix, k, hi.spin_direction);
-        put3(bw, F::kSjx, k, Vec3{});
-        bw.f[F::kLimitI][k] = law.rolling_limiter ? limit_of(hi.body) : kNoLimit;
-        bw.f[F::kLimitJ][k] = kNoLimit;
-        put3(bw, F::kXix, k, wxi[q]);
+        put_wall_row(bw, q, static_cast<std::int32_t>(i), law, hi, d[i], single, wd.normal, wd.gap,
+                     prim_vel[wp[q]], wxi[q], wmk[q],
+                     law.rolling_limiter ? limit_of(hi.body) : kNoLimit);
       }
     }
     flush_walls();

@@ -107,9 +107,12 @@ Simulation::Simulation(const Scenario& scenario)
   // (so that a contact sliding from the start is on its Coulomb cone), then the springs are put
   // back so that the first step loads them from the start.
   const std::vector<Vec3> springs = pairs_.tangential, wall_springs = walls_.tangential;
+  const std::vector<Vec3> rolling = pairs_.rolling, wall_rolling = walls_.rolling;
   compute_contacts(dt_);
   pairs_.tangential = springs;
   walls_.tangential = wall_springs;
+  pairs_.rolling = rolling;
+  walls_.rolling = wall_rolling;
   reduce_to_bodies(spheres_, bodies_, single_spheres_, light_min_);
   accumulate_loads();
 }
@@ -271,9 +274,10 @@ void Simulation::update_spheres() {
     for (std::int64_t k = 0; k < n; ++k) {
       spheres_.position[k] = bodies_.position[k];
       spheres_.velocity[k] = bodies_.velocity[k];
-      hot[k] = {bodies_.position[k],         spheres_.radius[k],           bodies_.velocity[k],
-                spheres_.material[k],        static_cast<std::int32_t>(k), bodies_.inv_mass[k],
-                bodies_.angular_velocity[k], bodies_.spin_direction[k]};
+      hot[k] = {
+          bodies_.position[k],         spheres_.radius[k],           bodies_.velocity[k],
+          spheres_.material[k],        static_cast<std::int32_t>(k), bodies_.inv_mass[k],
+          bodies_.angular_velocity[k], bodies_.spin_direction[k],    bodies_.inv_inertia[k].x};
     }
     return;
   }
@@ -284,9 +288,10 @@ void Simulation::update_spheres() {
       spheres_.offset[s] = offset;
       spheres_.position[s] = bodies_.position[k] + offset;
       spheres_.velocity[s] = bodies_.velocity[k] + cross(bodies_.angular_velocity[k], offset);
-      hot[s] = {spheres_.position[s],        spheres_.radius[s],           spheres_.velocity[s],
-                spheres_.material[s],        static_cast<std::int32_t>(k), bodies_.inv_mass[k],
-                bodies_.angular_velocity[k], bodies_.spin_direction[k]};
+      hot[s] = {
+          spheres_.position[s],        spheres_.radius[s],           spheres_.velocity[s],
+          spheres_.material[s],        static_cast<std::int32_t>(k), bodies_.inv_mass[k],
+          bodies_.angular_velocity[k], bodies_.spin_direction[k],    bodies_.inv_inertia[k].x};
     }
   }
 }
@@ -318,9 +323,12 @@ void Simulation::recompute_contacts() {
   // (so that a contact sliding from the start is on its Coulomb cone), then the springs are put
   // back so that the first step loads them from the start.
   const std::vector<Vec3> springs = pairs_.tangential, wall_springs = walls_.tangential;
+  const std::vector<Vec3> rolling = pairs_.rolling, wall_rolling = walls_.rolling;
   compute_contacts(dt_);
   pairs_.tangential = springs;
   walls_.tangential = wall_springs;
+  pairs_.rolling = rolling;
+  walls_.rolling = wall_rolling;
   reduce_to_bodies(spheres_, bodies_, single_spheres_, light_min_);
   accumulate_loads();
 }

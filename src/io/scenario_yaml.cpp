@@ -102,11 +102,33 @@ int material_index(const Scenario& sc, const YamlValue& v) {
   return k;
 }
 
+/// `cohesion: {model: jkr, surface_energy: G}` (MODELS.md section 3).
+void parse_cohesion(const YamlValue& c, InteractionSpec& spec) {
+  c.expect_map({"model", "surface_energy"});
+  auto model = c["model"];
+  const std::string name = model.as_string();
+  if (name == "jkr") {
+    spec.cohesion = CohesionModel::jkr;
+  } else if (name == "none") {
+    spec.cohesion = CohesionModel::none;
+  } else {
+    const std::string near = nearest_key(name, {"jkr", "none"});
+    model.fail(fmt::format("unknown cohesion model '{}' (known: jkr, none){}", name,
+                           near.empty() ? "" : fmt::format("; did you mean '{}'?", near)));
+  }
+  if (auto g = c.optional("surface_energy")) {
+    spec.surface_energy = g->as_double();
+    if (spec.surface_energy < 0.0) g->fail("must be >= 0 (J/m^2)");
+  } else if (spec.cohesion == CohesionModel::jkr) {
+    c.fail("the jkr model needs surface_energy (J/m^2)");
+  }
+}
+
 void parse_interactions(const YamlValue& v, Scenario& sc) {
   std::set<std::pair<int, int>> seen;
   for (const YamlValue& row : v.items()) {
     row.expect_map({"pair", "restitution", "friction", "rolling_friction", "rolling_model",
-                    "clamp_tension", "rolling_limiter"});
+                    "rolling_damping", "clamp_tension", "rolling_limiter", "cohesion"});
     InteractionSpec spec;
     spec.where = row.where();
     auto pair = row["pair"];
@@ -131,14 +153,21 @@ void parse_interactions(const YamlValue& v, Scenario& sc) {
       const std::string s = m->as_string();
       if (s == "standard") {
         spec.rolling_model = RollingModel::standard;
+      } else if (s == "epsd") {
+        spec.rolling_model = RollingModel::epsd;
       } else if (s == "none") {
         spec.rolling_model = RollingModel::none;
       } else {
-        const std::string near = nearest_key(s, {"standard", "none"});
-        m->fail(fmt::format("unknown rolling model '{}' (known: standard, none){}", s,
+        const std::string near = nearest_key(s, {"standard", "epsd", "none"});
+        m->fail(fmt::format("unknown rolling model '{}' (known: standard, epsd, none){}", s,
                             near.empty() ? "" : fmt::format("; did you mean '{}'?", near)));
       }
     }
+    if (auto d = row.optional("rolling_damping")) {
+      spec.rolling_damping = d->as_double();
+      if (spec.rolling_damping < 0.0) d->fail("must be >= 0");
+    }
+    if (auto c = row.optional("cohesion")) parse_cohesion(*c, spec);
     spec.clamp_tension = row.get_bool("clamp_tension", false);
     spec.rolling_limiter = row.get_bool("rolling_limiter", false);
     sc.interactions.push_back(spec);

@@ -17,7 +17,10 @@
 namespace clod {
 
 /// Rolling resistance model of a material pair (MODELS.md section 2).
-enum class RollingModel : std::uint8_t { none, standard };
+enum class RollingModel : std::uint8_t { none, standard, epsd };
+
+/// Cohesion model of a material pair (MODELS.md section 3).
+enum class CohesionModel : std::uint8_t { none, jkr };
 
 struct MaterialSpec {
   std::string name;
@@ -39,6 +42,9 @@ struct InteractionSpec {
   RollingModel rolling_model = RollingModel::standard;
   bool clamp_tension = false;    ///< forbid a tensile normal force (changes the achieved e)
   bool rolling_limiter = false;  ///< cap the standard rolling torque at I |w| / dt
+  double rolling_damping = 0.3;  ///< eta of the type C (EPSD) rolling dashpot, >= 0
+  CohesionModel cohesion = CohesionModel::none;
+  double surface_energy = 0.0;  ///< J/m^2, JKR gamma (EDEM's "surface energy"), >= 0
   SourceLocation where;
 };
 

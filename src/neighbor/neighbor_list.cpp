@@ -14,6 +14,7 @@ namespace {
 struct OldPair {
   std::uint64_t lo, hi;
   Vec3 tangential;  ///< in the orientation lo -> hi
+  Vec3 rolling;     ///< type C spring, in the orientation lo -> hi
   bool operator<(const OldPair& o) const { return lo < o.lo || (lo == o.lo && hi < o.hi); }
 };
 
@@ -21,6 +22,7 @@ struct OldWall {
   std::uint64_t key;
   std::int32_t primitive;
   Vec3 tangential;
+  Vec3 rolling;
   bool operator<(const OldWall& o) const {
     return key < o.key || (key == o.key && primitive < o.primitive);
   }
@@ -224,6 +226,7 @@ void NeighborList::build_pairs(const SphereStore& spheres, SpherePairs& pairs, c
   }
   pairs.active.assign(total, 0);
   pairs.tangential.assign(total, Vec3{});
+  pairs.rolling.assign(total, Vec3{});
   pairs.load_j.assign(total, PairLoad{});
 
   // j-side index, pairs in increasing order for every j.
@@ -257,6 +260,7 @@ void NeighborList::build_walls(const SphereStore& spheres, WallPairs& walls,
   const std::size_t total = walls.primitive.size();
   walls.active.assign(total, 0);
   walls.tangential.assign(total, Vec3{});
+  walls.rolling.assign(total, Vec3{});
   walls.force.resize(total);
   walls.point.resize(total);
 }
@@ -272,8 +276,10 @@ void NeighborList::build(BodyStore& bodies, SphereStore& spheres, SpherePairs& p
       const std::uint64_t ki = spheres.key[i];
       const std::uint64_t kj =
           spheres.key[static_cast<std::size_t>(pairs.j[static_cast<std::size_t>(p)])];
+      // Vector histories are kept in the orientation lo -> hi: they flip sign with the pair.
       const Vec3 xi = pairs.tangential[static_cast<std::size_t>(p)];
-      old_pairs.push_back(ki < kj ? OldPair{ki, kj, xi} : OldPair{kj, ki, -xi});
+      const Vec3 mk = pairs.rolling[static_cast<std::size_t>(p)];
+      old_pairs.push_back(ki < kj ? OldPair{ki, kj, xi, mk} : OldPair{kj, ki, -xi, -mk});
     }
   }
   std::sort(old_pairs.begin(), old_pairs.end());
@@ -282,7 +288,8 @@ void NeighborList::build(BodyStore& bodies, SphereStore& spheres, SpherePairs& p
     for (std::int32_t w = walls.begin[s]; w < walls.begin[s + 1]; ++w) {
       if (!walls.active[static_cast<std::size_t>(w)]) continue;
       old_walls.push_back({spheres.key[s], walls.primitive[static_cast<std::size_t>(w)],
-                           walls.tangential[static_cast<std::size_t>(w)]});
+                           walls.tangential[static_cast<std::size_t>(w)],
+                           walls.rolling[static_cast<std::size_t>(w)]});
     }
   }
   std::sort(old_walls.begin(), old_walls.end());
@@ -303,11 +310,12 @@ void NeighborList::build(BodyStore& bodies, SphereStore& spheres, SpherePairs& p
         const std::uint64_t ki = spheres.key[i];
         const std::uint64_t kj =
             spheres.key[static_cast<std::size_t>(pairs.j[static_cast<std::size_t>(p)])];
-        const OldPair probe{std::min(ki, kj), std::max(ki, kj), {}};
+        const OldPair probe{std::min(ki, kj), std::max(ki, kj), {}, {}};
         const auto it = std::lower_bound(old_pairs.begin(), old_pairs.end(), probe);
         if (it != old_pairs.end() && it->lo == probe.lo && it->hi == probe.hi) {
           pairs.tangential[static_cast<std::size_t>(p)] =
               ki < kj ? it->tangential : -it->tangential;
+          pairs.rolling[static_cast<std::size_t>(p)] = ki < kj ? it->rolling : -it->rolling;
           pairs.active[static_cast<std::size_t>(p)] = 1;
         }
       }
@@ -316,10 +324,11 @@ void NeighborList::build(BodyStore& bodies, SphereStore& spheres, SpherePairs& p
   if (!old_walls.empty()) {
     for (std::size_t s = 0; s + 1 < walls.begin.size(); ++s) {
       for (std::int32_t w = walls.begin[s]; w < walls.begin[s + 1]; ++w) {
-        const OldWall probe{spheres.key[s], walls.primitive[static_cast<std::size_t>(w)], {}};
+        const OldWall probe{spheres.key[s], walls.primitive[static_cast<std::size_t>(w)], {}, {}};
         const auto it = std::lower_bound(old_walls.begin(), old_walls.end(), probe);
         if (it != old_walls.end() && it->key == probe.key && it->primitive == probe.primitive) {
           walls.tangential[static_cast<std::size_t>(w)] = it->tangential;
+          walls.rolling[static_cast<std::size_t>(w)] = it->rolling;
           walls.active[static_cast<std::size_t>(w)] = 1;
         }
       }

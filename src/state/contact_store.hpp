@@ -21,6 +21,7 @@ struct SpherePairs {
   std::vector<std::int32_t> j;        ///< second sphere
   std::vector<std::uint8_t> active;   ///< in contact at the last evaluation
   std::vector<Vec3> tangential;       ///< m, Hertz-Mindlin tangential spring xi (history)
+  std::vector<Vec3> rolling;          ///< N m, type C rolling spring M_k on i (history)
   std::vector<PairLoad> load_j;       ///< force and torque on j (zero where not active)
   std::vector<std::int32_t> j_begin;  ///< CSR over spheres j: j_pairs[j_begin[j] .. j_begin[j+1])
   std::vector<std::int32_t> j_pairs;  ///< pair indices with this sphere second, increasing
@@ -33,6 +34,7 @@ struct WallPairs {
   std::vector<std::int32_t> primitive;  ///< wall primitive index
   std::vector<std::uint8_t> active;
   std::vector<Vec3> tangential;  ///< m, history
+  std::vector<Vec3> rolling;     ///< N m, type C rolling spring on the particle (history)
   std::vector<Vec3> force;       ///< N, force the particle exerts on the wall (where active)
   std::vector<Vec3> point;       ///< m, contact point (where active)
 

@@ -42,9 +42,10 @@ struct alignas(64) SphereHot {
   std::int32_t material = 0;
   std::int32_t body = 0;
   // Second cache line: read only for pairs in contact.
-  double inv_mass = 0.0;  ///< 1/kg, of its body
-  Vec3 angular_velocity;  ///< rad/s, of its body
-  Vec3 spin_direction;    ///< w / |w| of its body
+  double inv_mass = 0.0;     ///< 1/kg, of its body
+  Vec3 angular_velocity;     ///< rad/s, of its body
+  Vec3 spin_direction;       ///< w / |w| of its body
+  double inv_inertia = 0.0;  ///< 1/(kg m^2) of its body (spheres: isotropic), for type C rolling
 };
 static_assert(sizeof(SphereHot) == 128, "SphereHot is meant to fill two cache lines");
 

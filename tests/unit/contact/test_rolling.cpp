@@ -60,3 +60,38 @@ TEST(RollingStandard, LimiterCapsAtTheTorqueThatStopsTheSpinInOneStep) {
 
 }  // namespace
 }  // namespace clod
+
+namespace clod {
+namespace {
+
+TEST(RollingEpsd, ElasticSpringWithDashpotThenCap) {
+  const double mu_r = 0.3, eta = 0.3, k_n = 2.0e4, r = 5e-3, fn = 1.0, i_r = 1e-7, dt = 1e-5;
+  const Vec3 n{0, 0, 1};
+  const double k_r = 2.25 * k_n * mu_r * mu_r * r * r;
+  // Elastic: one step of w_r = (0, 2, 0) (the twist part along n is dropped).
+  Vec3 spring;
+  const Vec3 w{0, 2, 5};
+  const Vec3 t = rolling_epsd(mu_r, eta, k_n, r, fn, i_r, n, w, dt, spring);
+  EXPECT_DOUBLE_EQ(spring.y, -k_r * 2.0 * dt);
+  EXPECT_EQ(spring.x, 0.0);
+  EXPECT_EQ(spring.z, 0.0);
+  EXPECT_DOUBLE_EQ(t.y, -k_r * 2.0 * dt - eta * 2.0 * std::sqrt(i_r * k_r) * 2.0);
+  // Keep rolling: the spring grows until the cap mu_r R* F_n, then holds there without dashpot.
+  Vec3 last;
+  for (int k = 0; k < 100000; ++k)
+    last = rolling_epsd(mu_r, eta, k_n, r, fn, i_r, n, w, dt, spring);
+  EXPECT_DOUBLE_EQ(norm(last), mu_r * r * fn);
+  EXPECT_LT(last.y, 0.0);
+  EXPECT_DOUBLE_EQ(norm(spring), mu_r * r * fn);
+}
+
+TEST(RollingEpsd, SpringTurnsIntoTheNewTangentPlaneKeepingItsLength) {
+  Vec3 spring{1e-4, 0, 0};
+  const Vec3 n = normalized(Vec3{1, 0, 1});
+  rolling_epsd(0.3, 0.0, 1.0, 1e-3, 1e9, 1.0, n, Vec3{}, 1e-5, spring);
+  EXPECT_NEAR(dot(spring, n), 0.0, 1e-19);
+  EXPECT_DOUBLE_EQ(norm(spring), 1e-4);
+}
+
+}  // namespace
+}  // namespace clod
