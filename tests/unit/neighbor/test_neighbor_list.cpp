@@ -287,6 +287,8 @@ TEST_F(NeighborListTest, HistoryFollowsTheKeysAndFlipsWithThePairOrientation) {
   const Vec3 xi_ab{0.0, 1e-6, -2e-6};  // displacement of A relative to B
   w.pairs.active[static_cast<std::size_t>(ab)] = 1;
   w.pairs.tangential[static_cast<std::size_t>(ab)] = xi_ab;
+  const Vec3 mk_ab{4e-7, 0.0, 1e-7};  // type C rolling spring, on A
+  w.pairs.rolling[static_cast<std::size_t>(ab)] = mk_ab;
   w.pairs.active[static_cast<std::size_t>(ca)] = 0;  // listed but not in contact: no history
   w.pairs.tangential[static_cast<std::size_t>(ca)] = {9, 9, 9};
 
@@ -303,17 +305,20 @@ TEST_F(NeighborListTest, HistoryFollowsTheKeysAndFlipsWithThePairOrientation) {
   EXPECT_EQ(w.pairs.active[static_cast<std::size_t>(ba)], 1);
   // Now i = B, j = A: the spring is B relative to A, the opposite of before.
   EXPECT_EQ(w.pairs.tangential[static_cast<std::size_t>(ba)], -xi_ab);
+  EXPECT_EQ(w.pairs.rolling[static_cast<std::size_t>(ba)], -mk_ab);  // now on B
   // C-B is a new pair and C-A is gone.
   const std::int32_t cb = w.find_pair(std::min(c, b), std::max(c, b));
   ASSERT_GE(cb, 0);
   EXPECT_EQ(w.pairs.active[static_cast<std::size_t>(cb)], 0);
   EXPECT_EQ(w.pairs.tangential[static_cast<std::size_t>(cb)], Vec3{});
+  EXPECT_EQ(w.pairs.rolling[static_cast<std::size_t>(cb)], Vec3{});
   EXPECT_LT(w.find_pair(std::min(c, a), std::max(c, a)), 0);
   EXPECT_EQ(w.pairs.size(), 2u);
 
   // A rebuild without any reordering keeps the spring as it is.
   list.build(w.bodies, w.spheres, w.pairs, w.walls, {}, rt, false);
   EXPECT_EQ(w.pairs.tangential[static_cast<std::size_t>(w.find_pair(b, a))], -xi_ab);
+  EXPECT_EQ(w.pairs.rolling[static_cast<std::size_t>(w.find_pair(b, a))], -mk_ab);
   EXPECT_EQ(w.pairs.active[static_cast<std::size_t>(w.find_pair(b, a))], 1);
 }
 
@@ -444,6 +449,7 @@ TEST_F(NeighborListTest, WallHistoryIsCarriedByKeyAndPrimitive) {
   const auto k = static_cast<std::size_t>(w.walls.begin[s42]);
   w.walls.active[k] = 1;
   w.walls.tangential[k] = {3e-6, -1e-6, 0.0};
+  w.walls.rolling[k] = {0.0, 2e-7, 0.0};
   // Swap the spheres' places so that the locality sort renumbers them.
   const std::size_t s17 = w.index_of_key(sphere_key(17, 0));
   const Vec3 d = w.spheres.position[s17] - w.spheres.position[s42];
@@ -457,6 +463,8 @@ TEST_F(NeighborListTest, WallHistoryIsCarriedByKeyAndPrimitive) {
   const auto k17 = static_cast<std::size_t>(w.walls.begin[n17]);
   EXPECT_EQ(w.walls.active[k42], 1);
   EXPECT_EQ(w.walls.tangential[k42], Vec3(3e-6, -1e-6, 0.0));
+  EXPECT_EQ(w.walls.rolling[k42], Vec3(0.0, 2e-7, 0.0));
+  EXPECT_EQ(w.walls.rolling[k17], Vec3{});
   EXPECT_EQ(w.walls.active[k17], 0);
   EXPECT_EQ(w.walls.tangential[k17], Vec3{});
 }
