@@ -58,6 +58,22 @@ void add_check_command(CLI::App& app, CommandContext& ctx) {
                   law.hertz.e_star, law.hertz.g_star, i.restitution, i.friction,
                   i.rolling_friction);
     }
+    for (const CohesionScale& c : cohesion_scales(sc)) {
+      const InteractionSpec& i = sc.interactions[static_cast<std::size_t>(c.interaction)];
+      std::printf("cohesion %s-%s  JKR gamma %.4g J/m^2 (%s)\n",
+                  sc.materials[static_cast<std::size_t>(i.material_a)].name.c_str(),
+                  sc.materials[static_cast<std::size_t>(i.material_b)].name.c_str(),
+                  i.surface_energy,
+                  c.wall ? "sphere on wall, R* = r" : "two equal spheres, R* = r/2");
+      for (const auto& [what, s] :
+           {std::pair{"smallest", c.smallest}, std::pair{"largest", c.largest}}) {
+        std::printf(
+            "  %-8s sphere r %.4g m: pull-off 3 pi gamma R* %.4g N, cut-off delta_c %.4g m, "
+            "Bond number %s\n",
+            what, s.radius, s.pull_off, s.cutoff,
+            s.bond > 0.0 ? fmt::format("{:.3g}", s.bond).c_str() : "- (no gravity)");
+      }
+    }
     // Memory: the stores' element sizes times counts, pairs at the current count.
     const double body_bytes = 5 * 24 + 32 + 8 + 24 + 8 + 24 + 8 + 4 + 8 + 4;
     const double sphere_bytes = 4 * 24 + 8 + 4 + 4 + 8 + 2 * 24 + 24;

@@ -58,4 +58,63 @@ PairTable PairTable::build(const Scenario& scenario) {
   return table;
 }
 
+std::vector<CohesionScale> cohesion_scales(const Scenario& scenario) {
+  std::vector<CohesionScale> out;
+  const double g = norm(scenario.simulation.gravity);
+  for (std::size_t row = 0; row < scenario.interactions.size(); ++row) {
+    const InteractionSpec& spec = scenario.interactions[row];
+    if (spec.cohesion != CohesionModel::jkr) continue;
+    // The spheres of the pair's materials, and whether both materials make particles.
+    bool has_a = false, has_b = false;
+    double r_min = 0.0, r_max = 0.0;
+    int mat_min = spec.material_a, mat_max = spec.material_a;
+    for (const TemplateSpec& t : scenario.templates) {
+      if (t.material != spec.material_a && t.material != spec.material_b) continue;
+      has_a = has_a || t.material == spec.material_a;
+      has_b = has_b || t.material == spec.material_b;
+      for (const SphereSpec& s : t.spheres) {
+        if (r_min == 0.0 || s.radius < r_min) {
+          r_min = s.radius;
+          mat_min = t.material;
+        }
+        if (s.radius > r_max) {
+          r_max = s.radius;
+          mat_max = t.material;
+        }
+      }
+    }
+    if (r_max == 0.0) continue;  // no particle of either material
+    bool on_wall = false;
+    for (const GeometrySpec& geo : scenario.geometries) {
+      on_wall = on_wall || (!geo.is_virtual && ((geo.material == spec.material_a && has_b) ||
+                                                (geo.material == spec.material_b && has_a)));
+    }
+    const JkrParams jkr =
+        jkr_params(effective_youngs(scenario.materials[static_cast<std::size_t>(spec.material_a)],
+                                    scenario.materials[static_cast<std::size_t>(spec.material_b)]),
+                   spec.surface_energy);
+    auto size = [&](double r, int material, bool wall) {
+      CohesionScale::Size s;
+      s.radius = r;
+      s.r_eff = wall ? r : 0.5 * r;
+      s.pull_off = jkr_pull_off_force(spec.surface_energy, s.r_eff);
+      s.cutoff = jkr_cutoff_overlap(jkr, s.r_eff);
+      const double mass = scenario.materials[static_cast<std::size_t>(material)].density * 4.0 /
+                          3.0 * M_PI * r * r * r;
+      s.bond = g > 0.0 ? s.pull_off / (mass * g) : 0.0;
+      return s;
+    };
+    for (const bool wall : {false, true}) {
+      if (wall ? !on_wall : !(has_a && has_b)) continue;
+      CohesionScale c;
+      c.interaction = static_cast<int>(row);
+      c.wall = wall;
+      c.smallest = size(r_min, mat_min, wall);
+      c.largest = size(r_max, mat_max, wall);
+      out.push_back(c);
+    }
+  }
+  return out;
+}
+
 }  // namespace clod

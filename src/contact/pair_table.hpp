@@ -42,6 +42,22 @@ class PairTable {
   std::vector<PairLaw> laws_;
 };
 
+/// The scales of one cohesive (JKR) pair for `clod check`, at the smallest and the largest sphere
+/// that the pair can involve, for two equal spheres (R* = r/2) where both materials make
+/// particles, and for a sphere on a wall (R* = r) where a geometry is made of one of them.
+struct CohesionScale {
+  int interaction = 0;  ///< row of Scenario::interactions
+  bool wall = false;    ///< a sphere on a wall (else two spheres)
+  struct Size {
+    double radius = 0.0;    ///< m, of the sphere
+    double r_eff = 0.0;     ///< m, R*
+    double pull_off = 0.0;  ///< N, 3 pi gamma R*
+    double cutoff = 0.0;    ///< m, delta_c (negative: a gap)
+    double bond = 0.0;      ///< 3 pi gamma R* / (m g) with the sphere's weight; 0 without gravity
+  } smallest, largest;
+};
+std::vector<CohesionScale> cohesion_scales(const Scenario& scenario);
+
 /// Effective moduli of two materials, MODELS.md section 0.
 double effective_youngs(const MaterialSpec& a, const MaterialSpec& b);
 double effective_shear(const MaterialSpec& a, const MaterialSpec& b);

@@ -100,6 +100,28 @@ expect_error("unknown_set_section", t.path("base.yaml"), "simulashun", None,
 expect_error("yaml_syntax", variant("yaml_syntax", "gravity: [0, 0, -9.81]", "gravity: [0, 0, -9.81]]"),
              "", "gravity: [0, 0, -9.81]]", ["YAML syntax error"])
 
+# Cohesion and rolling models (JKR, type C).
+expect_error("negative_surface_energy",
+             variant("negative_surface_energy", "rolling_friction: 0.05}",
+                     "rolling_friction: 0.05,\n     cohesion: {model: jkr, surface_energy: -0.5}}"),
+             "interactions.0.cohesion.surface_energy", "surface_energy: -0.5", ["must be >= 0"])
+expect_error("unknown_cohesion_model",
+             variant("unknown_cohesion_model", "rolling_friction: 0.05}",
+                     "rolling_friction: 0.05,\n     cohesion: {model: jrk, surface_energy: 0.5}}"),
+             "interactions.0.cohesion.model", "model: jrk", ["unknown cohesion model 'jrk'", "did you mean 'jkr'"])
+expect_error("cohesion_without_energy",
+             variant("cohesion_without_energy", "rolling_friction: 0.05}",
+                     "rolling_friction: 0.05,\n     cohesion: {model: jkr}}"),
+             "interactions.0.cohesion", "cohesion: {model: jkr}", ["needs surface_energy"])
+expect_error("unknown_rolling_model",
+             variant("unknown_rolling_model", "rolling_friction: 0.05}",
+                     "rolling_friction: 0.05, rolling_model: epds}"),
+             "interactions.0.rolling_model", "rolling_model: epds", ["unknown rolling model 'epds'", "did you mean 'epsd'"])
+expect_error("negative_rolling_damping",
+             variant("negative_rolling_damping", "rolling_friction: 0.05}",
+                     "rolling_friction: 0.05, rolling_model: epsd, rolling_damping: -1}"),
+             "interactions.0.rolling_damping", "rolling_damping: -1", ["must be >= 0"])
+
 # Warnings: the run goes on.
 warn = variant("warn_rayleigh", "time_step: 1.0e-5", "time_step: 4.0e-4")
 r = run(warn, t.path("out_warn_rayleigh"))

@@ -97,4 +97,23 @@ b = res.final[0]
 t.close_to("resting overlap R - z (m)", R - b["z"], d_eq, rel_tol=0.01)
 t.close_to("floor load fz = -m g (N)", res.timeseries["floor.fz"][-1], -w, rel_tol=1e-3)
 t.check(abs(b["vz"]) < 1e-6, "at rest (vz %.3g m/s)" % b["vz"])
+
+# 3. `clod check` prints, per cohesive pair, 3 pi gamma R*, delta_c and the Bond number, for two
+#    spheres (R* = R/2) and for a sphere on the wall (R* = R).
+import re
+r = t.run(["check", ct.scenario_path("jkr_wall.yaml"), "--set",
+           "interactions.0.cohesion.surface_energy=%.17g" % GAMMA_W])
+print(r.stdout)
+t.check(r.returncode == 0, "clod check exits 0")
+lines = [l for l in r.stdout.splitlines() if "smallest sphere" in l and "pull-off" in l]
+t.check(len(lines) == 2, "a smallest-sphere line for the sphere pair and for the wall")
+for line, rr in zip(lines, (R / 2, R)):
+    nums = re.search(r"pull-off 3 pi gamma R\* (\S+) N, cut-off delta_c (\S+) m, Bond number (\S+)", line)
+    t.check(nums is not None, "the line has the three numbers")
+    if nums:
+        delta, force, a0, a_c, a_turn = jkr(estar, rr, GAMMA_W)
+        f_po = 3 * math.pi * GAMMA_W * rr
+        t.close_to("check: pull-off at R* %.4g (N)" % rr, float(nums.group(1)), f_po, rel_tol=1e-3)
+        t.close_to("check: delta_c at R* %.4g (m)" % rr, float(nums.group(2)), delta(a_c), rel_tol=1e-3)
+        t.close_to("check: Bond number at R* %.4g" % rr, float(nums.group(3)), f_po / w, rel_tol=2e-3)
 t.finish()
