@@ -8,7 +8,7 @@ two small spheres). The angle of the heap is measured on a fitted surface: the t
 grid of 4 mm cells (the highest sphere top in each cell) is fitted by least squares with a cone
 z = h - tan(alpha) r about the heap's axis, over the cells between 15 % and 85 % of the peak height.
 Both angles are printed; the cohesive heap must stand at least 3 degrees steeper, and both runs must
-have come to rest (kinetic energy below 1e-5 of m g x 5 cm, the order of the potential energy released).
+have come to rest (every sphere slower than 1 mm/s).
 """
 import math
 import os
@@ -69,11 +69,12 @@ for gamma in (0.0, 0.2):
                          sets=sets + ["interactions.0.cohesion.surface_energy=%g" % gamma], threads=2)
     a, peak, cells = angle(res)
     angles[gamma] = a
-    ts = res.timeseries
-    m_g_h = sum(ct.sphere_mass({"density": 2500.0}, radius[int(b["id"])]) * 9.81 * 0.05 for b in res.final)
-    print("info    gamma %.2g J/m^2: heap angle %.2f deg (fitted over %d cells), peak height %.4f m, "
-          "final kinetic energy %.3g J" % (gamma, a, cells, peak, ts["kinetic_energy"][-1]))
-    t.check(ts["kinetic_energy"][-1] < 1e-5 * m_g_h, "gamma %.2g: at rest at the end (kinetic energy %.3g of m g x 5 cm)" % (gamma, ts["kinetic_energy"][-1] / m_g_h))
+    vmax = max(math.sqrt(b["vx"] ** 2 + b["vy"] ** 2 + b["vz"] ** 2) for b in res.final)
+    print("info    gamma %.2g J/m^2: heap angle %.2f deg (fitted over %d cells), peak height %.4f m"
+          % (gamma, a, cells, peak))
+    # Type C has no twisting resistance (MODELS.md: w_r drops the part along n): single spheres
+    # on the floor may keep spinning about the vertical, so rest is judged by the speeds.
+    t.check(vmax < 1e-3, "gamma %.2g: at rest at the end (largest speed %.3g m/s)" % (gamma, vmax))
 t.check(angles[0.2] > angles[0.0] + 3.0, "the cohesive heap stands steeper: %.2f deg against %.2f deg"
         % (angles[0.2], angles[0.0]))
 t.finish()

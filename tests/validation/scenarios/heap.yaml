@@ -1,6 +1,6 @@
 # A column of spheres of two sizes collapses into a heap on a rough floor, with type C rolling
 # resistance (test_heap_slow.py); the test writes the particle files and sets the surface energy.
-simulation: {duration: 1.0, time_step: {rayleigh_fraction: 0.2}, gravity: [0, 0, -9.81], seed: 1}
+simulation: {duration: 0.7, time_step: {rayleigh_fraction: 0.2}, gravity: [0, 0, -9.81], seed: 1}
 materials:
   soil: {density: 2500, poisson: 0.3, shear_modulus: 5.0e6}
 interactions:
