@@ -48,8 +48,9 @@ void add_check_command(CLI::App& app, CommandContext& ctx) {
                 ts.hertz / sim.dt());
     std::printf("duration        %.6g s = %lld steps\n", sc.simulation.duration,
                 static_cast<long long>(std::llround(sc.simulation.duration / sim.dt())));
-    std::printf("neighbour skin  %.4g m, %zu candidate pairs, %zu wall pairs at the start\n",
-                sim.neighbors().skin(), sim.pairs().size(), sim.wall_pairs().size());
+    std::printf("neighbour skin  %.4g m, %zu candidate pair%s, %zu wall pair%s at the start\n",
+                sim.neighbors().skin(), sim.pairs().size(), sim.pairs().size() == 1 ? "" : "s",
+                sim.wall_pairs().size(), sim.wall_pairs().size() == 1 ? "" : "s");
     for (const InteractionSpec& i : sc.interactions) {
       const PairLaw& law = sim.laws()(i.material_a, i.material_b);
       std::printf("pair %-10s %-10s E* %.4g Pa, G* %.4g Pa, e %.3g, mu %.3g, mu_r %.3g\n",

@@ -15,10 +15,13 @@ void print_warning(const std::string& message) {
 }
 
 std::string command_line_of(const std::string& command, const std::string& scenario,
-                            const std::vector<std::string>& overrides, const std::string& out) {
+                            const std::vector<std::string>& overrides, const std::string& out,
+                            int threads, bool quiet) {
   std::string s = "clod " + command + " " + scenario;
   for (const auto& o : overrides) s += " --set " + o;
   s += " --out " + out;
+  if (threads > 0) s += fmt::format(" --threads {}", threads);
+  if (quiet) s += " --quiet";
   return s;
 }
 

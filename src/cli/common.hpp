@@ -13,7 +13,8 @@ int run_and_report(const Scenario& scenario, const std::vector<std::string>& war
                    const std::string& out_dir, bool quiet, const std::string& command_line);
 
 std::string command_line_of(const std::string& command, const std::string& scenario,
-                            const std::vector<std::string>& overrides, const std::string& out);
+                            const std::vector<std::string>& overrides, const std::string& out,
+                            int threads = 0, bool quiet = false);
 
 void print_warning(const std::string& message);
 

@@ -44,8 +44,9 @@ void add_run_command(CLI::App& app, CommandContext& ctx) {
             ? (std::filesystem::path("results") / std::filesystem::path(args->scenario).stem())
                   .string()
             : args->out;
-    ctx.exit_code = run_and_report(load.scenario, load.warnings, out, args->quiet,
-                                   command_line_of("run", args->scenario, args->overrides, out));
+    ctx.exit_code = run_and_report(
+        load.scenario, load.warnings, out, args->quiet,
+        command_line_of("run", args->scenario, args->overrides, out, args->threads, args->quiet));
   });
 }
 
