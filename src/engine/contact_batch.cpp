@@ -64,7 +64,7 @@ struct LawView {
   return x - f / df;
 }
 
-template <bool kMixed, bool kLimiter, bool kExtended>
+template <bool kMixed, bool kLimiter, bool kJkr, bool kEpsd>
 [[gnu::always_inline]] inline void hertz_rows(ContactBatch& b, double hdt, const LawView& lv) {
   auto& f = b.f;
   const std::size_t n = b.size;
@@ -73,7 +73,7 @@ template <bool kMixed, bool kLimiter, bool kExtended>
   const double e0 = lv.e_star[0], g0 = lv.g_star[0], d0 = lv.damping[0], t0 = lv.tan_ratio[0],
                mu0 = lv.friction[0], c0 = lv.clamp[0], r0 = lv.mu_roll[0];
   [[maybe_unused]] double jc0 = 0, ja0 = 0, jx0 = 0, js0 = 0, rc0 = 0, rd0 = 0;
-  if constexpr (kExtended) {
+  if constexpr (kJkr || kEpsd) {
     jc0 = lv.jkr_c[0];
     ja0 = lv.jkr_att[0];
     jx0 = lv.jkr_cut[0];
@@ -104,7 +104,7 @@ template <bool kMixed, bool kLimiter, bool kExtended>
     double fne = (4.0 / 3.0) * e_star * root * ov;
     [[maybe_unused]] bool touching = true;
     [[maybe_unused]] double fatt = 0.0;
-    if constexpr (kExtended) {
+    if constexpr (kJkr) {
       // JKR (MODELS.md 3): the contact radius a = x^2 by Newton from above onto the stable root,
       // the repulsive part 4 E* a^3/(3 R*) = 4/3 E* a (a^2/R*) and the attraction 2 c E* a^{3/2}.
       // With c = 0 the row keeps a = sqrt(R* delta), the repulsive part is Hertz's to the bit and
@@ -142,7 +142,7 @@ template <bool kMixed, bool kLimiter, bool kExtended>
     const double sqrt_sm = std::sqrt(s_n * f[ContactBatch::kMEff][k]);
     const double vn = vx * ex + vy * ey + vz * ez;
     double fn;
-    if constexpr (kExtended) {
+    if constexpr (kJkr) {
       fn = (fne - fatt) - damping * sqrt_sm * vn;
     } else {
       fn = fne - damping * sqrt_sm * vn;
@@ -176,7 +176,7 @@ template <bool kMixed, bool kLimiter, bool kExtended>
     const double xiz = sliding ? ftz * inv_st : zz;
 
     double Fx = fn * ex + ftx, Fy = fn * ey + fty, Fz = fn * ez + ftz;
-    if constexpr (kExtended) {
+    if constexpr (kJkr) {
       // Beyond the JKR cut-off the row is no contact: nothing acts and the springs are cleared.
       f[ContactBatch::kXix][k] = touching ? xix : 0.0;
       f[ContactBatch::kXiy][k] = touching ? xiy : 0.0;
@@ -189,6 +189,7 @@ template <bool kMixed, bool kLimiter, bool kExtended>
       f[ContactBatch::kXix][k] = xix;
       f[ContactBatch::kXiy][k] = xiy;
       f[ContactBatch::kXiz][k] = xiz;
+      if constexpr (kEpsd) f[ContactBatch::kActive][k] = 1.0;
     }
     f[ContactBatch::kFx][k] = Fx;
     f[ContactBatch::kFy][k] = Fy;
@@ -208,7 +209,7 @@ template <bool kMixed, bool kLimiter, bool kExtended>
     double tjx = -c * cx - mj * f[ContactBatch::kSjx][k];
     double tjy = -c * cy - mj * f[ContactBatch::kSjy][k];
     double tjz = -c * cz - mj * f[ContactBatch::kSjz][k];
-    if constexpr (kExtended) {
+    if constexpr (kEpsd) {
       // Type C rolling (MODELS.md 2): relative rolling rate without its twist part, the spring
       // turned into the tangent plane keeping its length and loaded, capped at mu_r R* F_ne.
       const double mur = kMixed ? f[ContactBatch::kMuRollC][k] : rc0;
@@ -260,6 +261,8 @@ template <bool kMixed, bool kLimiter, bool kExtended>
       tjx = on ? tjx - mrx : tjx;
       tjy = on ? tjy - mry : tjy;
       tjz = on ? tjz - mrz : tjz;
+    }
+    if constexpr (kJkr) {
       tix = touching ? tix : 0.0;
       tiy = touching ? tiy : 0.0;
       tiz = touching ? tiz : 0.0;
@@ -280,7 +283,7 @@ template <bool kMixed, bool kLimiter, bool kExtended>
 /// without type C, zero rolling springs and inertias so that the masked lanes read defined data.
 void prepare_extended(ContactBatch& b) {
   for (std::size_t k = 0; k < b.size; ++k) {
-    b.f[ContactBatch::kCbrtR][k] = std::cbrt(b.f[ContactBatch::kREff][k]);
+    if (b.cohesive) b.f[ContactBatch::kCbrtR][k] = std::cbrt(b.f[ContactBatch::kREff][k]);
     if (b.law[k]->rolling != RollingModel::epsd) {
       b.f[ContactBatch::kMkx][k] = b.f[ContactBatch::kMky][k] = b.f[ContactBatch::kMkz][k] = 0.0;
       b.f[ContactBatch::kInvIi][k] = b.f[ContactBatch::kInvIj][k] = 0.0;
@@ -288,13 +291,35 @@ void prepare_extended(ContactBatch& b) {
   }
 }
 
-template <bool kMixed, bool kExtended>
-[[gnu::always_inline]] inline void dispatch_limiter(ContactBatch& b, double hdt,
-                                                    const LawView& lv) {
-  if (b.limiter) {
-    hertz_rows<kMixed, true, kExtended>(b, hdt, lv);
-  } else {
-    hertz_rows<kMixed, false, kExtended>(b, hdt, lv);
+/// The instantiation for the batch's flags: only the arithmetic some row needs is done.
+template <bool kMixed>
+[[gnu::always_inline]] inline void dispatch(ContactBatch& b, double hdt, const LawView& lv) {
+  const int which = (b.limiter ? 4 : 0) | (b.cohesive ? 2 : 0) | (b.epsd ? 1 : 0);
+  switch (which) {
+    case 0:
+      hertz_rows<kMixed, false, false, false>(b, hdt, lv);
+      break;
+    case 1:
+      hertz_rows<kMixed, false, false, true>(b, hdt, lv);
+      break;
+    case 2:
+      hertz_rows<kMixed, false, true, false>(b, hdt, lv);
+      break;
+    case 3:
+      hertz_rows<kMixed, false, true, true>(b, hdt, lv);
+      break;
+    case 4:
+      hertz_rows<kMixed, true, false, false>(b, hdt, lv);
+      break;
+    case 5:
+      hertz_rows<kMixed, true, false, true>(b, hdt, lv);
+      break;
+    case 6:
+      hertz_rows<kMixed, true, true, false>(b, hdt, lv);
+      break;
+    default:
+      hertz_rows<kMixed, true, true, true>(b, hdt, lv);
+      break;
   }
 }
 
@@ -310,11 +335,7 @@ CLOD_MULTIVERSION void batch_hertz_mindlin(ContactBatch& b, double history_dt) {
         b.f[ContactBatch::kMuRoll],   b.f[ContactBatch::kJkrC],     b.f[ContactBatch::kJkrAtt],
         b.f[ContactBatch::kJkrCut],   b.f[ContactBatch::kJkrStart], b.f[ContactBatch::kMuRollC],
         b.f[ContactBatch::kRollDamp]};
-    if (b.extended) {
-      dispatch_limiter<true, true>(b, history_dt, lv);
-    } else {
-      dispatch_limiter<true, false>(b, history_dt, lv);
-    }
+    dispatch<true>(b, history_dt, lv);
     return;
   }
   const PairLaw& law = *b.law[0];
@@ -335,11 +356,7 @@ CLOD_MULTIVERSION void batch_hertz_mindlin(ContactBatch& b, double history_dt) {
                    &law.jkr.start_factor,
                    &mu_roll_c,
                    &law.rolling_damping};
-  if (b.extended) {
-    dispatch_limiter<false, true>(b, history_dt, lv);
-  } else {
-    dispatch_limiter<false, false>(b, history_dt, lv);
-  }
+  dispatch<false>(b, history_dt, lv);
 }
 
 #undef CLOD_MULTIVERSION

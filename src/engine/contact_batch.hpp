@@ -99,6 +99,8 @@ struct ContactBatch {
   bool mixed = false;     ///< rows have different laws (then the law fields are filled)
   bool limiter = false;   ///< some row uses the rolling limiter (then kLimitI/J are filled)
   bool extended = false;  ///< some row has JKR cohesion or type C rolling (PairLaw::extended)
+  bool cohesive = false;  ///< some row has JKR cohesion (then kActive is written)
+  bool epsd = false;      ///< some row has type C rolling (then kActive is written)
 };
 
 /// Pairs only: normal, overlap, levers r - delta/2 (also set as the rolling levers, right for

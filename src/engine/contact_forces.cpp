@@ -34,6 +34,8 @@ inline std::size_t begin_row(ContactBatch& b, std::int32_t index, std::int32_t o
   b.mixed = b.mixed || law != b.law[0];
   b.limiter = b.limiter || law->rolling_limiter;
   b.extended = b.extended || law->extended;
+  b.cohesive = b.cohesive || law->cohesive;
+  b.epsd = b.epsd || law->rolling == RollingModel::epsd;
   return k;
 }
 
@@ -105,6 +107,8 @@ inline void reset(ContactBatch& b) {
   b.mixed = false;
   b.limiter = false;
   b.extended = false;
+  b.cohesive = false;
+  b.epsd = false;
 }
 
 }  // namespace
