@@ -12,7 +12,8 @@ namespace clod {
 
 /// A fixed-capacity batch of sphere-sphere or sphere-wall contacts, one array per scalar. The
 /// capacity is a compile-time constant so that every field is a constant offset from one base:
-/// filling a row is one store per value. About 30 KiB, so that it stays in the L1 cache.
+/// filling a row is one store per value. 1 KiB per field; a batch without JKR or type C rows
+/// touches only the fields before kCbrtR (the extended ones come last, so they cost it nothing).
 struct ContactBatch {
   static constexpr std::size_t kCapacity = 128;
   enum Field : int {

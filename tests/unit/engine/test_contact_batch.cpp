@@ -1,0 +1,164 @@
+// The batched contact arithmetic: the extended (JKR, type C) instantiations against the plain one
+// and against the scalar laws.
+#include "engine/contact_batch.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <random>
+
+#include "contact/jkr.hpp"
+
+namespace clod {
+namespace {
+
+PairLaw make_law(double gamma, bool cohesive, RollingModel rolling) {
+  PairLaw law;
+  law.hertz.e_star = 5.0e6;
+  law.hertz.g_star = 2.0e6;
+  law.hertz.damping = hertz_mindlin_damping(0.4);
+  law.hertz.tangential_ratio = std::sqrt(4.0 * law.hertz.g_star / law.hertz.e_star);
+  law.hertz.friction = 0.4;
+  law.rolling = rolling;
+  law.rolling_friction = 0.2;
+  law.rolling_damping = 0.3;
+  law.cohesive = cohesive;
+  law.jkr = jkr_params(law.hertz.e_star, gamma);
+  law.extended = cohesive || rolling == RollingModel::epsd;
+  law.defined = true;
+  return law;
+}
+
+/// Random touching sphere pairs of radius 2-3 mm, overlaps up to 2e-5 m.
+void fill(ContactBatch& b, const PairLaw* const* laws, std::size_t n, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  b.size = 0;
+  b.mixed = b.limiter = b.extended = b.cohesive = b.epsd = false;
+  for (std::size_t k = 0; k < n; ++k) {
+    const PairLaw* law = laws[k];
+    b.index[k] = static_cast<std::int32_t>(k);
+    b.owner[k] = 0;
+    b.law[k] = law;
+    b.mixed = b.mixed || law != laws[0];
+    b.extended = b.extended || law->extended;
+    b.cohesive = b.cohesive || law->cohesive;
+    b.epsd = b.epsd || law->rolling == RollingModel::epsd;
+    const double ri = 2.5e-3 + 5e-4 * u(rng), rj = 2.5e-3 + 5e-4 * u(rng);
+    double nx = u(rng), ny = u(rng), nz = u(rng);
+    const double len = std::sqrt(nx * nx + ny * ny + nz * nz);
+    const double dist = ri + rj - 1e-5 * (1.0 + u(rng));
+    nx *= dist / len;
+    ny *= dist / len;
+    nz *= dist / len;
+    b.f[ContactBatch::kDx][k] = nx;
+    b.f[ContactBatch::kDy][k] = ny;
+    b.f[ContactBatch::kDz][k] = nz;
+    b.f[ContactBatch::kDist2][k] = nx * nx + ny * ny + nz * nz;
+    b.f[ContactBatch::kRi][k] = ri;
+    b.f[ContactBatch::kRj][k] = rj;
+    b.f[ContactBatch::kInvMi][k] = 1.0 / 1e-4;
+    b.f[ContactBatch::kInvMj][k] = 1.0 / 2e-4;
+    for (int c = 0; c < 3; ++c) {
+      b.f[ContactBatch::kDvx + c][k] = 0.1 * u(rng);
+      b.f[ContactBatch::kWix + c][k] = 10.0 * u(rng);
+      b.f[ContactBatch::kWjx + c][k] = 10.0 * u(rng);
+      b.f[ContactBatch::kSix + c][k] = u(rng);
+      b.f[ContactBatch::kSjx + c][k] = u(rng);
+      b.f[ContactBatch::kXix + c][k] = 1e-6 * u(rng);
+      b.f[ContactBatch::kMkx + c][k] = 1e-7 * u(rng);
+    }
+    b.f[ContactBatch::kLimitI][k] = b.f[ContactBatch::kLimitJ][k] = INFINITY;
+    b.f[ContactBatch::kInvIi][k] = 1e7;
+    b.f[ContactBatch::kInvIj][k] = 5e6;
+    b.size = k + 1;
+  }
+  if (b.mixed) {
+    for (std::size_t k = 0; k < n; ++k) {
+      const PairLaw& law = *b.law[k];
+      b.f[ContactBatch::kEStar][k] = law.hertz.e_star;
+      b.f[ContactBatch::kGStar][k] = law.hertz.g_star;
+      b.f[ContactBatch::kDamping][k] = law.hertz.damping;
+      b.f[ContactBatch::kTanRatio][k] = law.hertz.tangential_ratio;
+      b.f[ContactBatch::kFriction][k] = law.hertz.friction;
+      b.f[ContactBatch::kClamp][k] = -INFINITY;
+      b.f[ContactBatch::kMuRoll][k] =
+          law.rolling == RollingModel::standard ? law.rolling_friction : 0;
+      b.f[ContactBatch::kJkrC][k] = law.cohesive ? law.jkr.c : 0.0;
+      b.f[ContactBatch::kJkrAtt][k] = law.jkr.attraction;
+      b.f[ContactBatch::kJkrCut][k] = law.jkr.cutoff_factor;
+      b.f[ContactBatch::kJkrStart][k] = law.jkr.start_factor;
+      b.f[ContactBatch::kMuRollC][k] = law.rolling == RollingModel::epsd ? law.rolling_friction : 0;
+      b.f[ContactBatch::kRollDamp][k] = law.rolling_damping;
+    }
+  }
+  batch_pair_geometry(b);
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+TEST(ContactBatch, PlainRowsGiveTheSameBitsInAnExtendedBatch) {
+  const PairLaw plain = make_law(0.0, false, RollingModel::standard);
+  const PairLaw sticky = make_law(0.5, true, RollingModel::epsd);
+  const std::size_t n = 96;
+  std::vector<const PairLaw*> only_plain(n, &plain), mixed(n, &plain);
+  for (std::size_t k = 0; k < n; k += 3) mixed[k] = &sticky;  // every third row is cohesive
+  auto a = std::make_unique<ContactBatch>(), b = std::make_unique<ContactBatch>();
+  fill(*a, only_plain.data(), n, 5);
+  fill(*b, mixed.data(), n, 5);
+  ASSERT_FALSE(a->extended);
+  ASSERT_TRUE(b->extended && b->mixed);
+  batch_hertz_mindlin(*a, 1e-5);
+  batch_hertz_mindlin(*b, 1e-5);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (mixed[k] != &plain) continue;
+    for (int field :
+         {ContactBatch::kFx, ContactBatch::kFy, ContactBatch::kFz, ContactBatch::kTix,
+          ContactBatch::kTiy, ContactBatch::kTiz, ContactBatch::kTjx, ContactBatch::kTjy,
+          ContactBatch::kTjz, ContactBatch::kXix, ContactBatch::kXiy, ContactBatch::kXiz}) {
+      EXPECT_TRUE(same_bits(a->f[field][k], b->f[field][k])) << "row " << k << " field " << field;
+    }
+    EXPECT_EQ(b->f[ContactBatch::kActive][k], 1.0);
+  }
+}
+
+TEST(ContactBatch, JkrNormalForceIsTheScalarLaw) {
+  const PairLaw sticky = make_law(0.5, true, RollingModel::none);
+  const std::size_t n = 64;
+  std::vector<const PairLaw*> laws(n, &sticky);
+  auto b = std::make_unique<ContactBatch>();
+  fill(*b, laws.data(), n, 9);
+  // At rest (no relative motion) the force is the JKR force along n.
+  for (std::size_t k = 0; k < n; ++k) {
+    for (int c = 0; c < 3; ++c) {
+      b->f[ContactBatch::kDvx + c][k] = b->f[ContactBatch::kWix + c][k] =
+          b->f[ContactBatch::kWjx + c][k] = b->f[ContactBatch::kXix + c][k] = 0.0;
+    }
+    // Spread the overlaps over the gap too: from below the cut-off to 2e-5 m.
+    const double r = b->f[ContactBatch::kREff][k];
+    const double dc = jkr_cutoff_overlap(sticky.jkr, r);
+    b->f[ContactBatch::kOverlap][k] =
+        1.2 * dc + (2e-5 - 1.2 * dc) * static_cast<double>(k) / (n - 1);
+  }
+  batch_hertz_mindlin(*b, 0.0);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double r = b->f[ContactBatch::kREff][k];
+    const double ov = b->f[ContactBatch::kOverlap][k];
+    const double fn = b->f[ContactBatch::kFx][k] * b->f[ContactBatch::kNx][k] +
+                      b->f[ContactBatch::kFy][k] * b->f[ContactBatch::kNy][k] +
+                      b->f[ContactBatch::kFz][k] * b->f[ContactBatch::kNz][k];
+    const double expected = jkr_force(sticky.jkr, r, ov);
+    const bool inside = ov >= jkr_cutoff_overlap(sticky.jkr, r);
+    EXPECT_EQ(b->f[ContactBatch::kActive][k], inside ? 1.0 : 0.0) << "row " << k;
+    if (inside) {
+      EXPECT_NEAR(fn, expected, 1e-9 * 3.0 * M_PI * 0.5 * r) << "row " << k;
+    } else {
+      EXPECT_EQ(fn, 0.0);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace clod
