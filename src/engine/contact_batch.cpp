@@ -279,11 +279,11 @@ template <bool kMixed, bool kLimiter, bool kJkr, bool kEpsd>
   }
 }
 
-/// R*^{1/3} of every row (scalar: cbrt does not vectorise without fast-math) and, for rows
-/// without type C, zero rolling springs and inertias so that the masked lanes read defined data.
+/// Rows without JKR get R*^{1/3} = 0 and rows without type C zero rolling springs and inertias,
+/// so that the masked lanes read defined data (JKR rows bring R*^{1/3} in kCbrtR).
 void prepare_extended(ContactBatch& b) {
   for (std::size_t k = 0; k < b.size; ++k) {
-    if (b.cohesive) b.f[ContactBatch::kCbrtR][k] = std::cbrt(b.f[ContactBatch::kREff][k]);
+    if (b.cohesive && !b.law[k]->cohesive) b.f[ContactBatch::kCbrtR][k] = 0.0;
     if (b.law[k]->rolling != RollingModel::epsd) {
       b.f[ContactBatch::kMkx][k] = b.f[ContactBatch::kMky][k] = b.f[ContactBatch::kMkz][k] = 0.0;
       b.f[ContactBatch::kInvIi][k] = b.f[ContactBatch::kInvIj][k] = 0.0;

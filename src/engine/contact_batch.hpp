@@ -76,7 +76,7 @@ struct ContactBatch {
     kMuRoll,
     // Extended rows (JKR cohesion, type C rolling; read only when `extended` is set). The
     // geometry of every row in an extended batch:
-    kCbrtR,   ///< R*^{1/3}, for the JKR cut-off and Newton start (set by batch_hertz_mindlin)
+    kCbrtR,   ///< R*^{1/3} (m^{1/3}) of JKR rows, for the cut-off and the Newton start
     kActive,  ///< out: 1 in contact, 0 beyond the JKR cut-off (then every output is zero)
     kMkx,
     kMky,

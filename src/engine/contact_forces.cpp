@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "engine/contact_batch.hpp"
@@ -93,6 +94,7 @@ inline void put_wall_row(ContactBatch& b, std::int32_t q, std::int32_t i, const 
   b.f[F::kLimitI][k] = limit;
   b.f[F::kLimitJ][k] = kNoLimit;
   put3(b, F::kXix, k, spring);
+  if (law.cohesive) b.f[F::kCbrtR][k] = std::cbrt(ri);
   if (law.rolling == RollingModel::epsd) {
     put3(b, F::kMkx, k, rolling_spring);
     b.f[F::kInvMi][k] = hi.inv_mass;
@@ -136,6 +138,7 @@ void evaluate_contacts(const ForceStage& st) {
   std::uint8_t* active = pairs.active.data();
   Vec3* xi = pairs.tangential.data();
   Vec3* mk = pairs.rolling.data();
+  const double* cbrt_r = pairs.cbrt_r_eff.data();
   PairLoad* load_j = pairs.load_j.data();
   const SphereHot* hot = spheres.hot.data();
 
@@ -265,6 +268,7 @@ void evaluate_contacts(const ForceStage& st) {
         bp.f[F::kLimitI][k] = law.rolling_limiter ? limit_of(hi.body) : kNoLimit;
         bp.f[F::kLimitJ][k] = law.rolling_limiter ? limit_of(hj.body) : kNoLimit;
         put3(bp, F::kXix, k, xi[p]);
+        if (law.cohesive) bp.f[F::kCbrtR][k] = cbrt_r[p];
         if (law.rolling == RollingModel::epsd) {
           put3(bp, F::kMkx, k, mk[p]);
           bp.f[F::kInvIi][k] = hi.inv_inertia;

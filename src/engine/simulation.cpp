@@ -72,6 +72,7 @@ Simulation::Simulation(const Scenario& scenario)
   for (int a = 0; a < ranges_.count; ++a) {
     for (int b = 0; b < ranges_.count; ++b) {
       ranges_.range[static_cast<std::size_t>(a * ranges_.count + b)] = laws_(a, b).range;
+      ranges_.cohesive = ranges_.cohesive || laws_(a, b).cohesive;
     }
   }
   setup_bodies();

@@ -228,6 +228,16 @@ void NeighborList::build_pairs(const SphereStore& spheres, SpherePairs& pairs, c
   pairs.tangential.assign(total, Vec3{});
   pairs.rolling.assign(total, Vec3{});
   pairs.load_j.assign(total, PairLoad{});
+  pairs.cbrt_r_eff.clear();
+  if (ranges.cohesive) {
+    pairs.cbrt_r_eff.resize(total);
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::int32_t p = pairs.begin[i]; p < pairs.begin[i + 1]; ++p) {
+        const double rj = r[pairs.j[static_cast<std::size_t>(p)]];
+        pairs.cbrt_r_eff[static_cast<std::size_t>(p)] = std::cbrt(r[i] * rj / (r[i] + rj));
+      }
+    }
+  }
 
   // j-side index, pairs in increasing order for every j.
   pairs.j_begin.assign(n + 1, 0);

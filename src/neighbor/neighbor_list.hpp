@@ -15,6 +15,8 @@ namespace clod {
 struct RangeTable {
   int count = 0;
   std::vector<double> range;
+  /// Some pair is cohesive (JKR): the lists then carry R*^{1/3} of every pair (SpherePairs).
+  bool cohesive = false;
   double operator()(int a, int b) const { return range[static_cast<std::size_t>(a * count + b)]; }
   double max() const;
 };

@@ -17,12 +17,16 @@ struct PairLoad {
 };
 
 struct SpherePairs {
-  std::vector<std::int32_t> begin;    ///< CSR over spheres i: pairs [begin[i], begin[i+1])
-  std::vector<std::int32_t> j;        ///< second sphere
-  std::vector<std::uint8_t> active;   ///< in contact at the last evaluation
-  std::vector<Vec3> tangential;       ///< m, Hertz-Mindlin tangential spring xi (history)
-  std::vector<Vec3> rolling;          ///< N m, type C rolling spring M_k on i (history)
-  std::vector<PairLoad> load_j;       ///< force and torque on j (zero where not active)
+  std::vector<std::int32_t> begin;   ///< CSR over spheres i: pairs [begin[i], begin[i+1])
+  std::vector<std::int32_t> j;       ///< second sphere
+  std::vector<std::uint8_t> active;  ///< in contact at the last evaluation
+  std::vector<Vec3> tangential;      ///< m, Hertz-Mindlin tangential spring xi (history)
+  std::vector<Vec3> rolling;         ///< N m, type C rolling spring M_k on i (history)
+  std::vector<PairLoad> load_j;      ///< force and torque on j (zero where not active)
+  /// m^{1/3}: R*^{1/3} of each pair, set at the list build when some pair is cohesive (JKR's
+  /// cut-off and Newton start need it; a cube root per contact and step would cost more than the
+  /// rest of the law).
+  std::vector<double> cbrt_r_eff;
   std::vector<std::int32_t> j_begin;  ///< CSR over spheres j: j_pairs[j_begin[j] .. j_begin[j+1])
   std::vector<std::int32_t> j_pairs;  ///< pair indices with this sphere second, increasing
 

@@ -95,6 +95,10 @@ void fill(ContactBatch& b, const PairLaw* const* laws, std::size_t n, unsigned s
     }
   }
   batch_pair_geometry(b);
+  // The force stage brings R*^{1/3} of JKR rows from the neighbour list.
+  for (std::size_t k = 0; k < n; ++k) {
+    if (b.law[k]->cohesive) b.f[ContactBatch::kCbrtR][k] = std::cbrt(b.f[ContactBatch::kREff][k]);
+  }
 }
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
