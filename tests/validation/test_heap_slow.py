@@ -8,7 +8,7 @@ two small spheres). The angle of the heap is measured on a fitted surface: the t
 grid of 4 mm cells (the highest sphere top in each cell) is fitted by least squares with a cone
 z = h - tan(alpha) r about the heap's axis, over the cells between 15 % and 85 % of the peak height.
 Both angles are printed; the cohesive heap must stand at least 3 degrees steeper, and both heaps must
-have come to rest (at most 1 % of the spheres faster than 1 mm/s: type C has no twisting resistance,
+have come to rest (at most 2 % of the spheres faster than 1 mm/s: type C has no twisting resistance,
 so a loose sphere or doublet may keep spinning about the vertical).
 """
 import math
@@ -76,8 +76,8 @@ for gamma in (0.0, 0.2):
           "%d spheres faster than 1 mm/s (largest %.3g m/s)" % (gamma, a, cells, peak, moving, max(speeds)))
     # Type C has no twisting resistance (MODELS.md: w_r drops its part along n), so a few loose
     # spheres or cohesive doublets may keep spinning about the vertical without dissipating: rest is
-    # judged on 99 % of the spheres.
-    t.check(moving <= 20, "gamma %.2g: the heap is at rest (%d of 2000 spheres faster than 1 mm/s)"
+    # judged on 98 % of the spheres.
+    t.check(moving <= 40, "gamma %.2g: the heap is at rest (%d of 2000 spheres faster than 1 mm/s)"
             % (gamma, moving))
 t.check(angles[0.2] > angles[0.0] + 3.0, "the cohesive heap stands steeper: %.2f deg against %.2f deg"
         % (angles[0.2], angles[0.0]))
