@@ -72,12 +72,11 @@ template <bool kMixed, bool kLimiter, bool kJkr, bool kEpsd>
   // A uniform law is read into registers before the loop (stores to the batch could alias it).
   const double e0 = lv.e_star[0], g0 = lv.g_star[0], d0 = lv.damping[0], t0 = lv.tan_ratio[0],
                mu0 = lv.friction[0], c0 = lv.clamp[0], r0 = lv.mu_roll[0];
-  [[maybe_unused]] double jc0 = 0, ja0 = 0, jx0 = 0, js0 = 0, rc0 = 0, rd0 = 0;
+  [[maybe_unused]] double jc0 = 0, ja0 = 0, jx0 = 0, rc0 = 0, rd0 = 0;
   if constexpr (kJkr || kEpsd) {
     jc0 = lv.jkr_c[0];
     ja0 = lv.jkr_att[0];
     jx0 = lv.jkr_cut[0];
-    js0 = lv.jkr_start[0];
     rc0 = lv.mu_roll_c[0];
     rd0 = lv.roll_damp[0];
   }
@@ -110,27 +109,11 @@ template <bool kMixed, bool kLimiter, bool kJkr, bool kEpsd>
       // With c = 0 the row keeps a = sqrt(R* delta), the repulsive part is Hertz's to the bit and
       // the attraction is zero.
       const double jc = kMixed ? f[ContactBatch::kJkrC][k] : jc0;
-      const double r = f[ContactBatch::kREff][k];
       const double cbr = f[ContactBatch::kCbrtR][k];
       const double dcut = (kMixed ? f[ContactBatch::kJkrCut][k] : jx0) * cbr;
       const bool cohesive = jc > 0.0;
-      const double d = std::max(ov, dcut);
-      const double inv_r = 1.0 / r;
-      double x = std::max((kMixed ? f[ContactBatch::kJkrStart][k] : js0) * cbr,
-                          std::sqrt(std::sqrt(2.0 * r * std::max(d, 0.0))));
-      // kJkrNewtonIterations (12) steps, written out so that the row loop stays vectorised.
-      x = jkr_newton(x, inv_r, jc, d);
-      x = jkr_newton(x, inv_r, jc, d);
-      x = jkr_newton(x, inv_r, jc, d);
-      x = jkr_newton(x, inv_r, jc, d);
-      x = jkr_newton(x, inv_r, jc, d);
-      x = jkr_newton(x, inv_r, jc, d);
-      x = jkr_newton(x, inv_r, jc, d);
-      x = jkr_newton(x, inv_r, jc, d);
-      x = jkr_newton(x, inv_r, jc, d);
-      x = jkr_newton(x, inv_r, jc, d);
-      x = jkr_newton(x, inv_r, jc, d);
-      x = jkr_newton(x, inv_r, jc, d);
+      const double inv_r = f[ContactBatch::kJkrInvR][k];
+      const double x = f[ContactBatch::kJkrX][k];  // solved by jkr_radius_passes
       const double radius = cohesive ? x * x : root;
       const double hertz_overlap = cohesive ? radius * radius * inv_r : ov;
       root = radius;
@@ -291,9 +274,40 @@ void prepare_extended(ContactBatch& b) {
   }
 }
 
+/// The JKR contact radius of every row, x = sqrt(a) into kJkrX (MODELS.md section 3): the start
+/// x0 = max((2 c R*)^{1/3}, (2 R* max(d, 0))^{1/4}) with d = max(delta, delta_c), then
+/// kJkrNewtonIterations Newton steps, each a pass over all rows: the rows' chains of dependent
+/// divisions then overlap instead of waiting on each other.
+template <bool kMixed>
+[[gnu::always_inline]] inline void jkr_radius_passes(ContactBatch& b, const LawView& lv) {
+  auto& f = b.f;
+  const std::size_t n = b.size;
+  const double jc0 = lv.jkr_c[0], jx0 = lv.jkr_cut[0], js0 = lv.jkr_start[0];
+#pragma GCC ivdep
+  for (std::size_t k = 0; k < n; ++k) {
+    const double r = f[ContactBatch::kREff][k];
+    const double cbr = f[ContactBatch::kCbrtR][k];
+    const double dcut = (kMixed ? f[ContactBatch::kJkrCut][k] : jx0) * cbr;
+    const double d = std::max(f[ContactBatch::kOverlap][k], dcut);
+    f[ContactBatch::kJkrD][k] = d;
+    f[ContactBatch::kJkrInvR][k] = 1.0 / r;
+    f[ContactBatch::kJkrX][k] = std::max((kMixed ? f[ContactBatch::kJkrStart][k] : js0) * cbr,
+                                         std::sqrt(std::sqrt(2.0 * r * std::max(d, 0.0))));
+  }
+  for (int it = 0; it < kJkrNewtonIterations; ++it) {
+#pragma GCC ivdep
+    for (std::size_t k = 0; k < n; ++k) {
+      f[ContactBatch::kJkrX][k] =
+          jkr_newton(f[ContactBatch::kJkrX][k], f[ContactBatch::kJkrInvR][k],
+                     kMixed ? f[ContactBatch::kJkrC][k] : jc0, f[ContactBatch::kJkrD][k]);
+    }
+  }
+}
+
 /// The instantiation for the batch's flags: only the arithmetic some row needs is done.
 template <bool kMixed>
 [[gnu::always_inline]] inline void dispatch(ContactBatch& b, double hdt, const LawView& lv) {
+  if (b.cohesive) jkr_radius_passes<kMixed>(b, lv);
   const int which = (b.limiter ? 4 : 0) | (b.cohesive ? 2 : 0) | (b.epsd ? 1 : 0);
   switch (which) {
     case 0:

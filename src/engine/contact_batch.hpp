@@ -90,6 +90,10 @@ struct ContactBatch {
     kJkrStart,  ///< JkrParams::start_factor
     kMuRollC,   ///< mu_r of type C (0 = no type C)
     kRollDamp,  ///< eta of the type C dashpot
+    // JKR scratch: the contact-radius solve runs as passes over the rows before the law
+    kJkrX,     ///< x = sqrt(a), m^{1/2}
+    kJkrD,     ///< the overlap solved for, max(delta, delta_c)
+    kJkrInvR,  ///< 1/R*
     kFieldCount
   };
   alignas(64) double f[kFieldCount][kCapacity];
