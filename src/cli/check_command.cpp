@@ -50,6 +50,26 @@ void add_check_command(CLI::App& app, CommandContext& ctx) {
                 static_cast<long long>(std::llround(sc.simulation.duration / sim.dt())));
     std::printf("neighbour skin  %.4g m, %zu candidate pairs, %zu wall pairs at the start\n",
                 sim.neighbors().skin(), sim.pairs().size(), sim.wall_pairs().size());
+    for (std::size_t t = 0; t < sc.templates.size(); ++t) {
+      const TemplateSpec& spec = sc.templates[t];
+      const TemplateMass& m = sim.template_masses()[t];
+      const double rho = sc.materials[static_cast<std::size_t>(spec.material)].density;
+      std::printf(
+          "template %-10s %zu sphere(s), volume %.6g m^3, mass %.6g kg (scale 1), integration "
+          "error estimate %.2g\n",
+          spec.name.c_str(), spec.spheres.size(), m.volume, rho * m.volume, m.relative_error);
+      std::printf(
+          "  principal frame: centre of mass shifted by [%.6g, %.6g, %.6g] m, rotated by "
+          "quaternion [%.6g, %.6g, %.6g, %.6g] (w, x, y, z; principal -> template)\n",
+          m.shift.x, m.shift.y, m.shift.z, m.rotation.w, m.rotation.x, m.rotation.y, m.rotation.z);
+      std::printf("  principal inertia [%.6g, %.6g, %.6g] kg m^2, bounding radius %.6g m\n",
+                  rho * m.principal.x, rho * m.principal.y, rho * m.principal.z, m.bounding_radius);
+    }
+    for (const FactoryReport& f : sim.factory_reports()) {
+      std::printf("factory %-10s %lld particles planned, %.6g kg; %lld placed at t = 0\n",
+                  f.name.c_str(), static_cast<long long>(f.planned), f.planned_mass,
+                  static_cast<long long>(f.placed));
+    }
     for (const InteractionSpec& i : sc.interactions) {
       const PairLaw& law = sim.laws()(i.material_a, i.material_b);
       std::printf("pair %-10s %-10s E* %.4g Pa, G* %.4g Pa, e %.3g, mu %.3g, mu_r %.3g\n",

@@ -42,6 +42,11 @@ int run_and_report(const Scenario& scenario, const std::vector<std::string>& war
   opt.quiet = quiet;
   opt.command_line = command_line;
   const RunReport rep = run_to_end(sim, opt);
+  // A factory that could not place all its particles says so, also with --quiet.
+  for (const FactoryReport& f : sim.factory_reports()) {
+    const std::string why = f.shortfall(sim.time());
+    if (!why.empty()) print_warning(why);
+  }
   if (!quiet) {
     std::fprintf(stderr, "clod: done, %lld steps in %.2f s (%.3g body-steps/s); results in %s\n",
                  static_cast<long long>(rep.steps), rep.wall_seconds, rep.body_steps_per_second,

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "contact/rolling.hpp"
 #include "core/parallel.hpp"
@@ -38,6 +39,56 @@ double default_skin(const Scenario& sc) {
   return r_min > 0.0 ? 0.2 * r_min : 1e-3;  // a tenth of the smallest diameter
 }
 
+std::vector<TemplateMass> template_masses_of(const Scenario& sc) {
+  std::vector<TemplateMass> out;
+  for (const TemplateSpec& t : sc.templates) out.push_back(template_mass(t.spheres));
+  return out;
+}
+
+/// Every factory's plan; a region that cannot hold the smallest planned particle is an input error.
+std::vector<FactoryPlan> plans_of(const Scenario& sc, const std::vector<TemplateMass>& masses) {
+  std::vector<FactoryPlan> plans;
+  for (std::size_t f = 0; f < sc.factories.size(); ++f) {
+    plans.push_back(plan_factory(sc, masses, static_cast<int>(f)));
+    const FactorySpec& spec = sc.factories[f];
+    const GeometrySpec& region = sc.geometries[static_cast<std::size_t>(spec.region)];
+    const double capacity = region_capacity(region.shape);
+    double smallest = std::numeric_limits<double>::infinity();
+    for (const PlannedParticle& p : plans.back().particles) {
+      smallest = std::min(
+          smallest, masses[static_cast<std::size_t>(p.template_index)].bounding_radius * p.scale);
+    }
+    if (std::isfinite(smallest) && smallest > capacity) {
+      const std::string key = fmt::format("factories.{}.region", f);
+      throw InputError(sc.where(key), key,
+                       fmt::format("region '{}' cannot hold one particle: the smallest needs a "
+                                   "bounding radius of {:.4g} m, the region allows {:.4g} m",
+                                   region.name, smallest, capacity));
+    }
+  }
+  return plans;
+}
+
+ScaleRange scale_range_of(const Scenario& sc, const std::vector<FactoryPlan>& plans) {
+  ScaleRange r;
+  r.smallest_scale.assign(sc.templates.size(), std::numeric_limits<double>::infinity());
+  for (const ParticleSpec& p : sc.particles) {
+    r.smallest_scale[static_cast<std::size_t>(p.template_index)] = 1.0;
+  }
+  for (std::size_t f = 0; f < plans.size(); ++f) {
+    const FactorySpec& spec = sc.factories[f];
+    r.speed = std::max(r.speed, norm(spec.velocity) + norm(spec.velocity_spread));
+    for (const PlannedParticle& p : plans[f].particles) {
+      double& s = r.smallest_scale[static_cast<std::size_t>(p.template_index)];
+      s = std::min(s, p.scale);
+    }
+  }
+  for (double& s : r.smallest_scale) {
+    if (!std::isfinite(s)) s = 1.0;  // a template nothing uses counts at scale 1
+  }
+  return r;
+}
+
 }  // namespace
 
 const char* stage_name(Stage s) {
@@ -60,7 +111,9 @@ const char* stage_name(Stage s) {
 
 Simulation::Simulation(const Scenario& scenario)
     : scenario_(scenario),
-      time_report_(choose_time_step(scenario)),
+      template_mass_(template_masses_of(scenario)),
+      plans_(plans_of(scenario, template_mass_)),
+      time_report_(choose_time_step(scenario, scale_range_of(scenario, plans_))),
       dt_(time_report_.time_step),
       laws_(PairTable::build(scenario)),
       neighbors_(default_skin(scenario), scenario.simulation.parallel_min),
@@ -76,6 +129,15 @@ Simulation::Simulation(const Scenario& scenario)
   }
   setup_bodies();
   setup_geometries();
+  factory_state_.resize(scenario_.factories.size());
+  for (std::size_t f = 0; f < scenario_.factories.size(); ++f) {
+    FactoryReport& r = factory_reports_.emplace_back();
+    r.name = scenario_.factories[f].name;
+    r.planned = static_cast<std::int64_t>(plans_[f].particles.size());
+    r.planned_mass = plans_[f].mass;
+    r.max_attempts = scenario_.factories[f].max_attempts;
+  }
+  run_factories(false);
   update_spheres();
   rebuild_neighbors();
 
@@ -115,51 +177,206 @@ Simulation::Simulation(const Scenario& scenario)
 }
 
 void Simulation::setup_bodies() {
-  const std::size_t n = scenario_.particles.size();
-  BodyStore& b = bodies_;
-  b.position.reserve(n);
-  std::int64_t next_id = 1;
-  for (const ParticleSpec& p : scenario_.particles) next_id = std::max(next_id, p.id + 1);
-  b.sphere_begin.push_back(0);
+  bodies_.position.reserve(scenario_.particles.size());
+  for (const ParticleSpec& p : scenario_.particles) next_id_ = std::max(next_id_, p.id + 1);
+  bodies_.sphere_begin.assign(1, 0);
   for (const ParticleSpec& p : scenario_.particles) {
-    const TemplateSpec& t = scenario_.templates[static_cast<std::size_t>(p.template_index)];
-    const MaterialSpec& m = scenario_.materials[static_cast<std::size_t>(t.material)];
-    // One-sphere template: the body's centre of mass is the sphere's centre.
-    const double r = t.spheres.front().radius;
-    const double mass = m.density * 4.0 / 3.0 * M_PI * r * r * r;
-    const double inertia = 0.4 * mass * r * r;
-    b.position.push_back(p.position);
-    b.velocity.push_back(p.velocity);
-    b.angular_velocity.push_back(p.angular_velocity);
-    b.force.emplace_back();
-    b.torque.emplace_back();
-    b.orientation.push_back(p.orientation);
-    const Spin spin = spin_of(p.angular_velocity);
-    b.spin_direction.push_back(spin.direction);
-    b.spin_rate.push_back(spin.rate);
-    b.mass.push_back(mass);
-    b.inv_mass.push_back(1.0 / mass);
-    b.inertia.push_back({inertia, inertia, inertia});
-    b.inv_inertia.push_back({1.0 / inertia, 1.0 / inertia, 1.0 / inertia});
-    b.scale.push_back(1.0);
-    b.template_index.push_back(p.template_index);
-    const std::int64_t id = p.id >= 0 ? p.id : next_id++;
-    b.id.push_back(id);
-    for (std::size_t k = 0; k < t.spheres.size(); ++k) {
-      spheres_.position.push_back(p.position);
-      spheres_.velocity.push_back(p.velocity);
-      spheres_.offset.emplace_back();
-      spheres_.local_offset.emplace_back();
-      spheres_.radius.push_back(t.spheres[k].radius);
-      spheres_.body.push_back(static_cast<std::int32_t>(b.id.size() - 1));
-      spheres_.material.push_back(t.material);
-      spheres_.key.push_back(sphere_key(id, static_cast<int>(k)));
-      spheres_.force.emplace_back();
-      spheres_.torque.emplace_back();
-    }
-    b.sphere_begin.push_back(static_cast<std::int32_t>(spheres_.size()));
+    const std::int64_t id = p.id >= 0 ? p.id : next_id_++;
+    add_body(p.template_index, 1.0, id, p.position, p.velocity, p.angular_velocity, p.orientation);
   }
   single_spheres_ = spheres_.size() == bodies_.size();
+}
+
+void Simulation::add_body(int t_index, double s, std::int64_t id, const Vec3& x, const Vec3& v,
+                          const Vec3& w, const Quat& q) {
+  const TemplateSpec& t = scenario_.templates[static_cast<std::size_t>(t_index)];
+  const TemplateMass& tm = template_mass_[static_cast<std::size_t>(t_index)];
+  const MaterialSpec& m = scenario_.materials[static_cast<std::size_t>(t.material)];
+  BodyStore& b = bodies_;
+  double mass = 0.0;
+  Vec3 inertia;
+  if (t.spheres.size() == 1) {
+    // One sphere: its centre is the centre of mass; closed form (the same bits as ever).
+    const double r = t.spheres.front().radius * s;
+    mass = m.density * 4.0 / 3.0 * M_PI * r * r * r;
+    const double i = 0.4 * mass * r * r;
+    inertia = {i, i, i};
+  } else {
+    // Scaling by s: mass x s^3, inertia x s^5 (MODELS.md section 5).
+    const double s2 = s * s, s3 = s2 * s;
+    mass = m.density * tm.volume * s3;
+    inertia = (m.density * s3 * s2) * tm.principal;
+  }
+  b.position.push_back(x);
+  b.velocity.push_back(v);
+  b.angular_velocity.push_back(w);
+  b.angular_momentum.push_back(rotate(q, cmul(inertia, rotate_inverse(q, w))));
+  b.force.emplace_back();
+  b.torque.emplace_back();
+  b.orientation.push_back(q);
+  const Spin spin = spin_of(w);
+  b.spin_direction.push_back(spin.direction);
+  b.spin_rate.push_back(spin.rate);
+  b.mass.push_back(mass);
+  b.inv_mass.push_back(1.0 / mass);
+  b.inertia.push_back(inertia);
+  b.inv_inertia.push_back({1.0 / inertia.x, 1.0 / inertia.y, 1.0 / inertia.z});
+  b.scale.push_back(s);
+  b.template_index.push_back(t_index);
+  b.id.push_back(id);
+  const auto body = static_cast<std::int32_t>(b.id.size() - 1);
+  for (std::size_t k = 0; k < t.spheres.size(); ++k) {
+    const Vec3 local = s * tm.centers[k];
+    const Vec3 offset = rotate(q, local);
+    spheres_.position.push_back(x + offset);
+    spheres_.velocity.push_back(v + cross(w, offset));
+    spheres_.offset.push_back(offset);
+    spheres_.local_offset.push_back(local);
+    spheres_.radius.push_back(t.spheres[k].radius * s);
+    spheres_.body.push_back(body);
+    spheres_.material.push_back(t.material);
+    spheres_.key.push_back(sphere_key(id, static_cast<int>(k)));
+    spheres_.force.emplace_back();
+    spheres_.torque.emplace_back();
+  }
+  b.sphere_begin.push_back(static_cast<std::int32_t>(spheres_.size()));
+}
+
+void Simulation::run_factories(bool advance) {
+  factories_pending_ = false;
+  const bool was_single = single_spheres_;
+  bool added = false;
+  for (std::size_t f = 0; f < scenario_.factories.size(); ++f) {
+    const FactorySpec& spec = scenario_.factories[f];
+    FactoryState& st = factory_state_[f];
+    const auto planned = static_cast<std::int64_t>(plans_[f].particles.size());
+    if (st.next >= planned) continue;
+    factories_pending_ = true;
+    // Due from the first step that begins at or after `start` (a tolerance for round-off).
+    if (time_ < spec.start - 1e-9 * dt_) continue;
+    std::int64_t due = 0;
+    if (!spec.dynamic()) {
+      due = planned - st.next;
+    } else {
+      if (!advance) continue;
+      // Carry-over: a step's share that is less than the next particle waits for later steps.
+      st.budget += (spec.mass_rate > 0.0 ? spec.mass_rate : spec.count_rate) * dt_;
+      while (st.next + due < planned) {
+        const double cost = spec.mass_rate > 0.0
+                                ? plans_[f].particles[static_cast<std::size_t>(st.next + due)].mass
+                                : 1.0;
+        if (st.budget < cost) break;
+        st.budget -= cost;
+        ++due;
+      }
+    }
+    if (due == 0) continue;
+    place_particles(f, due);
+    added = true;
+  }
+  if (!added) return;
+  single_spheres_ = spheres_.size() == bodies_.size();
+  if (was_single && !single_spheres_) {
+    // The sphere path does not keep angular momenta: derive them now for the clump path.
+    for (std::size_t k = 0; k < bodies_.size(); ++k) {
+      const Quat& q = bodies_.orientation[k];
+      bodies_.angular_momentum[k] =
+          rotate(q, cmul(bodies_.inertia[k], rotate_inverse(q, bodies_.angular_velocity[k])));
+    }
+  }
+}
+
+void Simulation::place_particles(std::size_t f, std::int64_t due) {
+  const FactorySpec& spec = scenario_.factories[f];
+  FactoryState& st = factory_state_[f];
+  FactoryReport& rep = factory_reports_[f];
+  const FactoryPlan& plan = plans_[f];
+  const ShapeSpec& region = scenario_.geometries[static_cast<std::size_t>(spec.region)].shape;
+
+  // The grid holds the spheres near the region, existing and placed in this pass.
+  double r_existing = 0.0, r_new = 0.0, bound_new = 0.0;
+  for (double r : spheres_.radius) r_existing = std::max(r_existing, r);
+  for (std::int64_t j = 0; j < due; ++j) {
+    const PlannedParticle& p = plan.particles[static_cast<std::size_t>(st.next + j)];
+    const TemplateSpec& t = scenario_.templates[static_cast<std::size_t>(p.template_index)];
+    for (const SphereSpec& sp : t.spheres) r_new = std::max(r_new, sp.radius * p.scale);
+    bound_new = std::max(
+        bound_new,
+        template_mass_[static_cast<std::size_t>(p.template_index)].bounding_radius * p.scale);
+  }
+  const double r_max = std::max(r_existing, r_new);
+  Vec3 lo, hi;
+  region_bounds(region, lo, hi);
+  const double inflate = bound_new + r_max;
+  lo -= Vec3{inflate, inflate, inflate};
+  hi += Vec3{inflate, inflate, inflate};
+  st.grid.reset(lo, hi, 2.0 * r_max);
+  auto near_region = [&](const Vec3& x) {
+    return x.x >= lo.x && x.x <= hi.x && x.y >= lo.y && x.y <= hi.y && x.z >= lo.z && x.z <= hi.z;
+  };
+  for (std::size_t k = 0; k < spheres_.size(); ++k) {
+    if (near_region(spheres_.position[k])) {
+      st.grid.insert(spheres_.position[k], static_cast<std::int32_t>(k));
+    }
+  }
+
+  for (std::int64_t j = 0; j < due; ++j) {
+    const std::int64_t index = st.next + j;
+    const PlannedParticle& p = plan.particles[static_cast<std::size_t>(index)];
+    const TemplateSpec& t = scenario_.templates[static_cast<std::size_t>(p.template_index)];
+    const TemplateMass& tm = template_mass_[static_cast<std::size_t>(p.template_index)];
+    CounterRng rng(scenario_.simulation.seed,
+                   factory_stream(static_cast<int>(f), index, FactoryDraw::place));
+    Vec3 v = spec.velocity;
+    const Vec3& spread = spec.velocity_spread;
+    v += Vec3{spread.x * (2.0 * rng.uniform() - 1.0), spread.y * (2.0 * rng.uniform() - 1.0),
+              spread.z * (2.0 * rng.uniform() - 1.0)};
+    bool placed = false;
+    for (int a = 0; a < spec.max_attempts && !placed; ++a) {
+      const double u[3] = {rng.uniform(), rng.uniform(), rng.uniform()};
+      const double ur[3] = {rng.uniform(), rng.uniform(), rng.uniform()};
+      Vec3 x;
+      if (!region_point(region, tm.bounding_radius * p.scale, u, x)) break;
+      const Quat q = spec.random_orientation ? random_rotation(ur[0], ur[1], ur[2]) : Quat{};
+      bool free = true;
+      for (std::size_t k = 0; k < t.spheres.size() && free; ++k) {
+        const Vec3 xk = x + rotate(q, p.scale * tm.centers[k]);
+        const double rk = t.spheres[k].radius * p.scale;
+        // Other spheres (contact radius = the sphere's radius).
+        if (st.grid.any_near(xk, rk + r_max, [&](std::int32_t s) {
+              const double reach = rk + spheres_.radius[static_cast<std::size_t>(s)];
+              return norm2(xk - spheres_.position[static_cast<std::size_t>(s)]) < reach * reach;
+            })) {
+          free = false;
+          break;
+        }
+        // Walls: no overlap with any touching primitive; nothing behind a plane.
+        for (const Primitive& prim : primitives_) {
+          const WallDistance wd = wall_distance(prim, xk, rk);
+          if (prim.kind == PrimitiveKind::plane) {
+            if (dot(xk - prim.origin, prim.normal) < rk) free = false;
+          } else if (wd.found && wd.gap < rk) {
+            free = false;
+          }
+          if (!free) break;
+        }
+      }
+      if (!free) continue;
+      const auto first = static_cast<std::int32_t>(spheres_.size());
+      add_body(p.template_index, p.scale, next_id_++, x, v, Vec3{}, q);
+      for (auto s = first; s < static_cast<std::int32_t>(spheres_.size()); ++s) {
+        st.grid.insert(spheres_.position[static_cast<std::size_t>(s)], s);
+      }
+      placed = true;
+    }
+    if (placed) {
+      ++rep.placed;
+      rep.placed_mass += p.mass;
+    } else {
+      ++rep.failed;
+    }
+  }
+  st.next += due;
 }
 
 void Simulation::setup_geometries() {
@@ -199,6 +416,15 @@ void Simulation::setup_geometries() {
       face({box->max.x, c.y, c.z}, -ex, ez, h.z, ey, h.y);
       face({c.x, box->min.y, c.z}, ey, ez, h.z, ex, h.x);
       face({c.x, box->max.y, c.z}, -ey, ex, h.x, ez, h.z);
+    } else if (const auto* rect = std::get_if<RectangleSpec>(&spec.shape)) {
+      Primitive p = base;
+      p.kind = PrimitiveKind::rectangle;
+      p.origin = rect->center;
+      p.normal = normalized(rect->normal);
+      rectangle_axes(*rect, p.u, p.v);
+      p.half_u = 0.5 * rect->size_u;
+      p.half_v = 0.5 * rect->size_v;
+      primitives_.push_back(p);
     } else if (const auto* cyl = std::get_if<CylinderSpec>(&spec.shape)) {
       Primitive p = base;
       p.kind = PrimitiveKind::cylinder;
@@ -229,6 +455,10 @@ void Simulation::kick_drift() {
   const Vec3* __restrict inv_i = b.inv_inertia.data();
   // The exponential map keeps |q| = 1 to round-off; renormalising every 64 steps bounds the drift.
   const bool renormalise = (step_ & 63) == 0;
+  if (!single_spheres_) {
+    kick_drift_clumps();
+    return;
+  }
 #pragma omp parallel for schedule(static) if (n >= light_min_)
   for (std::int64_t k = 0; k < n; ++k) {
     v[k] += (f[k] * inv_m[k] + g) * h;
@@ -238,6 +468,52 @@ void Simulation::kick_drift() {
     w[k] = wk;
     const Quat qk = from_rotation_vector(wk * dt) * q[k];
     q[k] = renormalise ? normalized(qk) : qk;
+    const Spin s = spin_of(wk);
+    spin_dir[k] = s.direction;
+    spin_rate[k] = s.rate;
+  }
+}
+
+void Simulation::kick_drift_clumps() {
+  // Rigid bodies of any shape (MODELS.md section 5). Translation: velocity Verlet. Rotation: the
+  // world angular momentum L gets the half kick of the torque; over the drift L is constant (no
+  // torque acts between the kicks) and the orientation follows the torque-free motion, by the
+  // implicit midpoint rule on the body angular velocity
+  //   q_mid = q exp(w_b(q_mid) dt/2),  q' = q exp(w_b(q_mid) dt),  w_b(q) = I^-1 R(q)^T L,
+  // solved by fixed-point iteration (a fixed count: the same bits every time; each iteration
+  // gains a factor |w| dt). It is symmetric in time; |L| is kept exactly and the kinetic energy
+  // L.w/2 to O((|w| dt)^2) without drift. Quaternions are renormalised every step.
+  const double h = 0.5 * dt_, dt = dt_;
+  const Vec3 g = scenario_.simulation.gravity;
+  BodyStore& b = bodies_;
+  const auto n = static_cast<std::int64_t>(b.size());
+  Vec3* __restrict x = b.position.data();
+  Vec3* __restrict v = b.velocity.data();
+  Vec3* __restrict w = b.angular_velocity.data();
+  Vec3* __restrict am = b.angular_momentum.data();
+  Quat* __restrict q = b.orientation.data();
+  Vec3* __restrict spin_dir = b.spin_direction.data();
+  double* __restrict spin_rate = b.spin_rate.data();
+  const Vec3* __restrict f = b.force.data();
+  const Vec3* __restrict t = b.torque.data();
+  const double* __restrict inv_m = b.inv_mass.data();
+  const Vec3* __restrict inv_i = b.inv_inertia.data();
+#pragma omp parallel for schedule(static) if (n >= light_min_)
+  for (std::int64_t k = 0; k < n; ++k) {
+    v[k] += (f[k] * inv_m[k] + g) * h;
+    x[k] += v[k] * dt;
+    const Vec3 L = am[k] + t[k] * h;
+    am[k] = L;
+    const Quat q0 = q[k];
+    Vec3 wb = cmul(inv_i[k], rotate_inverse(q0, L));
+    for (int it = 0; it < 4; ++it) {
+      const Quat qm = q0 * from_rotation_vector(wb * h);
+      wb = cmul(inv_i[k], rotate_inverse(qm, L));
+    }
+    const Quat q1 = normalized(q0 * from_rotation_vector(wb * dt));
+    q[k] = q1;
+    const Vec3 wk = rotate(q1, cmul(inv_i[k], rotate_inverse(q1, L)));
+    w[k] = wk;
     const Spin s = spin_of(wk);
     spin_dir[k] = s.direction;
     spin_rate[k] = s.rate;
@@ -255,6 +531,19 @@ void Simulation::kick() {
   const Vec3* __restrict t = b.torque.data();
   const double* __restrict inv_m = b.inv_mass.data();
   const Vec3* __restrict inv_i = b.inv_inertia.data();
+  if (!single_spheres_) {
+    // Clumps: kick the world angular momentum, then w = R I^-1 R^T L.
+    Vec3* __restrict am = b.angular_momentum.data();
+    const Quat* __restrict q = b.orientation.data();
+#pragma omp parallel for schedule(static) if (n >= light_min_)
+    for (std::int64_t k = 0; k < n; ++k) {
+      v[k] += (f[k] * inv_m[k] + g) * h;
+      const Vec3 L = am[k] + t[k] * h;
+      am[k] = L;
+      w[k] = rotate(q[k], cmul(inv_i[k], rotate_inverse(q[k], L)));
+    }
+    return;
+  }
 #pragma omp parallel for schedule(static) if (n >= light_min_)
   for (std::int64_t k = 0; k < n; ++k) {
     v[k] += (f[k] * inv_m[k] + g) * h;
@@ -355,6 +644,7 @@ void Simulation::accumulate_loads() {
 void Simulation::step() {
   {
     StageTimer t(stage_seconds_, Stage::integrate);
+    if (factories_pending_) run_factories(true);
     kick_drift();
     update_spheres();
   }

@@ -10,8 +10,10 @@
 
 #include "contact/pair_table.hpp"
 #include "engine/contact_batch.hpp"
+#include "engine/factory.hpp"
 #include "engine/time_step.hpp"
 #include "geometry/primitives.hpp"
+#include "model/mass_properties.hpp"
 #include "model/scenario.hpp"
 #include "neighbor/neighbor_list.hpp"
 #include "state/contact_store.hpp"
@@ -68,6 +70,10 @@ class Simulation {
   const std::vector<GeometryLoad>& loads() const { return loads_; }
   const std::vector<LoadStats>& load_stats() const { return load_stats_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
+  /// Mass properties of every template (scale 1, per unit density) in its principal frame.
+  const std::vector<TemplateMass>& template_masses() const { return template_mass_; }
+  /// What each factory has placed so far.
+  const std::vector<FactoryReport>& factory_reports() const { return factory_reports_; }
   /// Wall-clock seconds spent in each stage so far.
   const std::array<double, static_cast<int>(Stage::count)>& stage_seconds() const {
     return stage_seconds_;
@@ -84,8 +90,15 @@ class Simulation {
 
  private:
   void setup_bodies();
+  /// Appends one body of template t scaled by s (centre of mass x, orientation q body -> world).
+  void add_body(int t, double s, std::int64_t id, const Vec3& x, const Vec3& v, const Vec3& w,
+                const Quat& q);
+  /// Places the particles that are due at time_ (advance: add one step's rate to the budgets).
+  void run_factories(bool advance);
+  void place_particles(std::size_t f, std::int64_t due);
   void setup_geometries();
   void kick_drift();
+  void kick_drift_clumps();
   void kick();
   void update_spheres();
   void rebuild_neighbors();
@@ -93,6 +106,8 @@ class Simulation {
   void accumulate_loads();
 
   Scenario scenario_;
+  std::vector<TemplateMass> template_mass_;  ///< before time_report_: the step depends on them
+  std::vector<FactoryPlan> plans_;
   TimeStepReport time_report_;
   double dt_ = 0.0;
   double time_ = 0.0;
@@ -111,6 +126,16 @@ class Simulation {
   std::int64_t heavy_min_;             ///< fewest spheres for a parallel contact loop
   std::int64_t light_min_;             ///< fewest elements for a parallel light loop
   std::vector<ContactBatch> batches_;  ///< scratch of the force stage, reused
+
+  struct FactoryState {
+    std::int64_t next = 0;  ///< next planned particle
+    double budget = 0.0;    ///< kg or particles carried over between steps (dynamic)
+    PlacementGrid grid;
+  };
+  std::vector<FactoryState> factory_state_;
+  std::vector<FactoryReport> factory_reports_;
+  bool factories_pending_ = false;
+  std::int64_t next_id_ = 1;
 
   std::vector<GeometryLoad> loads_;
   std::vector<LoadStats> load_stats_;

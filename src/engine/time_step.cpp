@@ -18,18 +18,23 @@ double hertz_contact_time(double m_eff, double r_eff, double e_star, double spee
   return 2.87 * std::pow(m_eff * m_eff / (r_eff * e_star * e_star * speed), 0.2);
 }
 
-TimeStepReport choose_time_step(const Scenario& sc) {
+TimeStepReport choose_time_step(const Scenario& sc, const ScaleRange& scales) {
+  auto scale_of = [&](std::size_t t) {
+    return t < scales.smallest_scale.size() ? scales.smallest_scale[t] : 1.0;
+  };
   TimeStepReport rep;
   rep.rayleigh = std::numeric_limits<double>::infinity();
   rep.smallest_radius = std::numeric_limits<double>::infinity();
   // Templates that are used (by particles); a template present but unused still counts: factories
   // of later issues create bodies from templates during the run.
-  for (const TemplateSpec& t : sc.templates) {
+  for (std::size_t k = 0; k < sc.templates.size(); ++k) {
+    const TemplateSpec& t = sc.templates[k];
     const MaterialSpec& m = sc.materials[static_cast<std::size_t>(t.material)];
     for (const SphereSpec& s : t.spheres) {
+      const double r = s.radius * scale_of(k);
       rep.rayleigh =
-          std::min(rep.rayleigh, rayleigh_time(s.radius, m.density, m.shear_modulus, m.poisson));
-      rep.smallest_radius = std::min(rep.smallest_radius, s.radius);
+          std::min(rep.rayleigh, rayleigh_time(r, m.density, m.shear_modulus, m.poisson));
+      rep.smallest_radius = std::min(rep.smallest_radius, r);
     }
   }
   if (!std::isfinite(rep.rayleigh)) {
@@ -65,6 +70,7 @@ TimeStepReport choose_time_step(const Scenario& sc) {
   double speed = sc.simulation.max_speed;
   if (speed <= 0.0) {
     for (const ParticleSpec& p : sc.particles) speed = std::max(speed, norm(p.velocity));
+    speed = std::max(speed, scales.speed);
     if (speed <= 0.0) speed = 1.0;
   }
   rep.speed = speed;
@@ -75,12 +81,14 @@ TimeStepReport choose_time_step(const Scenario& sc) {
     int material;
   };
   std::vector<Piece> pieces;
-  for (const TemplateSpec& t : sc.templates) {
+  for (std::size_t k = 0; k < sc.templates.size(); ++k) {
+    const TemplateSpec& t = sc.templates[k];
     const MaterialSpec& m = sc.materials[static_cast<std::size_t>(t.material)];
-    double mass = 0.0;
+    const double f = scale_of(k);
+    double mass = 0.0;  // the spheres' sum (overlaps counted twice: T_H slightly long)
     for (const SphereSpec& s : t.spheres)
-      mass += m.density * 4.0 / 3.0 * M_PI * s.radius * s.radius * s.radius;
-    for (const SphereSpec& s : t.spheres) pieces.push_back({s.radius, mass, t.material});
+      mass += m.density * 4.0 / 3.0 * M_PI * s.radius * s.radius * s.radius * f * f * f;
+    for (const SphereSpec& s : t.spheres) pieces.push_back({s.radius * f, mass, t.material});
   }
   auto interacts = [&](int a, int b) {
     for (const InteractionSpec& i : sc.interactions) {

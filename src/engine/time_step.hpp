@@ -21,8 +21,15 @@ struct TimeStepReport {
   std::vector<std::string> warnings;
 };
 
+/// What particle factories add to the check: per template the smallest scale any body of it will
+/// have (1 where none is scaled), and the largest factory speed.
+struct ScaleRange {
+  std::vector<double> smallest_scale;  ///< per template; empty = all 1
+  double speed = 0.0;                  ///< m/s
+};
+
 /// Chooses dt (explicit or a Rayleigh fraction) and checks it. Throws InputError, naming
 /// simulation.time_step, when dt exceeds the Rayleigh step.
-TimeStepReport choose_time_step(const Scenario& scenario);
+TimeStepReport choose_time_step(const Scenario& scenario, const ScaleRange& scales = {});
 
 }  // namespace clod

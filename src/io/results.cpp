@@ -58,6 +58,7 @@ ResultsWriter::ResultsWriter(std::string directory, const Simulation& sim, const
     }
     fs::create_directories(vtk);
     particle_series_ = std::make_unique<VtkSeries>(vtk, "particles");
+    body_series_ = std::make_unique<VtkSeries>(vtk, "bodies");
     for (const GeometrySpec& g : sim.scenario().geometries) {
       if (!g.is_virtual) geometry_series_.emplace_back(vtk, g.name);
     }
@@ -85,6 +86,9 @@ void ResultsWriter::vtk_frame(const Simulation& sim) {
   const std::string file = fmt::format("particles_{:06d}.vtu", vtk_index_);
   write_particles_vtu(dir_ + "/vtk/" + file, sim);
   particle_series_->add(sim.time(), file);
+  const std::string bfile = fmt::format("bodies_{:06d}.vtu", vtk_index_);
+  write_bodies_vtu(dir_ + "/vtk/" + bfile, sim);
+  body_series_->add(sim.time(), bfile);
   std::size_t k = 0;
   for (std::size_t g = 0; g < sim.scenario().geometries.size(); ++g) {
     const GeometrySpec& spec = sim.scenario().geometries[g];
@@ -177,10 +181,26 @@ void ResultsWriter::finish(const Simulation& sim, const RunInfo& info) {
   }
   s["geometries"] = geos;
   s["bonds"] = {{"formed", 0}, {"intact", 0}, {"broken", 0}, {"broken_percent", nullptr}};
+  json factories = json::array();
+  std::vector<std::string> warnings = sim.warnings();
+  for (const FactoryReport& f : sim.factory_reports()) {
+    const std::string why = f.shortfall(sim.time());
+    factories.push_back({{"name", f.name},
+                         {"planned", f.planned},
+                         {"placed", f.placed},
+                         {"failed", f.failed},
+                         {"planned_mass", f.planned_mass},
+                         {"placed_mass", f.placed_mass},
+                         {"max_attempts", f.max_attempts},
+                         {"complete", why.empty()},
+                         {"message", why}});
+    if (!why.empty()) warnings.push_back(why);
+  }
+  s["factories"] = factories;
   s["final_kinetic_energy"] = sim.kinetic_energy();
   s["final_time"] = sim.time();
   s["steps"] = sim.step_count();
-  s["warnings"] = sim.warnings();
+  s["warnings"] = warnings;
   std::ofstream out(dir_ + "/summary.json");
   out << s.dump(2) << "\n";
   write_run_json(sim, info, true);

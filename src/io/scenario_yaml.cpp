@@ -164,9 +164,6 @@ void parse_templates(const YamlValue& v, Scenario& sc) {
       if (sp.radius <= 0.0) r.fail("must be > 0 (m)");
       spec.spheres.push_back(sp);
     }
-    if (spec.spheres.size() > 1) {
-      spheres.fail("multi-sphere templates (clumps) are not supported yet: give one sphere");
-    }
     sc.templates.push_back(spec);
   }
 }
@@ -211,13 +208,21 @@ void parse_particle_source(const YamlValue& p, Scenario& sc,
     sc.digest = fnv1a_hex(sc.digest + fnv1a_hex(bytes.str()));
     return;
   }
-  p.expect_map({"template", "position", "velocity", "angular_velocity", "id"});
+  p.expect_map({"template", "position", "velocity", "angular_velocity", "orientation", "id"});
   ParticleSpec spec;
   spec.where = p.where();
   spec.template_index = template_index(sc, p["template"]);
   spec.position = p["position"].as_vec3();
   spec.velocity = p.get_vec3("velocity", Vec3{});
   spec.angular_velocity = p.get_vec3("angular_velocity", Vec3{});
+  if (auto q = p.optional("orientation")) {
+    const auto c = q->items();
+    if (c.size() != 4) q->fail("expected a quaternion [w, x, y, z] (principal frame -> world)");
+    const Quat o{c[0].as_double(), c[1].as_double(), c[2].as_double(), c[3].as_double()};
+    const double len = std::sqrt(o.w * o.w + o.x * o.x + o.y * o.y + o.z * o.z);
+    if (!(len > 0.0)) q->fail("must not be zero");
+    spec.orientation = normalized(o);
+  }
   if (auto id = p.optional("id")) {
     spec.id = id->as_int();
     if (spec.id < 0) id->fail("must be >= 0");
@@ -235,7 +240,7 @@ Vec3 unit(const YamlValue& parent, const std::string& key, const Vec3& fallback)
 
 void parse_geometries(const YamlValue& v, Scenario& sc) {
   for (auto& [name, g] : v.entries()) {
-    g.expect_map({"plane", "box", "cylinder", "material", "virtual", "torque_point"});
+    g.expect_map({"plane", "box", "cylinder", "rectangle", "material", "virtual", "torque_point"});
     GeometrySpec spec;
     spec.name = name;
     spec.where = g.where();
@@ -277,7 +282,22 @@ void parse_geometries(const YamlValue& v, Scenario& sc) {
       spec.shape = s;
       spec.torque_point = s.center;
     }
-    if (shapes != 1) g.fail("give exactly one shape: plane, box or cylinder");
+    if (auto r = g.optional("rectangle")) {
+      ++shapes;
+      r->expect_map({"center", "size", "normal"});
+      RectangleSpec s;
+      s.center = r->get_vec3("center", Vec3{});
+      auto size = (*r)["size"];
+      const auto sides = size.items();
+      if (sides.size() != 2) size.fail("expected two side lengths [along u, along v] (m)");
+      s.size_u = sides[0].as_double();
+      s.size_v = sides[1].as_double();
+      if (s.size_u <= 0.0 || s.size_v <= 0.0) size.fail("side lengths must be > 0 (m)");
+      s.normal = unit(*r, "normal", {0, 0, 1});
+      spec.shape = s;
+      spec.torque_point = s.center;
+    }
+    if (shapes != 1) g.fail("give exactly one shape: plane, box, cylinder or rectangle");
     if (auto m = g.optional("material")) {
       spec.material = material_index(sc, *m);
     } else if (!spec.is_virtual) {
@@ -285,6 +305,171 @@ void parse_geometries(const YamlValue& v, Scenario& sc) {
     }
     spec.torque_point = g.get_vec3("torque_point", spec.torque_point);
     sc.geometries.push_back(spec);
+  }
+}
+
+void parse_size(const YamlValue& v, SizeSpec& size) {
+  v.expect_map({"distribution", "value", "mean", "std", "min", "max", "basis"});
+  auto dist = v["distribution"];
+  const std::string d = dist.as_string();
+  auto need = [&](const char* key) {
+    auto x = v[key];
+    return x.as_double();
+  };
+  auto positive = [&](const char* key, double value) {
+    if (!(value > 0.0)) v[key].fail("must be > 0");
+  };
+  if (d == "fixed") {
+    v.expect_map({"distribution", "value", "basis"});
+    size.distribution = SizeDistribution::fixed;
+    size.value = need("value");
+    positive("value", size.value);
+  } else if (d == "uniform") {
+    v.expect_map({"distribution", "min", "max", "basis"});
+    size.distribution = SizeDistribution::uniform;
+    size.min = need("min");
+    size.max = need("max");
+    positive("min", size.min);
+  } else if (d == "normal" || d == "lognormal") {
+    size.distribution = d == "normal" ? SizeDistribution::normal : SizeDistribution::lognormal;
+    size.mean = need("mean");
+    size.std = need("std");
+    positive("mean", size.mean);
+    if (size.std < 0.0) v["std"].fail("must be >= 0");
+    if (size.distribution == SizeDistribution::normal) {
+      // Re-drawing needs a positive lower cap and a window that holds probability.
+      size.min = need("min");
+      size.max = need("max");
+      positive("min", size.min);
+    } else {
+      size.min = v.get_double("min", 0.0);
+      size.max = v.get_double("max", 0.0);
+      if (size.min < 0.0) v["min"].fail("must be >= 0 (0 = no lower cap)");
+      if (size.max < 0.0) v["max"].fail("must be >= 0 (0 = no upper cap)");
+    }
+  } else {
+    const std::string near = nearest_key(d, {"fixed", "uniform", "normal", "lognormal"});
+    dist.fail(fmt::format("unknown distribution '{}' (known: fixed, uniform, normal, lognormal){}",
+                          d, near.empty() ? "" : fmt::format("; did you mean '{}'?", near)));
+  }
+  if (size.max > 0.0 && size.min > size.max) {
+    v["min"].fail(fmt::format("min {} is greater than max {}", size.min, size.max));
+  }
+  if (size.distribution == SizeDistribution::normal && size.std > 0.0) {
+    // A window many standard deviations from the mean would make re-drawing endless.
+    const double lo = (size.min - size.mean) / size.std, hi = (size.max - size.mean) / size.std;
+    const double p = 0.5 * (std::erfc(-hi / std::sqrt(2.0)) - std::erfc(-lo / std::sqrt(2.0)));
+    if (p < 1e-3) v["min"].fail("the window [min, max] holds less than 0.1 % of the normal");
+  }
+  if (auto b = v.optional("basis")) {
+    const std::string basis = b->as_string();
+    if (basis == "mass") {
+      size.by_mass = true;
+    } else if (basis != "number") {
+      b->fail(fmt::format("unknown basis '{}' (known: number, mass)", basis));
+    }
+    if (size.by_mass && size.distribution == SizeDistribution::normal && size.min <= 0.0) {
+      b->fail("a mass basis needs min > 0");
+    }
+  }
+}
+
+void parse_factories(const YamlValue& v, Scenario& sc) {
+  std::set<std::string> names;
+  for (const YamlValue& f : v.items()) {
+    f.expect_map({"name", "region", "templates", "total_mass", "count", "rate", "count_rate",
+                  "start", "velocity", "velocity_spread", "orientation", "size", "max_attempts"});
+    FactorySpec spec;
+    spec.where = f.where();
+    spec.name = f.get_string("name", fmt::format("factory{}", sc.factories.size()));
+    if (!names.insert(spec.name).second) f["name"].fail("two factories have this name");
+    auto region = f["region"];
+    const std::string rname = region.as_string();
+    std::vector<std::string> gnames;
+    for (std::size_t g = 0; g < sc.geometries.size(); ++g) {
+      if (sc.geometries[g].name == rname) spec.region = static_cast<int>(g);
+      gnames.push_back(sc.geometries[g].name);
+    }
+    if (spec.region < 0) {
+      const std::string near = nearest_key(rname, gnames);
+      region.fail(
+          fmt::format("unknown geometry '{}'{}", rname,
+                      near.empty() ? std::string() : fmt::format("; did you mean '{}'?", near)));
+    }
+    const ShapeSpec& shape = sc.geometries[static_cast<std::size_t>(spec.region)].shape;
+    if (std::holds_alternative<PlaneSpec>(shape)) {
+      region.fail("a factory region must be a box, a cylinder or a rectangle, not a plane");
+    }
+    if (const auto* c = std::get_if<CylinderSpec>(&shape); c && c->length <= 0.0) {
+      region.fail("a cylinder region needs a finite length");
+    }
+    auto templates = f["templates"];
+    double sum = 0.0;
+    for (auto& [name, frac] : templates.entries()) {
+      int t = -1;
+      std::vector<std::string> tnames;
+      for (std::size_t k = 0; k < sc.templates.size(); ++k) {
+        if (sc.templates[k].name == name) t = static_cast<int>(k);
+        tnames.push_back(sc.templates[k].name);
+      }
+      if (t < 0) {
+        const std::string near = nearest_key(name, tnames);
+        frac.fail(
+            fmt::format("unknown template '{}'{}", name,
+                        near.empty() ? std::string() : fmt::format("; did you mean '{}'?", near)));
+      }
+      spec.templates.push_back(t);
+      const double x = frac.as_double();
+      if (x < 0.0) frac.fail("a number fraction must be >= 0");
+      spec.fractions.push_back(x);
+      sum += x;
+    }
+    if (spec.templates.empty()) templates.fail("give at least one template: {name: fraction}");
+    if (std::fabs(sum - 1.0) > 1e-6) {
+      templates.fail(fmt::format("the number fractions sum to {:.9g}, not 1", sum));
+    }
+    if (auto m = f.optional("total_mass")) {
+      spec.total_mass = m->as_double();
+      if (spec.total_mass <= 0.0) m->fail("must be > 0 (kg)");
+    }
+    if (auto c = f.optional("count")) {
+      spec.count = c->as_int();
+      if (spec.count <= 0) c->fail("must be >= 1");
+    }
+    if (spec.total_mass <= 0.0 && spec.count <= 0) f.fail("give total_mass (kg) or count");
+    if (auto r = f.optional("rate")) {
+      spec.mass_rate = r->as_double();
+      if (spec.mass_rate <= 0.0) r->fail("must be > 0 (kg/s)");
+    }
+    if (auto r = f.optional("count_rate")) {
+      if (spec.mass_rate > 0.0) r->fail("give rate (kg/s) or count_rate (1/s), not both");
+      spec.count_rate = r->as_double();
+      if (spec.count_rate <= 0.0) r->fail("must be > 0 (1/s)");
+    }
+    if (auto st = f.optional("start")) {
+      spec.start = st->as_double();
+      if (spec.start < 0.0) st->fail("must be >= 0 (s)");
+    }
+    spec.velocity = f.get_vec3("velocity", Vec3{});
+    spec.velocity_spread = f.get_vec3("velocity_spread", Vec3{});
+    if (spec.velocity_spread.x < 0 || spec.velocity_spread.y < 0 || spec.velocity_spread.z < 0) {
+      f["velocity_spread"].fail("components must be >= 0 (m/s)");
+    }
+    if (auto o = f.optional("orientation")) {
+      const std::string s = o->as_string();
+      if (s == "fixed") {
+        spec.random_orientation = false;
+      } else if (s != "random") {
+        o->fail(fmt::format("unknown orientation '{}' (known: random, fixed)", s));
+      }
+    }
+    if (auto size = f.optional("size")) parse_size(*size, spec.size);
+    if (auto a = f.optional("max_attempts")) {
+      const std::int64_t n = a->as_int();
+      if (n < 1 || n > 1000000) a->fail("must lie in [1, 1000000]");
+      spec.max_attempts = static_cast<int>(n);
+    }
+    sc.factories.push_back(spec);
   }
 }
 
@@ -347,7 +532,7 @@ ScenarioLoad load_scenario_text(const std::string& text, const std::string& name
   sc.digest = fnv1a_hex(doc.resolved_text());
   const YamlValue root = doc.root();
   root.expect_map({"simulation", "materials", "interactions", "templates", "particles",
-                   "geometries", "output"});
+                   "geometries", "factories", "output"});
   parse_simulation(root["simulation"], sc);
   parse_materials(root["materials"], sc);
   if (auto v = root.optional("interactions")) parse_interactions(*v, sc);
@@ -361,6 +546,7 @@ ScenarioLoad load_scenario_text(const std::string& text, const std::string& name
     }
   }
   if (auto v = root.optional("geometries")) parse_geometries(*v, sc);
+  if (auto v = root.optional("factories")) parse_factories(*v, sc);
   if (auto v = root.optional("output")) parse_output(*v, sc);
   check_pairs(root, sc);
   sc.locations = doc.locations();

@@ -112,7 +112,7 @@ void write_particles_vtu(const std::string& path, const Simulation& sim) {
   const BodyStore& b = sim.bodies();
   const std::size_t n = s.size();
   std::vector<double> points, radius, velocity, omega;
-  std::vector<std::int64_t> id, conn, offsets;
+  std::vector<std::int64_t> id, component, conn, offsets;
   std::vector<std::uint8_t> types(n, 1);  // VTK_VERTEX
   points.reserve(3 * n);
   for (std::size_t k = 0; k < n; ++k) {
@@ -124,6 +124,7 @@ void write_particles_vtu(const std::string& path, const Simulation& sim) {
     push(velocity, b.velocity[body] + cross(b.angular_velocity[body], s.offset[k]));
     push(omega, b.angular_velocity[body]);
     id.push_back(b.id[body]);
+    component.push_back(static_cast<std::int64_t>(k) - b.sphere_begin[body]);
     conn.push_back(static_cast<std::int64_t>(k));
     offsets.push_back(static_cast<std::int64_t>(k + 1));
   }
@@ -133,6 +134,7 @@ void write_particles_vtu(const std::string& path, const Simulation& sim) {
   w.add_float64("velocity", 3, std::move(velocity));
   w.add_float64("angular_velocity", 3, std::move(omega));
   w.add_int64("id", 1, std::move(id));
+  w.add_int64("component", 1, std::move(component));
   w.add_int64("connectivity", 1, std::move(conn));
   w.add_int64("offsets", 1, std::move(offsets));
   w.add_uint8("types", std::move(types));
@@ -140,7 +142,54 @@ void write_particles_vtu(const std::string& path, const Simulation& sim) {
       "<FieldData><DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
       "format=\"ascii\">{:.17g}</DataArray></FieldData>\n",
       sim.time());
-  w.write(path, n, n, {"radius", "velocity", "angular_velocity", "id"}, {}, field);
+  w.write(path, n, n, {"radius", "velocity", "angular_velocity", "id", "component"}, {}, field);
+}
+
+void write_bodies_vtu(const std::string& path, const Simulation& sim) {
+  const BodyStore& b = sim.bodies();
+  const std::size_t n = b.size();
+  std::vector<double> points, scale, mass, velocity, omega, quat, a1, a2, a3;
+  std::vector<std::int64_t> id, tmpl, conn, offsets;
+  std::vector<std::uint8_t> types(n, 1);  // VTK_VERTEX
+  for (std::size_t k = 0; k < n; ++k) {
+    push(points, b.position[k]);
+    scale.push_back(b.scale[k]);
+    mass.push_back(b.mass[k]);
+    push(velocity, b.velocity[k]);
+    push(omega, b.angular_velocity[k]);
+    const Quat& q = b.orientation[k];
+    for (double c : {q.w, q.x, q.y, q.z}) quat.push_back(c);
+    push(a1, rotate(q, Vec3{1, 0, 0}));
+    push(a2, rotate(q, Vec3{0, 1, 0}));
+    push(a3, rotate(q, Vec3{0, 0, 1}));
+    id.push_back(b.id[k]);
+    tmpl.push_back(b.template_index[k]);
+    conn.push_back(static_cast<std::int64_t>(k));
+    offsets.push_back(static_cast<std::int64_t>(k + 1));
+  }
+  VtuWriter w;
+  w.add_float64("Points", 3, std::move(points));
+  w.add_int64("id", 1, std::move(id));
+  w.add_int64("template", 1, std::move(tmpl));
+  w.add_float64("scale", 1, std::move(scale));
+  w.add_float64("mass", 1, std::move(mass));
+  w.add_float64("velocity", 3, std::move(velocity));
+  w.add_float64("angular_velocity", 3, std::move(omega));
+  w.add_float64("orientation", 4, std::move(quat));
+  w.add_float64("axis_1", 3, std::move(a1));
+  w.add_float64("axis_2", 3, std::move(a2));
+  w.add_float64("axis_3", 3, std::move(a3));
+  w.add_int64("connectivity", 1, std::move(conn));
+  w.add_int64("offsets", 1, std::move(offsets));
+  w.add_uint8("types", std::move(types));
+  const std::string field = fmt::format(
+      "<FieldData><DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
+      "format=\"ascii\">{:.17g}</DataArray></FieldData>\n",
+      sim.time());
+  w.write(path, n, n,
+          {"id", "template", "scale", "mass", "velocity", "angular_velocity", "orientation",
+           "axis_1", "axis_2", "axis_3"},
+          {}, field);
 }
 
 void write_geometry_vtu(const std::string& path, const Simulation& sim, int geometry) {

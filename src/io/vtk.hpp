@@ -24,8 +24,13 @@ class VtkSeries {
   std::vector<std::pair<double, std::string>> frames_;
 };
 
-/// Spheres as VTK vertices with point data: radius, velocity, angular_velocity, id (body id).
+/// Spheres as VTK vertices with point data: radius, velocity, angular_velocity, id (the body id
+/// of every component sphere), component (its index in the template).
 void write_particles_vtu(const std::string& path, const Simulation& sim);
+/// Bodies as VTK vertices at their centres of mass with point data: id, template (index), scale,
+/// mass, velocity, angular_velocity, orientation (quaternion w, x, y, z, body -> world) and the
+/// body's principal axes axis_1..axis_3 (world frame, for glyphs).
+void write_bodies_vtu(const std::string& path, const Simulation& sim);
 /// The surfaces of one geometry (analytic walls tessellated) with its force as field data.
 void write_geometry_vtu(const std::string& path, const Simulation& sim, int geometry);
 

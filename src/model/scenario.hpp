@@ -79,7 +79,16 @@ struct CylinderSpec {
   double radius = 0.0;  ///< m
   double length = 0.0;  ///< m
 };
-using ShapeSpec = std::variant<PlaneSpec, BoxSpec, CylinderSpec>;
+/// A finite rectangle (used as a virtual factory region): centre, side lengths along its in-plane
+/// axes u and v, and its normal; u is the world axis most perpendicular to the normal, projected.
+struct RectangleSpec {
+  Vec3 center;
+  double size_u = 0.0, size_v = 0.0;  ///< m
+  Vec3 normal{0, 0, 1};               ///< unit
+};
+/// The rectangle's in-plane unit axes (u x v = normal), a fixed function of the normal.
+void rectangle_axes(const RectangleSpec& r, Vec3& u, Vec3& v);
+using ShapeSpec = std::variant<PlaneSpec, BoxSpec, CylinderSpec, RectangleSpec>;
 
 struct GeometrySpec {
   std::string name;
@@ -88,6 +97,38 @@ struct GeometrySpec {
   bool is_virtual = false;  ///< no contact; serves factories and measurements
   Vec3 torque_point;        ///< m; loads' torque is taken about this point
   SourceLocation where;
+};
+
+/// Size scale factor of a factory's particles (MODELS.md section 8).
+enum class SizeDistribution : std::uint8_t { fixed, uniform, normal, lognormal };
+struct SizeSpec {
+  SizeDistribution distribution = SizeDistribution::fixed;
+  double value = 1.0;    ///< fixed
+  double mean = 1.0;     ///< normal, lognormal: mean of the scale
+  double std = 0.0;      ///< normal, lognormal: standard deviation of the scale
+  double min = 0.0;      ///< uniform bounds; normal/lognormal truncation (re-drawn); 0 = none
+  double max = 0.0;      ///< 0 = none (normal, lognormal)
+  bool by_mass = false;  ///< the distribution is of mass fractions, not of numbers
+};
+
+/// A particle factory (MODELS.md section 8, DESIGN.md "factories").
+struct FactorySpec {
+  std::string name;
+  int region = -1;                ///< geometry index: box, cylinder or rectangle
+  std::vector<int> templates;     ///< template indices
+  std::vector<double> fractions;  ///< number fractions, sum 1
+  double total_mass = 0.0;        ///< kg; 0 = no mass limit
+  std::int64_t count = 0;         ///< 0 = no count limit
+  double mass_rate = 0.0;         ///< kg/s; dynamic when mass_rate or count_rate > 0
+  double count_rate = 0.0;        ///< 1/s
+  double start = 0.0;             ///< s
+  Vec3 velocity;                  ///< m/s, fixed part
+  Vec3 velocity_spread;           ///< m/s, uniform in velocity +- spread per component
+  bool random_orientation = true;
+  SizeSpec size;
+  int max_attempts = 100;  ///< tries per particle
+  SourceLocation where;
+  bool dynamic() const { return mass_rate > 0.0 || count_rate > 0.0; }
 };
 
 struct SimulationSpec {
@@ -117,6 +158,7 @@ struct Scenario {
   std::vector<TemplateSpec> templates;
   std::vector<ParticleSpec> particles;
   std::vector<GeometrySpec> geometries;
+  std::vector<FactorySpec> factories;
   /// Where each parsed key stood ("simulation.time_step" -> file:line), for later messages.
   std::map<std::string, SourceLocation> locations;
 

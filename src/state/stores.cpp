@@ -32,6 +32,7 @@ void reorder_bodies(BodyStore& bodies, SphereStore& spheres,
   permute(bodies.position, order);
   permute(bodies.velocity, order);
   permute(bodies.angular_velocity, order);
+  permute(bodies.angular_momentum, order);
   permute(bodies.force, order);
   permute(bodies.torque, order);
   permute(bodies.orientation, order);

@@ -14,6 +14,7 @@ struct BodyStore {
   std::vector<Vec3> position;          ///< m, centre of mass
   std::vector<Vec3> velocity;          ///< m/s
   std::vector<Vec3> angular_velocity;  ///< rad/s, world frame
+  std::vector<Vec3> angular_momentum;  ///< kg m^2/s, world frame (integrated for clumps)
   std::vector<Vec3> force;             ///< N, total contact force this step
   std::vector<Vec3> torque;            ///< N m, about the centre of mass, world frame
   std::vector<Quat> orientation;       ///< body -> world

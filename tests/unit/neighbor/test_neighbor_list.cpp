@@ -29,6 +29,7 @@ class World {
     bodies.position.push_back(com);
     bodies.velocity.emplace_back();
     bodies.angular_velocity.emplace_back();
+    bodies.angular_momentum.emplace_back();
     bodies.force.emplace_back();
     bodies.torque.emplace_back();
     bodies.orientation.emplace_back();
