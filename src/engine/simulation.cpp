@@ -73,7 +73,8 @@ ScaleRange scale_range_of(const Scenario& sc, const std::vector<FactoryPlan>& pl
   ScaleRange r;
   r.smallest_scale.assign(sc.templates.size(), std::numeric_limits<double>::infinity());
   for (const ParticleSpec& p : sc.particles) {
-    r.smallest_scale[static_cast<std::size_t>(p.template_index)] = 1.0;
+    double& s = r.smallest_scale[static_cast<std::size_t>(p.template_index)];
+    s = std::min(s, p.scale);
   }
   for (std::size_t f = 0; f < plans.size(); ++f) {
     const FactorySpec& spec = sc.factories[f];

@@ -195,11 +195,13 @@ void parse_particle_source(const YamlValue& p, Scenario& sc,
                            std::unordered_set<std::int64_t>& seen) {
   const std::size_t first = sc.particles.size();
   if (p.has("file")) {
-    p.expect_map({"file", "template"});
+    p.expect_map({"file", "template", "only_template"});
     const int t = template_index(sc, p["template"]);
     auto file = p["file"];
     const std::string path = resolve_path(sc.source_file, file.as_string());
-    read_particle_csv(path, t, file.where(), file.path(), sc.particles);
+    const bool only = p.get_bool("only_template", false);
+    read_particle_csv(path, t, file.where(), file.path(), sc.particles,
+                      only ? &sc.templates[static_cast<std::size_t>(t)].name : nullptr);
     check_new_ids(sc, first, seen, "");
     // The digest says what the run was made from: the particle file's bytes count too.
     std::ifstream in(path, std::ios::binary);

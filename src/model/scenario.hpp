@@ -60,7 +60,8 @@ struct ParticleSpec {
   Vec3 position;          ///< m, centre of mass
   Vec3 velocity;          ///< m/s
   Vec3 angular_velocity;  ///< rad/s, world frame
-  Quat orientation;
+  Quat orientation;       ///< principal frame -> world
+  double scale = 1.0;     ///< size factor applied to the template
   SourceLocation where;
 };
 

@@ -127,8 +127,9 @@ TEST_F(Vtk, ParticlesFileIsValidAndItsByteCountsAddUp) {
       0u);
   EXPECT_EQ(v.points, 4u);
   EXPECT_EQ(v.cells, 4u);
-  ASSERT_EQ(v.arrays.size(), 8u);
+  ASSERT_EQ(v.arrays.size(), 9u);  // with `component`, the sphere's index in its template
   check_appended(v);
+  EXPECT_EQ(array_data<std::int64_t>(v, "component"), std::vector<std::int64_t>(4, 0));
   // The payload is the state.
   const auto points = array_data<double>(v, "Points");
   ASSERT_EQ(points.size(), 12u);
