@@ -48,8 +48,9 @@ void add_check_command(CLI::App& app, CommandContext& ctx) {
                 ts.hertz / sim.dt());
     std::printf("duration        %.6g s = %lld steps\n", sc.simulation.duration,
                 static_cast<long long>(std::llround(sc.simulation.duration / sim.dt())));
-    std::printf("neighbour skin  %.4g m, %zu candidate pairs, %zu wall pairs at the start\n",
-                sim.neighbors().skin(), sim.pairs().size(), sim.wall_pairs().size());
+    std::printf("neighbour skin  %.4g m, %zu candidate pair%s, %zu wall pair%s at the start\n",
+                sim.neighbors().skin(), sim.pairs().size(), sim.pairs().size() == 1 ? "" : "s",
+                sim.wall_pairs().size(), sim.wall_pairs().size() == 1 ? "" : "s");
     for (std::size_t t = 0; t < sc.templates.size(); ++t) {
       const TemplateSpec& spec = sc.templates[t];
       const TemplateMass& m = sim.template_masses()[t];
@@ -79,7 +80,7 @@ void add_check_command(CLI::App& app, CommandContext& ctx) {
                   i.rolling_friction);
     }
     // Memory: the stores' element sizes times counts, pairs at the current count.
-    const double body_bytes = 5 * 24 + 32 + 8 + 24 + 8 + 24 + 8 + 4 + 8 + 4;
+    const double body_bytes = 6 * 24 + 32 + 8 + 24 + 8 + 24 + 8 + 4 + 8 + 4;
     const double sphere_bytes = 4 * 24 + 8 + 4 + 4 + 8 + 2 * 24 + 24;
     const double pair_bytes = 4 + 1 + 3 * 24 + 2 * 4;
     const double total =
