@@ -229,6 +229,62 @@ TEST(Factories, MassBasisShiftsNumbersToSmallScales) {
   EXPECT_NEAR(mass_lo / mass_all, 0.5, 0.02);
 }
 
+// Lognormal: the mean and standard deviation given are those of the scale itself.
+TEST(Factories, LognormalHasTheGivenMeanAndDeviation) {
+  SizeSpec s;
+  s.distribution = SizeDistribution::lognormal;
+  s.mean = 1.2;
+  s.std = 0.17;
+  const int n = 40000;
+  double sum = 0.0, sum2 = 0.0;
+  for (int i = 0; i < n; ++i) {
+    CounterRng rng(5, factory_stream(2, i, FactoryDraw::size));
+    const double x = draw_scale(s, rng);
+    sum += x;
+    sum2 += x * x;
+  }
+  const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
+  EXPECT_NEAR(mean, 1.2, 4.0 * 0.17 / std::sqrt(n));
+  EXPECT_NEAR(sd, 0.17, 0.005);
+}
+
+// Region points keep the whole bounding sphere inside a box, a cylinder and a rectangle.
+TEST(Factories, RegionPointsStayInside) {
+  const CylinderSpec cyl{{0.1, 0.2, 0.3}, normalized(Vec3{1, 1, 0}), 0.05, 0.2};
+  const BoxSpec box{{0, 0, 0}, {0.3, 0.05, 0.1}, true};
+  RectangleSpec rect;
+  rect.center = {0.15, 0.025, 0.1};
+  rect.size_u = 0.295;
+  rect.size_v = 0.045;
+  rect.normal = {0, 0, -1};
+  const double reach = 0.004;
+  double worst_c = -1.0, worst_b = -1.0, worst_r = -1.0;
+  for (int i = 0; i < 20000; ++i) {
+    const double u[3] = {random_uniform(1, 9, 3 * i), random_uniform(1, 9, 3 * i + 1),
+                         random_uniform(1, 9, 3 * i + 2)};
+    Vec3 x;
+    ASSERT_TRUE(region_point(cyl, reach, u, x));
+    const Vec3 w = x - cyl.center;
+    const double z = dot(w, cyl.axis), rho = norm(w - z * cyl.axis);
+    worst_c =
+        std::max({worst_c, rho + reach - cyl.radius, std::fabs(z) + reach - 0.5 * cyl.length});
+    ASSERT_TRUE(region_point(box, reach, u, x));
+    worst_b = std::max({worst_b, box.min.x + reach - x.x, x.x + reach - box.max.x,
+                        box.min.y + reach - x.y, x.y + reach - box.max.y, box.min.z + reach - x.z,
+                        x.z + reach - box.max.z});
+    ASSERT_TRUE(region_point(rect, reach, u, x));
+    worst_r = std::max({worst_r, std::fabs(x.z - 0.1), std::fabs(x.x - 0.15) + reach - 0.1475,
+                        std::fabs(x.y - 0.025) + reach - 0.0225});
+  }
+  EXPECT_LE(worst_c, 1e-15);
+  EXPECT_LE(worst_b, 1e-15);
+  EXPECT_LE(worst_r, 1e-15);
+  const double mid[3] = {0.5, 0.5, 0.5};
+  Vec3 unused;
+  EXPECT_FALSE(region_point(box, 0.03, mid, unused));  // 50 mm wide: no room for a 60 mm sphere
+  EXPECT_DOUBLE_EQ(region_capacity(box), 0.025);
+}
+
 TEST(Factories, PlanDeliversTheMassWithinHalfAParticle) {
   Scenario sc = one_material(0.5, 0.0);
   sc.materials[0].density = 1300;
