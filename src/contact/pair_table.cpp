@@ -15,13 +15,41 @@ double effective_shear(const MaterialSpec& a, const MaterialSpec& b) {
   return 1.0 / ((2.0 - a.poisson) / a.shear_modulus + (2.0 - b.poisson) / b.shear_modulus);
 }
 
+namespace {
+
+/// The largest size factor any particle can have: explicit particles' scales and the factories'
+/// size distributions (an untruncated normal or lognormal one counted to its mean + 10 sd).
+double largest_scale(const Scenario& scenario) {
+  double m = 1.0;
+  for (const ParticleSpec& p : scenario.particles) m = std::max(m, p.scale);
+  for (const FactorySpec& f : scenario.factories) {
+    const SizeSpec& z = f.size;
+    switch (z.distribution) {
+      case SizeDistribution::fixed:
+        m = std::max(m, z.value);
+        break;
+      case SizeDistribution::uniform:
+        m = std::max(m, z.max);
+        break;
+      case SizeDistribution::normal:
+      case SizeDistribution::lognormal:
+        m = std::max(m, z.max > 0.0 ? z.max : z.mean + 10.0 * z.std);
+        break;
+    }
+  }
+  return m;
+}
+
+}  // namespace
+
 PairTable PairTable::build(const Scenario& scenario) {
   // Largest sphere of each material: bounds R* of its pairs and of its wall contacts.
   std::vector<double> r_max(scenario.materials.size(), 0.0);
+  const double scale = largest_scale(scenario);
   for (const TemplateSpec& t : scenario.templates) {
     for (const SphereSpec& s : t.spheres) {
       double& r = r_max[static_cast<std::size_t>(t.material)];
-      r = std::max(r, s.radius);
+      r = std::max(r, s.radius * scale);
     }
   }
   PairTable table;

@@ -28,7 +28,8 @@ class PairTable {
   PairTable() = default;
   /// Every material is a row; pairs absent from the scenario stay undefined (defined == false).
   /// A cohesive pair's `range` is -delta_c at the largest R* its spheres can have (the largest
-  /// template sphere of either material, the R* of a sphere on a wall).
+  /// template sphere of either material times the largest size factor of any particle or
+  /// factory, the R* of a sphere on a wall).
   static PairTable build(const Scenario& scenario);
 
   const PairLaw& operator()(int a, int b) const { return laws_[a * count_ + b]; }
