@@ -26,7 +26,7 @@ function(clod_room name)
 endfunction()
 
 clod_room(core     LIBS fmt::fmt OpenMP::OpenMP_CXX)
-clod_room(model    DEPS core)
+clod_room(model    DEPS core geometry)
 clod_room(state    DEPS core model)
 clod_room(geometry DEPS core)
 clod_room(neighbor DEPS core state geometry LIBS OpenMP::OpenMP_CXX)

@@ -51,6 +51,42 @@ void fill_laws(ContactBatch& b) {
   }
 }
 
+/// Matches this step's contacts of one sphere with one mesh to the entry's slots: a contact keeps
+/// the slot (and spring) of the previous step's contact whose normal is nearest to its own (within
+/// 60 degrees), wherever on the mesh it now is; the others take free slots with a new spring.
+/// Gives, for each hit, its slot and whether it continues the slot's old contact.
+void match_slots(const std::uint8_t* was_active, const Vec3* old_normal, const MeshHit* hits,
+                 int count, int* slot_of, bool* continues) {
+  constexpr int kSlots = WallPairs::kMeshSlots;
+  bool taken[kSlots] = {};
+  for (int h = 0; h < count; ++h) {
+    slot_of[h] = -1;
+    double best = 0.5;
+    for (int k = 0; k < kSlots; ++k) {
+      if (!was_active[k] || taken[k]) continue;
+      const double c = dot(old_normal[k], hits[h].normal);
+      if (c > best) {
+        best = c;
+        slot_of[h] = k;
+      }
+    }
+    continues[h] = slot_of[h] >= 0;
+    if (slot_of[h] >= 0) taken[slot_of[h]] = true;
+  }
+  for (int h = 0; h < count; ++h) {
+    if (slot_of[h] >= 0) continue;
+    for (int pass = 0; pass < 2 && slot_of[h] < 0; ++pass) {
+      for (int k = 0; k < kSlots; ++k) {
+        // First a slot that was free, then one whose old contact has ended.
+        if (taken[k] || (pass == 0 && was_active[k])) continue;
+        slot_of[h] = k;
+        taken[k] = true;
+        break;
+      }
+    }
+  }
+}
+
 inline void reset(ContactBatch& b) {
   b.size = 0;
   b.mixed = false;
@@ -67,6 +103,7 @@ void evaluate_contacts(const ForceStage& st) {
   const PairTable& laws = *st.laws;
   const Primitive* prims = st.primitives->data();
   const Vec3* prim_vel = st.primitive_velocity->data();
+  const MeshWall* meshes = st.meshes ? st.meshes->data() : nullptr;
   std::vector<ContactBatch>& scratch = *st.scratch;
 
   const auto n = static_cast<std::int64_t>(spheres.size());
@@ -90,6 +127,14 @@ void evaluate_contacts(const ForceStage& st) {
   Vec3* wxi = walls.tangential.data();
   Vec3* wforce = walls.force.data();
   Vec3* wpoint = walls.point.data();
+  const std::int32_t* mb = walls.mesh_begin.data();
+  const std::int32_t* m_index = walls.mesh_index.data();
+  const std::int32_t* tb = walls.tri_begin.data();
+  const std::int32_t* cand = walls.candidates.data();
+  std::int32_t* wtri = walls.triangle.data();
+  Vec3* wnormal = walls.normal.data();
+  double* woverlap = walls.overlap.data();
+  const bool any_mesh = meshes != nullptr && !walls.mesh_index.empty();
 
   const double hdt = st.history_dt;
   const double dt = st.dt;
@@ -197,6 +242,31 @@ void evaluate_contacts(const ForceStage& st) {
     }
     flush_pairs();
 
+    // One sphere-wall contact row: the same law for analytic walls and mesh triangles.
+    auto wall_row = [&](std::int32_t q, std::int64_t i, const SphereHot& hi, const PairLaw& law,
+                        const Vec3& normal, double gap, const Vec3& wall_velocity) {
+      if (bw.size == ContactBatch::kCapacity) flush_walls();
+      const double overlap = hi.radius - gap;
+      const double lever = hi.radius - 0.5 * overlap;
+      const std::size_t k = begin_row(bw, q, static_cast<std::int32_t>(i), &law);
+      put3(bw, F::kNx, k, normal);
+      bw.f[F::kOverlap][k] = overlap;
+      bw.f[F::kLeverI][k] = lever;
+      bw.f[F::kLeverJ][k] = 0.0;
+      bw.f[F::kRollI][k] = single ? lever : norm(d[i] - lever * normal);
+      bw.f[F::kRollJ][k] = 0.0;
+      bw.f[F::kREff][k] = hi.radius;
+      bw.f[F::kMEff][k] = 1.0 / hi.inv_mass;
+      put3(bw, F::kDvx, k, hi.velocity - wall_velocity);
+      put3(bw, F::kWix, k, hi.angular_velocity);
+      put3(bw, F::kWjx, k, Vec3{});
+      put3(bw, F::kSix, k, hi.spin_direction);
+      put3(bw, F::kSjx, k, Vec3{});
+      bw.f[F::kLimitI][k] = law.rolling_limiter ? limit_of(hi.body) : kNoLimit;
+      bw.f[F::kLimitJ][k] = kNoLimit;
+      put3(bw, F::kXix, k, wxi[q]);
+    };
+
     // 2. Wall contacts: the distance depends on the primitive's kind, so it is computed here.
     reset(bw);
     for (std::int64_t i = i0; i < i1; ++i) {
@@ -214,26 +284,50 @@ void evaluate_contacts(const ForceStage& st) {
           }
           continue;
         }
-        if (bw.size == ContactBatch::kCapacity) flush_walls();
-        const double overlap = ri - wd.gap;
-        const double lever = ri - 0.5 * overlap;
-        const std::size_t k = begin_row(bw, q, static_cast<std::int32_t>(i), &law);
-        put3(bw, F::kNx, k, wd.normal);
-        bw.f[F::kOverlap][k] = overlap;
-        bw.f[F::kLeverI][k] = lever;
-        bw.f[F::kLeverJ][k] = 0.0;
-        bw.f[F::kRollI][k] = single ? lever : norm(d[i] - lever * wd.normal);
-        bw.f[F::kRollJ][k] = 0.0;
-        bw.f[F::kREff][k] = ri;
-        bw.f[F::kMEff][k] = 1.0 / hi.inv_mass;
-        put3(bw, F::kDvx, k, hi.velocity - prim_vel[wp[q]]);
-        put3(bw, F::kWix, k, hi.angular_velocity);
-        put3(bw, F::kWjx, k, Vec3{});
-        put3(bw, F::kSix, k, hi.spin_direction);
-        put3(bw, F::kSjx, k, Vec3{});
-        bw.f[F::kLimitI][k] = law.rolling_limiter ? limit_of(hi.body) : kNoLimit;
-        bw.f[F::kLimitJ][k] = kNoLimit;
-        put3(bw, F::kXix, k, wxi[q]);
+        wall_row(q, i, hi, law, wd.normal, wd.gap, prim_vel[wp[q]]);
+      }
+      if (!any_mesh) continue;
+      // 3. Mesh walls: the touching candidate triangles, reduced to contacts that count each
+      // face, edge and vertex once, each kept in its slot.
+      for (std::int32_t e = mb[i]; e < mb[i + 1]; ++e) {
+        const MeshWall& mesh = meshes[m_index[e]];
+        const PairLaw& law = laws(hi.material, mesh.material);
+        const double reach = ri + law.range;
+        constexpr int kMaxHits = 32;
+        MeshHit hits[kMaxHits];
+        int count = 0;
+        for (std::int32_t c = tb[e]; c < tb[e + 1] && count < kMaxHits; ++c) {
+          if (mesh_hit(mesh, cand[c], hi.position, reach, hits[count])) ++count;
+        }
+        if (count > 0) count = select_mesh_contacts(mesh, hits, count, 1e-9 * ri);
+        // The deepest ones if more than the slots touch at once (not seen in practice).
+        constexpr int kSlots = WallPairs::kMeshSlots;
+        if (count > kSlots) {
+          std::stable_sort(hits, hits + count,
+                           [](const MeshHit& a, const MeshHit& b) { return a.gap < b.gap; });
+          count = kSlots;
+        }
+        const std::int32_t row = walls.slot_row(e);
+        int slot_of[kSlots];
+        bool continues[kSlots];
+        match_slots(wactive + row, wnormal + row, hits, count, slot_of, continues);
+        bool used[kSlots] = {};
+        for (int h = 0; h < count; ++h) used[slot_of[h]] = true;
+        for (int k = 0; k < kSlots; ++k) {
+          if (!used[k] && wactive[row + k]) {
+            wactive[row + k] = 0;
+            wxi[row + k] = Vec3{};
+          }
+        }
+        for (int h = 0; h < count; ++h) {
+          const std::int32_t q = row + slot_of[h];
+          if (!continues[h]) wxi[q] = Vec3{};  // a new contact starts with a relaxed spring
+          wtri[q] = hits[h].triangle;
+          wnormal[q] = hits[h].normal;
+          woverlap[q] = ri - hits[h].gap;
+          const Vec3 contact = hi.position - (ri - 0.5 * (ri - hits[h].gap)) * hits[h].normal;
+          wall_row(q, i, hi, law, hits[h].normal, hits[h].gap, mesh.wall_velocity(contact));
+        }
       }
     }
     flush_walls();

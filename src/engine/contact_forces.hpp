@@ -7,6 +7,7 @@
 
 #include "contact/pair_table.hpp"
 #include "engine/contact_batch.hpp"
+#include "geometry/mesh_wall.hpp"
 #include "geometry/primitives.hpp"
 #include "state/contact_store.hpp"
 #include "state/stores.hpp"
@@ -21,6 +22,7 @@ struct ForceStage {
   WallPairs* walls = nullptr;
   const std::vector<Primitive>* primitives = nullptr;
   const std::vector<Vec3>* primitive_velocity = nullptr;  ///< m/s, translation of each primitive
+  const std::vector<MeshWall>* meshes = nullptr;          ///< mesh walls, moved to this step
   const PairTable* laws = nullptr;
   double history_dt = 0.0;      ///< s; 0 evaluates forces without advancing the springs (set-up)
   double dt = 0.0;              ///< s, for the optional rolling limiter

@@ -165,9 +165,17 @@ void Simulation::setup_bodies() {
 void Simulation::setup_geometries() {
   loads_.assign(scenario_.geometries.size(), GeometryLoad{});
   load_stats_.assign(scenario_.geometries.size(), LoadStats{});
+  mesh_of_.assign(scenario_.geometries.size(), -1);
   for (std::size_t g = 0; g < scenario_.geometries.size(); ++g) {
     const GeometrySpec& spec = scenario_.geometries[g];
+    for (const std::string& note : spec.notes) warnings_.push_back(note);
     if (spec.is_virtual) continue;
+    if (const auto* mesh = std::get_if<MeshSpec>(&spec.shape)) {
+      mesh_of_[g] = static_cast<int>(meshes_.size());
+      meshes_.push_back(
+          make_mesh_wall(mesh->mesh, static_cast<std::int32_t>(g), spec.material, spec.motion));
+      continue;
+    }
     Primitive base;
     base.geometry = static_cast<std::int32_t>(g);
     base.material = spec.material;
@@ -292,8 +300,26 @@ void Simulation::update_spheres() {
 }
 
 void Simulation::rebuild_neighbors() {
-  neighbors_.build(bodies_, spheres_, pairs_, walls_, primitives_, ranges_, /*reorder=*/true);
+  neighbors_.build(bodies_, spheres_, pairs_, walls_, primitives_, ranges_, /*reorder=*/true,
+                   meshes_);
+  build_mesh_time_ = mesh_time_;
   update_spheres();  // the reorder renumbered the spheres: refresh their packed copies
+}
+
+void Simulation::move_meshes(double t) {
+  mesh_time_ = t;
+  for (MeshWall& m : meshes_) m.move_to(t);
+}
+
+double Simulation::mesh_travel() const {
+  double d = 0.0;
+  for (const MeshWall& m : meshes_) d = std::max(d, m.travel(build_mesh_time_, mesh_time_));
+  return d;
+}
+
+Vec3 Simulation::torque_point(int geometry) const {
+  const GeometrySpec& spec = scenario_.geometries[static_cast<std::size_t>(geometry)];
+  return spec.torque_point + spec.motion.displacement(mesh_time_);
 }
 
 void Simulation::compute_contacts(double history_dt) {
@@ -304,6 +330,7 @@ void Simulation::compute_contacts(double history_dt) {
   stage.walls = &walls_;
   stage.primitives = &primitives_;
   stage.primitive_velocity = &primitive_velocity_;
+  stage.meshes = &meshes_;
   stage.laws = &laws_;
   stage.history_dt = history_dt;
   stage.dt = dt_;
@@ -328,15 +355,16 @@ void Simulation::recompute_contacts() {
 void Simulation::accumulate_loads() {
   for (GeometryLoad& l : loads_) l = GeometryLoad{};
   // Serial and in wall-pair order: the sums have the same bits for any thread count.
+  std::vector<Vec3>& centre = load_points_;
+  centre.resize(loads_.size());
+  for (std::size_t g = 0; g < loads_.size(); ++g) centre[g] = torque_point(static_cast<int>(g));
   const std::size_t n = walls_.size();
   for (std::size_t k = 0; k < n; ++k) {
     if (!walls_.active[k]) continue;
-    const Primitive& p = primitives_[static_cast<std::size_t>(walls_.primitive[k])];
-    GeometryLoad& l = loads_[static_cast<std::size_t>(p.geometry)];
-    const Vec3 arm =
-        walls_.point[k] - scenario_.geometries[static_cast<std::size_t>(p.geometry)].torque_point;
+    const auto g = static_cast<std::size_t>(walls_.geometry[k]);
+    GeometryLoad& l = loads_[g];
     l.force += walls_.force[k];
-    l.torque += cross(arm, walls_.force[k]);
+    l.torque += cross(walls_.point[k] - centre[g], walls_.force[k]);
   }
   for (std::size_t g = 0; g < loads_.size(); ++g) {
     const double f = norm(loads_[g].force);
@@ -357,10 +385,12 @@ void Simulation::step() {
     StageTimer t(stage_seconds_, Stage::integrate);
     kick_drift();
     update_spheres();
+    // The walls where they are at the end of the step, like the spheres.
+    if (!meshes_.empty()) move_meshes(static_cast<double>(step_ + 1) * dt_);
   }
   {
     StageTimer t(stage_seconds_, Stage::neighbor);
-    if (neighbors_.needs_rebuild(spheres_)) rebuild_neighbors();
+    if (neighbors_.needs_rebuild(spheres_, mesh_travel())) rebuild_neighbors();
   }
   {
     StageTimer t(stage_seconds_, Stage::contacts);
@@ -418,6 +448,13 @@ double Simulation::elastic_energy() const {
                                      spheres_.radius[i], overlap);
           }
         }
+        for_mesh_rows(i, [&](std::size_t q) {
+          const int mat = meshes_[static_cast<std::size_t>(mesh_of(walls_.geometry[q]))].material;
+          if (walls_.overlap[q] > 0.0) {
+            e += hertz_normal_energy(laws_(spheres_.material[i], mat).hertz.e_star,
+                                     spheres_.radius[i], walls_.overlap[q]);
+          }
+        });
         return e;
       },
       heavy_min_);
@@ -447,6 +484,7 @@ double Simulation::max_overlap() const {
       const WallDistance wd = wall_distance(prim, spheres_.position[i], spheres_.radius[i]);
       if (wd.found) m = std::max(m, spheres_.radius[i] - wd.gap);
     }
+    for_mesh_rows(i, [&](std::size_t q) { m = std::max(m, walls_.overlap[q]); });
   }
   return m;
 }
@@ -468,6 +506,9 @@ double Simulation::max_normal_force() const {
       if (wd.found)
         m = std::max(m, std::fabs(dot(walls_.force[static_cast<std::size_t>(k)], wd.normal)));
     }
+    for_mesh_rows(i, [&](std::size_t q) {
+      m = std::max(m, std::fabs(dot(walls_.force[q], walls_.normal[q])));
+    });
   }
   return m;
 }

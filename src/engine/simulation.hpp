@@ -11,6 +11,7 @@
 #include "contact/pair_table.hpp"
 #include "engine/contact_batch.hpp"
 #include "engine/time_step.hpp"
+#include "geometry/mesh_wall.hpp"
 #include "geometry/primitives.hpp"
 #include "model/scenario.hpp"
 #include "neighbor/neighbor_list.hpp"
@@ -62,6 +63,13 @@ class Simulation {
   const SpherePairs& pairs() const { return pairs_; }
   const WallPairs& wall_pairs() const { return walls_; }
   const std::vector<Primitive>& primitives() const { return primitives_; }
+  /// Mesh walls at the current time (vertices moved by their kinematics).
+  const std::vector<MeshWall>& meshes() const { return meshes_; }
+  /// Index into meshes() of geometry g, or -1 when g is not a mesh (or is virtual).
+  int mesh_of(int geometry) const { return mesh_of_[static_cast<std::size_t>(geometry)]; }
+  /// The point about which geometry g's torque is reported now (it travels with the geometry's
+  /// translation).
+  Vec3 torque_point(int geometry) const;
   const PairTable& laws() const { return laws_; }
   const NeighborList& neighbors() const { return neighbors_; }
 
@@ -91,6 +99,19 @@ class Simulation {
   void rebuild_neighbors();
   void compute_contacts(double history_dt);
   void accumulate_loads();
+  void move_meshes(double t);
+  /// Calls f(row) for every active mesh contact row of sphere i.
+  template <typename F>
+  void for_mesh_rows(std::size_t i, F&& f) const {
+    if (walls_.mesh_begin.size() <= i + 1) return;
+    for (std::int32_t e = walls_.mesh_begin[i]; e < walls_.mesh_begin[i + 1]; ++e) {
+      const auto row = static_cast<std::size_t>(walls_.slot_row(e));
+      for (std::size_t k = 0; k < static_cast<std::size_t>(WallPairs::kMeshSlots); ++k) {
+        if (walls_.active[row + k]) f(row + k);
+      }
+    }
+  }
+  double mesh_travel() const;
 
   Scenario scenario_;
   TimeStepReport time_report_;
@@ -107,12 +128,17 @@ class Simulation {
   WallPairs walls_;
   std::vector<Primitive> primitives_;
   std::vector<Vec3> primitive_velocity_;
+  std::vector<MeshWall> meshes_;
+  std::vector<int> mesh_of_;       ///< per geometry: index into meshes_, -1 if none
+  double mesh_time_ = 0.0;         ///< s, the time the meshes are at
+  double build_mesh_time_ = 0.0;   ///< s, the meshes' time at the last neighbour build
   NeighborList neighbors_;
   std::int64_t heavy_min_;             ///< fewest spheres for a parallel contact loop
   std::int64_t light_min_;             ///< fewest elements for a parallel light loop
   std::vector<ContactBatch> batches_;  ///< scratch of the force stage, reused
 
   std::vector<GeometryLoad> loads_;
+  std::vector<Vec3> load_points_;  ///< scratch: torque point of each geometry this step
   std::vector<LoadStats> load_stats_;
   std::vector<std::string> warnings_;
   std::array<double, static_cast<int>(Stage::count)> stage_seconds_{};

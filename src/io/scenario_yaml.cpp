@@ -10,6 +10,7 @@
 #include <sstream>
 #include <unordered_set>
 
+#include "io/geometry_yaml.hpp"
 #include "io/particle_csv.hpp"
 #include "io/yaml_reader.hpp"
 
@@ -87,19 +88,6 @@ void parse_materials(const YamlValue& v, Scenario& sc) {
     }
     sc.materials.push_back(spec);
   }
-}
-
-int material_index(const Scenario& sc, const YamlValue& v) {
-  const std::string name = v.as_string();
-  const int k = sc.find_material(name);
-  if (k < 0) {
-    std::vector<std::string> names;
-    for (const auto& m : sc.materials) names.push_back(m.name);
-    const std::string near = nearest_key(name, names);
-    v.fail(fmt::format("unknown material '{}'{}", name,
-                       near.empty() ? std::string() : fmt::format("; did you mean '{}'?", near)));
-  }
-  return k;
 }
 
 void parse_interactions(const YamlValue& v, Scenario& sc) {
@@ -227,67 +215,6 @@ void parse_particle_source(const YamlValue& p, Scenario& sc,
   check_new_ids(sc, first, seen, p.path() + ".id");
 }
 
-Vec3 unit(const YamlValue& parent, const std::string& key, const Vec3& fallback) {
-  const Vec3 a = parent.get_vec3(key, fallback);
-  if (norm(a) <= 0.0) parent[key].fail("must not be the zero vector");
-  return normalized(a);
-}
-
-void parse_geometries(const YamlValue& v, Scenario& sc) {
-  for (auto& [name, g] : v.entries()) {
-    g.expect_map({"plane", "box", "cylinder", "material", "virtual", "torque_point"});
-    GeometrySpec spec;
-    spec.name = name;
-    spec.where = g.where();
-    spec.is_virtual = g.get_bool("virtual", false);
-    int shapes = 0;
-    if (auto p = g.optional("plane")) {
-      ++shapes;
-      p->expect_map({"point", "normal"});
-      PlaneSpec s;
-      s.point = p->get_vec3("point", Vec3{});
-      s.normal = unit(*p, "normal", {0, 0, 1});
-      spec.shape = s;
-      spec.torque_point = s.point;
-    }
-    if (auto b = g.optional("box")) {
-      ++shapes;
-      b->expect_map({"min", "max", "open_top"});
-      BoxSpec s;
-      s.min = (*b)["min"].as_vec3();
-      s.max = (*b)["max"].as_vec3();
-      s.open_top = b->get_bool("open_top", false);
-      if (!(s.max.x > s.min.x && s.max.y > s.min.y && s.max.z > s.min.z)) {
-        (*b)["max"].fail("every component of max must exceed min");
-      }
-      spec.shape = s;
-      spec.torque_point = 0.5 * (s.min + s.max);
-    }
-    if (auto c = g.optional("cylinder")) {
-      ++shapes;
-      c->expect_map({"center", "axis", "radius", "length"});
-      CylinderSpec s;
-      s.center = c->get_vec3("center", Vec3{});
-      s.axis = unit(*c, "axis", {0, 0, 1});
-      auto r = (*c)["radius"];
-      s.radius = r.as_double();
-      if (s.radius <= 0.0) r.fail("must be > 0 (m)");
-      s.length = c->get_double("length", 0.0);
-      if (s.length < 0.0) (*c)["length"].fail("must be >= 0 (0 = infinite)");
-      spec.shape = s;
-      spec.torque_point = s.center;
-    }
-    if (shapes != 1) g.fail("give exactly one shape: plane, box or cylinder");
-    if (auto m = g.optional("material")) {
-      spec.material = material_index(sc, *m);
-    } else if (!spec.is_virtual) {
-      g.fail("a geometry that particles touch needs a material (or virtual: true)");
-    }
-    spec.torque_point = g.get_vec3("torque_point", spec.torque_point);
-    sc.geometries.push_back(spec);
-  }
-}
-
 void parse_output(const YamlValue& v, Scenario& sc) {
   v.expect_map({"timeseries_every", "vtk_every", "checkpoint_every"});
   auto nonneg = [&](const char* key, double& out, const char* zero) {
@@ -336,6 +263,19 @@ void check_pairs(const YamlValue& root, const Scenario& sc) {
 }
 
 }  // namespace
+
+int material_index(const Scenario& sc, const YamlValue& v) {
+  const std::string name = v.as_string();
+  const int k = sc.find_material(name);
+  if (k < 0) {
+    std::vector<std::string> names;
+    for (const auto& m : sc.materials) names.push_back(m.name);
+    const std::string near = nearest_key(name, names);
+    v.fail(fmt::format("unknown material '{}'{}", name,
+                       near.empty() ? std::string() : fmt::format("; did you mean '{}'?", near)));
+  }
+  return k;
+}
 
 ScenarioLoad load_scenario_text(const std::string& text, const std::string& name,
                                 const std::vector<std::string>& overrides) {

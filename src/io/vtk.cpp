@@ -143,7 +143,57 @@ void write_particles_vtu(const std::string& path, const Simulation& sim) {
   w.write(path, n, n, {"radius", "velocity", "angular_velocity", "id"}, {}, field);
 }
 
+namespace {
+
+/// A mesh geometry: its triangles where they are now, with the normal pressure the particles put
+/// on each (sum of the normal contact forces on the triangle over its area, Pa) as cell data.
+void write_mesh_vtu(const std::string& path, const Simulation& sim, int geometry,
+                    const std::string& field) {
+  const MeshWall& mesh = sim.meshes()[static_cast<std::size_t>(sim.mesh_of(geometry))];
+  const std::size_t nt = mesh.triangles.size();
+  std::vector<double> force_n(nt, 0.0);
+  const WallPairs& w = sim.wall_pairs();
+  for (std::size_t q = static_cast<std::size_t>(w.mesh_row0); q < w.size(); ++q) {
+    if (!w.active[q] || w.geometry[q] != geometry || w.triangle[q] < 0) continue;
+    force_n[static_cast<std::size_t>(w.triangle[q])] += std::fabs(dot(w.force[q], w.normal[q]));
+  }
+  std::vector<double> points, pressure(nt);
+  std::vector<std::int64_t> conn, offsets;
+  std::vector<std::uint8_t> types(nt, 5);  // VTK_TRIANGLE
+  for (const Vec3& p : mesh.vertices) push(points, p);
+  for (std::size_t t = 0; t < nt; ++t) {
+    for (std::int32_t v : mesh.triangles[t]) conn.push_back(v);
+    offsets.push_back(static_cast<std::int64_t>(conn.size()));
+    const double area =
+        0.5 * norm(cross(mesh.vertex(static_cast<std::int32_t>(t), 1) -
+                             mesh.vertex(static_cast<std::int32_t>(t), 0),
+                         mesh.vertex(static_cast<std::int32_t>(t), 2) -
+                             mesh.vertex(static_cast<std::int32_t>(t), 0)));
+    pressure[t] = area > 0.0 ? force_n[t] / area : 0.0;
+  }
+  VtuWriter wr;
+  wr.add_float64("Points", 3, std::move(points));
+  wr.add_float64("pressure", 1, std::move(pressure));
+  wr.add_int64("connectivity", 1, std::move(conn));
+  wr.add_int64("offsets", 1, std::move(offsets));
+  wr.add_uint8("types", std::move(types));
+  wr.write(path, mesh.vertices.size(), nt, {}, {"pressure"}, field);
+}
+
+}  // namespace
+
 void write_geometry_vtu(const std::string& path, const Simulation& sim, int geometry) {
+  if (sim.mesh_of(geometry) >= 0) {
+    const GeometryLoad& load = sim.loads()[static_cast<std::size_t>(geometry)];
+    const std::string field = fmt::format(
+        "<FieldData><DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
+        "format=\"ascii\">{:.17g}</DataArray><DataArray type=\"Float64\" Name=\"force\" "
+        "NumberOfComponents=\"3\" NumberOfTuples=\"1\" format=\"ascii\">{:.9g} {:.9g} {:.9g}"
+        "</DataArray></FieldData>\n",
+        sim.time(), load.force.x, load.force.y, load.force.z);
+    write_mesh_vtu(path, sim, geometry, field);
+    return;
+  }
   std::vector<double> points;
   std::vector<std::int64_t> conn, offsets;
   std::vector<std::uint8_t> types;

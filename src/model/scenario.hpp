@@ -13,6 +13,8 @@
 #include "core/parallel.hpp"
 #include "core/quat.hpp"
 #include "core/vec3.hpp"
+#include "geometry/kinematics.hpp"
+#include "geometry/trimesh.hpp"
 
 namespace clod {
 
@@ -79,14 +81,23 @@ struct CylinderSpec {
   double radius = 0.0;  ///< m
   double length = 0.0;  ///< m
 };
-using ShapeSpec = std::variant<PlaneSpec, BoxSpec, CylinderSpec>;
+/// A triangle-mesh wall: from an STL file (`file`), or a shape tessellated at setup (rectangle,
+/// disk, cone, or a plane, box or cylinder with `as_mesh`). `mesh` is placed in the world at t = 0.
+struct MeshSpec {
+  std::string file;  ///< empty for a generated shape
+  TriMesh mesh;
+};
+using ShapeSpec = std::variant<PlaneSpec, BoxSpec, CylinderSpec, MeshSpec>;
 
 struct GeometrySpec {
   std::string name;
   ShapeSpec shape;
   int material = -1;        ///< -1 only for a virtual geometry
   bool is_virtual = false;  ///< no contact; serves factories and measurements
-  Vec3 torque_point;        ///< m; loads' torque is taken about this point
+  Vec3 torque_point;        ///< m; loads' torque is taken about this point (at t = 0; it
+                            ///< travels with the translation of a moving geometry)
+  Kinematics motion;        ///< prescribed motion (meshes only)
+  std::vector<std::string> notes;  ///< what the mesh checks found, for the run's warnings
   SourceLocation where;
 };
 

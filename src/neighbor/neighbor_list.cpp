@@ -17,6 +17,17 @@ struct OldPair {
   bool operator<(const OldPair& o) const { return lo < o.lo || (lo == o.lo && hi < o.hi); }
 };
 
+struct OldMesh {
+  std::uint64_t key;
+  std::int32_t mesh;
+  std::uint8_t active[WallPairs::kMeshSlots];
+  Vec3 tangential[WallPairs::kMeshSlots];
+  Vec3 normal[WallPairs::kMeshSlots];
+  bool operator<(const OldMesh& o) const {
+    return key < o.key || (key == o.key && mesh < o.mesh);
+  }
+};
+
 struct OldWall {
   std::uint64_t key;
   std::int32_t primitive;
@@ -45,10 +56,12 @@ std::int32_t NeighborList::Grid::index(const Vec3& x) const {
   return (k * ny + j) * nx + i;
 }
 
-bool NeighborList::needs_rebuild(const SphereStore& spheres) const {
+bool NeighborList::needs_rebuild(const SphereStore& spheres, double wall_travel) const {
   const std::size_t n = spheres.size();
   if (reference_.size() != n) return true;
-  const double limit2 = 0.25 * skin_ * skin_;
+  const double limit = 0.5 * skin_ - wall_travel;
+  if (limit <= 0.0) return true;
+  const double limit2 = limit * limit;
   const Vec3* x = spheres.position.data();
   const Vec3* x0 = reference_.data();
   int exceeded = 0;
@@ -259,11 +272,137 @@ void NeighborList::build_walls(const SphereStore& spheres, WallPairs& walls,
   walls.tangential.assign(total, Vec3{});
   walls.force.resize(total);
   walls.point.resize(total);
+  walls.geometry.resize(total);
+  for (std::size_t k = 0; k < total; ++k) {
+    walls.geometry[k] = primitives[static_cast<std::size_t>(walls.primitive[k])].geometry;
+  }
+}
+
+void NeighborList::build_mesh_walls(const SphereStore& spheres, WallPairs& walls,
+                                    const std::vector<MeshWall>& meshes, const RangeTable& ranges,
+                                    const Grid& grid) {
+  const std::size_t n = spheres.size();
+  walls.mesh_row0 = static_cast<std::int32_t>(walls.primitive.size());
+  walls.mesh_begin.assign(n + 1, 0);
+  walls.mesh_index.clear();
+  walls.tri_begin.assign(1, 0);
+  walls.candidates.clear();
+  const std::size_t cells = static_cast<std::size_t>(grid.nx) * grid.ny * grid.nz;
+  tri_cell_start_.assign(cells + 1, 0);
+  tri_items_.clear();
+  if (!meshes.empty() && n > 0) {
+    // Bin every triangle into the cells its box, widened by the largest reach, overlaps: a
+    // sphere's cell then lists every triangle it can touch before the next build.
+    double r_max = 0.0;
+    for (double r : spheres.radius) r_max = std::max(r_max, r);
+    const Vec3 hi_grid = grid.lo + grid.cell * Vec3{static_cast<double>(grid.nx),
+                                                    static_cast<double>(grid.ny),
+                                                    static_cast<double>(grid.nz)};
+    auto cell_range = [&](double lo, double hi, double origin, std::int32_t count,
+                          std::int32_t& a, std::int32_t& b) {
+      a = static_cast<std::int32_t>(
+          std::clamp<double>(std::floor((lo - origin) / grid.cell), 0.0, count - 1.0));
+      b = static_cast<std::int32_t>(
+          std::clamp<double>(std::floor((hi - origin) / grid.cell), 0.0, count - 1.0));
+    };
+    for (int pass = 0; pass < 2; ++pass) {
+      std::vector<std::int32_t> fill;
+      if (pass == 1) {
+        for (std::size_t c = 0; c < cells; ++c) tri_cell_start_[c + 1] += tri_cell_start_[c];
+        tri_items_.resize(static_cast<std::size_t>(tri_cell_start_[cells]));
+        fill.assign(tri_cell_start_.begin(), tri_cell_start_.end() - 1);
+      }
+      for (std::size_t m = 0; m < meshes.size(); ++m) {
+        const MeshWall& mesh = meshes[m];
+        double range = 0.0;
+        for (int a = 0; a < ranges.count; ++a) range = std::max(range, ranges(a, mesh.material));
+        const double pad = r_max + range + skin_;
+        for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+          const auto ti = static_cast<std::int32_t>(t);
+          const Vec3 a = mesh.vertex(ti, 0), b = mesh.vertex(ti, 1), c = mesh.vertex(ti, 2);
+          const Vec3 lo{std::min({a.x, b.x, c.x}) - pad, std::min({a.y, b.y, c.y}) - pad,
+                        std::min({a.z, b.z, c.z}) - pad};
+          const Vec3 hi{std::max({a.x, b.x, c.x}) + pad, std::max({a.y, b.y, c.y}) + pad,
+                        std::max({a.z, b.z, c.z}) + pad};
+          // Cells are clamped at the grid's border, so only a box that misses the whole grid
+          // (by more than the spheres' span) can be skipped.
+          if (hi.x < grid.lo.x || hi.y < grid.lo.y || hi.z < grid.lo.z || lo.x > hi_grid.x ||
+              lo.y > hi_grid.y || lo.z > hi_grid.z) {
+            continue;
+          }
+          std::int32_t x0, x1, y0, y1, z0, z1;
+          cell_range(lo.x, hi.x, grid.lo.x, grid.nx, x0, x1);
+          cell_range(lo.y, hi.y, grid.lo.y, grid.ny, y0, y1);
+          cell_range(lo.z, hi.z, grid.lo.z, grid.nz, z0, z1);
+          for (std::int32_t z = z0; z <= z1; ++z) {
+            for (std::int32_t y = y0; y <= y1; ++y) {
+              for (std::int32_t x = x0; x <= x1; ++x) {
+                const auto c = static_cast<std::size_t>((z * grid.ny + y) * grid.nx + x);
+                if (pass == 0) {
+                  ++tri_cell_start_[c + 1];
+                } else {
+                  tri_items_[static_cast<std::size_t>(fill[c]++)] = {
+                      static_cast<std::int32_t>(m), ti};
+                }
+              }
+            }
+          }
+        }
+      }
+    }
+  }
+  // Per sphere: the triangles of its cell within reach + skin, grouped by mesh (the cell lists
+  // are in (mesh, triangle) order already).
+  MeshHit hit;
+  for (std::size_t s = 0; s < n; ++s) {
+    walls.mesh_begin[s] = static_cast<std::int32_t>(walls.mesh_index.size());
+    if (tri_items_.empty()) continue;
+    const auto c = static_cast<std::size_t>(grid.index(spheres.position[s]));
+    std::int32_t current = -1;
+    for (std::int32_t q = tri_cell_start_[c]; q < tri_cell_start_[c + 1]; ++q) {
+      const auto [m, t] = tri_items_[static_cast<std::size_t>(q)];
+      const MeshWall& mesh = meshes[static_cast<std::size_t>(m)];
+      const double reach =
+          spheres.radius[s] + ranges(spheres.material[s], mesh.material) + skin_;
+      if (!mesh_hit(mesh, t, spheres.position[s], reach, hit)) continue;
+      if (m != current) {
+        if (current >= 0) walls.tri_begin.push_back(static_cast<std::int32_t>(walls.candidates.size()));
+        walls.mesh_index.push_back(m);
+        current = m;
+      }
+      walls.candidates.push_back(t);
+    }
+    if (current >= 0) walls.tri_begin.push_back(static_cast<std::int32_t>(walls.candidates.size()));
+  }
+  walls.mesh_begin[n] = static_cast<std::int32_t>(walls.mesh_index.size());
+  const std::size_t rows = static_cast<std::size_t>(walls.mesh_row0) +
+                           WallPairs::kMeshSlots * walls.mesh_index.size();
+  walls.active.resize(rows, 0);
+  walls.tangential.resize(rows);
+  walls.force.resize(rows);
+  walls.point.resize(rows);
+  walls.geometry.resize(rows);
+  walls.triangle.assign(rows, -1);
+  walls.normal.assign(rows, Vec3{});
+  walls.overlap.assign(rows, 0.0);
+  for (std::size_t e = 0; e < walls.mesh_index.size(); ++e) {
+    const std::int32_t g = meshes[static_cast<std::size_t>(walls.mesh_index[e])].geometry;
+    const auto row = static_cast<std::size_t>(walls.slot_row(static_cast<std::int32_t>(e)));
+    for (int k = 0; k < WallPairs::kMeshSlots; ++k) {
+      walls.active[row + k] = 0;
+      walls.tangential[row + k] = Vec3{};
+      walls.geometry[row + k] = g;
+    }
+  }
+  stats_.mesh_entries = walls.mesh_index.size();
+  stats_.mesh_candidates = walls.candidates.size();
+  stats_.binned_triangles = tri_items_.size();
 }
 
 void NeighborList::build(BodyStore& bodies, SphereStore& spheres, SpherePairs& pairs,
                          WallPairs& walls, const std::vector<Primitive>& primitives,
-                         const RangeTable& ranges, bool reorder) {
+                         const RangeTable& ranges, bool reorder,
+                         const std::vector<MeshWall>& meshes) {
   // 1. Save the histories of the contacts alive now, keyed by stable sphere keys.
   std::vector<OldPair> old_pairs;
   for (std::size_t i = 0; i + 1 < pairs.begin.size(); ++i) {
@@ -286,6 +425,22 @@ void NeighborList::build(BodyStore& bodies, SphereStore& spheres, SpherePairs& p
     }
   }
   std::sort(old_walls.begin(), old_walls.end());
+  std::vector<OldMesh> old_meshes;
+  for (std::size_t s = 0; s + 1 < walls.mesh_begin.size(); ++s) {
+    for (std::int32_t e = walls.mesh_begin[s]; e < walls.mesh_begin[s + 1]; ++e) {
+      const auto row = static_cast<std::size_t>(walls.slot_row(e));
+      OldMesh m{spheres.key[s], walls.mesh_index[static_cast<std::size_t>(e)], {}, {}, {}};
+      bool any = false;
+      for (int k = 0; k < WallPairs::kMeshSlots; ++k) {
+        m.active[k] = walls.active[row + k];
+        m.tangential[k] = walls.tangential[row + k];
+        m.normal[k] = walls.normal[row + k];
+        any = any || m.active[k];
+      }
+      if (any) old_meshes.push_back(m);
+    }
+  }
+  std::sort(old_meshes.begin(), old_meshes.end());
 
   // 2. Grid, locality sort, lists.
   double r_max = 0.0;
@@ -295,6 +450,7 @@ void NeighborList::build(BodyStore& bodies, SphereStore& spheres, SpherePairs& p
   if (reorder) sort_bodies(bodies, spheres, grid);
   build_pairs(spheres, pairs, grid, ranges);
   build_walls(spheres, walls, primitives, ranges);
+  build_mesh_walls(spheres, walls, meshes, ranges, grid);
 
   // 3. Carry the histories over.
   if (!old_pairs.empty()) {
@@ -321,6 +477,23 @@ void NeighborList::build(BodyStore& bodies, SphereStore& spheres, SpherePairs& p
         if (it != old_walls.end() && it->key == probe.key && it->primitive == probe.primitive) {
           walls.tangential[static_cast<std::size_t>(w)] = it->tangential;
           walls.active[static_cast<std::size_t>(w)] = 1;
+        }
+      }
+    }
+  }
+
+  if (!old_meshes.empty()) {
+    for (std::size_t s = 0; s + 1 < walls.mesh_begin.size(); ++s) {
+      for (std::int32_t e = walls.mesh_begin[s]; e < walls.mesh_begin[s + 1]; ++e) {
+        const OldMesh probe{spheres.key[s], walls.mesh_index[static_cast<std::size_t>(e)], {}, {},
+                            {}};
+        const auto it = std::lower_bound(old_meshes.begin(), old_meshes.end(), probe);
+        if (it == old_meshes.end() || it->key != probe.key || it->mesh != probe.mesh) continue;
+        const auto row = static_cast<std::size_t>(walls.slot_row(e));
+        for (int k = 0; k < WallPairs::kMeshSlots; ++k) {
+          walls.active[row + k] = it->active[k];
+          walls.tangential[row + k] = it->tangential[k];
+          walls.normal[row + k] = it->normal[k];
         }
       }
     }

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "geometry/mesh_wall.hpp"
 #include "geometry/primitives.hpp"
 #include "state/contact_store.hpp"
 #include "state/stores.hpp"
@@ -23,6 +24,9 @@ struct NeighborStats {
   std::int64_t builds = 0;
   std::size_t pairs = 0;
   std::size_t wall_pairs = 0;
+  std::size_t mesh_entries = 0;     ///< (sphere, mesh) entries
+  std::size_t mesh_candidates = 0;  ///< candidate triangles over all entries
+  std::size_t binned_triangles = 0;  ///< (cell, triangle) items of the triangle grid
   std::size_t cells = 0;
 };
 
@@ -33,12 +37,15 @@ class NeighborList {
       : skin_(skin), parallel_min_(parallel_min) {}
 
   double skin() const { return skin_; }
-  /// True once any sphere has moved more than half the skin since the last build.
-  bool needs_rebuild(const SphereStore& spheres) const;
+  /// True once any sphere has moved more than half the skin since the last build, less
+  /// `wall_travel` (m), how far any moving mesh has moved since then.
+  bool needs_rebuild(const SphereStore& spheres, double wall_travel = 0.0) const;
   /// Rebuilds pairs and wall pairs; with `reorder` it first sorts the bodies by cell (which
-  /// renumbers bodies and spheres). Histories of pairs still in the list are kept.
+  /// renumbers bodies and spheres). Histories of pairs still in the list are kept. Mesh
+  /// triangles are binned in the same cell grid, so a sphere tests only the triangles near it.
   void build(BodyStore& bodies, SphereStore& spheres, SpherePairs& pairs, WallPairs& walls,
-             const std::vector<Primitive>& primitives, const RangeTable& ranges, bool reorder);
+             const std::vector<Primitive>& primitives, const RangeTable& ranges, bool reorder,
+             const std::vector<MeshWall>& meshes = {});
   const NeighborStats& stats() const { return stats_; }
 
  private:
@@ -54,11 +61,16 @@ class NeighborList {
                    const RangeTable& ranges);
   void build_walls(const SphereStore& spheres, WallPairs& walls,
                    const std::vector<Primitive>& primitives, const RangeTable& ranges) const;
+  void build_mesh_walls(const SphereStore& spheres, WallPairs& walls,
+                        const std::vector<MeshWall>& meshes, const RangeTable& ranges,
+                        const Grid& grid);
 
   double skin_;
   std::int64_t parallel_min_;
   std::vector<Vec3> reference_;  ///< sphere positions at the last build
   std::vector<std::int32_t> cell_start_, cell_items_, cell_of_;
+  std::vector<std::int32_t> tri_cell_start_;                    ///< CSR over cells
+  std::vector<std::pair<std::int32_t, std::int32_t>> tri_items_;  ///< (mesh, triangle)
   std::vector<std::vector<std::int32_t>> thread_j_, thread_count_;
   NeighborStats stats_;
 };

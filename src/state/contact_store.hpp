@@ -28,15 +28,35 @@ struct SpherePairs {
   std::size_t size() const { return j.size(); }
 };
 
+/// Sphere-wall contacts. Rows [0, mesh_row0) are sphere-primitive candidates of the analytic
+/// walls (CSR `begin` over spheres). Rows from mesh_row0 on are the contact slots of the
+/// (sphere, mesh) entries: entry e owns rows mesh_row0 + kMeshSlots e + [0, kMeshSlots). A slot
+/// is one contact of the sphere with the mesh, wherever on the mesh it is: its history stays when
+/// the contact slides from one triangle onto the next.
 struct WallPairs {
-  std::vector<std::int32_t> begin;      ///< CSR over spheres
-  std::vector<std::int32_t> primitive;  ///< wall primitive index
-  std::vector<std::uint8_t> active;
-  std::vector<Vec3> tangential;  ///< m, history
-  std::vector<Vec3> force;       ///< N, force the particle exerts on the wall (where active)
-  std::vector<Vec3> point;       ///< m, contact point (where active)
+  static constexpr int kMeshSlots = 4;  ///< contacts one sphere may have with one mesh at once
 
-  std::size_t size() const { return primitive.size(); }
+  std::vector<std::int32_t> begin;      ///< CSR over spheres (analytic rows)
+  std::vector<std::int32_t> primitive;  ///< analytic rows: wall primitive index
+  std::vector<std::uint8_t> active;     ///< every row
+  std::vector<Vec3> tangential;         ///< m, history, every row
+  std::vector<Vec3> force;              ///< N, force the particle exerts on the wall (where active)
+  std::vector<Vec3> point;              ///< m, contact point (where active)
+  std::vector<std::int32_t> geometry;   ///< every row: the geometry it loads
+
+  // Mesh entries and their slot rows.
+  std::int32_t mesh_row0 = 0;
+  std::vector<std::int32_t> mesh_begin;   ///< CSR over spheres: entries [mesh_begin[i], [i+1])
+  std::vector<std::int32_t> mesh_index;   ///< per entry: index of the mesh wall
+  std::vector<std::int32_t> tri_begin;    ///< per entry (+1): candidates [tri_begin[e], [e+1])
+  std::vector<std::int32_t> candidates;   ///< triangle indices, increasing within an entry
+  std::vector<std::int32_t> triangle;     ///< mesh rows: triangle of the contact point
+  std::vector<Vec3> normal;               ///< mesh rows: unit normal, wall to sphere
+  std::vector<double> overlap;            ///< mesh rows: m
+
+  std::size_t size() const { return active.size(); }
+  std::size_t analytic_size() const { return primitive.size(); }
+  std::int32_t slot_row(std::int32_t entry) const { return mesh_row0 + kMeshSlots * entry; }
 };
 
 }  // namespace clod

@@ -73,6 +73,22 @@ TEST(Stl, FormatIsDetectedFromContentNotName) {
   fs::remove_all(dir);
 }
 
+TEST(Stl, AsciiAndBinaryOfOneMeshGiveIdenticalTriangles) {
+  // Coordinates that float32 holds exactly, so that both formats carry the same numbers.
+  const TriMesh cube = test::box_mesh({0.125, -0.5, 0.0}, {0.625, 0.25, 1.5});
+  const TriMesh a = parse_stl(stl_bytes(cube, StlFormat::ascii), "a.stl");
+  const TriMesh b = parse_stl(stl_bytes(cube, StlFormat::binary), "b.stl");
+  ASSERT_EQ(a.triangles.size(), b.triangles.size());
+  EXPECT_EQ(a.vertices, b.vertices);
+  EXPECT_EQ(a.triangles, b.triangles);
+  for (std::size_t t = 0; t < a.triangles.size(); ++t) {
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(a.vertices[static_cast<std::size_t>(a.triangles[t][k])],
+                cube.vertices[static_cast<std::size_t>(cube.triangles[t][k])]);
+    }
+  }
+}
+
 TEST(Stl, BadFilesGiveClearErrors) {
   EXPECT_NE(message_of("").find("empty"), std::string::npos);
   const TriMesh cube = test::box_mesh({0, 0, 0}, {1, 1, 1});

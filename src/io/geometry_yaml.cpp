@@ -1,0 +1,292 @@
+#include "io/geometry_yaml.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include "geometry/shapes.hpp"
+#include "geometry/stl.hpp"
+
+namespace clod {
+namespace {
+
+namespace fs = std::filesystem;
+
+Vec3 unit(const YamlValue& parent, const std::string& key, const Vec3& fallback) {
+  const Vec3 a = parent.get_vec3(key, fallback);
+  if (norm(a) <= 0.0) parent[key].fail("must not be the zero vector");
+  return normalized(a);
+}
+
+double positive(const YamlValue& parent, const std::string& key, const char* unit_name) {
+  auto v = parent[key];
+  const double x = v.as_double();
+  if (x <= 0.0) v.fail(fmt::format("must be > 0 ({})", unit_name));
+  return x;
+}
+
+int count_key(const YamlValue& parent, const std::string& key, int fallback, int least) {
+  auto v = parent.optional(key);
+  if (!v) return fallback;
+  const std::int64_t n = v->as_int();
+  if (n < least || n > 100000) v->fail(fmt::format("must be a whole number in [{}, 100000]", least));
+  return static_cast<int>(n);
+}
+
+std::array<double, 2> size2(const YamlValue& v) {
+  const auto items = v.items();
+  if (items.size() != 2) v.fail("expected two numbers [a, b]");
+  const std::array<double, 2> s{items[0].as_double(), items[1].as_double()};
+  if (s[0] <= 0.0 || s[1] <= 0.0) v.fail("both sizes must be > 0 (m)");
+  return s;
+}
+
+std::array<int, 2> divisions2(const YamlValue& parent) {
+  auto v = parent.optional("divisions");
+  if (!v) return {1, 1};
+  const auto items = v->items();
+  if (items.size() != 2) v->fail("expected two whole numbers [nu, nv]");
+  std::array<int, 2> d{};
+  for (int k = 0; k < 2; ++k) {
+    const std::int64_t n = items[static_cast<std::size_t>(k)].as_int();
+    if (n < 1 || n > 10000) v->fail("each division must be a whole number in [1, 10000]");
+    d[static_cast<std::size_t>(k)] = static_cast<int>(n);
+  }
+  return d;
+}
+
+/// Welds, drops degenerate triangles and reports open and non-manifold edges of a mesh read
+/// from a file, as a note for the run's warnings.
+void check_file_mesh(TriMesh& mesh, double weld, const std::string& name, const std::string& file,
+                     std::vector<std::string>& notes, const YamlValue& where) {
+  const std::size_t welded = weld_vertices(mesh, weld);
+  const BoundingBox box = bounding_box(mesh);
+  const double diag = box.empty ? 0.0 : norm(box.max - box.min);
+  const std::vector<std::size_t> bad = degenerate_triangles(mesh, 1e-12 * diag * diag);
+  for (auto it = bad.rbegin(); it != bad.rend(); ++it) {
+    mesh.triangles.erase(mesh.triangles.begin() + static_cast<std::ptrdiff_t>(*it));
+  }
+  if (mesh.triangles.empty()) where.fail(fmt::format("{}: every triangle is degenerate", file));
+  const MeshReport r = check_mesh(mesh);
+  if (welded > 0 || !bad.empty() || r.open_edges > 0 || r.nonmanifold_edges > 0) {
+    notes.push_back(fmt::format(
+        "geometries.{}: mesh {}: {} triangles; {} vertices welded (tolerance {:.3g} m), {} "
+        "degenerate triangles removed, {} open edges, {} non-manifold edges",
+        name, file, mesh.triangles.size(), welded, weld, bad.size(), r.open_edges,
+        r.nonmanifold_edges));
+  }
+}
+
+Kinematics parse_motion(const YamlValue& list) {
+  Kinematics k;
+  for (const YamlValue& m : list.items()) {
+    m.expect_map({"translate", "rotate", "start", "end"});
+    const double start = m.get_double("start", 0.0);
+    const double end = m.get_double("end", std::numeric_limits<double>::infinity());
+    if (start < 0.0) m["start"].fail("must be >= 0 (s)");
+    if (m.has("end") && end <= start) m["end"].fail("must be > start (s)");
+    const bool tr = m.has("translate"), rot = m.has("rotate");
+    if (tr == rot) m.fail("give exactly one of translate or rotate");
+    if (tr) {
+      auto t = m["translate"];
+      t.expect_map({"velocity", "profile"});
+      Translation out;
+      out.start = start;
+      out.end = end;
+      if (t.has("velocity") == t.has("profile")) {
+        t.fail("give exactly one of velocity [vx, vy, vz] or profile [[t, vx, vy, vz], ...]");
+      }
+      if (auto v = t.optional("velocity")) out.velocity = v->as_vec3();
+      if (auto p = t.optional("profile")) {
+        for (const YamlValue& row : p->items()) {
+          const auto x = row.items();
+          if (x.size() != 4) row.fail("expected [t, vx, vy, vz]");
+          VelocityPoint q{x[0].as_double(), {x[1].as_double(), x[2].as_double(), x[3].as_double()}};
+          if (!out.profile.empty() && q.time <= out.profile.back().time) {
+            row.fail("profile times must increase");
+          }
+          out.profile.push_back(q);
+        }
+        if (out.profile.empty()) p->fail("a profile needs at least one point");
+      }
+      k.translations.push_back(out);
+    } else {
+      if (k.rotation) m.fail("one rotation per geometry");
+      auto r = m["rotate"];
+      r.expect_map({"axis", "center", "rpm", "angular_velocity"});
+      Rotation out;
+      out.start = start;
+      out.end = end;
+      out.axis = unit(r, "axis", {0, 0, 1});
+      out.center = r.get_vec3("center", Vec3{});
+      if (r.has("rpm") == r.has("angular_velocity")) {
+        r.fail("give exactly one of rpm or angular_velocity (rad/s)");
+      }
+      out.omega = r.has("rpm") ? r["rpm"].as_double() * 2.0 * std::numbers::pi / 60.0
+                               : r["angular_velocity"].as_double();
+      k.rotation = out;
+    }
+  }
+  return k;
+}
+
+}  // namespace
+
+void parse_geometries(const YamlValue& v, Scenario& sc) {
+  for (auto& [name, g] : v.entries()) {
+    g.expect_map({"plane", "box", "cylinder", "mesh", "rectangle", "disk", "cone", "material",
+                  "virtual", "torque_point", "as_mesh", "motion"});
+    GeometrySpec spec;
+    spec.name = name;
+    spec.where = g.where();
+    spec.is_virtual = g.get_bool("virtual", false);
+    const bool as_mesh = g.get_bool("as_mesh", false);
+    int shapes = 0;
+    MeshSpec mesh;
+    bool is_mesh = false;
+    if (auto p = g.optional("plane")) {
+      ++shapes;
+      p->expect_map({"point", "normal", "size", "divisions"});
+      PlaneSpec s;
+      s.point = p->get_vec3("point", Vec3{});
+      s.normal = unit(*p, "normal", {0, 0, 1});
+      spec.shape = s;
+      spec.torque_point = s.point;
+      if (as_mesh) {
+        if (!p->has("size")) p->fail("a plane as a mesh needs a finite size: [a, b] (m)");
+        const auto d = divisions2(*p);
+        mesh.mesh = make_rectangle(s.point, size2((*p)["size"]), s.normal, d[0], d[1]);
+        is_mesh = true;
+      } else if (p->has("size") || p->has("divisions")) {
+        p->fail("size and divisions apply only with as_mesh: true");
+      }
+    }
+    if (auto b = g.optional("box")) {
+      ++shapes;
+      b->expect_map({"min", "max", "open_top", "divisions"});
+      BoxSpec s;
+      s.min = (*b)["min"].as_vec3();
+      s.max = (*b)["max"].as_vec3();
+      s.open_top = b->get_bool("open_top", false);
+      if (!(s.max.x > s.min.x && s.max.y > s.min.y && s.max.z > s.min.z)) {
+        (*b)["max"].fail("every component of max must exceed min");
+      }
+      spec.shape = s;
+      spec.torque_point = 0.5 * (s.min + s.max);
+      if (as_mesh) {
+        mesh.mesh = make_box(s.min, s.max, s.open_top, count_key(*b, "divisions", 1, 1));
+        is_mesh = true;
+      } else if (b->has("divisions")) {
+        (*b)["divisions"].fail("applies only with as_mesh: true");
+      }
+    }
+    if (auto c = g.optional("cylinder")) {
+      ++shapes;
+      c->expect_map({"center", "axis", "radius", "length", "segments"});
+      CylinderSpec s;
+      s.center = c->get_vec3("center", Vec3{});
+      s.axis = unit(*c, "axis", {0, 0, 1});
+      s.radius = positive(*c, "radius", "m");
+      s.length = c->get_double("length", 0.0);
+      if (s.length < 0.0) (*c)["length"].fail("must be >= 0 (0 = infinite)");
+      spec.shape = s;
+      spec.torque_point = s.center;
+      if (as_mesh) {
+        if (s.length <= 0.0) c->fail("a cylinder as a mesh needs a finite length > 0 (m)");
+        mesh.mesh = make_cylinder(s.center, s.axis, s.radius, s.length,
+                                  count_key(*c, "segments", 48, 3));
+        is_mesh = true;
+      } else if (c->has("segments")) {
+        (*c)["segments"].fail("applies only with as_mesh: true");
+      }
+    }
+    if (auto r = g.optional("rectangle")) {
+      ++shapes;
+      r->expect_map({"center", "size", "normal", "divisions"});
+      const Vec3 center = r->get_vec3("center", Vec3{});
+      const auto d = divisions2(*r);
+      mesh.mesh = make_rectangle(center, size2((*r)["size"]), unit(*r, "normal", {0, 0, 1}),
+                                 d[0], d[1]);
+      spec.torque_point = center;
+      is_mesh = true;
+    }
+    if (auto d = g.optional("disk")) {
+      ++shapes;
+      d->expect_map({"center", "normal", "radius", "segments"});
+      const Vec3 center = d->get_vec3("center", Vec3{});
+      mesh.mesh = make_disk(center, unit(*d, "normal", {0, 0, 1}), positive(*d, "radius", "m"),
+                            count_key(*d, "segments", 48, 3));
+      spec.torque_point = center;
+      is_mesh = true;
+    }
+    if (auto c = g.optional("cone")) {
+      ++shapes;
+      c->expect_map({"center", "axis", "radii", "length", "segments"});
+      const Vec3 center = c->get_vec3("center", Vec3{});
+      auto radii = (*c)["radii"];
+      const auto r = radii.items();
+      if (r.size() != 2) radii.fail("expected two radii [r_start, r_end] (m)");
+      const double r0 = r[0].as_double(), r1 = r[1].as_double();
+      if (r0 < 0.0 || r1 < 0.0 || (r0 == 0.0 && r1 == 0.0)) {
+        radii.fail("radii must be >= 0 and not both 0 (m)");
+      }
+      mesh.mesh = make_cone(center, unit(*c, "axis", {0, 0, 1}), r0, r1,
+                            positive(*c, "length", "m"), count_key(*c, "segments", 48, 3));
+      spec.torque_point = center;
+      is_mesh = true;
+    }
+    if (auto m = g.optional("mesh")) {
+      ++shapes;
+      m->expect_map({"file", "scale", "translate", "rotate", "weld_tolerance"});
+      auto file = (*m)["file"];
+      mesh.file = file.as_string();
+      const std::string path =
+          fs::path(mesh.file).is_absolute() || sc.source_file.empty()
+              ? mesh.file
+              : (fs::path(sc.source_file).parent_path() / mesh.file).string();
+      try {
+        mesh.mesh = read_stl(path);
+      } catch (const InputError& e) {
+        file.fail(format_input_error(e.where(), e.key(), e.message()));
+      }
+      const double scale = m->get_double("scale", 1.0);
+      if (scale <= 0.0) (*m)["scale"].fail("must be > 0");
+      transform_mesh(mesh.mesh, scale, m->get_vec3("rotate", Vec3{}),
+                     m->get_vec3("translate", Vec3{}));
+      const BoundingBox box = bounding_box(mesh.mesh);
+      double weld = 1e-9 * norm(box.max - box.min);
+      if (auto w = m->optional("weld_tolerance")) {
+        weld = w->as_double();
+        if (weld < 0.0) w->fail("must be >= 0 (m)");
+      }
+      check_file_mesh(mesh.mesh, weld, name, mesh.file, spec.notes, file);
+      spec.torque_point = surface_centroid(mesh.mesh);
+      is_mesh = true;
+    }
+    if (shapes != 1) {
+      g.fail("give exactly one shape: plane, box, cylinder, mesh, rectangle, disk or cone");
+    }
+    if (as_mesh && !(g.has("plane") || g.has("box") || g.has("cylinder"))) {
+      g["as_mesh"].fail("applies to plane, box and cylinder (the other shapes are meshes)");
+    }
+    if (auto motion = g.optional("motion")) {
+      if (!is_mesh) {
+        motion->fail("only mesh geometries move; give the shape as a mesh (as_mesh: true)");
+      }
+      spec.motion = parse_motion(*motion);
+      if (spec.motion.rotation) spec.torque_point = spec.motion.rotation->center;
+    }
+    if (is_mesh) spec.shape = std::move(mesh);
+    if (auto m = g.optional("material")) {
+      spec.material = material_index(sc, *m);
+    } else if (!spec.is_virtual) {
+      g.fail("a geometry that particles touch needs a material (or virtual: true)");
+    }
+    spec.torque_point = g.get_vec3("torque_point", spec.torque_point);
+    sc.geometries.push_back(std::move(spec));
+  }
+}
+
+}  // namespace clod

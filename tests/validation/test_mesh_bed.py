@@ -1,0 +1,75 @@
+#!/usr/bin/env python3
+"""Settled beds in mesh walls: the floor carries the weight, and a pressed plate's load on top.
+
+1. The bed of test_settled_bed.py (500 spheres, R = 4 mm, on a steel floor inside frictionless
+   side walls) settles twice: with the analytic plane and box, and with both as triangle meshes
+   (`as_mesh: true`; the floor an 8 cm square of 2 triangles, the box 10 triangles). At rest the
+   floor force equals the weight sum(m) g within 0.5 % in both runs (last row and the mean of the
+   last tenth), and the two floor forces agree within 0.5 %.
+2. From the mesh run's final state, a plate (a 7 cm square mesh, steel) comes down at 2 cm/s
+   from 2 mm above the highest sphere to 1.2 mm below the top of the highest sphere, then
+   stays there. Once the bed is at rest again (kinetic energy below 1e-4 of its peak), the floor
+   force equals the weight plus the plate's force within 1 %, and the plate carries a load
+   (at least 5 % of the weight).
+"""
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import clodtest as ct
+
+R, L, N, G = 0.004, 0.08, 500, 9.81
+t = ct.Test(__doc__)
+rng = np.random.default_rng(7)
+spacing = 2.2 * R
+lo = [spacing / 2, spacing / 2, R + 0.002]
+pos = ct.lattice(N, lo, [L - spacing / 2, L - spacing / 2, 1.0], spacing, 0.1 * R, rng)
+csv_path = ct.write_particle_csv(t.path("bed.csv"), [(k + 1, *pos[k], 0, 0, 0, 0, 0, 0) for k in range(N)])
+sets = ["particles.file=" + csv_path, "simulation.gravity=[0, 0, %r]" % -G]
+mesh_sets = ["geometries.floor.as_mesh=true", "geometries.floor.plane.size=[0.08, 0.08]",
+             "geometries.floor.plane.point=[0.04, 0.04, 0]", "geometries.sides.as_mesh=true"]
+ana = t.run_scenario("settled_bed.yaml", "analytic", sets=sets)
+mesh = t.run_scenario("settled_bed.yaml", "mesh", sets=sets + mesh_sets)
+force = {}
+for name, res in (("analytic", ana), ("mesh", mesh)):
+    final, ts = res.final, res.timeseries
+    weight = sum(b["mass"] for b in final) * G
+    ke, ke_peak = res.summary["final_kinetic_energy"], ts["kinetic_energy"].max()
+    t.check(ke < 1e-4 * ke_peak, "%s: settled (final kinetic energy %.3g J, peak %.3g J)" % (name, ke, ke_peak))
+    fz = -ts["floor.fz"]
+    last = ts["time"] >= 0.9 * ts["time"][-1]
+    t.close_to("%s: floor force at the end vs the weight (N)" % name, fz[-1], weight, rel_tol=0.005)
+    t.close_to("%s: floor force, mean of the last tenth (N)" % name, fz[last].mean(), weight, rel_tol=0.005)
+    force[name] = fz[last].mean()
+t.close_to("mesh vs analytic floor force (N)", force["mesh"], force["analytic"], rel_tol=0.005)
+
+# 2. The plate.
+final = mesh.final
+weight = sum(b["mass"] for b in final) * G
+top = max(b["z"] for b in final) + R
+z0, z1, v = top + 0.002, top - 0.0012, 0.02
+t_down = (z0 - z1) / v
+hold = 0.6
+scenario = open(os.path.join(ct.SCENARIOS, "settled_bed.yaml")).read()
+scenario += ("  plate: {rectangle: {center: [0.04, 0.04, %r], size: [0.07, 0.07], normal: [0, 0, -1]},\n"
+             "          material: steel, motion: [{translate: {velocity: [0, 0, %r]}, start: 0, end: %r}]}\n"
+             % (z0, -v, t_down))
+plate_yaml = t.path("plate.yaml")
+with open(plate_yaml, "w") as f:
+    f.write(scenario)
+plate = t.run_scenario(plate_yaml, "plate", sets=[
+    "particles.file=" + mesh.file("final.csv"), "simulation.gravity=[0, 0, %r]" % -G,
+    "simulation.duration=%r" % (t_down + hold), "output.timeseries_every=0.005"] + mesh_sets)
+ts = plate.timeseries
+fz, fp = -ts["floor.fz"], ts["plate.fz"]
+ke = ts["kinetic_energy"]
+t.check(ke[-1] < 1e-4 * ke.max(), "at rest under the plate (kinetic energy %.3g J, peak %.3g J)" % (ke[-1], ke.max()))
+print("info    weight %.5g N, plate %.5g N, floor %.5g N at the end" % (weight, fp[-1], fz[-1]))
+t.check(fp[-1] > 0.05 * weight, "the plate carries %.4g N (%.1f %% of the weight)" % (fp[-1], 100 * fp[-1] / weight))
+last = ts["time"] >= ts["time"][-1] - 0.1
+t.close_to("floor force = weight + plate force, last row (N)", fz[-1], weight + fp[-1], rel_tol=0.01)
+t.close_to("the same, mean of the last 0.1 s (N)", fz[last].mean(), weight + fp[last].mean(), rel_tol=0.01)
+t.check(abs(ts["plate.fx"][-1]) < 0.05 * fp[-1] + 1e-9, "the plate's load is vertical")
+t.finish()
