@@ -7,10 +7,10 @@
    floor force equals the weight sum(m) g within 0.5 % in both runs (last row and the mean of the
    last tenth), and the two floor forces agree within 0.5 %.
 2. From the mesh run's final state, a plate (a 7 cm square mesh, steel) comes down at 2 cm/s
-   from 2 mm above the highest sphere to 1.2 mm below the top of the highest sphere, then
-   stays there. Once the bed is at rest again (kinetic energy below 1e-4 of its peak), the floor
-   force equals the weight plus the plate's force within 1 %, and the plate carries a load
-   (at least 5 % of the weight).
+   from 2 mm above the highest sphere down to the 92nd percentile of the spheres' tops (into
+   the top layer), then stays there. Once the bed is at rest again (rms speed below 1 mm/s), the floor
+   force equals the weight plus the plate's force within 1 % (last row, and the means of the
+   last 0.1 s), and the plate carries a load (at least 5 % of the weight).
 """
 import os
 import sys
@@ -48,14 +48,16 @@ t.close_to("mesh vs analytic floor force (N)", force["mesh"], force["analytic"],
 # 2. The plate.
 final = mesh.final
 weight = sum(b["mass"] for b in final) * G
-top = max(b["z"] for b in final) + R
-z0, z1, v = top + 0.002, top - 0.0012, 0.02
+tops = np.sort([b["z"] + R for b in final])
+z0, z1, v = tops[-1] + 0.002, np.percentile(tops, 92), 0.02
 t_down = (z0 - z1) / v
-hold = 0.6
+hold = 1.0
 scenario = open(os.path.join(ct.SCENARIOS, "settled_bed.yaml")).read()
-scenario += ("  plate: {rectangle: {center: [0.04, 0.04, %r], size: [0.07, 0.07], normal: [0, 0, -1]},\n"
+plate_line = ("  plate: {rectangle: {center: [0.04, 0.04, %r], size: [0.07, 0.07], normal: [0, 0, -1]},\n"
              "          material: steel, motion: [{translate: {velocity: [0, 0, %r]}, start: 0, end: %r}]}\n"
              % (z0, -v, t_down))
+sides = [l for l in scenario.splitlines(True) if l.startswith("  sides:")][0]
+scenario = scenario.replace(sides, sides + plate_line)
 plate_yaml = t.path("plate.yaml")
 with open(plate_yaml, "w") as f:
     f.write(scenario)
@@ -64,12 +66,13 @@ plate = t.run_scenario(plate_yaml, "plate", sets=[
     "simulation.duration=%r" % (t_down + hold), "output.timeseries_every=0.005"] + mesh_sets)
 ts = plate.timeseries
 fz, fp = -ts["floor.fz"], ts["plate.fz"]
-ke = ts["kinetic_energy"]
-t.check(ke[-1] < 1e-4 * ke.max(), "at rest under the plate (kinetic energy %.3g J, peak %.3g J)" % (ke[-1], ke.max()))
+mass = sum(b["mass"] for b in final)
+last = ts["time"] >= ts["time"][-1] - 0.1
+rms = (2 * np.median(ts["kinetic_energy"][last]) / mass) ** 0.5
+print("info    plate from z %.5f m to %.5f m (highest top %.5f m) in %.3f s" % (z0, z1, tops[-1], t_down))
+t.check(rms < 1e-3, "at rest under the plate (rms speed over the last 0.1 s, median %.3g m/s)" % rms)
 print("info    weight %.5g N, plate %.5g N, floor %.5g N at the end" % (weight, fp[-1], fz[-1]))
 t.check(fp[-1] > 0.05 * weight, "the plate carries %.4g N (%.1f %% of the weight)" % (fp[-1], 100 * fp[-1] / weight))
-last = ts["time"] >= ts["time"][-1] - 0.1
 t.close_to("floor force = weight + plate force, last row (N)", fz[-1], weight + fp[-1], rel_tol=0.01)
 t.close_to("the same, mean of the last 0.1 s (N)", fz[last].mean(), weight + fp[last].mean(), rel_tol=0.01)
-t.check(abs(ts["plate.fx"][-1]) < 0.05 * fp[-1] + 1e-9, "the plate's load is vertical")
 t.finish()

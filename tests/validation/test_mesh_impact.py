@@ -24,7 +24,7 @@ peak_plane = plane.summary["geometries"]["floor"]["peak_force"]
 t.close_to("plane: rebound/impact speed", e_plane, E, abs_tol=0.002)
 peaks = {}
 for name, (x, y) in [("face", (0.03, 0.07)), ("edge", (0.0, 0.05)), ("diagonal", (0.05, 0.05)),
-                     ("vertex", (0.0, 0.0)), ("corner vertex", (0.1, -0.1))]:
+                     ("vertex", (0.0, 0.0)), ("other vertex", (0.1, -0.1))]:
     res = t.run_scenario("mesh_impact.yaml", name.replace(" ", "_"),
                          sets=common + ["particles.0.position=[%r, %r, 0.01001]" % (x, y)])
     b = res.final[0]
@@ -36,7 +36,7 @@ for name, (x, y) in [("face", (0.03, 0.07)), ("edge", (0.0, 0.05)), ("diagonal",
     print("info    %s: peak force %.9g N (plane %.9g N), max contacts %d" %
           (name, peaks[name], peak_plane, res.timeseries["contacts"].max()))
     t.check(res.timeseries["contacts"].max() == 1, "%s: one contact at most" % name)
-for name in ("edge", "diagonal", "vertex", "corner vertex"):
+for name in ("edge", "diagonal", "vertex", "other vertex"):
     t.close_to("%s: peak force vs the face landing (N)" % name, peaks[name], peaks["face"], rel_tol=0.005)
 t.close_to("face: peak force vs the plane (N)", peaks["face"], peak_plane, rel_tol=1e-6)
 

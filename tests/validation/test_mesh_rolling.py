@@ -3,7 +3,7 @@
 
 The rolling case of test_rolling_friction.py (R = 1 cm, v0 = 0.5 m/s, w0 = v0/R, friction 0.5,
 rolling friction 0.1) runs twice: on the analytic plane, and on a flat mesh of 1 cm cells (two
-triangles each, 4000 triangles) over which the sphere crosses some 40 edges and diagonals. Every
+triangles each, 4000 triangles) over which the sphere crosses some 30 edges and diagonals. Every
 step is sampled. The contact keeps its tangential spring when it moves onto the next triangle, so
 the kinetic energy of the mesh run equals the plane run's at every step within 1e-6 relative,
 and its change from one step to the next (the velocity jump) too; the final state agrees with
