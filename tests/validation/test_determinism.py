@@ -4,7 +4,8 @@
 1,200 spheres of two sizes with random velocities and spins fall into a box, with friction and
 rolling friction, long enough for many neighbour-list rebuilds (run.json neighbor_builds). The
 same scenario on --threads 1 and --threads 2 must give byte-identical final.csv and timeseries.csv
-(every force sum is taken in a fixed order).
+(every force sum is taken in a fixed order). Then again with the box as a triangle mesh and a
+rotating, translating paddle (a mesh with motion) stirring the pile.
 """
 import filecmp
 import os
@@ -45,4 +46,23 @@ for name in ("final.csv", "timeseries.csv"):
         print("first difference in %s at line %d:\n  1 thread:  %s\n  2 threads: %s"
               % (name, k + 1, a[k] if k < len(a) else "<end>", b[k] if k < len(b) else "<end>"))
     t.check(same, "%s byte-identical on 1 and 2 threads" % name)
+
+# Mesh walls, one of them moving.
+base = open(os.path.join(ct.SCENARIOS, "determinism.yaml")).read()
+paddle = ("  paddle: {rectangle: {center: [0.05, 0.03, 0.03], size: [0.04, 0.05], normal: [1, 0, 0]},\n"
+          "           material: steel, motion: [{rotate: {axis: [0, 0, 1], center: [0.05, 0.03, 0.03], rpm: 120}},\n"
+          "                                     {translate: {velocity: [0, 0, -0.05]}, end: 0.1}]}\n")
+mesh_yaml = t.path("determinism_mesh.yaml")
+with open(mesh_yaml, "w") as f:
+    f.write(base.replace("output:", paddle + "output:"))
+msets = sets + ["geometries.bin.as_mesh=true", "geometries.bin.box.divisions=3",
+                "simulation.duration=0.05"]
+m1 = t.run_scenario(mesh_yaml, "mesh1", sets=msets, threads=1)
+m2 = t.run_scenario(mesh_yaml, "mesh2", sets=msets, threads=2)
+mts = m1.timeseries
+t.check(np.abs(mts["paddle.f"]).max() > 0, "the paddle is loaded (peak %.3g N)" % np.abs(mts["paddle.f"]).max())
+t.check(np.abs(mts["bin.fz"]).max() > 0, "the mesh box is loaded")
+for name in ("final.csv", "timeseries.csv"):
+    t.check(filecmp.cmp(m1.file(name), m2.file(name), shallow=False),
+            "meshes: %s byte-identical on 1 and 2 threads" % name)
 t.finish()
