@@ -100,6 +100,38 @@ expect_error("unknown_set_section", t.path("base.yaml"), "simulashun", None,
 expect_error("yaml_syntax", variant("yaml_syntax", "gravity: [0, 0, -9.81]", "gravity: [0, 0, -9.81]]"),
              "", "gravity: [0, 0, -9.81]]", ["YAML syntax error"])
 
+# Mesh geometries: STL files that cannot be used, and motion where there is no mesh.
+import struct
+tri = struct.pack("<12f", 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0) + b"\0\0"
+header = b"binary STL for test_bad_input".ljust(80, b" ")
+stl_files = {
+    "truncated": header + struct.pack("<I", 2) + tri + tri[:20],
+    "nan": header + struct.pack("<I", 1) + tri[:12] + struct.pack("<3f", float("nan"), 0, 0) + tri[24:],
+    "zero": header + struct.pack("<I", 0),
+    "empty": b"",
+    "ascii_truncated": b"solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n",
+}
+says = {"truncated": ["truncated binary STL"], "nan": ["non-finite"], "zero": ["no triangles"],
+        "empty": ["empty file"], "ascii_truncated": ["truncated ASCII STL"]}
+floor_line = "  floor: {plane: {point: [0, 0, 0], normal: [0, 0, 1]}, material: glass}"
+for name, data in stl_files.items():
+    with open(t.path(name + ".stl"), "wb") as f:
+        f.write(data)
+    v = variant("stl_" + name, floor_line, "  floor: {mesh: {file: %s.stl}, material: glass}" % name)
+    expect_error("stl_" + name, v, "geometries.floor.mesh.file", name + ".stl", [name + ".stl"] + says[name])
+expect_error("motion_on_plane", variant("motion_on_plane", floor_line,
+             "  floor: {plane: {point: [0, 0, 0], normal: [0, 0, 1]}, material: glass, motion: []}"),
+             "geometries.floor.motion", "motion: []", ["only mesh geometries move"])
+expect_error("rpm_and_omega", variant("rpm_and_omega", floor_line,
+             "  floor: {disk: {radius: 0.1}, material: glass, motion: [{rotate: {rpm: 3, angular_velocity: 1}}]}"),
+             "geometries.floor.motion.0.rotate", "rpm: 3", ["exactly one of rpm or angular_velocity"])
+with open(t.path("good.stl"), "wb") as f:
+    f.write(header + struct.pack("<I", 2) + tri + struct.pack("<12f", 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 0) + b"\0\0")
+r = run(variant("stl_good", floor_line, "  floor: {mesh: {file: good.stl, scale: 0.5}, material: glass}"),
+        t.path("out_stl_good"))
+t.check(r.returncode == 0, "a good binary STL runs (exit %d) %s" % (r.returncode, r.stderr.strip()))
+t.check("open edges" in r.stderr, "its open edges are reported as a warning")
+
 # Warnings: the run goes on.
 warn = variant("warn_rayleigh", "time_step: 1.0e-5", "time_step: 4.0e-4")
 r = run(warn, t.path("out_warn_rayleigh"))

@@ -8,6 +8,12 @@ frame's TimeValue; each particle frame has one point per sphere with point array
 component), velocity (3), angular_velocity (3) and id (1); the last frame equals final.csv exactly
 (positions, velocities, spins, ids; the radius of each template); the box geometry is its five
 faces (open top) spanning min..max, the plane a quad through its point with its normal.
+Meshes: the same drop with the box as a triangle mesh and the lid a disk mesh moving down at
+0.5 m/s, without friction: bin.pvd and lid.pvd list every frame; the lid's vertices are where its
+motion puts them at each frame's time (1e-12 m); each mesh frame has a cell array `pressure`, one
+value >= 0 per triangle, and sum(pressure x area x inward normal) of the bin equals minus the
+force on it in the frame's field data (1e-9 relative: without friction every contact force is
+normal).
 """
 import math
 import os
@@ -98,4 +104,48 @@ normal = np.cross(p[1] - p[0], p[2] - p[1])
 normal /= np.linalg.norm(normal)
 t.check(lid.GetNumberOfCells() == 1 and np.allclose(p.mean(axis=0), [0.025, 0.025, 0.1], atol=1e-12)
         and abs(abs(normal[2]) - 1) < 1e-12, "lid: one quad centred on the plane's point, normal %s" % normal)
+
+# Meshes, one moving.
+base = open(os.path.join(ct.SCENARIOS, "vtk_output.yaml")).read()
+base = base.replace("  lid: {plane: {point: [0.025, 0.025, 0.1], normal: [0, 0, -1]}, material: glass}",
+                    "  lid: {disk: {center: [0.025, 0.025, 0.1], normal: [0, 0, -1], radius: 0.02, segments: 12},\n"
+                    "        material: glass, motion: [{translate: {velocity: [0, 0, -0.5]}}]}")
+mesh_yaml = t.path("vtk_mesh.yaml")
+with open(mesh_yaml, "w") as f:
+    f.write(base)
+mres = t.run_scenario(mesh_yaml, "vtk_mesh", sets=["output.vtk_every=%r" % EVERY, "simulation.duration=%r" % DURATION,
+                                                   "geometries.bin.as_mesh=true", "interactions.0.friction=0",
+                                                   "interactions.0.rolling_friction=0"])
+vtk_dir = mres.file("vtk")
+lid_frames, bin_frames = read_pvd("lid"), read_pvd("bin")
+t.check(len(lid_frames) == expected and len(bin_frames) == expected,
+        "mesh series: lid.pvd %d and bin.pvd %d frames (expected %d)" % (len(lid_frames), len(bin_frames), expected))
+worst, pressures_ok, loaded = 0.0, True, 0
+for (tl, fl), (tb, fb) in zip(lid_frames, bin_frames):
+    lid = read_vtu(fl)
+    pts = vtk_to_numpy(lid.GetPoints().GetData())
+    worst = max(worst, abs(pts[0][2] - (0.1 - 0.5 * time_value(lid))))
+    box = read_vtu(fb)
+    pr = box.GetCellData().GetArray("pressure")
+    pressures_ok = pressures_ok and pr is not None and pr.GetNumberOfTuples() == box.GetNumberOfCells() and \
+        all(box.GetCellType(c) == vtk.VTK_TRIANGLE for c in range(box.GetNumberOfCells()))
+    if pr is None:
+        continue
+    pr = vtk_to_numpy(pr)
+    pressures_ok = pressures_ok and (pr >= 0).all()
+    bp = vtk_to_numpy(box.GetPoints().GetData())
+    total = np.zeros(3)
+    for c in range(box.GetNumberOfCells()):
+        ids = box.GetCell(c).GetPointIds()
+        a, b_, c_ = (bp[ids.GetId(k)] for k in range(3))
+        area_n = 0.5 * np.cross(b_ - a, c_ - a)  # area x normal; the box's normals point inwards
+        total += pr[c] * area_n
+    force = np.array([box.GetFieldData().GetArray("force").GetValue(k) for k in range(3)])
+    if np.linalg.norm(force) > 0:
+        loaded += 1
+        ok = np.linalg.norm(total + force) <= 1e-9 * np.linalg.norm(force)
+        t.check(ok, "%s: sum(p A n) %s = -force %s" % (fb, total, -force))
+t.check(worst <= 1e-12, "lid vertices follow the motion (largest error %.3g m)" % worst)
+t.check(pressures_ok, "every mesh frame: triangles with a pressure >= 0 per triangle")
+t.check(loaded >= 2, "the bin is loaded in %d frames" % loaded)
 t.finish()
