@@ -129,9 +129,9 @@ class Simulation {
   std::vector<Primitive> primitives_;
   std::vector<Vec3> primitive_velocity_;
   std::vector<MeshWall> meshes_;
-  std::vector<int> mesh_of_;       ///< per geometry: index into meshes_, -1 if none
-  double mesh_time_ = 0.0;         ///< s, the time the meshes are at
-  double build_mesh_time_ = 0.0;   ///< s, the meshes' time at the last neighbour build
+  std::vector<int> mesh_of_;      ///< per geometry: index into meshes_, -1 if none
+  double mesh_time_ = 0.0;        ///< s, the time the meshes are at
+  double build_mesh_time_ = 0.0;  ///< s, the meshes' time at the last neighbour build
   NeighborList neighbors_;
   std::int64_t heavy_min_;             ///< fewest spheres for a parallel contact loop
   std::int64_t light_min_;             ///< fewest elements for a parallel light loop

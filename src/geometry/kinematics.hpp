@@ -22,9 +22,9 @@ struct VelocityPoint {
 /// between its points (held at the first value before the first point, at the last after the
 /// last). Active for start <= t <= end; zero velocity outside the window.
 struct Translation {
-  Vec3 velocity;                       ///< m/s
-  std::vector<VelocityPoint> profile;  ///< times increasing
-  double start = 0.0;                  ///< s
+  Vec3 velocity;                                         ///< m/s
+  std::vector<VelocityPoint> profile;                    ///< times increasing
+  double start = 0.0;                                    ///< s
   double end = std::numeric_limits<double>::infinity();  ///< s
   Vec3 velocity_at(double t) const;
   /// Displacement from t = 0 to t (exact integral of the piecewise-linear velocity).
@@ -39,8 +39,8 @@ struct Rotation {
   double omega = 0.0;  ///< rad/s, right-handed about axis
   double start = 0.0;
   double end = std::numeric_limits<double>::infinity();
-  double angle(double t) const;     ///< rad turned since t = 0
-  double rate_at(double t) const;   ///< rad/s at t
+  double angle(double t) const;    ///< rad turned since t = 0
+  double rate_at(double t) const;  ///< rad/s at t
 };
 
 /// The full motion of one geometry. Empty = at rest.
@@ -49,7 +49,7 @@ struct Kinematics {
   std::optional<Rotation> rotation;
 
   bool moves() const { return !translations.empty() || rotation.has_value(); }
-  Vec3 displacement(double t) const;     ///< sum of the translations, m
+  Vec3 displacement(double t) const;  ///< sum of the translations, m
   Vec3 translation_velocity(double t) const;
   Vec3 angular_velocity(double t) const;  ///< rad/s (0 without rotation)
   /// The rotation centre at time t (its t = 0 position plus the translation).

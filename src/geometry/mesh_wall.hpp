@@ -54,8 +54,8 @@ MeshWall make_mesh_wall(const TriMesh& mesh, std::int32_t geometry, std::int32_t
 
 /// One candidate contact of a sphere with a triangle of a mesh.
 struct MeshHit {
-  Vec3 point;   ///< m, closest point on the triangle
-  Vec3 normal;  ///< unit, from the wall to the sphere centre
+  Vec3 point;        ///< m, closest point on the triangle
+  Vec3 normal;       ///< unit, from the wall to the sphere centre
   double gap = 0.0;  ///< m, centre to point
   std::int32_t triangle = 0;
   TriRegion region = TriRegion::face;

@@ -54,12 +54,12 @@ TriMesh make_box(const Vec3& lo, const Vec3& hi, bool open_top, int n) {
   const Vec3 d = hi - lo;
   const Vec3 ex{d.x, 0, 0}, ey{0, d.y, 0}, ez{0, 0, d.z};
   // Each face spanned by (a, b) from a corner so that a x b points into the box.
-  add_grid(m, lo, ex, ey, n, n);                              // bottom, +z
-  if (!open_top) add_grid(m, lo + ez, ey, ex, n, n);          // top, -z
-  add_grid(m, lo, ey, ez, n, n);                              // x = min, +x
-  add_grid(m, lo + ex, ez, ey, n, n);                         // x = max, -x
-  add_grid(m, lo, ez, ex, n, n);                              // y = min, +y
-  add_grid(m, lo + ey, ex, ez, n, n);                         // y = max, -y
+  add_grid(m, lo, ex, ey, n, n);                      // bottom, +z
+  if (!open_top) add_grid(m, lo + ez, ey, ex, n, n);  // top, -z
+  add_grid(m, lo, ey, ez, n, n);                      // x = min, +x
+  add_grid(m, lo + ex, ez, ey, n, n);                 // x = max, -x
+  add_grid(m, lo, ez, ex, n, n);                      // y = min, +y
+  add_grid(m, lo + ey, ex, ez, n, n);                 // y = max, -y
   weld_vertices(m, 1e-12 * diagonal(m));
   return m;
 }

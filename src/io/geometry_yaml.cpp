@@ -31,7 +31,8 @@ int count_key(const YamlValue& parent, const std::string& key, int fallback, int
   auto v = parent.optional(key);
   if (!v) return fallback;
   const std::int64_t n = v->as_int();
-  if (n < least || n > 100000) v->fail(fmt::format("must be a whole number in [{}, 100000]", least));
+  if (n < least || n > 100000)
+    v->fail(fmt::format("must be a whole number in [{}, 100000]", least));
   return static_cast<int>(n);
 }
 
@@ -195,8 +196,8 @@ void parse_geometries(const YamlValue& v, Scenario& sc) {
       spec.torque_point = s.center;
       if (as_mesh) {
         if (s.length <= 0.0) c->fail("a cylinder as a mesh needs a finite length > 0 (m)");
-        mesh.mesh = make_cylinder(s.center, s.axis, s.radius, s.length,
-                                  count_key(*c, "segments", 48, 3));
+        mesh.mesh =
+            make_cylinder(s.center, s.axis, s.radius, s.length, count_key(*c, "segments", 48, 3));
         is_mesh = true;
       } else if (c->has("segments")) {
         (*c)["segments"].fail("applies only with as_mesh: true");
@@ -207,8 +208,8 @@ void parse_geometries(const YamlValue& v, Scenario& sc) {
       r->expect_map({"center", "size", "normal", "divisions"});
       const Vec3 center = r->get_vec3("center", Vec3{});
       const auto d = divisions2(*r);
-      mesh.mesh = make_rectangle(center, size2((*r)["size"]), unit(*r, "normal", {0, 0, 1}),
-                                 d[0], d[1]);
+      mesh.mesh =
+          make_rectangle(center, size2((*r)["size"]), unit(*r, "normal", {0, 0, 1}), d[0], d[1]);
       spec.torque_point = center;
       is_mesh = true;
     }
@@ -242,10 +243,9 @@ void parse_geometries(const YamlValue& v, Scenario& sc) {
       m->expect_map({"file", "scale", "translate", "rotate", "weld_tolerance"});
       auto file = (*m)["file"];
       mesh.file = file.as_string();
-      const std::string path =
-          fs::path(mesh.file).is_absolute() || sc.source_file.empty()
-              ? mesh.file
-              : (fs::path(sc.source_file).parent_path() / mesh.file).string();
+      const std::string path = fs::path(mesh.file).is_absolute() || sc.source_file.empty()
+                                   ? mesh.file
+                                   : (fs::path(sc.source_file).parent_path() / mesh.file).string();
       try {
         mesh.mesh = read_stl(path);
       } catch (const InputError& e) {

@@ -164,11 +164,10 @@ void write_mesh_vtu(const std::string& path, const Simulation& sim, int geometry
   for (std::size_t t = 0; t < nt; ++t) {
     for (std::int32_t v : mesh.triangles[t]) conn.push_back(v);
     offsets.push_back(static_cast<std::int64_t>(conn.size()));
-    const double area =
-        0.5 * norm(cross(mesh.vertex(static_cast<std::int32_t>(t), 1) -
-                             mesh.vertex(static_cast<std::int32_t>(t), 0),
-                         mesh.vertex(static_cast<std::int32_t>(t), 2) -
-                             mesh.vertex(static_cast<std::int32_t>(t), 0)));
+    const double area = 0.5 * norm(cross(mesh.vertex(static_cast<std::int32_t>(t), 1) -
+                                             mesh.vertex(static_cast<std::int32_t>(t), 0),
+                                         mesh.vertex(static_cast<std::int32_t>(t), 2) -
+                                             mesh.vertex(static_cast<std::int32_t>(t), 0)));
     pressure[t] = area > 0.0 ? force_n[t] / area : 0.0;
   }
   VtuWriter wr;

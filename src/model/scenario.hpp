@@ -92,11 +92,11 @@ using ShapeSpec = std::variant<PlaneSpec, BoxSpec, CylinderSpec, MeshSpec>;
 struct GeometrySpec {
   std::string name;
   ShapeSpec shape;
-  int material = -1;        ///< -1 only for a virtual geometry
-  bool is_virtual = false;  ///< no contact; serves factories and measurements
-  Vec3 torque_point;        ///< m; loads' torque is taken about this point (at t = 0; it
-                            ///< travels with the translation of a moving geometry)
-  Kinematics motion;        ///< prescribed motion (meshes only)
+  int material = -1;               ///< -1 only for a virtual geometry
+  bool is_virtual = false;         ///< no contact; serves factories and measurements
+  Vec3 torque_point;               ///< m; loads' torque is taken about this point (at t = 0; it
+                                   ///< travels with the translation of a moving geometry)
+  Kinematics motion;               ///< prescribed motion (meshes only)
   std::vector<std::string> notes;  ///< what the mesh checks found, for the run's warnings
   SourceLocation where;
 };

@@ -23,9 +23,7 @@ struct OldMesh {
   std::uint8_t active[WallPairs::kMeshSlots];
   Vec3 tangential[WallPairs::kMeshSlots];
   Vec3 normal[WallPairs::kMeshSlots];
-  bool operator<(const OldMesh& o) const {
-    return key < o.key || (key == o.key && mesh < o.mesh);
-  }
+  bool operator<(const OldMesh& o) const { return key < o.key || (key == o.key && mesh < o.mesh); }
 };
 
 struct OldWall {
@@ -295,11 +293,11 @@ void NeighborList::build_mesh_walls(const SphereStore& spheres, WallPairs& walls
     // sphere's cell then lists every triangle it can touch before the next build.
     double r_max = 0.0;
     for (double r : spheres.radius) r_max = std::max(r_max, r);
-    const Vec3 hi_grid = grid.lo + grid.cell * Vec3{static_cast<double>(grid.nx),
-                                                    static_cast<double>(grid.ny),
-                                                    static_cast<double>(grid.nz)};
-    auto cell_range = [&](double lo, double hi, double origin, std::int32_t count,
-                          std::int32_t& a, std::int32_t& b) {
+    const Vec3 hi_grid =
+        grid.lo + grid.cell * Vec3{static_cast<double>(grid.nx), static_cast<double>(grid.ny),
+                                   static_cast<double>(grid.nz)};
+    auto cell_range = [&](double lo, double hi, double origin, std::int32_t count, std::int32_t& a,
+                          std::int32_t& b) {
       a = static_cast<std::int32_t>(
           std::clamp<double>(std::floor((lo - origin) / grid.cell), 0.0, count - 1.0));
       b = static_cast<std::int32_t>(
@@ -341,8 +339,8 @@ void NeighborList::build_mesh_walls(const SphereStore& spheres, WallPairs& walls
                 if (pass == 0) {
                   ++tri_cell_start_[c + 1];
                 } else {
-                  tri_items_[static_cast<std::size_t>(fill[c]++)] = {
-                      static_cast<std::int32_t>(m), ti};
+                  tri_items_[static_cast<std::size_t>(fill[c]++)] = {static_cast<std::int32_t>(m),
+                                                                     ti};
                 }
               }
             }
@@ -362,11 +360,11 @@ void NeighborList::build_mesh_walls(const SphereStore& spheres, WallPairs& walls
     for (std::int32_t q = tri_cell_start_[c]; q < tri_cell_start_[c + 1]; ++q) {
       const auto [m, t] = tri_items_[static_cast<std::size_t>(q)];
       const MeshWall& mesh = meshes[static_cast<std::size_t>(m)];
-      const double reach =
-          spheres.radius[s] + ranges(spheres.material[s], mesh.material) + skin_;
+      const double reach = spheres.radius[s] + ranges(spheres.material[s], mesh.material) + skin_;
       if (!mesh_hit(mesh, t, spheres.position[s], reach, hit)) continue;
       if (m != current) {
-        if (current >= 0) walls.tri_begin.push_back(static_cast<std::int32_t>(walls.candidates.size()));
+        if (current >= 0)
+          walls.tri_begin.push_back(static_cast<std::int32_t>(walls.candidates.size()));
         walls.mesh_index.push_back(m);
         current = m;
       }
@@ -375,8 +373,8 @@ void NeighborList::build_mesh_walls(const SphereStore& spheres, WallPairs& walls
     if (current >= 0) walls.tri_begin.push_back(static_cast<std::int32_t>(walls.candidates.size()));
   }
   walls.mesh_begin[n] = static_cast<std::int32_t>(walls.mesh_index.size());
-  const std::size_t rows = static_cast<std::size_t>(walls.mesh_row0) +
-                           WallPairs::kMeshSlots * walls.mesh_index.size();
+  const std::size_t rows =
+      static_cast<std::size_t>(walls.mesh_row0) + WallPairs::kMeshSlots * walls.mesh_index.size();
   walls.active.resize(rows, 0);
   walls.tangential.resize(rows);
   walls.force.resize(rows);
@@ -485,8 +483,8 @@ void NeighborList::build(BodyStore& bodies, SphereStore& spheres, SpherePairs& p
   if (!old_meshes.empty()) {
     for (std::size_t s = 0; s + 1 < walls.mesh_begin.size(); ++s) {
       for (std::int32_t e = walls.mesh_begin[s]; e < walls.mesh_begin[s + 1]; ++e) {
-        const OldMesh probe{spheres.key[s], walls.mesh_index[static_cast<std::size_t>(e)], {}, {},
-                            {}};
+        const OldMesh probe{
+            spheres.key[s], walls.mesh_index[static_cast<std::size_t>(e)], {}, {}, {}};
         const auto it = std::lower_bound(old_meshes.begin(), old_meshes.end(), probe);
         if (it == old_meshes.end() || it->key != probe.key || it->mesh != probe.mesh) continue;
         const auto row = static_cast<std::size_t>(walls.slot_row(e));

@@ -24,8 +24,8 @@ struct NeighborStats {
   std::int64_t builds = 0;
   std::size_t pairs = 0;
   std::size_t wall_pairs = 0;
-  std::size_t mesh_entries = 0;     ///< (sphere, mesh) entries
-  std::size_t mesh_candidates = 0;  ///< candidate triangles over all entries
+  std::size_t mesh_entries = 0;      ///< (sphere, mesh) entries
+  std::size_t mesh_candidates = 0;   ///< candidate triangles over all entries
   std::size_t binned_triangles = 0;  ///< (cell, triangle) items of the triangle grid
   std::size_t cells = 0;
 };
@@ -69,7 +69,7 @@ class NeighborList {
   std::int64_t parallel_min_;
   std::vector<Vec3> reference_;  ///< sphere positions at the last build
   std::vector<std::int32_t> cell_start_, cell_items_, cell_of_;
-  std::vector<std::int32_t> tri_cell_start_;                    ///< CSR over cells
+  std::vector<std::int32_t> tri_cell_start_;                      ///< CSR over cells
   std::vector<std::pair<std::int32_t, std::int32_t>> tri_items_;  ///< (mesh, triangle)
   std::vector<std::vector<std::int32_t>> thread_j_, thread_count_;
   NeighborStats stats_;

@@ -46,13 +46,13 @@ struct WallPairs {
 
   // Mesh entries and their slot rows.
   std::int32_t mesh_row0 = 0;
-  std::vector<std::int32_t> mesh_begin;   ///< CSR over spheres: entries [mesh_begin[i], [i+1])
-  std::vector<std::int32_t> mesh_index;   ///< per entry: index of the mesh wall
-  std::vector<std::int32_t> tri_begin;    ///< per entry (+1): candidates [tri_begin[e], [e+1])
-  std::vector<std::int32_t> candidates;   ///< triangle indices, increasing within an entry
-  std::vector<std::int32_t> triangle;     ///< mesh rows: triangle of the contact point
-  std::vector<Vec3> normal;               ///< mesh rows: unit normal, wall to sphere
-  std::vector<double> overlap;            ///< mesh rows: m
+  std::vector<std::int32_t> mesh_begin;  ///< CSR over spheres: entries [mesh_begin[i], [i+1])
+  std::vector<std::int32_t> mesh_index;  ///< per entry: index of the mesh wall
+  std::vector<std::int32_t> tri_begin;   ///< per entry (+1): candidates [tri_begin[e], [e+1])
+  std::vector<std::int32_t> candidates;  ///< triangle indices, increasing within an entry
+  std::vector<std::int32_t> triangle;    ///< mesh rows: triangle of the contact point
+  std::vector<Vec3> normal;              ///< mesh rows: unit normal, wall to sphere
+  std::vector<double> overlap;           ///< mesh rows: m
 
   std::size_t size() const { return active.size(); }
   std::size_t analytic_size() const { return primitive.size(); }

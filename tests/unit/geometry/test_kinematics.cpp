@@ -11,8 +11,7 @@ namespace {
 void expect_rel(const Vec3& got, const Vec3& want, double rel) {
   const double scale = std::max(norm(want), 1e-300);
   EXPECT_LE(norm(got - want), rel * scale) << "got " << got.x << " " << got.y << " " << got.z
-                                           << " want " << want.x << " " << want.y << " "
-                                           << want.z;
+                                           << " want " << want.x << " " << want.y << " " << want.z;
 }
 
 // A disk that translates along x at 0.5 m/s from t = 0.1 s, decelerates linearly to rest between

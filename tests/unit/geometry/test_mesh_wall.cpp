@@ -55,8 +55,8 @@ TEST(MeshWall, EveryEdgeAndVertexHasExactlyOneOwner) {
 
 TEST(MeshWall, FlatMeshGivesOneContactOnEdgesAndVertices) {
   // A 4 x 4 grid of cells: interior edges and vertices are shared by 2 and 6 triangles.
-  const MeshWall w = make_mesh_wall(make_rectangle({0, 0, 0}, {0.4, 0.4}, {0, 0, 1}, 4, 4), 0, 0,
-                                    {});
+  const MeshWall w =
+      make_mesh_wall(make_rectangle({0, 0, 0}, {0.4, 0.4}, {0, 0, 1}, 4, 4), 0, 0, {});
   const double r = 0.01, h = 0.0099;
   for (const Vec3& x : {Vec3{0.013, 0.027, h}, Vec3{0.0, 0.05, h}, Vec3{0.05, 0.05, h},
                         Vec3{0.0, 0.0, h}, Vec3{0.1, 0.1, h}, Vec3{-0.1, 0.03, h}}) {
@@ -109,8 +109,8 @@ TEST(MeshWall, MovesRigidlyWithItsKinematics) {
   EXPECT_NEAR(norm(w.vertices[0] - Vec3(0.25, 0, 0)), 0.0, 1e-15);
   EXPECT_NEAR(norm(w.vertices[1] - w.vertices[0]), 0.5, 1e-15);
   const Vec3 v = w.wall_velocity(w.vertices[1]);
-  EXPECT_NEAR(norm(v - (Vec3{1, 0, 0} + cross(Vec3{0, 0, 2}, w.vertices[1] - w.vertices[0]))),
-              0.0, 1e-15);
+  EXPECT_NEAR(norm(v - (Vec3{1, 0, 0} + cross(Vec3{0, 0, 2}, w.vertices[1] - w.vertices[0]))), 0.0,
+              1e-15);
   EXPECT_GE(w.travel(0.0, 0.25), 0.25);
 }
 

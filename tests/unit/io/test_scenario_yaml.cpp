@@ -372,3 +372,74 @@ TEST(ScenarioYaml, MissingFileIsAnInputError) {
 
 }  // namespace
 }  // namespace clod
+
+namespace clod {
+namespace {
+
+TEST(ScenarioYaml, MeshGeometriesAndMotion) {
+  const std::string text = edited(
+      "  lid: {plane: {point: [0, 0, 0.1], normal: [0, 0, -1]}, virtual: true}",
+      "  lid: {plane: {point: [0, 0, 0.1], normal: [0, 0, -1]}, virtual: true}\n"
+      "  plate: {rectangle: {center: [0.1, 0.02, 0.2], size: [0.2, 0.04], divisions: [4, 2]},\n"
+      "          material: steel,\n"
+      "          motion: [{translate: {velocity: [0, 0, -0.1]}, start: 0.5, end: 1.0},\n"
+      "                   {translate: {profile: [[1.0, 0.2, 0, 0], [1.5, 0, 0, 0]]}},\n"
+      "                   {rotate: {axis: [0, 2, 0], center: [0.1, 0.02, 0.3], rpm: 60}}]}\n"
+      "  wheel: {disk: {center: [0, 0, 1], normal: [1, 0, 0], radius: 0.1, segments: 10}, "
+      "material: steel}\n"
+      "  funnel: {cone: {center: [0, 0, 1], radii: [0.01, 0.05], length: 0.1, segments: 20}, "
+      "material: steel}\n"
+      "  box2: {box: {min: [0, 0, 0], max: [1, 1, 1], divisions: 2}, as_mesh: true, material: "
+      "steel}");
+  const Scenario sc = load_scenario_text(text, "s.yaml").scenario;
+  ASSERT_EQ(sc.geometries.size(), 8u);
+  const GeometrySpec& plate = sc.geometries[4];
+  ASSERT_TRUE(std::holds_alternative<MeshSpec>(plate.shape));
+  EXPECT_EQ(std::get<MeshSpec>(plate.shape).mesh.triangles.size(), 16u);
+  ASSERT_EQ(plate.motion.translations.size(), 2u);
+  EXPECT_EQ(plate.motion.translations[0].start, 0.5);
+  EXPECT_EQ(plate.motion.translations[1].profile.size(), 2u);
+  ASSERT_TRUE(plate.motion.rotation.has_value());
+  EXPECT_NEAR(plate.motion.rotation->omega, 2.0 * M_PI, 1e-15);
+  EXPECT_EQ(plate.motion.rotation->axis, Vec3(0, 1, 0));
+  EXPECT_EQ(plate.torque_point, Vec3(0.1, 0.02, 0.3));  // the rotation centre
+  EXPECT_EQ(std::get<MeshSpec>(sc.geometries[5].shape).mesh.triangles.size(), 10u);
+  EXPECT_EQ(std::get<MeshSpec>(sc.geometries[6].shape).mesh.triangles.size(), 40u);
+  const TriMesh& box = std::get<MeshSpec>(sc.geometries[7].shape).mesh;
+  EXPECT_EQ(box.triangles.size(), 48u);
+  EXPECT_TRUE(check_mesh(box).closed_manifold());
+}
+
+TEST(ScenarioYaml, MeshErrorsNameTheKey) {
+  const std::string lid = "  lid: {plane: {point: [0, 0, 0.1], normal: [0, 0, -1]}, virtual: true}";
+  struct Case {
+    std::string replacement, key, says;
+  };
+  const std::vector<Case> cases = {
+      {"  lid: {mesh: {file: missing.stl}, virtual: true}", "geometries.lid.mesh.file",
+       "cannot open"},
+      {"  lid: {plane: {normal: [0, 0, 1]}, as_mesh: true, virtual: true}", "geometries.lid.plane",
+       "finite size"},
+      {"  lid: {disk: {radius: 1}, as_mesh: true, virtual: true}", "geometries.lid.as_mesh",
+       "applies to plane"},
+      {"  lid: {disk: {radius: 1}, virtual: true, motion: [{translate: {velocity: [1, 0, 0], "
+       "profile: [[0, 1, 0, 0]]}}]}",
+       "geometries.lid.motion.0.translate", "exactly one of velocity"},
+      {"  lid: {disk: {radius: 1}, virtual: true, motion: [{translate: {profile: [[1, 1, 0, 0], "
+       "[0.5, 0, 0, 0]]}}]}",
+       "geometries.lid.motion.0.translate.profile.1", "increase"},
+      {"  lid: {disk: {radius: 1}, virtual: true, motion: [{translate: {velocity: [1, 0, 0]}, "
+       "start: 2, end: 1}]}",
+       "geometries.lid.motion.0.end", "> start"},
+      {"  lid: {cone: {radii: [0, 0], length: 1}, virtual: true}", "geometries.lid.cone.radii",
+       "not both 0"},
+  };
+  for (const Case& c : cases) {
+    const InputError e = load_error(edited(lid, c.replacement));
+    EXPECT_EQ(e.key(), c.key) << c.replacement << ": " << e.what();
+    EXPECT_NE(std::string(e.what()).find(c.says), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace clod
