@@ -3,7 +3,7 @@
 contact point). Slow: about 1.5 million body-steps.
 
 A drum of radius 4 cm and length 2 cm (a cylinder mesh of 64 segments, axis along y) between two
-frictionless end planes holds some 700 spheres of radius 2 mm filling about half of it. They
+frictionless end planes holds some 650 spheres of radius 2 mm filling about half of it. They
 settle for 0.3 s, then the drum turns at 30 rpm about its axis (from t = 0.3 s). Reported and
 checked: the bed's free surface tilts in the direction of rotation (a line fitted to the highest
 sphere of each of 8 bins across the drum; at least 10 degrees, reported against the spheres'
@@ -81,7 +81,7 @@ print("info    torque on the drum about its axis over the last second: mean %.4g
       "halves %.4g / %.4g N m" % (m, s, m1, m2))
 t.check(m < 0, "the particles' torque opposes the rotation (mean %.4g N m about +y)" % m)
 t.check(abs(m) >= 5 * s, "steady: |mean| %.3g >= 5 x std %.3g" % (abs(m), s))
-t.check(abs(m1 - m2) <= 0.1 * abs(m), "steady: the two half-second means agree within 10 %%")
+t.check(abs(m1 - m2) <= 0.1 * abs(m), "steady: the two half-second means agree within 10 %")
 ke = ts["kinetic_energy"]
 t.check(ke[ts["time"] >= T0 + 0.2].min() > 0, "the bed moves while the drum turns")
 t.finish()
