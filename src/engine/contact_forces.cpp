@@ -268,6 +268,8 @@ void evaluate_contacts(const ForceStage& st) {
     };
 
     // 2. Wall contacts: the distance depends on the primitive's kind, so it is computed here.
+    constexpr int kMaxHits = 64;  // what select_mesh_contacts considers
+    MeshHit hits[kMaxHits];       // scratch for one (sphere, mesh) entry, set up once per block
     reset(bw);
     for (std::int64_t i = i0; i < i1; ++i) {
       const SphereHot& hi = hot[i];
@@ -293,8 +295,6 @@ void evaluate_contacts(const ForceStage& st) {
         const MeshWall& mesh = meshes[m_index[e]];
         const PairLaw& law = laws(hi.material, mesh.material);
         const double reach = ri + law.range;
-        constexpr int kMaxHits = 32;
-        MeshHit hits[kMaxHits];
         int count = 0;
         for (std::int32_t c = tb[e]; c < tb[e + 1] && count < kMaxHits; ++c) {
           if (mesh_hit(mesh, cand[c], hi.position, reach, hits[count])) ++count;
