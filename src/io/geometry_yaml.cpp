@@ -70,6 +70,7 @@ void check_file_mesh(TriMesh& mesh, double weld, const std::string& name, const 
     mesh.triangles.erase(mesh.triangles.begin() + static_cast<std::ptrdiff_t>(*it));
   }
   if (mesh.triangles.empty()) where.fail(fmt::format("{}: every triangle is degenerate", file));
+  if (!bad.empty()) weld_vertices(mesh, 0.0);  // drops the vertices no triangle uses any more
   const MeshReport r = check_mesh(mesh);
   if (welded > 0 || !bad.empty() || r.open_edges > 0 || r.nonmanifold_edges > 0) {
     notes.push_back(fmt::format(

@@ -443,3 +443,44 @@ TEST(ScenarioYaml, MeshErrorsNameTheKey) {
 
 }  // namespace
 }  // namespace clod
+
+namespace clod {
+namespace {
+
+TEST(ScenarioYaml, StlMeshIsPlacedWeldedAndChecked) {
+  const fs::path dir = fs::temp_directory_path() / "clod_mesh_yaml_test";
+  fs::create_directories(dir);
+  // Two triangles of a unit square whose shared corners differ by 1e-13 (welded), and one
+  // triangle with three collinear corners (degenerate, removed).
+  std::ofstream(dir / "square.stl")
+      << "solid s\n"
+         "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
+         "vertex 1 1 0\nendloop\nendfacet\n"
+         "facet normal 0 0 1\nouter loop\nvertex 1e-13 0 0\n"
+         "vertex 1 1 0\nvertex 0 1 0\nendloop\nendfacet\n"
+         "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 0.5 0 0\n"
+         "vertex 1 0 0\nendloop\nendfacet\nendsolid s\n";
+  const std::string text = edited(
+      "  lid: {plane: {point: [0, 0, 0.1], normal: [0, 0, -1]}, virtual: true}",
+      "  lid: {mesh: {file: square.stl, scale: 0.1, rotate: [0, 0, 90], translate: [1, 2, 3]},\n"
+      "        material: steel}");
+  std::ofstream((dir / "s.yaml").string()) << text;
+  const Scenario sc = load_scenario((dir / "s.yaml").string()).scenario;
+  const GeometrySpec& g = sc.geometries.back();
+  const TriMesh& m = std::get<MeshSpec>(g.shape).mesh;
+  EXPECT_EQ(m.triangles.size(), 2u);
+  EXPECT_EQ(m.vertices.size(), 4u);
+  // Scaled by 0.1, turned 90 degrees about z, moved by (1, 2, 3): (1, 0, 0) -> (1, 2.1, 3).
+  bool found = false;
+  for (const Vec3& p : m.vertices) found = found || norm(p - Vec3(1, 2.1, 3)) < 1e-15;
+  EXPECT_TRUE(found);
+  EXPECT_NEAR(norm(g.torque_point - Vec3(0.95, 2.05, 3)), 0.0, 1e-15);  // the surface centroid
+  ASSERT_EQ(g.notes.size(), 1u);
+  EXPECT_NE(g.notes[0].find("1 vertices welded"), std::string::npos) << g.notes[0];
+  EXPECT_NE(g.notes[0].find("1 degenerate triangles removed"), std::string::npos) << g.notes[0];
+  EXPECT_NE(g.notes[0].find("4 open edges"), std::string::npos) << g.notes[0];
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace clod
