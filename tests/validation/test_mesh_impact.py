@@ -7,7 +7,9 @@ shared edge and vertex belongs to one triangle, so there is exactly one contact:
 over the impact speed equals the analytic plane's within 1e-3 (and the input e within 0.002), and
 the peak floor force (summary.json, over every step) equals the face landing's within 0.5 %.
 Then an oblique impact with friction 0.3 onto the vertex: the tangential spring and the spin
-after the bounce agree with the plane's to 1e-6 relative.
+after the bounce agree with the plane's to 1e-6 relative. Last, a sphere pressed into a corner of a
+closed box (touching its three faces) is thrown off with friction and bounces across the box: with the
+box as 108 triangles (3 x 3 cells a face) its final state equals the analytic box's within 1e-6.
 """
 import os
 import sys
@@ -48,4 +50,30 @@ m2 = t.run_scenario("mesh_impact.yaml", "vertex_oblique",
 for k in ("vx", "vy", "vz", "wx", "wy"):
     t.close_to("oblique on a vertex: %s vs the plane" % k, m2.final[0][k], p2.final[0][k],
                rel_tol=1e-6)
+
+# A closed box: analytic faces against triangles, a corner impact and more bounces.
+box_yaml = t.path("box_throw.yaml")
+ct.write_text(box_yaml, """simulation: {duration: 0.12, time_step: 2.0e-6, gravity: [0, 0, 0], seed: 1}
+materials:
+  glass: {density: 2500, poisson: 0.25, youngs_modulus: 1.0e9}
+interactions:
+  - {pair: [glass, glass], restitution: 0.7, friction: 0.3, rolling_friction: 0.05}
+templates:
+  ball: {material: glass, spheres: [{center: [0, 0, 0], radius: 0.01}]}
+particles:
+  - {template: ball, id: 1, position: [0.009999, 0.009999, 0.009999], velocity: [-0.3, 0.9, 0.6], angular_velocity: [5, 0, 0]}
+geometries:
+  box: {box: {min: [0, 0, 0], max: [0.1, 0.1, 0.1]}, material: glass}
+output: {timeseries_every: 1.0e-3}
+""")
+ana = t.run_scenario(box_yaml, "box_analytic")
+mesh = t.run_scenario(box_yaml, "box_mesh", sets=["geometries.box.as_mesh=true", "geometries.box.box.divisions=3"])
+t.check(ana.timeseries["contacts"].max() == 3 and mesh.timeseries["contacts"].max() == 3,
+        "the corner: 3 contacts at once at most (analytic %d, mesh %d)"
+        % (ana.timeseries["contacts"].max(), mesh.timeseries["contacts"].max()))
+fa, fm = ana.final[0], mesh.final[0]
+print("info    final position %.5f %.5f %.5f, speed %.4f m/s" % (fa["x"], fa["y"], fa["z"],
+      (fa["vx"] ** 2 + fa["vy"] ** 2 + fa["vz"] ** 2) ** 0.5))
+for k in ("x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz"):
+    t.close_to("closed box: final %s, mesh vs analytic" % k, fm[k], fa[k], rel_tol=1e-6)
 t.finish()
