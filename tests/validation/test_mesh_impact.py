@@ -69,7 +69,7 @@ output: {timeseries_every: 1.0e-3}
 ana = t.run_scenario(box_yaml, "box_analytic")
 mesh = t.run_scenario(box_yaml, "box_mesh", sets=["geometries.box.as_mesh=true", "geometries.box.box.divisions=3"])
 t.check(ana.timeseries["contacts"].max() == 3 and mesh.timeseries["contacts"].max() == 3,
-        "the corner: 3 contacts at once at most (analytic %d, mesh %d)"
+        "the corner: 3 contacts at once (analytic %d, mesh %d)"
         % (ana.timeseries["contacts"].max(), mesh.timeseries["contacts"].max()))
 fa, fm = ana.final[0], mesh.final[0]
 print("info    final position %.5f %.5f %.5f, speed %.4f m/s" % (fa["x"], fa["y"], fa["z"],
