@@ -41,9 +41,8 @@ std::array<Vec3, 2> plane_axes(const Vec3& normal) {
   return {u, cross(n, u)};
 }
 
-TriMesh make_rectangle(const Vec3& center, const std::array<double, 2>& size, const Vec3& normal,
-                       int nu, int nv) {
-  const auto [u, v] = plane_axes(normal);
+TriMesh make_rectangle(const Vec3& center, const std::array<double, 2>& size, const Vec3& u,
+                       const Vec3& v, int nu, int nv) {
   TriMesh m;
   add_grid(m, center - 0.5 * size[0] * u - 0.5 * size[1] * v, size[0] * u, size[1] * v, nu, nv);
   return m;

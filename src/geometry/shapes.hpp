@@ -12,10 +12,10 @@ namespace clod {
 /// plane (the y axis when the normal is within 0.1 of x), v = normal x u.
 std::array<Vec3, 2> plane_axes(const Vec3& normal);
 
-/// A rectangle of `size` (along u, v of plane_axes) centred on `center`, split into nu x nv
-/// cells of two triangles each, normals along `normal`.
-TriMesh make_rectangle(const Vec3& center, const std::array<double, 2>& size, const Vec3& normal,
-                       int nu = 1, int nv = 1);
+/// A rectangle of `size` along the unit in-plane axes u and v centred on `center`, split into
+/// nu x nv cells of two triangles each, normals along u x v.
+TriMesh make_rectangle(const Vec3& center, const std::array<double, 2>& size, const Vec3& u,
+                       const Vec3& v, int nu = 1, int nv = 1);
 /// The six faces of an axis-aligned box with inward normals (the top left out with open_top),
 /// each face split into `divisions` x `divisions` cells; shared edges are welded.
 TriMesh make_box(const Vec3& min, const Vec3& max, bool open_top, int divisions = 1);

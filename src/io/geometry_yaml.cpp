@@ -159,7 +159,9 @@ void parse_geometries(const YamlValue& v, Scenario& sc) {
       if (as_mesh) {
         if (!p->has("size")) p->fail("a plane as a mesh needs a finite size: [a, b] (m)");
         const auto d = divisions2(*p);
-        mesh.mesh = make_rectangle(s.point, size2((*p)["size"]), s.normal, d[0], d[1]);
+        Vec3 u, w;
+        rectangle_axes(RectangleSpec{s.point, 1.0, 1.0, s.normal}, u, w);
+        mesh.mesh = make_rectangle(s.point, size2((*p)["size"]), u, w, d[0], d[1]);
         is_mesh = true;
       } else if (p->has("size") || p->has("divisions")) {
         p->fail("size and divisions apply only with as_mesh: true");
@@ -207,12 +209,26 @@ void parse_geometries(const YamlValue& v, Scenario& sc) {
     if (auto r = g.optional("rectangle")) {
       ++shapes;
       r->expect_map({"center", "size", "normal", "divisions"});
-      const Vec3 center = r->get_vec3("center", Vec3{});
-      const auto d = divisions2(*r);
-      mesh.mesh =
-          make_rectangle(center, size2((*r)["size"]), unit(*r, "normal", {0, 0, 1}), d[0], d[1]);
-      spec.torque_point = center;
-      is_mesh = true;
+      RectangleSpec s;
+      s.center = r->get_vec3("center", Vec3{});
+      auto size = (*r)["size"];
+      const auto sides = size.items();
+      if (sides.size() != 2) size.fail("expected two side lengths [along u, along v] (m)");
+      s.size_u = sides[0].as_double();
+      s.size_v = sides[1].as_double();
+      if (s.size_u <= 0.0 || s.size_v <= 0.0) size.fail("side lengths must be > 0 (m)");
+      s.normal = unit(*r, "normal", {0, 0, 1});
+      spec.shape = s;
+      spec.torque_point = s.center;
+      if (as_mesh) {
+        const auto d = divisions2(*r);
+        Vec3 u, w;
+        rectangle_axes(s, u, w);
+        mesh.mesh = make_rectangle(s.center, {s.size_u, s.size_v}, u, w, d[0], d[1]);
+        is_mesh = true;
+      } else if (r->has("divisions")) {
+        (*r)["divisions"].fail("applies only with as_mesh: true");
+      }
     }
     if (auto d = g.optional("disk")) {
       ++shapes;
@@ -267,10 +283,10 @@ void parse_geometries(const YamlValue& v, Scenario& sc) {
       is_mesh = true;
     }
     if (shapes != 1) {
-      g.fail("give exactly one shape: plane, box, cylinder, mesh, rectangle, disk or cone");
+      g.fail("give exactly one shape: plane, box, cylinder, rectangle, mesh, disk or cone");
     }
-    if (as_mesh && !(g.has("plane") || g.has("box") || g.has("cylinder"))) {
-      g["as_mesh"].fail("applies to plane, box and cylinder (the other shapes are meshes)");
+    if (as_mesh && !(g.has("plane") || g.has("box") || g.has("cylinder") || g.has("rectangle"))) {
+      g["as_mesh"].fail("applies to plane, box, cylinder and rectangle (the others are meshes)");
     }
     if (auto motion = g.optional("motion")) {
       if (!is_mesh) {

@@ -50,7 +50,7 @@ for name in ("final.csv", "timeseries.csv"):
 # Mesh walls, one of them moving.
 base = open(os.path.join(ct.SCENARIOS, "determinism.yaml")).read()
 paddle = ("  paddle: {rectangle: {center: [0.05, 0.03, 0.03], size: [0.04, 0.05], normal: [1, 0, 0]},\n"
-          "           material: steel, motion: [{rotate: {axis: [0, 0, 1], center: [0.05, 0.03, 0.03], rpm: 120}},\n"
+          "           as_mesh: true, material: steel, motion: [{rotate: {axis: [0, 0, 1], center: [0.05, 0.03, 0.03], rpm: 120}},\n"
           "                                     {translate: {velocity: [0, 0, -0.05]}, end: 0.1}]}\n")
 mesh_yaml = t.path("determinism_mesh.yaml")
 with open(mesh_yaml, "w") as f:

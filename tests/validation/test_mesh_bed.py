@@ -54,7 +54,7 @@ t_down = (z0 - z1) / v
 hold = 1.0
 scenario = open(os.path.join(ct.SCENARIOS, "settled_bed.yaml")).read()
 plate_line = ("  plate: {rectangle: {center: [0.04, 0.04, %r], size: [0.07, 0.07], normal: [0, 0, -1]},\n"
-             "          material: steel, motion: [{translate: {velocity: [0, 0, %r]}, start: 0, end: %r}]}\n"
+             "          as_mesh: true, material: steel, motion: [{translate: {velocity: [0, 0, %r]}, start: 0, end: %r}]}\n"
              % (z0, -v, t_down))
 sides = [l for l in scenario.splitlines(True) if l.startswith("  sides:")][0]
 scenario = scenario.replace(sides, sides + plate_line)

@@ -24,7 +24,7 @@ m = ct.sphere_mass(RUBBER, R)
 delta_eq = ct.hertz_overlap_under(m * G, ct.e_star(RUBBER, RUBBER), R)
 base = open(os.path.join(ct.SCENARIOS, "rolling.yaml")).read()
 mesh_floor = ("  floor: {rectangle: {center: [0.45, 0.0, 0.0], size: [1.0, 0.2], normal: [0, 0, 1], "
-              "divisions: [100, 20]}, material: rubber}\n")
+              "divisions: [100, 20]}, as_mesh: true, material: rubber}\n")
 mesh_yaml = t.path("mesh_rolling.yaml")
 with open(mesh_yaml, "w") as f:
     f.write(base.replace("  floor: {plane: {point: [0, 0, 0], normal: [0, 0, 1]}, material: rubber}\n",

@@ -381,7 +381,7 @@ TEST(ScenarioYaml, MeshGeometriesAndMotion) {
       "  lid: {plane: {point: [0, 0, 0.1], normal: [0, 0, -1]}, virtual: true}",
       "  lid: {plane: {point: [0, 0, 0.1], normal: [0, 0, -1]}, virtual: true}\n"
       "  plate: {rectangle: {center: [0.1, 0.02, 0.2], size: [0.2, 0.04], divisions: [4, 2]},\n"
-      "          material: steel,\n"
+      "          as_mesh: true, material: steel,\n"
       "          motion: [{translate: {velocity: [0, 0, -0.1]}, start: 0.5, end: 1.0},\n"
       "                   {translate: {profile: [[1.0, 0.2, 0, 0], [1.5, 0, 0, 0]]}},\n"
       "                   {rotate: {axis: [0, 2, 0], center: [0.1, 0.02, 0.3], rpm: 60}}]}\n"

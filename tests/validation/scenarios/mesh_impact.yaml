@@ -12,5 +12,5 @@ particles:
   - {template: ball, id: 1, position: [0.03, 0.07, 0.01001], velocity: [0, 0, -1.0]}
 geometries:
   floor: {rectangle: {center: [0, 0, 0], size: [0.4, 0.4], normal: [0, 0, 1], divisions: [4, 4]},
-          material: glass}
+          as_mesh: true, material: glass}
 output: {timeseries_every: 1.0e-5}
