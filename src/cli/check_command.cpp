@@ -58,6 +58,42 @@ void add_check_command(CLI::App& app, CommandContext& ctx) {
                   law.hertz.e_star, law.hertz.g_star, i.restitution, i.friction,
                   i.rolling_friction);
     }
+    for (const InteractionSpec& i : sc.interactions) {
+      if (!i.bond) continue;
+      const BondLaw& law = sim.bond_table()(i.material_a, i.material_b);
+      // The smallest sphere of either material sets the stiffest pair.
+      double r = 0.0, density = 0.0;
+      for (const TemplateSpec& t : sc.templates) {
+        if (t.material != i.material_a && t.material != i.material_b) continue;
+        for (const SphereSpec& sp : t.spheres) {
+          if (r == 0.0 || sp.radius < r) {
+            r = sp.radius;
+            density = sc.materials[static_cast<std::size_t>(t.material)].density;
+          }
+        }
+      }
+      const std::string names =
+          fmt::format("{}-{}", sc.materials[static_cast<std::size_t>(i.material_a)].name,
+                      sc.materials[static_cast<std::size_t>(i.material_b)].name);
+      if (r == 0.0) {
+        std::printf("bond %-21s no template of these materials\n", names.c_str());
+        continue;
+      }
+      const BondReport rep = bond_report(law.params, r, density);
+      std::printf(
+          "bond %-21s R_B %.4g m, k_n %.4g N/m, k_t %.4g N/m, k_b %.4g N m, k_twist %.4g N m\n",
+          names.c_str(), rep.section.radius, rep.k_n, rep.k_t, rep.k_b, rep.k_twist);
+      std::printf(
+          "     %-21s breaks at F_n %.4g N (tension), F_t %.4g N, M_b %.4g N m, M_twist %.4g N m\n",
+          "", rep.tensile_force, rep.shear_force, rep.bending_moment, rep.twisting_moment);
+      std::printf(
+          "     %-21s bonded-pair step %.4g s (r = %.4g m) vs Rayleigh %.4g s; forms at %.4g s\n",
+          "", rep.critical_step, r, ts.rayleigh, law.form_at);
+      if (sim.dt() > rep.critical_step) {
+        print_warning(fmt::format("time step {:.4g} s is above the bonded-pair step {:.4g} s of {}",
+                                  sim.dt(), rep.critical_step, names));
+      }
+    }
     // Memory: the stores' element sizes times counts, pairs at the current count.
     const double body_bytes = 5 * 24 + 32 + 8 + 24 + 8 + 24 + 8 + 4 + 8 + 4;
     const double sphere_bytes = 4 * 24 + 8 + 4 + 4 + 8 + 2 * 24 + 24;

@@ -9,6 +9,7 @@
 #include "contact/rolling.hpp"
 #include "core/parallel.hpp"
 #include "core/reduce.hpp"
+#include "engine/bond_forces.hpp"
 #include "engine/contact_forces.hpp"
 
 namespace clod {
@@ -74,10 +75,19 @@ Simulation::Simulation(const Scenario& scenario)
       ranges_.range[static_cast<std::size_t>(a * ranges_.count + b)] = laws_(a, b).range;
     }
   }
+  bond_table_ = BondTable::build(scenario);
+  bonds_due_.assign(bond_table_.laws().size(), 0);
+  for (std::size_t k = 0; k < bond_table_.laws().size(); ++k) {
+    // Each unordered pair once: the law stored at (a, b) with a <= b.
+    const int a = static_cast<int>(k) / bond_table_.material_count();
+    const int b = static_cast<int>(k) % bond_table_.material_count();
+    bonds_due_[k] = bond_table_.laws()[k].defined && a <= b ? 1 : 0;
+  }
   setup_bodies();
   setup_geometries();
   update_spheres();
   rebuild_neighbors();
+  form_due_bonds(0.0);
 
   // Explicitly placed spheres that overlap at the start are probably a mistake: say which.
   std::vector<std::string> overlapping;
@@ -107,10 +117,11 @@ Simulation::Simulation(const Scenario& scenario)
   // (so that a contact sliding from the start is on its Coulomb cone), then the springs are put
   // back so that the first step loads them from the start.
   const std::vector<Vec3> springs = pairs_.tangential, wall_springs = walls_.tangential;
-  compute_contacts(dt_);
+  compute_contacts(dt_, 0.0);
   pairs_.tangential = springs;
   walls_.tangential = wall_springs;
   reduce_to_bodies(spheres_, bodies_, single_spheres_, light_min_);
+  add_external_loads();
   accumulate_loads();
 }
 
@@ -160,7 +171,75 @@ void Simulation::setup_bodies() {
     b.sphere_begin.push_back(static_cast<std::int32_t>(spheres_.size()));
   }
   single_spheres_ = spheres_.size() == bodies_.size();
+  for (std::size_t k = 0; k < scenario_.particles.size(); ++k) {
+    const ParticleSpec& p = scenario_.particles[k];
+    if (!p.fixed && p.external_force == Vec3{} && p.external_torque == Vec3{}) continue;
+    SpecialBody sb;
+    sb.id = b.id[k];
+    sb.local = static_cast<std::int32_t>(k);
+    sb.fixed = p.fixed;
+    sb.velocity = p.velocity;
+    sb.angular_velocity = p.angular_velocity;
+    sb.force = p.external_force;
+    sb.torque = p.external_torque;
+    special_.push_back(sb);
+  }
 }
+
+void Simulation::resolve_special_bodies() {
+  if (special_.empty()) return;
+  std::vector<std::pair<std::int64_t, std::int32_t>> by_id(bodies_.size());
+  for (std::size_t k = 0; k < bodies_.size(); ++k)
+    by_id[k] = {bodies_.id[k], static_cast<std::int32_t>(k)};
+  std::sort(by_id.begin(), by_id.end());
+  for (SpecialBody& sb : special_) {
+    sb.local = std::lower_bound(by_id.begin(), by_id.end(),
+                                std::pair<std::int64_t, std::int32_t>{sb.id, -1})
+                   ->second;
+  }
+}
+
+void Simulation::hold_fixed_bodies(bool after_drift) {
+  for (SpecialBody& sb : special_) {
+    if (!sb.fixed) continue;
+    const auto k = static_cast<std::size_t>(sb.local);
+    if (!after_drift) {
+      sb.saved_position = bodies_.position[k];
+      sb.saved_orientation = bodies_.orientation[k];
+      continue;
+    }
+    // The prescribed motion, exactly: x + V dt and the rotation by W dt.
+    bodies_.position[k] = sb.saved_position + sb.velocity * dt_;
+    bodies_.orientation[k] =
+        normalized(from_rotation_vector(sb.angular_velocity * dt_) * sb.saved_orientation);
+    bodies_.velocity[k] = sb.velocity;
+    bodies_.angular_velocity[k] = sb.angular_velocity;
+    const Spin spin = spin_of(sb.angular_velocity);
+    bodies_.spin_direction[k] = spin.direction;
+    bodies_.spin_rate[k] = spin.rate;
+  }
+}
+
+void Simulation::add_external_loads() {
+  for (const SpecialBody& sb : special_) {
+    const auto k = static_cast<std::size_t>(sb.local);
+    bodies_.force[k] += sb.force;
+    bodies_.torque[k] += sb.torque;
+  }
+}
+
+void Simulation::form_due_bonds(double at_time) {
+  bool formed = false;
+  for (std::size_t k = 0; k < bonds_due_.size(); ++k) {
+    if (!bonds_due_[k] || bond_table_.laws()[k].form_at > at_time) continue;
+    bonds_due_[k] = 0;
+    form_bonds(bonds_, spheres_, bond_table_, static_cast<int>(k));
+    formed = true;
+  }
+  if (formed) index_bonds(bonds_, spheres_);
+}
+
+BondCounts Simulation::bond_counts() const { return count_bonds(bonds_); }
 
 void Simulation::setup_geometries() {
   loads_.assign(scenario_.geometries.size(), GeometryLoad{});
@@ -294,9 +373,11 @@ void Simulation::update_spheres() {
 void Simulation::rebuild_neighbors() {
   neighbors_.build(bodies_, spheres_, pairs_, walls_, primitives_, ranges_, /*reorder=*/true);
   update_spheres();  // the reorder renumbered the spheres: refresh their packed copies
+  if (bonds_.size() > 0) index_bonds(bonds_, spheres_);
+  resolve_special_bodies();
 }
 
-void Simulation::compute_contacts(double history_dt) {
+void Simulation::compute_contacts(double history_dt, double bond_dt) {
   ForceStage stage;
   stage.bodies = &bodies_;
   stage.spheres = &spheres_;
@@ -311,6 +392,9 @@ void Simulation::compute_contacts(double history_dt) {
   stage.scratch = &batches_;
   stage.parallel_min = heavy_min_;
   evaluate_contacts(stage);
+  if (bonds_.size() > 0) {
+    evaluate_bonds(bonds_, spheres_, bodies_, bond_table_, bond_dt, time_ + bond_dt, heavy_min_);
+  }
 }
 
 void Simulation::recompute_contacts() {
@@ -318,10 +402,11 @@ void Simulation::recompute_contacts() {
   // (so that a contact sliding from the start is on its Coulomb cone), then the springs are put
   // back so that the first step loads them from the start.
   const std::vector<Vec3> springs = pairs_.tangential, wall_springs = walls_.tangential;
-  compute_contacts(dt_);
+  compute_contacts(dt_, 0.0);
   pairs_.tangential = springs;
   walls_.tangential = wall_springs;
   reduce_to_bodies(spheres_, bodies_, single_spheres_, light_min_);
+  add_external_loads();
   accumulate_loads();
 }
 
@@ -355,7 +440,9 @@ void Simulation::accumulate_loads() {
 void Simulation::step() {
   {
     StageTimer t(stage_seconds_, Stage::integrate);
+    hold_fixed_bodies(false);
     kick_drift();
+    hold_fixed_bodies(true);
     update_spheres();
   }
   {
@@ -364,12 +451,19 @@ void Simulation::step() {
   }
   {
     StageTimer t(stage_seconds_, Stage::contacts);
-    compute_contacts(dt_);
+    form_due_bonds(time_ + dt_);
+    compute_contacts(dt_, dt_);
   }
   {
     StageTimer t(stage_seconds_, Stage::bodies);
     reduce_to_bodies(spheres_, bodies_, single_spheres_, light_min_);
+    add_external_loads();
     kick();
+    for (const SpecialBody& sb : special_) {
+      if (!sb.fixed) continue;
+      bodies_.velocity[static_cast<std::size_t>(sb.local)] = sb.velocity;
+      bodies_.angular_velocity[static_cast<std::size_t>(sb.local)] = sb.angular_velocity;
+    }
   }
   time_ = static_cast<double>(step_ + 1) * dt_;
   ++step_;

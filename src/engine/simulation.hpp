@@ -8,12 +8,14 @@
 #include <string>
 #include <vector>
 
+#include "contact/bond_table.hpp"
 #include "contact/pair_table.hpp"
 #include "engine/contact_batch.hpp"
 #include "engine/time_step.hpp"
 #include "geometry/primitives.hpp"
 #include "model/scenario.hpp"
 #include "neighbor/neighbor_list.hpp"
+#include "state/bond_store.hpp"
 #include "state/contact_store.hpp"
 #include "state/stores.hpp"
 
@@ -64,6 +66,10 @@ class Simulation {
   const std::vector<Primitive>& primitives() const { return primitives_; }
   const PairTable& laws() const { return laws_; }
   const NeighborList& neighbors() const { return neighbors_; }
+  const BondStore& bonds() const { return bonds_; }
+  const BondTable& bond_table() const { return bond_table_; }
+  /// Bonds formed, intact and broken (by cause) so far.
+  BondCounts bond_counts() const;
 
   const std::vector<GeometryLoad>& loads() const { return loads_; }
   const std::vector<LoadStats>& load_stats() const { return load_stats_; }
@@ -89,7 +95,13 @@ class Simulation {
   void kick();
   void update_spheres();
   void rebuild_neighbors();
-  void compute_contacts(double history_dt);
+  /// Contact forces (springs advanced by `history_dt`) and bond forces (loads advanced by
+  /// `bond_dt`; 0 = the current loads, as at set-up).
+  void compute_contacts(double history_dt, double bond_dt);
+  void form_due_bonds(double at_time);
+  void resolve_special_bodies();
+  void hold_fixed_bodies(bool after_drift);
+  void add_external_loads();
   void accumulate_loads();
 
   Scenario scenario_;
@@ -111,6 +123,23 @@ class Simulation {
   std::int64_t heavy_min_;             ///< fewest spheres for a parallel contact loop
   std::int64_t light_min_;             ///< fewest elements for a parallel light loop
   std::vector<ContactBatch> batches_;  ///< scratch of the force stage, reused
+
+  BondTable bond_table_;
+  BondStore bonds_;
+  std::vector<std::uint8_t> bonds_due_;  ///< per bond law: still to form
+
+  /// Bodies with a prescribed motion or an applied load, by stable id; `local` is refreshed
+  /// after each reorder.
+  struct SpecialBody {
+    std::int64_t id = 0;
+    std::int32_t local = 0;
+    bool fixed = false;
+    Vec3 velocity, angular_velocity;  ///< prescribed (fixed bodies)
+    Vec3 force, torque;               ///< applied every step
+    Vec3 saved_position;
+    Quat saved_orientation;
+  };
+  std::vector<SpecialBody> special_;
 
   std::vector<GeometryLoad> loads_;
   std::vector<LoadStats> load_stats_;

@@ -58,6 +58,7 @@ ResultsWriter::ResultsWriter(std::string directory, const Simulation& sim, const
     }
     fs::create_directories(vtk);
     particle_series_ = std::make_unique<VtkSeries>(vtk, "particles");
+    if (sim.bond_table().any()) bond_series_ = std::make_unique<VtkSeries>(vtk, "bonds");
     for (const GeometrySpec& g : sim.scenario().geometries) {
       if (!g.is_virtual) geometry_series_.emplace_back(vtk, g.name);
     }
@@ -69,9 +70,11 @@ ResultsWriter::~ResultsWriter() {
 }
 
 void ResultsWriter::sample(const Simulation& sim) {
-  std::string row = fmt::format("{:.9g},{},{},{},{:.9g},{:.9g},0,0,0", sim.time(),
-                                sim.bodies().size(), sim.spheres().size(), sim.contact_count(),
-                                sim.kinetic_energy(), sim.max_overlap());
+  const BondCounts bonds = sim.bond_counts();
+  std::string row =
+      fmt::format("{:.9g},{},{},{},{:.9g},{:.9g},{},{},{}", sim.time(), sim.bodies().size(),
+                  sim.spheres().size(), sim.contact_count(), sim.kinetic_energy(),
+                  sim.max_overlap(), bonds.formed, bonds.intact, bonds.broken());
   for (const GeometryLoad& l : sim.loads()) {
     row += fmt::format(",{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}", l.force.x, l.force.y,
                        l.force.z, norm(l.force), l.torque.x, l.torque.y, l.torque.z);
@@ -85,6 +88,11 @@ void ResultsWriter::vtk_frame(const Simulation& sim) {
   const std::string file = fmt::format("particles_{:06d}.vtu", vtk_index_);
   write_particles_vtu(dir_ + "/vtk/" + file, sim);
   particle_series_->add(sim.time(), file);
+  if (bond_series_) {
+    const std::string bfile = fmt::format("bonds_{:06d}.vtu", vtk_index_);
+    write_bonds_vtu(dir_ + "/vtk/" + bfile, sim);
+    bond_series_->add(sim.time(), bfile);
+  }
   std::size_t k = 0;
   for (std::size_t g = 0; g < sim.scenario().geometries.size(); ++g) {
     const GeometrySpec& spec = sim.scenario().geometries[g];
@@ -176,7 +184,17 @@ void ResultsWriter::finish(const Simulation& sim, const RunInfo& info) {
                                                {"active_steps", l.active_steps}};
   }
   s["geometries"] = geos;
-  s["bonds"] = {{"formed", 0}, {"intact", 0}, {"broken", 0}, {"broken_percent", nullptr}};
+  const BondCounts bonds = sim.bond_counts();
+  s["bonds"] = {
+      {"formed", bonds.formed},
+      {"intact", bonds.intact},
+      {"broken", bonds.broken()},
+      {"broken_tension", bonds.broken_tension},
+      {"broken_shear", bonds.broken_shear},
+      {"broken_separation", bonds.broken_separation},
+      {"broken_percent", bonds.formed > 0 ? json(100.0 * static_cast<double>(bonds.broken()) /
+                                                 static_cast<double>(bonds.formed))
+                                          : json(nullptr)}};
   s["final_kinetic_energy"] = sim.kinetic_energy();
   s["final_time"] = sim.time();
   s["steps"] = sim.step_count();

@@ -43,6 +43,7 @@ class ResultsWriter {
   std::FILE* timeseries_ = nullptr;
   int vtk_index_ = 0;
   std::unique_ptr<VtkSeries> particle_series_;
+  std::unique_ptr<VtkSeries> bond_series_;  ///< when any pair bonds
   std::vector<VtkSeries> geometry_series_;
 };
 

@@ -102,11 +102,47 @@ int material_index(const Scenario& sc, const YamlValue& v) {
   return k;
 }
 
-void parse_interactions(const YamlValue& v, Scenario& sc) {
+/// `bond:` of an interaction row (MODELS.md section 4).
+BondSpec parse_bond(const YamlValue& b, const Scenario& sc, std::vector<std::string>& warnings) {
+  b.expect_map({"normal_stiffness", "shear_stiffness", "critical_normal_stress",
+                "critical_shear_stress", "radius", "radius_scale", "contact_radius", "form_at",
+                "break_on_separation"});
+  BondSpec spec;
+  auto positive = [&](const char* key, const char* unit) {
+    auto v = b[key];
+    const double x = v.as_double();
+    if (!(x > 0.0)) v.fail(fmt::format("must be > 0 ({})", unit));
+    return x;
+  };
+  spec.normal_stiffness = positive("normal_stiffness", "N/m^3");
+  spec.shear_stiffness = positive("shear_stiffness", "N/m^3");
+  spec.critical_normal_stress = positive("critical_normal_stress", "Pa");
+  spec.critical_shear_stress = positive("critical_shear_stress", "Pa");
+  if (b.has("radius") && b.has("radius_scale")) {
+    b["radius_scale"].fail("give either radius (m) or radius_scale, not both");
+  }
+  if (b.has("radius")) spec.radius = positive("radius", "m");
+  if (b.has("radius_scale")) spec.radius_scale = positive("radius_scale", "of the smaller sphere");
+  if (b.has("contact_radius")) spec.contact_radius = positive("contact_radius", "m");
+  if (auto f = b.optional("form_at")) {
+    spec.form_at = f->as_double();
+    if (spec.form_at < 0.0) f->fail("must be >= 0 (s)");
+    if (spec.form_at > sc.simulation.duration) {
+      warnings.push_back(format_input_error(
+          f->where(), f->path(),
+          fmt::format("{:.4g} s is after the end of the run ({:.4g} s): no bond will form",
+                      spec.form_at, sc.simulation.duration)));
+    }
+  }
+  spec.break_on_separation = b.get_bool("break_on_separation", true);
+  return spec;
+}
+
+void parse_interactions(const YamlValue& v, Scenario& sc, std::vector<std::string>& warnings) {
   std::set<std::pair<int, int>> seen;
   for (const YamlValue& row : v.items()) {
     row.expect_map({"pair", "restitution", "friction", "rolling_friction", "rolling_model",
-                    "clamp_tension", "rolling_limiter"});
+                    "clamp_tension", "rolling_limiter", "bond"});
     InteractionSpec spec;
     spec.where = row.where();
     auto pair = row["pair"];
@@ -141,6 +177,7 @@ void parse_interactions(const YamlValue& v, Scenario& sc) {
     }
     spec.clamp_tension = row.get_bool("clamp_tension", false);
     spec.rolling_limiter = row.get_bool("rolling_limiter", false);
+    if (auto b = row.optional("bond")) spec.bond = parse_bond(*b, sc, warnings);
     sc.interactions.push_back(spec);
   }
 }
@@ -211,13 +248,17 @@ void parse_particle_source(const YamlValue& p, Scenario& sc,
     sc.digest = fnv1a_hex(sc.digest + fnv1a_hex(bytes.str()));
     return;
   }
-  p.expect_map({"template", "position", "velocity", "angular_velocity", "id"});
+  p.expect_map({"template", "position", "velocity", "angular_velocity", "id", "fixed",
+                "external_force", "external_torque"});
   ParticleSpec spec;
   spec.where = p.where();
   spec.template_index = template_index(sc, p["template"]);
   spec.position = p["position"].as_vec3();
   spec.velocity = p.get_vec3("velocity", Vec3{});
   spec.angular_velocity = p.get_vec3("angular_velocity", Vec3{});
+  spec.fixed = p.get_bool("fixed", false);
+  spec.external_force = p.get_vec3("external_force", Vec3{});
+  spec.external_torque = p.get_vec3("external_torque", Vec3{});
   if (auto id = p.optional("id")) {
     spec.id = id->as_int();
     if (spec.id < 0) id->fail("must be >= 0");
@@ -350,7 +391,7 @@ ScenarioLoad load_scenario_text(const std::string& text, const std::string& name
                    "geometries", "output"});
   parse_simulation(root["simulation"], sc);
   parse_materials(root["materials"], sc);
-  if (auto v = root.optional("interactions")) parse_interactions(*v, sc);
+  if (auto v = root.optional("interactions")) parse_interactions(*v, sc, out.warnings);
   if (auto v = root.optional("templates")) parse_templates(*v, sc);
   if (auto v = root.optional("particles")) {
     std::unordered_set<std::int64_t> seen;

@@ -143,6 +143,38 @@ void write_particles_vtu(const std::string& path, const Simulation& sim) {
   w.write(path, n, n, {"radius", "velocity", "angular_velocity", "id"}, {}, field);
 }
 
+void write_bonds_vtu(const std::string& path, const Simulation& sim) {
+  const SphereStore& s = sim.spheres();
+  const BondStore& bonds = sim.bonds();
+  const std::size_t n = s.size(), nb = bonds.size();
+  std::vector<double> points, stress;
+  std::vector<std::int64_t> conn, offsets, id_i, id_j, end;
+  std::vector<std::uint8_t> types(nb, 3), intact;  // VTK_LINE
+  points.reserve(3 * n);
+  for (std::size_t k = 0; k < n; ++k) push(points, s.position[k]);
+  for (std::size_t b = 0; b < nb; ++b) {
+    conn.push_back(bonds.i[b]);
+    conn.push_back(bonds.j[b]);
+    offsets.push_back(static_cast<std::int64_t>(2 * (b + 1)));
+    intact.push_back(bonds.end[b] == 0 ? 1 : 0);
+    end.push_back(bonds.end[b]);
+    stress.push_back(bonds.end[b] == 0 ? bonds.sigma[b] : 0.0);
+  }
+  VtuWriter w;
+  w.add_float64("Points", 3, std::move(points));
+  w.add_uint8("intact", std::move(intact));
+  w.add_int64("end", 1, std::move(end));
+  w.add_float64("normal_stress", 1, std::move(stress));
+  w.add_int64("connectivity", 1, std::move(conn));
+  w.add_int64("offsets", 1, std::move(offsets));
+  w.add_uint8("types", std::move(types));
+  const std::string field = fmt::format(
+      "<FieldData><DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
+      "format=\"ascii\">{:.17g}</DataArray></FieldData>\n",
+      sim.time());
+  w.write(path, n, nb, {}, {"intact", "end", "normal_stress"}, field);
+}
+
 void write_geometry_vtu(const std::string& path, const Simulation& sim, int geometry) {
   std::vector<double> points;
   std::vector<std::int64_t> conn, offsets;

@@ -26,6 +26,10 @@ class VtkSeries {
 
 /// Spheres as VTK vertices with point data: radius, velocity, angular_velocity, id (body id).
 void write_particles_vtu(const std::string& path, const Simulation& sim);
+/// Bonds as VTK line cells between the centres of their spheres, every bond formed so far, with
+/// cell data: intact (1) or broken (0), end (0 intact, 1 tension, 2 shear, 3 separation),
+/// normal_stress (Pa, the tensile stress of the criterion at the last step, 0 once broken).
+void write_bonds_vtu(const std::string& path, const Simulation& sim);
 /// The surfaces of one geometry (analytic walls tessellated) with its force as field data.
 void write_geometry_vtu(const std::string& path, const Simulation& sim, int geometry);
 

@@ -28,6 +28,19 @@ struct MaterialSpec {
   SourceLocation where;
 };
 
+/// Parallel-bond parameters of a material pair (MODELS.md section 4), SI.
+struct BondSpec {
+  double normal_stiffness = 0.0;        ///< S_n, N/m^3
+  double shear_stiffness = 0.0;         ///< S_t, N/m^3
+  double critical_normal_stress = 0.0;  ///< sigma_c, Pa
+  double critical_shear_stress = 0.0;   ///< tau_c, Pa
+  double radius = 0.0;                  ///< R_B, m; 0 = radius_scale x min(R_i, R_j)
+  double radius_scale = 1.0;
+  double contact_radius = 0.0;  ///< m, of each sphere; 0 = the physical radius
+  double form_at = 0.0;         ///< s, when the bonds form
+  bool break_on_separation = true;
+};
+
 /// One row of the symmetric interaction table (MODELS.md section 0). Every pair that can meet
 /// must be given; nothing is averaged.
 struct InteractionSpec {
@@ -39,6 +52,7 @@ struct InteractionSpec {
   RollingModel rolling_model = RollingModel::standard;
   bool clamp_tension = false;    ///< forbid a tensile normal force (changes the achieved e)
   bool rolling_limiter = false;  ///< cap the standard rolling torque at I |w| / dt
+  std::optional<BondSpec> bond;  ///< bonded pair (Hertz-Mindlin with bonding) when present
   SourceLocation where;
 };
 
@@ -61,6 +75,9 @@ struct ParticleSpec {
   Vec3 velocity;          ///< m/s
   Vec3 angular_velocity;  ///< rad/s, world frame
   Quat orientation;
+  bool fixed = false;    ///< moves only with its initial velocity and spin (clamped when zero)
+  Vec3 external_force;   ///< N, applied every step at the centre of mass
+  Vec3 external_torque;  ///< N m, world frame
   SourceLocation where;
 };
 

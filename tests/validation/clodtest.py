@@ -228,3 +228,57 @@ def lattice(n, lo, hi, spacing, jitter, rng):
         raise ValueError("the lattice holds %d points, %d wanted" % (len(pts), n))
     pts = np.array(pts[:n]) + rng.uniform(-jitter, jitter, size=(n, 3))
     return pts
+
+
+class BadInput:
+    """Variants of a valid base scenario, each spoiling one thing, and the checks of DESIGN.md's
+    error contract: exit 2, one stderr line 'clod: error: FILE:LINE: KEY: ...', no results folder."""
+
+    def __init__(self, test, base_name):
+        self.t = test
+        self.base = read_text(scenario_path(base_name))
+        self.base_path = write_text(test.path("base_" + base_name), self.base)
+
+    def variant(self, name, old, new):
+        assert old in self.base, old
+        return write_text(self.t.path(name + ".yaml"), self.base.replace(old, new, 1))
+
+    @staticmethod
+    def line_of(path, marker):
+        for k, line in enumerate(read_text(path).splitlines(), 1):
+            if marker in line:
+                return k
+        raise ValueError(marker)
+
+    def run(self, scenario, out, sets=()):
+        args = ["run", scenario, "--out", out]
+        for s in sets:
+            args += ["--set", s]
+        return self.t.run(args)
+
+    def expect_error(self, name, scenario, key, marker=None, says=(), sets=(), where=None):
+        out = self.t.path("out_" + name)
+        r = self.run(scenario, out, sets)
+        lines = r.stderr.strip().splitlines()
+        msg = lines[0] if lines else ""
+        print("        %s -> exit %d: %s" % (name, r.returncode, r.stderr.strip()))
+        file = where or scenario
+        prefix = "clod: error: " + file
+        if marker is not None:
+            prefix += ":%d" % self.line_of(file, marker)
+        prefix += ": " + (key + ": " if key else "")
+        t = self.t
+        t.check(r.returncode == 2, "%s: exit code 2 (got %d)" % (name, r.returncode))
+        t.check(len(lines) == 1, "%s: one line on stderr (got %d)" % (name, len(lines)))
+        t.check(msg.startswith(prefix), "%s: the line starts with '%s'" % (name, prefix))
+        for s in says:
+            t.check(s in msg, "%s: the line says '%s'" % (name, s))
+        t.check(not os.path.exists(out), "%s: no results folder written" % name)
+
+    def expect_warning(self, name, scenario, pattern):
+        """exit 0 and a warning matching the regular expression `pattern` on stderr."""
+        import re
+        r = self.run(scenario, self.t.path("out_" + name))
+        print("        %s -> exit %d: %s" % (name, r.returncode, r.stderr.strip().splitlines()[:1]))
+        self.t.check(r.returncode == 0, "%s: exit 0 (got %d)" % (name, r.returncode))
+        self.t.check(re.search(pattern, r.stderr) is not None, "%s: a warning matching '%s'" % (name, pattern))
