@@ -62,23 +62,41 @@ struct BondKinematics {
   Vec3 vi, vj, wi, wj;
 };
 
-/// Turns a vector that lay in the plane normal to `from` into the plane normal to `to` (unit
-/// vectors) by the smallest rotation taking one onto the other (Rodrigues), then about `to` by the
-/// angle `twist`; lengths are kept. This is how the shear force and bending moment follow the bond
-/// as the pair rotates rigidly.
+/// The rotation that carries vectors lying in the plane normal to `from` into the plane normal to
+/// `to` (unit vectors): the smallest rotation taking one onto the other (Rodrigues), then a turn
+/// about `to` by the angle `twist`. This is how the shear force and bending moment follow the
+/// bond as the pair rotates rigidly; lengths are kept.
+class BondFollow {
+ public:
+  BondFollow(const Vec3& from, const Vec3& to, double twist) : k_(cross(from, to)), to_(to) {
+    // Rodrigues with k = from x to unnormalised: R v = c v + k x v + k (k.v) / (1 + c), exact for
+    // unit vectors (|k|^2 = 1 - c^2) and free of square roots; the bond turns by far less than
+    // pi in a step, so 1 + c > 0.
+    c_ = dot(from, to);
+    inv_ = 1.0 / (1.0 + c_);
+    // The twist of a step is tiny: Taylor series of cos and sin, exact in double below 1e-2
+    // (the first omitted terms are below 3e-18 of the result).
+    const double t2 = twist * twist;
+    if (std::fabs(twist) < 1e-2) {
+      ct_ = 1.0 - t2 * (0.5 - t2 * (1.0 / 24.0 - t2 * (1.0 / 720.0)));
+      st_ = twist * (1.0 - t2 * (1.0 / 6.0 - t2 * (1.0 / 120.0 - t2 * (1.0 / 5040.0))));
+    } else {
+      ct_ = std::cos(twist);
+      st_ = std::sin(twist);
+    }
+  }
+  Vec3 operator()(const Vec3& v) const {
+    const Vec3 r = v * c_ + cross(k_, v) + k_ * (dot(k_, v) * inv_);
+    return r * ct_ + cross(to_, r) * st_ + to_ * (dot(to_, r) * (1.0 - ct_));
+  }
+
+ private:
+  Vec3 k_, to_;
+  double c_ = 1.0, inv_ = 0.5, ct_ = 1.0, st_ = 0.0;
+};
+
 inline Vec3 follow_bond(const Vec3& v, const Vec3& from, const Vec3& to, double twist) {
-  const Vec3 k = cross(from, to);
-  const double s = norm(k), c = dot(from, to);
-  Vec3 r = v;
-  if (s > 0.0) {
-    const Vec3 u = k / s;
-    r = v * c + cross(u, v) * s + u * (dot(u, v) * (1.0 - c));
-  }
-  if (twist != 0.0) {
-    const double ct = std::cos(twist), st = std::sin(twist);
-    r = r * ct + cross(to, r) * st + to * (dot(to, r) * (1.0 - ct));
-  }
-  return r;
+  return BondFollow(from, to, twist)(v);
 }
 
 /// Result of one bond update: the force on i (-F on j), the moments about each centre, and the
@@ -101,8 +119,9 @@ inline BondResult bond_update(const BondParams& p, const BondSection& s, const B
   // The stored shear force and bending moment turn with the bond: the axis change plus the mean
   // spin of the pair about the axis over the step.
   const double twist = 0.5 * dot(k.wi + k.wj, n) * dt;
-  loads.ft = follow_bond(loads.ft, loads.normal, n, twist);
-  loads.mt = follow_bond(loads.mt, loads.normal, n, twist);
+  const BondFollow follow(loads.normal, n, twist);
+  loads.ft = follow(loads.ft);
+  loads.mt = follow(loads.mt);
   // Keep them exactly in the new tangent plane (round-off).
   loads.ft -= n * dot(loads.ft, n);
   loads.mt -= n * dot(loads.mt, n);

@@ -112,13 +112,21 @@ std::int64_t form_bonds(BondStore& bonds, const SphereStore& spheres, const Bond
     bonds.normal.push_back(normalized(spheres.position[iu] - spheres.position[ju]));
     bonds.end.push_back(static_cast<std::uint8_t>(BondEnd::intact));
     bonds.end_time.push_back(0.0);
-    bonds.force.emplace_back();
-    bonds.torque_i.emplace_back();
-    bonds.torque_j.emplace_back();
     bonds.sigma.push_back(0.0);
   }
   return static_cast<std::int64_t>(found.size());
 }
+
+namespace {
+
+template <class T>
+void permute(std::vector<T>& v, const std::vector<std::int32_t>& order) {
+  std::vector<T> out(v.size());
+  for (std::size_t k = 0; k < order.size(); ++k) out[k] = v[static_cast<std::size_t>(order[k])];
+  v.swap(out);
+}
+
+}  // namespace
 
 void index_bonds(BondStore& bonds, const SphereStore& spheres) {
   const std::size_t ns = spheres.size();
@@ -135,58 +143,89 @@ void index_bonds(BondStore& bonds, const SphereStore& spheres) {
     bonds.i[b] = local(bonds.key_i[b]);
     bonds.j[b] = local(bonds.key_j[b]);
   }
-  // Per-sphere CSR of intact bonds, in increasing bond order.
+  // Bonds in the spheres' memory order (the engine sorts spheres for locality), intact first:
+  // the update streams through them and the broken ones stay out of the loop. The order depends
+  // only on the state, so the per-sphere sums below keep the same bits for any thread count.
+  std::vector<std::int32_t> order(nb);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t c) {
+    const auto ua = static_cast<std::size_t>(a), uc = static_cast<std::size_t>(c);
+    const bool ba = bonds.end[ua] != 0, bc = bonds.end[uc] != 0;
+    if (ba != bc) return bc;
+    const auto ka = std::minmax(bonds.i[ua], bonds.j[ua]),
+               kc = std::minmax(bonds.i[uc], bonds.j[uc]);
+    if (ka != kc) return ka < kc;
+    return bonds.key_i[ua] < bonds.key_i[uc];
+  });
+  permute(bonds.key_i, order);
+  permute(bonds.key_j, order);
+  permute(bonds.i, order);
+  permute(bonds.j, order);
+  permute(bonds.law, order);
+  permute(bonds.radius, order);
+  permute(bonds.fn, order);
+  permute(bonds.ft, order);
+  permute(bonds.mn, order);
+  permute(bonds.mt, order);
+  permute(bonds.normal, order);
+  permute(bonds.end, order);
+  permute(bonds.end_time, order);
+  permute(bonds.sigma, order);
+  bonds.intact_count = 0;
+  while (bonds.intact_count < nb && bonds.end[bonds.intact_count] == 0) ++bonds.intact_count;
+  // Per-sphere slots of the intact bonds, in increasing bond order.
   bonds.sphere_begin.assign(ns + 1, 0);
-  for (std::size_t b = 0; b < nb; ++b) {
-    if (bonds.end[b] != 0 || bonds.i[b] < 0 || bonds.j[b] < 0) continue;
+  const std::size_t live = bonds.intact_count;
+  for (std::size_t b = 0; b < live; ++b) {
     ++bonds.sphere_begin[static_cast<std::size_t>(bonds.i[b]) + 1];
     ++bonds.sphere_begin[static_cast<std::size_t>(bonds.j[b]) + 1];
   }
   std::partial_sum(bonds.sphere_begin.begin(), bonds.sphere_begin.end(),
                    bonds.sphere_begin.begin());
-  bonds.by_sphere.assign(static_cast<std::size_t>(bonds.sphere_begin[ns]), 0);
   std::vector<std::int32_t> fill(bonds.sphere_begin.begin(), bonds.sphere_begin.end() - 1);
-  for (std::size_t b = 0; b < nb; ++b) {
-    if (bonds.end[b] != 0 || bonds.i[b] < 0 || bonds.j[b] < 0) continue;
-    const auto code = static_cast<std::int32_t>(2 * b);
-    bonds.by_sphere[static_cast<std::size_t>(fill[static_cast<std::size_t>(bonds.i[b])]++)] = code;
-    bonds.by_sphere[static_cast<std::size_t>(fill[static_cast<std::size_t>(bonds.j[b])]++)] =
-        code + 1;
+  bonds.slot_i.assign(nb, -1);
+  bonds.slot_j.assign(nb, -1);
+  for (std::size_t b = 0; b < live; ++b) {
+    bonds.slot_i[b] = fill[static_cast<std::size_t>(bonds.i[b])]++;
+    bonds.slot_j[b] = fill[static_cast<std::size_t>(bonds.j[b])]++;
   }
+  bonds.slots.assign(static_cast<std::size_t>(bonds.sphere_begin[ns]), BondSlot{});
 }
 
-void evaluate_bonds(BondStore& bonds, SphereStore& spheres, const BodyStore& bodies,
-                    const BondTable& table, double dt, double time, std::int64_t parallel_min) {
-  const auto nb = static_cast<std::int64_t>(bonds.size());
+void evaluate_bonds(BondStore& bonds, SphereStore& spheres, const BondTable& table, double dt,
+                    double time, std::int64_t parallel_min) {
+  const auto nb = static_cast<std::int64_t>(bonds.intact_count);
   if (nb == 0) return;
   const std::vector<BondLaw>& laws = table.laws();
+  const SphereHot* hot = spheres.hot.data();
 #pragma omp parallel for schedule(static) if (nb >= parallel_min)
   for (std::int64_t b = 0; b < nb; ++b) {
-    if (bonds.end[b] != 0) continue;
-    const auto i = static_cast<std::size_t>(bonds.i[b]), j = static_cast<std::size_t>(bonds.j[b]);
+    if (bonds.end[b] != 0) continue;  // broken earlier in this stretch between reindexings
+    const SphereHot& si = hot[bonds.i[b]];
+    const SphereHot& sj = hot[bonds.j[b]];
     const BondParams& p = laws[static_cast<std::size_t>(bonds.law[b])].params;
-    const Vec3 d = spheres.position[i] - spheres.position[j];
-    const double dist = norm(d);
+    const Vec3 d = si.position - sj.position;
+    const double dist = std::sqrt(norm2(d));
     if (p.break_on_separation && dt > 0.0) {
-      const double reach =
-          contact_radius(p, spheres.radius[i]) + contact_radius(p, spheres.radius[j]);
+      const double reach = contact_radius(p, si.radius) + contact_radius(p, sj.radius);
       if (dist >= reach) {
         bonds.end[b] = static_cast<std::uint8_t>(BondEnd::separation);
         bonds.end_time[b] = time;
-        bonds.force[b] = bonds.torque_i[b] = bonds.torque_j[b] = Vec3{};
+        bonds.slots[static_cast<std::size_t>(bonds.slot_i[b])] = BondSlot{};
+        bonds.slots[static_cast<std::size_t>(bonds.slot_j[b])] = BondSlot{};
         continue;
       }
     }
     const BondSection section = bond_section(bonds.radius[b]);
     BondKinematics k;
-    k.normal = d / dist;
-    const double overlap = spheres.radius[i] + spheres.radius[j] - dist;
-    k.lever_i = spheres.radius[i] - 0.5 * overlap;
-    k.lever_j = spheres.radius[j] - 0.5 * overlap;
-    k.vi = spheres.velocity[i];
-    k.vj = spheres.velocity[j];
-    k.wi = bodies.angular_velocity[static_cast<std::size_t>(spheres.body[i])];
-    k.wj = bodies.angular_velocity[static_cast<std::size_t>(spheres.body[j])];
+    k.normal = d * (1.0 / dist);
+    const double overlap = si.radius + sj.radius - dist;
+    k.lever_i = si.radius - 0.5 * overlap;
+    k.lever_j = sj.radius - 0.5 * overlap;
+    k.vi = si.velocity;
+    k.vj = sj.velocity;
+    k.wi = si.angular_velocity;
+    k.wj = sj.angular_velocity;
     BondLoads loads{bonds.fn[b], bonds.ft[b], bonds.mn[b], bonds.mt[b], bonds.normal[b]};
     const BondResult r = bond_update(p, section, k, dt, loads);
     bonds.sigma[b] = r.sigma;
@@ -200,32 +239,26 @@ void evaluate_bonds(BondStore& bonds, SphereStore& spheres, const BodyStore& bod
       if (end != BondEnd::intact) {
         bonds.end[b] = static_cast<std::uint8_t>(end);
         bonds.end_time[b] = time;
-        bonds.force[b] = bonds.torque_i[b] = bonds.torque_j[b] = Vec3{};
+        bonds.slots[static_cast<std::size_t>(bonds.slot_i[b])] = BondSlot{};
+        bonds.slots[static_cast<std::size_t>(bonds.slot_j[b])] = BondSlot{};
         continue;
       }
     }
-    bonds.force[b] = r.force;
-    bonds.torque_i[b] = r.torque_i;
-    bonds.torque_j[b] = r.torque_j;
+    bonds.slots[static_cast<std::size_t>(bonds.slot_i[b])] = BondSlot{r.force, r.torque_i};
+    bonds.slots[static_cast<std::size_t>(bonds.slot_j[b])] = BondSlot{-r.force, r.torque_j};
   }
-  // Gather per sphere in bond order. A bond broken this step adds zeros until the next reindex
-  // drops it from the per-sphere index (no re-sort at every break).
+  // Sum per sphere over its slots, in bond order. A bond broken this step left zeros in its slots
+  // until the next reindexing drops it.
   const auto ns = static_cast<std::int64_t>(spheres.size());
   const std::int32_t* begin = bonds.sphere_begin.data();
-  const std::int32_t* code = bonds.by_sphere.data();
+  const BondSlot* slots = bonds.slots.data();
 #pragma omp parallel for schedule(static) if (ns >= parallel_min)
   for (std::int64_t s = 0; s < ns; ++s) {
     if (begin[s] == begin[s + 1]) continue;
     Vec3 f, t;
     for (std::int32_t k = begin[s]; k < begin[s + 1]; ++k) {
-      const auto b = static_cast<std::size_t>(code[k] >> 1);
-      if ((code[k] & 1) == 0) {
-        f += bonds.force[b];
-        t += bonds.torque_i[b];
-      } else {
-        f -= bonds.force[b];
-        t += bonds.torque_j[b];
-      }
+      f += slots[k].force;
+      t += slots[k].torque;
     }
     spheres.force[s] += f;
     spheres.torque[s] += t;

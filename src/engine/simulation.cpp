@@ -49,6 +49,8 @@ const char* stage_name(Stage s) {
       return "neighbor";
     case Stage::contacts:
       return "contacts";
+    case Stage::bonds:
+      return "bonds";
     case Stage::bodies:
       return "bodies";
     case Stage::loads:
@@ -391,9 +393,13 @@ void Simulation::compute_contacts(double history_dt, double bond_dt) {
   stage.single_spheres = single_spheres_;
   stage.scratch = &batches_;
   stage.parallel_min = heavy_min_;
-  evaluate_contacts(stage);
+  {
+    StageTimer t(stage_seconds_, Stage::contacts);
+    evaluate_contacts(stage);
+  }
   if (bonds_.size() > 0) {
-    evaluate_bonds(bonds_, spheres_, bodies_, bond_table_, bond_dt, time_ + bond_dt, heavy_min_);
+    StageTimer t(stage_seconds_, Stage::bonds);
+    evaluate_bonds(bonds_, spheres_, bond_table_, bond_dt, time_ + bond_dt, heavy_min_);
   }
 }
 
@@ -450,9 +456,8 @@ void Simulation::step() {
     if (neighbors_.needs_rebuild(spheres_)) rebuild_neighbors();
   }
   {
-    StageTimer t(stage_seconds_, Stage::contacts);
     form_due_bonds(time_ + dt_);
-    compute_contacts(dt_, dt_);
+    compute_contacts(dt_, dt_);  // times its own stages: contacts, bonds
   }
   {
     StageTimer t(stage_seconds_, Stage::bodies);

@@ -36,7 +36,7 @@ struct LoadStats {
   double mean() const { return active_steps > 0 ? sum / static_cast<double>(active_steps) : 0.0; }
 };
 
-enum class Stage : int { integrate, neighbor, contacts, bodies, loads, count };
+enum class Stage : int { integrate, neighbor, contacts, bonds, bodies, loads, count };
 const char* stage_name(Stage s);
 
 class Simulation {

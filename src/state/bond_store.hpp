@@ -2,13 +2,20 @@
 // Bonds between spheres (MODELS.md section 4), struct of arrays. A bond is keyed by the stable keys
 // of its two spheres; the local indices are refreshed whenever the engine reorders the spheres.
 // Bonds are never removed from the store while a run lasts (a broken one keeps its row, state and
-// time), so bond indices are stable and the per-sphere sums have a fixed order.
+// time). Each reindexing (after formation and after every reorder of the spheres) sorts the
+// bonds, intact first, in the spheres' memory order: an order that depends only on the state.
 #include <cstdint>
 #include <vector>
 
 #include "core/vec3.hpp"
 
 namespace clod {
+
+/// The load of one bond on one of its spheres this step: force and torque about the sphere's
+/// centre (N, N m); zero once broken.
+struct BondSlot {
+  Vec3 force, torque;
+};
 
 struct BondStore {
   // identity
@@ -25,16 +32,15 @@ struct BondStore {
   std::vector<Vec3> normal;       ///< unit, j -> i, the frame of the stored loads
   std::vector<std::uint8_t> end;  ///< BondEnd: 0 intact, 1 tension, 2 shear, 3 separation
   std::vector<double> end_time;   ///< s, when it broke
-  // per step, for the gather and the output
-  std::vector<Vec3> force;     ///< N on i (-force on j)
-  std::vector<Vec3> torque_i;  ///< N m on i about its centre
-  std::vector<Vec3> torque_j;  ///< N m on j about its centre
-  std::vector<double> sigma;   ///< Pa, tensile stress of the criterion (for VTK)
-  // per-sphere index, in increasing bond order: bonds of sphere s are
-  // by_sphere[sphere_begin[s] .. sphere_begin[s+1]), each stored as 2 b (s is i) or 2 b + 1 (s is
-  // j).
+  std::vector<double> sigma;      ///< Pa, tensile stress of the criterion (for VTK)
+  // Per-sphere slots, in increasing bond order: the loads on sphere s are
+  // slots[sphere_begin[s] .. sphere_begin[s+1]); bond b writes its load on i to slot_i[b] and on j
+  // to slot_j[b], so the sum per sphere streams through memory in a fixed order.
   std::vector<std::int32_t> sphere_begin;
-  std::vector<std::int32_t> by_sphere;
+  std::vector<std::int32_t> slot_i, slot_j;
+  std::vector<BondSlot> slots;
+  /// Bonds [0, intact_count) were intact at the last reindexing (the store keeps them first).
+  std::size_t intact_count = 0;
 
   std::size_t size() const { return key_i.size(); }
 };

@@ -49,7 +49,7 @@ TEST(FollowBond, KeepsLengthAndTangency) {
     EXPECT_NEAR(dot(r, to), 0.0, 1e-14);
   }
   // No change of axis and no twist: the vector is unchanged; a twist of pi/2 turns it about `to`.
-  EXPECT_EQ(follow_bond(v, from, from, 0.0), v);
+  EXPECT_NEAR(norm(follow_bond(v, from, from, 0.0) - v), 0.0, 1e-15);
   const Vec3 q = follow_bond(v, from, from, kPi / 2);
   EXPECT_NEAR(dot(q, v), 0.0, 1e-13);
   EXPECT_NEAR(norm(q - cross(from, v)), 0.0, 1e-13);
