@@ -15,10 +15,13 @@ void print_warning(const std::string& message) {
 }
 
 std::string command_line_of(const std::string& command, const std::string& scenario,
-                            const std::vector<std::string>& overrides, const std::string& out) {
+                            const std::vector<std::string>& overrides, const std::string& out,
+                            int threads, bool quiet) {
   std::string s = "clod " + command + " " + scenario;
   for (const auto& o : overrides) s += " --set " + o;
   s += " --out " + out;
+  if (threads > 0) s += fmt::format(" --threads {}", threads);
+  if (quiet) s += " --quiet";
   return s;
 }
 
@@ -42,6 +45,11 @@ int run_and_report(const Scenario& scenario, const std::vector<std::string>& war
   opt.quiet = quiet;
   opt.command_line = command_line;
   const RunReport rep = run_to_end(sim, opt);
+  // A factory that could not place all its particles says so, also with --quiet.
+  for (const FactoryReport& f : sim.factory_reports()) {
+    const std::string why = f.shortfall(sim.time());
+    if (!why.empty()) print_warning(why);
+  }
   if (!quiet) {
     std::fprintf(stderr, "clod: done, %lld steps in %.2f s (%.3g body-steps/s); results in %s\n",
                  static_cast<long long>(rep.steps), rep.wall_seconds, rep.body_steps_per_second,

@@ -11,8 +11,10 @@
 #include "contact/bond_table.hpp"
 #include "contact/pair_table.hpp"
 #include "engine/contact_batch.hpp"
+#include "engine/factory.hpp"
 #include "engine/time_step.hpp"
 #include "geometry/primitives.hpp"
+#include "model/mass_properties.hpp"
 #include "model/scenario.hpp"
 #include "neighbor/neighbor_list.hpp"
 #include "state/bond_store.hpp"
@@ -74,6 +76,10 @@ class Simulation {
   const std::vector<GeometryLoad>& loads() const { return loads_; }
   const std::vector<LoadStats>& load_stats() const { return load_stats_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
+  /// Mass properties of every template (scale 1, per unit density) in its principal frame.
+  const std::vector<TemplateMass>& template_masses() const { return template_mass_; }
+  /// What each factory has placed so far.
+  const std::vector<FactoryReport>& factory_reports() const { return factory_reports_; }
   /// Wall-clock seconds spent in each stage so far.
   const std::array<double, static_cast<int>(Stage::count)>& stage_seconds() const {
     return stage_seconds_;
@@ -90,8 +96,15 @@ class Simulation {
 
  private:
   void setup_bodies();
+  /// Appends one body of template t scaled by s (centre of mass x, orientation q body -> world).
+  void add_body(int t, double s, std::int64_t id, const Vec3& x, const Vec3& v, const Vec3& w,
+                const Quat& q);
+  /// Places the particles that are due at time_ (advance: add one step's rate to the budgets).
+  void run_factories(bool advance);
+  void place_particles(std::size_t f, std::int64_t due);
   void setup_geometries();
   void kick_drift();
+  void kick_drift_clumps();
   void kick();
   void update_spheres();
   void rebuild_neighbors();
@@ -102,9 +115,12 @@ class Simulation {
   void resolve_special_bodies();
   void hold_fixed_bodies(bool after_drift);
   void add_external_loads();
+  void hold_angular_momentum(std::size_t body);
   void accumulate_loads();
 
   Scenario scenario_;
+  std::vector<TemplateMass> template_mass_;  ///< before time_report_: the step depends on them
+  std::vector<FactoryPlan> plans_;
   TimeStepReport time_report_;
   double dt_ = 0.0;
   double time_ = 0.0;
@@ -140,6 +156,15 @@ class Simulation {
     Quat saved_orientation;
   };
   std::vector<SpecialBody> special_;
+  struct FactoryState {
+    std::int64_t next = 0;  ///< next planned particle
+    double budget = 0.0;    ///< kg or particles carried over between steps (dynamic)
+    PlacementGrid grid;
+  };
+  std::vector<FactoryState> factory_state_;
+  std::vector<FactoryReport> factory_reports_;
+  bool factories_pending_ = false;
+  std::int64_t next_id_ = 1;
 
   std::vector<GeometryLoad> loads_;
   std::vector<LoadStats> load_stats_;
