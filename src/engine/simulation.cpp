@@ -10,6 +10,7 @@
 #include "contact/rolling.hpp"
 #include "core/parallel.hpp"
 #include "core/reduce.hpp"
+#include "engine/bond_forces.hpp"
 #include "engine/contact_forces.hpp"
 
 namespace clod {
@@ -100,6 +101,8 @@ const char* stage_name(Stage s) {
       return "neighbor";
     case Stage::contacts:
       return "contacts";
+    case Stage::bonds:
+      return "bonds";
     case Stage::bodies:
       return "bodies";
     case Stage::loads:
@@ -129,6 +132,14 @@ Simulation::Simulation(const Scenario& scenario)
       ranges_.cohesive = ranges_.cohesive || laws_(a, b).cohesive;
     }
   }
+  bond_table_ = BondTable::build(scenario);
+  bonds_due_.assign(bond_table_.laws().size(), 0);
+  for (std::size_t k = 0; k < bond_table_.laws().size(); ++k) {
+    // Each unordered pair once: the law stored at (a, b) with a <= b.
+    const int a = static_cast<int>(k) / bond_table_.material_count();
+    const int b = static_cast<int>(k) % bond_table_.material_count();
+    bonds_due_[k] = bond_table_.laws()[k].defined && a <= b ? 1 : 0;
+  }
   setup_bodies();
   setup_geometries();
   factory_state_.resize(scenario_.factories.size());
@@ -142,6 +153,7 @@ Simulation::Simulation(const Scenario& scenario)
   run_factories(false);
   update_spheres();
   rebuild_neighbors();
+  form_due_bonds(0.0);
 
   // Explicitly placed spheres that overlap at the start are probably a mistake: say which.
   std::vector<std::string> overlapping;
@@ -172,12 +184,13 @@ Simulation::Simulation(const Scenario& scenario)
   // back so that the first step loads them from the start.
   const std::vector<Vec3> springs = pairs_.tangential, wall_springs = walls_.tangential;
   const std::vector<Vec3> rolling = pairs_.rolling, wall_rolling = walls_.rolling;
-  compute_contacts(dt_);
+  compute_contacts(dt_, 0.0);
   pairs_.tangential = springs;
   walls_.tangential = wall_springs;
   pairs_.rolling = rolling;
   walls_.rolling = wall_rolling;
   reduce_to_bodies(spheres_, bodies_, single_spheres_, light_min_);
+  add_external_loads();
   accumulate_loads();
 }
 
@@ -190,7 +203,84 @@ void Simulation::setup_bodies() {
     add_body(p.template_index, 1.0, id, p.position, p.velocity, p.angular_velocity, p.orientation);
   }
   single_spheres_ = spheres_.size() == bodies_.size();
+  for (std::size_t k = 0; k < scenario_.particles.size(); ++k) {
+    const ParticleSpec& p = scenario_.particles[k];
+    if (!p.fixed && p.external_force == Vec3{} && p.external_torque == Vec3{}) continue;
+    SpecialBody sb;
+    sb.id = bodies_.id[k];
+    sb.local = static_cast<std::int32_t>(k);
+    sb.fixed = p.fixed;
+    sb.velocity = p.velocity;
+    sb.angular_velocity = p.angular_velocity;
+    sb.force = p.external_force;
+    sb.torque = p.external_torque;
+    special_.push_back(sb);
+  }
 }
+
+void Simulation::resolve_special_bodies() {
+  if (special_.empty()) return;
+  std::vector<std::pair<std::int64_t, std::int32_t>> by_id(bodies_.size());
+  for (std::size_t k = 0; k < bodies_.size(); ++k)
+    by_id[k] = {bodies_.id[k], static_cast<std::int32_t>(k)};
+  std::sort(by_id.begin(), by_id.end());
+  for (SpecialBody& sb : special_) {
+    sb.local = std::lower_bound(by_id.begin(), by_id.end(),
+                                std::pair<std::int64_t, std::int32_t>{sb.id, -1})
+                   ->second;
+  }
+}
+
+void Simulation::hold_fixed_bodies(bool after_drift) {
+  for (SpecialBody& sb : special_) {
+    if (!sb.fixed) continue;
+    const auto k = static_cast<std::size_t>(sb.local);
+    if (!after_drift) {
+      sb.saved_position = bodies_.position[k];
+      sb.saved_orientation = bodies_.orientation[k];
+      continue;
+    }
+    // The prescribed motion, exactly: x + V dt and the rotation by W dt.
+    bodies_.position[k] = sb.saved_position + sb.velocity * dt_;
+    bodies_.orientation[k] =
+        normalized(from_rotation_vector(sb.angular_velocity * dt_) * sb.saved_orientation);
+    bodies_.velocity[k] = sb.velocity;
+    bodies_.angular_velocity[k] = sb.angular_velocity;
+    hold_angular_momentum(k);
+    const Spin spin = spin_of(sb.angular_velocity);
+    bodies_.spin_direction[k] = spin.direction;
+    bodies_.spin_rate[k] = spin.rate;
+  }
+}
+
+void Simulation::hold_angular_momentum(std::size_t k) {
+  // The clump path integrates the angular momentum: keep it consistent with the prescribed spin.
+  if (single_spheres_) return;
+  const Quat& q = bodies_.orientation[k];
+  bodies_.angular_momentum[k] =
+      rotate(q, cmul(bodies_.inertia[k], rotate_inverse(q, bodies_.angular_velocity[k])));
+}
+
+void Simulation::add_external_loads() {
+  for (const SpecialBody& sb : special_) {
+    const auto k = static_cast<std::size_t>(sb.local);
+    bodies_.force[k] += sb.force;
+    bodies_.torque[k] += sb.torque;
+  }
+}
+
+void Simulation::form_due_bonds(double at_time) {
+  bool formed = false;
+  for (std::size_t k = 0; k < bonds_due_.size(); ++k) {
+    if (!bonds_due_[k] || bond_table_.laws()[k].form_at > at_time) continue;
+    bonds_due_[k] = 0;
+    form_bonds(bonds_, spheres_, bond_table_, static_cast<int>(k));
+    formed = true;
+  }
+  if (formed) index_bonds(bonds_, spheres_);
+}
+
+BondCounts Simulation::bond_counts() const { return count_bonds(bonds_); }
 
 void Simulation::add_body(int t_index, double s, std::int64_t id, const Vec3& x, const Vec3& v,
                           const Vec3& w, const Quat& q) {
@@ -387,9 +477,17 @@ void Simulation::place_particles(std::size_t f, std::int64_t due) {
 void Simulation::setup_geometries() {
   loads_.assign(scenario_.geometries.size(), GeometryLoad{});
   load_stats_.assign(scenario_.geometries.size(), LoadStats{});
+  mesh_of_.assign(scenario_.geometries.size(), -1);
   for (std::size_t g = 0; g < scenario_.geometries.size(); ++g) {
     const GeometrySpec& spec = scenario_.geometries[g];
+    for (const std::string& note : spec.notes) warnings_.push_back(note);
     if (spec.is_virtual) continue;
+    if (const auto* mesh = std::get_if<MeshSpec>(&spec.shape)) {
+      mesh_of_[g] = static_cast<int>(meshes_.size());
+      meshes_.push_back(
+          make_mesh_wall(mesh->mesh, static_cast<std::int32_t>(g), spec.material, spec.motion));
+      continue;
+    }
     Primitive base;
     base.geometry = static_cast<std::int32_t>(g);
     base.material = spec.material;
@@ -588,11 +686,31 @@ void Simulation::update_spheres() {
 }
 
 void Simulation::rebuild_neighbors() {
-  neighbors_.build(bodies_, spheres_, pairs_, walls_, primitives_, ranges_, /*reorder=*/true);
+  neighbors_.build(bodies_, spheres_, pairs_, walls_, primitives_, ranges_, /*reorder=*/true,
+                   meshes_);
+  build_mesh_time_ = mesh_time_;
   update_spheres();  // the reorder renumbered the spheres: refresh their packed copies
+  if (bonds_.size() > 0) index_bonds(bonds_, spheres_);
+  resolve_special_bodies();
 }
 
-void Simulation::compute_contacts(double history_dt) {
+void Simulation::move_meshes(double t) {
+  mesh_time_ = t;
+  for (MeshWall& m : meshes_) m.move_to(t);
+}
+
+double Simulation::mesh_travel() const {
+  double d = 0.0;
+  for (const MeshWall& m : meshes_) d = std::max(d, m.travel(build_mesh_time_, mesh_time_));
+  return d;
+}
+
+Vec3 Simulation::torque_point(int geometry) const {
+  const GeometrySpec& spec = scenario_.geometries[static_cast<std::size_t>(geometry)];
+  return spec.torque_point + spec.motion.displacement(mesh_time_);
+}
+
+void Simulation::compute_contacts(double history_dt, double bond_dt) {
   ForceStage stage;
   stage.bodies = &bodies_;
   stage.spheres = &spheres_;
@@ -600,13 +718,21 @@ void Simulation::compute_contacts(double history_dt) {
   stage.walls = &walls_;
   stage.primitives = &primitives_;
   stage.primitive_velocity = &primitive_velocity_;
+  stage.meshes = &meshes_;
   stage.laws = &laws_;
   stage.history_dt = history_dt;
   stage.dt = dt_;
   stage.single_spheres = single_spheres_;
   stage.scratch = &batches_;
   stage.parallel_min = heavy_min_;
-  evaluate_contacts(stage);
+  {
+    StageTimer t(stage_seconds_, Stage::contacts);
+    evaluate_contacts(stage);
+  }
+  if (bonds_.size() > 0) {
+    StageTimer t(stage_seconds_, Stage::bonds);
+    evaluate_bonds(bonds_, spheres_, bond_table_, bond_dt, time_ + bond_dt, heavy_min_);
+  }
 }
 
 void Simulation::recompute_contacts() {
@@ -615,27 +741,29 @@ void Simulation::recompute_contacts() {
   // back so that the first step loads them from the start.
   const std::vector<Vec3> springs = pairs_.tangential, wall_springs = walls_.tangential;
   const std::vector<Vec3> rolling = pairs_.rolling, wall_rolling = walls_.rolling;
-  compute_contacts(dt_);
+  compute_contacts(dt_, 0.0);
   pairs_.tangential = springs;
   walls_.tangential = wall_springs;
   pairs_.rolling = rolling;
   walls_.rolling = wall_rolling;
   reduce_to_bodies(spheres_, bodies_, single_spheres_, light_min_);
+  add_external_loads();
   accumulate_loads();
 }
 
 void Simulation::accumulate_loads() {
   for (GeometryLoad& l : loads_) l = GeometryLoad{};
   // Serial and in wall-pair order: the sums have the same bits for any thread count.
+  std::vector<Vec3>& centre = load_points_;
+  centre.resize(loads_.size());
+  for (std::size_t g = 0; g < loads_.size(); ++g) centre[g] = torque_point(static_cast<int>(g));
   const std::size_t n = walls_.size();
   for (std::size_t k = 0; k < n; ++k) {
     if (!walls_.active[k]) continue;
-    const Primitive& p = primitives_[static_cast<std::size_t>(walls_.primitive[k])];
-    GeometryLoad& l = loads_[static_cast<std::size_t>(p.geometry)];
-    const Vec3 arm =
-        walls_.point[k] - scenario_.geometries[static_cast<std::size_t>(p.geometry)].torque_point;
+    const auto g = static_cast<std::size_t>(walls_.geometry[k]);
+    GeometryLoad& l = loads_[g];
     l.force += walls_.force[k];
-    l.torque += cross(arm, walls_.force[k]);
+    l.torque += cross(walls_.point[k] - centre[g], walls_.force[k]);
   }
   for (std::size_t g = 0; g < loads_.size(); ++g) {
     const double f = norm(loads_[g].force);
@@ -655,21 +783,32 @@ void Simulation::step() {
   {
     StageTimer t(stage_seconds_, Stage::integrate);
     if (factories_pending_) run_factories(true);
+    hold_fixed_bodies(false);
     kick_drift();
+    hold_fixed_bodies(true);
     update_spheres();
+    // The walls where they are at the end of the step, like the spheres.
+    if (!meshes_.empty()) move_meshes(static_cast<double>(step_ + 1) * dt_);
   }
   {
     StageTimer t(stage_seconds_, Stage::neighbor);
-    if (neighbors_.needs_rebuild(spheres_)) rebuild_neighbors();
+    if (neighbors_.needs_rebuild(spheres_, mesh_travel())) rebuild_neighbors();
   }
   {
-    StageTimer t(stage_seconds_, Stage::contacts);
-    compute_contacts(dt_);
+    form_due_bonds(time_ + dt_);
+    compute_contacts(dt_, dt_);  // times its own stages: contacts, bonds
   }
   {
     StageTimer t(stage_seconds_, Stage::bodies);
     reduce_to_bodies(spheres_, bodies_, single_spheres_, light_min_);
+    add_external_loads();
     kick();
+    for (const SpecialBody& sb : special_) {
+      if (!sb.fixed) continue;
+      bodies_.velocity[static_cast<std::size_t>(sb.local)] = sb.velocity;
+      bodies_.angular_velocity[static_cast<std::size_t>(sb.local)] = sb.angular_velocity;
+      hold_angular_momentum(static_cast<std::size_t>(sb.local));
+    }
   }
   time_ = static_cast<double>(step_ + 1) * dt_;
   ++step_;
@@ -718,6 +857,13 @@ double Simulation::elastic_energy() const {
                                      spheres_.radius[i], overlap);
           }
         }
+        for_mesh_rows(i, [&](std::size_t q) {
+          const int mat = meshes_[static_cast<std::size_t>(mesh_of(walls_.geometry[q]))].material;
+          if (walls_.overlap[q] > 0.0) {
+            e += hertz_normal_energy(laws_(spheres_.material[i], mat).hertz.e_star,
+                                     spheres_.radius[i], walls_.overlap[q]);
+          }
+        });
         return e;
       },
       heavy_min_);
@@ -747,6 +893,7 @@ double Simulation::max_overlap() const {
       const WallDistance wd = wall_distance(prim, spheres_.position[i], spheres_.radius[i]);
       if (wd.found) m = std::max(m, spheres_.radius[i] - wd.gap);
     }
+    for_mesh_rows(i, [&](std::size_t q) { m = std::max(m, walls_.overlap[q]); });
   }
   return m;
 }
@@ -768,6 +915,9 @@ double Simulation::max_normal_force() const {
       if (wd.found)
         m = std::max(m, std::fabs(dot(walls_.force[static_cast<std::size_t>(k)], wd.normal)));
     }
+    for_mesh_rows(i, [&](std::size_t q) {
+      m = std::max(m, std::fabs(dot(walls_.force[q], walls_.normal[q])));
+    });
   }
   return m;
 }

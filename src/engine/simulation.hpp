@@ -8,14 +8,17 @@
 #include <string>
 #include <vector>
 
+#include "contact/bond_table.hpp"
 #include "contact/pair_table.hpp"
 #include "engine/contact_batch.hpp"
 #include "engine/factory.hpp"
 #include "engine/time_step.hpp"
+#include "geometry/mesh_wall.hpp"
 #include "geometry/primitives.hpp"
 #include "model/mass_properties.hpp"
 #include "model/scenario.hpp"
 #include "neighbor/neighbor_list.hpp"
+#include "state/bond_store.hpp"
 #include "state/contact_store.hpp"
 #include "state/stores.hpp"
 
@@ -36,7 +39,7 @@ struct LoadStats {
   double mean() const { return active_steps > 0 ? sum / static_cast<double>(active_steps) : 0.0; }
 };
 
-enum class Stage : int { integrate, neighbor, contacts, bodies, loads, count };
+enum class Stage : int { integrate, neighbor, contacts, bonds, bodies, loads, count };
 const char* stage_name(Stage s);
 
 class Simulation {
@@ -64,8 +67,19 @@ class Simulation {
   const SpherePairs& pairs() const { return pairs_; }
   const WallPairs& wall_pairs() const { return walls_; }
   const std::vector<Primitive>& primitives() const { return primitives_; }
+  /// Mesh walls at the current time (vertices moved by their kinematics).
+  const std::vector<MeshWall>& meshes() const { return meshes_; }
+  /// Index into meshes() of geometry g, or -1 when g is not a mesh (or is virtual).
+  int mesh_of(int geometry) const { return mesh_of_[static_cast<std::size_t>(geometry)]; }
+  /// The point about which geometry g's torque is reported now (it travels with the geometry's
+  /// translation).
+  Vec3 torque_point(int geometry) const;
   const PairTable& laws() const { return laws_; }
   const NeighborList& neighbors() const { return neighbors_; }
+  const BondStore& bonds() const { return bonds_; }
+  const BondTable& bond_table() const { return bond_table_; }
+  /// Bonds formed, intact and broken (by cause) so far.
+  BondCounts bond_counts() const;
 
   const std::vector<GeometryLoad>& loads() const { return loads_; }
   const std::vector<LoadStats>& load_stats() const { return load_stats_; }
@@ -102,8 +116,28 @@ class Simulation {
   void kick();
   void update_spheres();
   void rebuild_neighbors();
-  void compute_contacts(double history_dt);
+  /// Contact forces (springs advanced by `history_dt`) and bond forces (loads advanced by
+  /// `bond_dt`; 0 = the current loads, as at set-up).
+  void compute_contacts(double history_dt, double bond_dt);
+  void form_due_bonds(double at_time);
+  void resolve_special_bodies();
+  void hold_fixed_bodies(bool after_drift);
+  void add_external_loads();
+  void hold_angular_momentum(std::size_t body);
   void accumulate_loads();
+  void move_meshes(double t);
+  /// Calls f(row) for every active mesh contact row of sphere i.
+  template <typename F>
+  void for_mesh_rows(std::size_t i, F&& f) const {
+    if (walls_.mesh_begin.size() <= i + 1) return;
+    for (std::int32_t e = walls_.mesh_begin[i]; e < walls_.mesh_begin[i + 1]; ++e) {
+      const auto row = static_cast<std::size_t>(walls_.slot_row(e));
+      for (std::size_t k = 0; k < static_cast<std::size_t>(WallPairs::kMeshSlots); ++k) {
+        if (walls_.active[row + k]) f(row + k);
+      }
+    }
+  }
+  double mesh_travel() const;
 
   Scenario scenario_;
   std::vector<TemplateMass> template_mass_;  ///< before time_report_: the step depends on them
@@ -122,11 +156,31 @@ class Simulation {
   WallPairs walls_;
   std::vector<Primitive> primitives_;
   std::vector<Vec3> primitive_velocity_;
+  std::vector<MeshWall> meshes_;
+  std::vector<int> mesh_of_;      ///< per geometry: index into meshes_, -1 if none
+  double mesh_time_ = 0.0;        ///< s, the time the meshes are at
+  double build_mesh_time_ = 0.0;  ///< s, the meshes' time at the last neighbour build
   NeighborList neighbors_;
   std::int64_t heavy_min_;             ///< fewest spheres for a parallel contact loop
   std::int64_t light_min_;             ///< fewest elements for a parallel light loop
   std::vector<ContactBatch> batches_;  ///< scratch of the force stage, reused
 
+  BondTable bond_table_;
+  BondStore bonds_;
+  std::vector<std::uint8_t> bonds_due_;  ///< per bond law: still to form
+
+  /// Bodies with a prescribed motion or an applied load, by stable id; `local` is refreshed
+  /// after each reorder.
+  struct SpecialBody {
+    std::int64_t id = 0;
+    std::int32_t local = 0;
+    bool fixed = false;
+    Vec3 velocity, angular_velocity;  ///< prescribed (fixed bodies)
+    Vec3 force, torque;               ///< applied every step
+    Vec3 saved_position;
+    Quat saved_orientation;
+  };
+  std::vector<SpecialBody> special_;
   struct FactoryState {
     std::int64_t next = 0;  ///< next planned particle
     double budget = 0.0;    ///< kg or particles carried over between steps (dynamic)
@@ -138,6 +192,7 @@ class Simulation {
   std::int64_t next_id_ = 1;
 
   std::vector<GeometryLoad> loads_;
+  std::vector<Vec3> load_points_;  ///< scratch: torque point of each geometry this step
   std::vector<LoadStats> load_stats_;
   std::vector<std::string> warnings_;
   std::array<double, static_cast<int>(Stage::count)> stage_seconds_{};

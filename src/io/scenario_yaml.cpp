@@ -10,6 +10,7 @@
 #include <sstream>
 #include <unordered_set>
 
+#include "io/geometry_yaml.hpp"
 #include "io/particle_csv.hpp"
 #include "io/yaml_reader.hpp"
 
@@ -89,17 +90,40 @@ void parse_materials(const YamlValue& v, Scenario& sc) {
   }
 }
 
-int material_index(const Scenario& sc, const YamlValue& v) {
-  const std::string name = v.as_string();
-  const int k = sc.find_material(name);
-  if (k < 0) {
-    std::vector<std::string> names;
-    for (const auto& m : sc.materials) names.push_back(m.name);
-    const std::string near = nearest_key(name, names);
-    v.fail(fmt::format("unknown material '{}'{}", name,
-                       near.empty() ? std::string() : fmt::format("; did you mean '{}'?", near)));
+/// `bond:` of an interaction row (MODELS.md section 4).
+BondSpec parse_bond(const YamlValue& b, const Scenario& sc, std::vector<std::string>& warnings) {
+  b.expect_map({"normal_stiffness", "shear_stiffness", "critical_normal_stress",
+                "critical_shear_stress", "radius", "radius_scale", "contact_radius", "form_at",
+                "break_on_separation"});
+  BondSpec spec;
+  auto positive = [&](const char* key, const char* unit) {
+    auto v = b[key];
+    const double x = v.as_double();
+    if (!(x > 0.0)) v.fail(fmt::format("must be > 0 ({})", unit));
+    return x;
+  };
+  spec.normal_stiffness = positive("normal_stiffness", "N/m^3");
+  spec.shear_stiffness = positive("shear_stiffness", "N/m^3");
+  spec.critical_normal_stress = positive("critical_normal_stress", "Pa");
+  spec.critical_shear_stress = positive("critical_shear_stress", "Pa");
+  if (b.has("radius") && b.has("radius_scale")) {
+    b["radius_scale"].fail("give either radius (m) or radius_scale, not both");
   }
-  return k;
+  if (b.has("radius")) spec.radius = positive("radius", "m");
+  if (b.has("radius_scale")) spec.radius_scale = positive("radius_scale", "of the smaller sphere");
+  if (b.has("contact_radius")) spec.contact_radius = positive("contact_radius", "m");
+  if (auto f = b.optional("form_at")) {
+    spec.form_at = f->as_double();
+    if (spec.form_at < 0.0) f->fail("must be >= 0 (s)");
+    if (spec.form_at > sc.simulation.duration) {
+      warnings.push_back(format_input_error(
+          f->where(), f->path(),
+          fmt::format("{:.4g} s is after the end of the run ({:.4g} s): no bond will form",
+                      spec.form_at, sc.simulation.duration)));
+    }
+  }
+  spec.break_on_separation = b.get_bool("break_on_separation", true);
+  return spec;
 }
 
 /// `cohesion: {model: jkr, surface_energy: G}` (MODELS.md section 3).
@@ -124,11 +148,11 @@ void parse_cohesion(const YamlValue& c, InteractionSpec& spec) {
   }
 }
 
-void parse_interactions(const YamlValue& v, Scenario& sc) {
+void parse_interactions(const YamlValue& v, Scenario& sc, std::vector<std::string>& warnings) {
   std::set<std::pair<int, int>> seen;
   for (const YamlValue& row : v.items()) {
     row.expect_map({"pair", "restitution", "friction", "rolling_friction", "rolling_model",
-                    "rolling_damping", "clamp_tension", "rolling_limiter", "cohesion"});
+                    "rolling_damping", "clamp_tension", "rolling_limiter", "cohesion", "bond"});
     InteractionSpec spec;
     spec.where = row.where();
     auto pair = row["pair"];
@@ -170,6 +194,7 @@ void parse_interactions(const YamlValue& v, Scenario& sc) {
     if (auto c = row.optional("cohesion")) parse_cohesion(*c, spec);
     spec.clamp_tension = row.get_bool("clamp_tension", false);
     spec.rolling_limiter = row.get_bool("rolling_limiter", false);
+    if (auto b = row.optional("bond")) spec.bond = parse_bond(*b, sc, warnings);
     sc.interactions.push_back(spec);
   }
 }
@@ -239,13 +264,17 @@ void parse_particle_source(const YamlValue& p, Scenario& sc,
     sc.digest = fnv1a_hex(sc.digest + fnv1a_hex(bytes.str()));
     return;
   }
-  p.expect_map({"template", "position", "velocity", "angular_velocity", "orientation", "id"});
+  p.expect_map({"template", "position", "velocity", "angular_velocity", "orientation", "id",
+                "fixed", "external_force", "external_torque"});
   ParticleSpec spec;
   spec.where = p.where();
   spec.template_index = template_index(sc, p["template"]);
   spec.position = p["position"].as_vec3();
   spec.velocity = p.get_vec3("velocity", Vec3{});
   spec.angular_velocity = p.get_vec3("angular_velocity", Vec3{});
+  spec.fixed = p.get_bool("fixed", false);
+  spec.external_force = p.get_vec3("external_force", Vec3{});
+  spec.external_torque = p.get_vec3("external_torque", Vec3{});
   if (auto q = p.optional("orientation")) {
     const auto c = q->items();
     if (c.size() != 4) q->fail("expected a quaternion [w, x, y, z] (principal frame -> world)");
@@ -261,82 +290,6 @@ void parse_particle_source(const YamlValue& p, Scenario& sc,
   }
   sc.particles.push_back(spec);
   check_new_ids(sc, first, seen, p.path() + ".id");
-}
-
-Vec3 unit(const YamlValue& parent, const std::string& key, const Vec3& fallback) {
-  const Vec3 a = parent.get_vec3(key, fallback);
-  if (norm(a) <= 0.0) parent[key].fail("must not be the zero vector");
-  return normalized(a);
-}
-
-void parse_geometries(const YamlValue& v, Scenario& sc) {
-  for (auto& [name, g] : v.entries()) {
-    g.expect_map({"plane", "box", "cylinder", "rectangle", "material", "virtual", "torque_point"});
-    GeometrySpec spec;
-    spec.name = name;
-    spec.where = g.where();
-    spec.is_virtual = g.get_bool("virtual", false);
-    int shapes = 0;
-    if (auto p = g.optional("plane")) {
-      ++shapes;
-      p->expect_map({"point", "normal"});
-      PlaneSpec s;
-      s.point = p->get_vec3("point", Vec3{});
-      s.normal = unit(*p, "normal", {0, 0, 1});
-      spec.shape = s;
-      spec.torque_point = s.point;
-    }
-    if (auto b = g.optional("box")) {
-      ++shapes;
-      b->expect_map({"min", "max", "open_top"});
-      BoxSpec s;
-      s.min = (*b)["min"].as_vec3();
-      s.max = (*b)["max"].as_vec3();
-      s.open_top = b->get_bool("open_top", false);
-      if (!(s.max.x > s.min.x && s.max.y > s.min.y && s.max.z > s.min.z)) {
-        (*b)["max"].fail("every component of max must exceed min");
-      }
-      spec.shape = s;
-      spec.torque_point = 0.5 * (s.min + s.max);
-    }
-    if (auto c = g.optional("cylinder")) {
-      ++shapes;
-      c->expect_map({"center", "axis", "radius", "length"});
-      CylinderSpec s;
-      s.center = c->get_vec3("center", Vec3{});
-      s.axis = unit(*c, "axis", {0, 0, 1});
-      auto r = (*c)["radius"];
-      s.radius = r.as_double();
-      if (s.radius <= 0.0) r.fail("must be > 0 (m)");
-      s.length = c->get_double("length", 0.0);
-      if (s.length < 0.0) (*c)["length"].fail("must be >= 0 (0 = infinite)");
-      spec.shape = s;
-      spec.torque_point = s.center;
-    }
-    if (auto r = g.optional("rectangle")) {
-      ++shapes;
-      r->expect_map({"center", "size", "normal"});
-      RectangleSpec s;
-      s.center = r->get_vec3("center", Vec3{});
-      auto size = (*r)["size"];
-      const auto sides = size.items();
-      if (sides.size() != 2) size.fail("expected two side lengths [along u, along v] (m)");
-      s.size_u = sides[0].as_double();
-      s.size_v = sides[1].as_double();
-      if (s.size_u <= 0.0 || s.size_v <= 0.0) size.fail("side lengths must be > 0 (m)");
-      s.normal = unit(*r, "normal", {0, 0, 1});
-      spec.shape = s;
-      spec.torque_point = s.center;
-    }
-    if (shapes != 1) g.fail("give exactly one shape: plane, box, cylinder or rectangle");
-    if (auto m = g.optional("material")) {
-      spec.material = material_index(sc, *m);
-    } else if (!spec.is_virtual) {
-      g.fail("a geometry that particles touch needs a material (or virtual: true)");
-    }
-    spec.torque_point = g.get_vec3("torque_point", spec.torque_point);
-    sc.geometries.push_back(spec);
-  }
 }
 
 void parse_size(const YamlValue& v, SizeSpec& size) {
@@ -430,6 +383,9 @@ void parse_factories(const YamlValue& v, Scenario& sc) {
     const ShapeSpec& shape = sc.geometries[static_cast<std::size_t>(spec.region)].shape;
     if (std::holds_alternative<PlaneSpec>(shape)) {
       region.fail("a factory region must be a box, a cylinder or a rectangle, not a plane");
+    }
+    if (std::holds_alternative<MeshSpec>(shape)) {
+      region.fail("a factory region must be an analytic box, cylinder or rectangle, not a mesh");
     }
     if (const auto* c = std::get_if<CylinderSpec>(&shape); c && c->length <= 0.0) {
       region.fail("a cylinder region needs a finite length");
@@ -553,6 +509,19 @@ void check_pairs(const YamlValue& root, const Scenario& sc) {
 
 }  // namespace
 
+int material_index(const Scenario& sc, const YamlValue& v) {
+  const std::string name = v.as_string();
+  const int k = sc.find_material(name);
+  if (k < 0) {
+    std::vector<std::string> names;
+    for (const auto& m : sc.materials) names.push_back(m.name);
+    const std::string near = nearest_key(name, names);
+    v.fail(fmt::format("unknown material '{}'{}", name,
+                       near.empty() ? std::string() : fmt::format("; did you mean '{}'?", near)));
+  }
+  return k;
+}
+
 ScenarioLoad load_scenario_text(const std::string& text, const std::string& name,
                                 const std::vector<std::string>& overrides) {
   YamlDocument doc = YamlDocument::load_string(text, name);
@@ -566,7 +535,7 @@ ScenarioLoad load_scenario_text(const std::string& text, const std::string& name
                    "geometries", "factories", "output"});
   parse_simulation(root["simulation"], sc);
   parse_materials(root["materials"], sc);
-  if (auto v = root.optional("interactions")) parse_interactions(*v, sc);
+  if (auto v = root.optional("interactions")) parse_interactions(*v, sc, out.warnings);
   if (auto v = root.optional("templates")) parse_templates(*v, sc);
   if (auto v = root.optional("particles")) {
     std::unordered_set<std::int64_t> seen;

@@ -13,6 +13,8 @@
 #include "core/parallel.hpp"
 #include "core/quat.hpp"
 #include "core/vec3.hpp"
+#include "geometry/kinematics.hpp"
+#include "geometry/trimesh.hpp"
 
 namespace clod {
 
@@ -31,6 +33,19 @@ struct MaterialSpec {
   SourceLocation where;
 };
 
+/// Parallel-bond parameters of a material pair (MODELS.md section 4), SI.
+struct BondSpec {
+  double normal_stiffness = 0.0;        ///< S_n, N/m^3
+  double shear_stiffness = 0.0;         ///< S_t, N/m^3
+  double critical_normal_stress = 0.0;  ///< sigma_c, Pa
+  double critical_shear_stress = 0.0;   ///< tau_c, Pa
+  double radius = 0.0;                  ///< R_B, m; 0 = radius_scale x min(R_i, R_j)
+  double radius_scale = 1.0;
+  double contact_radius = 0.0;  ///< m, of each sphere; 0 = the physical radius
+  double form_at = 0.0;         ///< s, when the bonds form
+  bool break_on_separation = true;
+};
+
 /// One row of the symmetric interaction table (MODELS.md section 0). Every pair that can meet
 /// must be given; nothing is averaged.
 struct InteractionSpec {
@@ -44,7 +59,8 @@ struct InteractionSpec {
   bool rolling_limiter = false;  ///< cap the standard rolling torque at I |w| / dt
   double rolling_damping = 0.3;  ///< eta of the type C (EPSD) rolling dashpot, >= 0
   CohesionModel cohesion = CohesionModel::none;
-  double surface_energy = 0.0;  ///< J/m^2, JKR gamma (EDEM's "surface energy"), >= 0
+  double surface_energy = 0.0;   ///< J/m^2, JKR gamma (EDEM's "surface energy"), >= 0
+  std::optional<BondSpec> bond;  ///< bonded pair (Hertz-Mindlin with bonding) when present
   SourceLocation where;
 };
 
@@ -68,6 +84,9 @@ struct ParticleSpec {
   Vec3 angular_velocity;  ///< rad/s, world frame
   Quat orientation;       ///< principal frame -> world
   double scale = 1.0;     ///< size factor applied to the template
+  bool fixed = false;     ///< moves only with its initial velocity and spin (clamped when zero)
+  Vec3 external_force;    ///< N, applied every step at the centre of mass
+  Vec3 external_torque;   ///< N m, world frame
   SourceLocation where;
 };
 
@@ -95,14 +114,23 @@ struct RectangleSpec {
 };
 /// The rectangle's in-plane unit axes (u x v = normal), a fixed function of the normal.
 void rectangle_axes(const RectangleSpec& r, Vec3& u, Vec3& v);
-using ShapeSpec = std::variant<PlaneSpec, BoxSpec, CylinderSpec, RectangleSpec>;
+/// A triangle-mesh wall: from an STL file (`file`), or a shape tessellated at setup (disk, cone,
+/// or a plane, box, cylinder or rectangle with `as_mesh`). `mesh` is placed in the world at t = 0.
+struct MeshSpec {
+  std::string file;  ///< empty for a generated shape
+  TriMesh mesh;
+};
+using ShapeSpec = std::variant<PlaneSpec, BoxSpec, CylinderSpec, RectangleSpec, MeshSpec>;
 
 struct GeometrySpec {
   std::string name;
   ShapeSpec shape;
-  int material = -1;        ///< -1 only for a virtual geometry
-  bool is_virtual = false;  ///< no contact; serves factories and measurements
-  Vec3 torque_point;        ///< m; loads' torque is taken about this point
+  int material = -1;               ///< -1 only for a virtual geometry
+  bool is_virtual = false;         ///< no contact; serves factories and measurements
+  Vec3 torque_point;               ///< m; loads' torque is taken about this point (at t = 0; it
+                                   ///< travels with the translation of a moving geometry)
+  Kinematics motion;               ///< prescribed motion (meshes only)
+  std::vector<std::string> notes;  ///< what the mesh checks found, for the run's warnings
   SourceLocation where;
 };
 

@@ -1,0 +1,58 @@
+#pragma once
+// Bonds between spheres (MODELS.md section 4), struct of arrays. A bond is keyed by the stable keys
+// of its two spheres; the local indices are refreshed whenever the engine reorders the spheres.
+// Bonds are never removed from the store while a run lasts (a broken one keeps its row, state and
+// time). Each reindexing (after formation and after every reorder of the spheres) sorts the
+// bonds, intact first, in the spheres' memory order: an order that depends only on the state.
+#include <cstdint>
+#include <vector>
+
+#include "core/vec3.hpp"
+
+namespace clod {
+
+/// The load of one bond on one of its spheres this step: force and torque about the sphere's
+/// centre (N, N m); zero once broken.
+struct BondSlot {
+  Vec3 force, torque;
+};
+
+struct BondStore {
+  // identity
+  std::vector<std::uint64_t> key_i, key_j;  ///< stable sphere keys, key_i < key_j
+  std::vector<std::int32_t> i, j;           ///< local sphere indices (refreshed on reorder)
+  std::vector<std::int32_t> law;            ///< index into the bond law table
+  // geometry of the disk
+  std::vector<double> radius;  ///< R_B, m
+  // state (history)
+  std::vector<double> fn;         ///< N, normal force, compression positive
+  std::vector<Vec3> ft;           ///< N, shear force on i
+  std::vector<double> mn;         ///< N m, twisting moment on i
+  std::vector<Vec3> mt;           ///< N m, bending moment on i
+  std::vector<Vec3> normal;       ///< unit, j -> i, the frame of the stored loads
+  std::vector<std::uint8_t> end;  ///< BondEnd: 0 intact, 1 tension, 2 shear, 3 separation
+  std::vector<double> end_time;   ///< s, when it broke
+  std::vector<double> sigma;      ///< Pa, tensile stress of the criterion (for VTK)
+  // Per-sphere slots, in increasing bond order: the loads on sphere s are
+  // slots[sphere_begin[s] .. sphere_begin[s+1]); bond b writes its load on i to slot_i[b] and on j
+  // to slot_j[b], so the sum per sphere streams through memory in a fixed order.
+  std::vector<std::int32_t> sphere_begin;
+  std::vector<std::int32_t> slot_i, slot_j;
+  std::vector<BondSlot> slots;
+  /// Bonds [0, intact_count) were intact at the last reindexing (the store keeps them first).
+  std::size_t intact_count = 0;
+
+  std::size_t size() const { return key_i.size(); }
+};
+
+/// Counts kept by the engine for timeseries.csv and summary.json.
+struct BondCounts {
+  std::int64_t formed = 0;
+  std::int64_t intact = 0;
+  std::int64_t broken_tension = 0;
+  std::int64_t broken_shear = 0;
+  std::int64_t broken_separation = 0;
+  std::int64_t broken() const { return broken_tension + broken_shear + broken_separation; }
+};
+
+}  // namespace clod
