@@ -82,6 +82,7 @@ void evaluate_contacts(const ForceStage& st) {
   std::uint8_t* active = pairs.active.data();
   Vec3* xi = pairs.tangential.data();
   PairLoad* load_j = pairs.load_j.data();
+  const std::int32_t* jslot = pairs.j_slot.data();
   const SphereHot* hot = spheres.hot.data();
 
   const std::int32_t* wb = walls.begin.data();
@@ -133,7 +134,7 @@ void evaluate_contacts(const ForceStage& st) {
         f_acc[local] += force;
         t_acc[local] += get3(bp, F::kTix, k);
         xi[p] = get3(bp, F::kXix, k);
-        load_j[p] = {-force, get3(bp, F::kTjx, k)};
+        load_j[jslot[p]] = {-force, get3(bp, F::kTjx, k)};
         active[p] = 1;
       }
       reset(bp);
@@ -173,7 +174,7 @@ void evaluate_contacts(const ForceStage& st) {
             // Leaves contact: the spring and the load on j go back to zero.
             active[p] = 0;
             xi[p] = Vec3{};
-            load_j[p] = PairLoad{};
+            load_j[jslot[p]] = PairLoad{};
           }
           continue;
         }
@@ -245,12 +246,11 @@ void evaluate_contacts(const ForceStage& st) {
 
   // The j side, in increasing pair order for every sphere (loads are zero where not in contact).
   const std::int32_t* jb = pairs.j_begin.data();
-  const std::int32_t* jp = pairs.j_pairs.data();
 #pragma omp parallel for schedule(static) if (n >= st.parallel_min)
   for (std::int64_t s = 0; s < n; ++s) {
     Vec3 f_sum = f_out[s], t_sum = t_out[s];
     for (std::int32_t k = jb[s]; k < jb[s + 1]; ++k) {
-      const PairLoad& l = load_j[jp[k]];
+      const PairLoad& l = load_j[k];
       f_sum += l.force;
       t_sum += l.torque;
     }

@@ -231,10 +231,12 @@ void NeighborList::build_pairs(const SphereStore& spheres, SpherePairs& pairs, c
   for (std::size_t p = 0; p < total; ++p) ++pairs.j_begin[static_cast<std::size_t>(pairs.j[p]) + 1];
   for (std::size_t s = 0; s < n; ++s) pairs.j_begin[s + 1] += pairs.j_begin[s];
   pairs.j_pairs.resize(total);
+  pairs.j_slot.resize(total);
   std::vector<std::int32_t> fill(pairs.j_begin.begin(), pairs.j_begin.end() - 1);
   for (std::size_t p = 0; p < total; ++p) {
-    pairs.j_pairs[static_cast<std::size_t>(fill[static_cast<std::size_t>(pairs.j[p])]++)] =
-        static_cast<std::int32_t>(p);
+    const std::int32_t slot = fill[static_cast<std::size_t>(pairs.j[p])]++;
+    pairs.j_pairs[static_cast<std::size_t>(slot)] = static_cast<std::int32_t>(p);
+    pairs.j_slot[p] = slot;
   }
 }
 

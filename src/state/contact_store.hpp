@@ -21,9 +21,12 @@ struct SpherePairs {
   std::vector<std::int32_t> j;        ///< second sphere
   std::vector<std::uint8_t> active;   ///< in contact at the last evaluation
   std::vector<Vec3> tangential;       ///< m, Hertz-Mindlin tangential spring xi (history)
-  std::vector<PairLoad> load_j;       ///< force and torque on j (zero where not active)
+  /// Force and torque on j (zero where not active), stored in j-side order: the loads on sphere
+  /// j are load_j[j_begin[j] .. j_begin[j+1]), so their sum streams through memory.
+  std::vector<PairLoad> load_j;
   std::vector<std::int32_t> j_begin;  ///< CSR over spheres j: j_pairs[j_begin[j] .. j_begin[j+1])
   std::vector<std::int32_t> j_pairs;  ///< pair indices with this sphere second, increasing
+  std::vector<std::int32_t> j_slot;   ///< per pair: its position in j_pairs (and in load_j)
 
   std::size_t size() const { return j.size(); }
 };
