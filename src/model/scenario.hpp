@@ -13,6 +13,8 @@
 #include "core/parallel.hpp"
 #include "core/quat.hpp"
 #include "core/vec3.hpp"
+#include "geometry/kinematics.hpp"
+#include "geometry/trimesh.hpp"
 
 namespace clod {
 
@@ -106,14 +108,23 @@ struct RectangleSpec {
 };
 /// The rectangle's in-plane unit axes (u x v = normal), a fixed function of the normal.
 void rectangle_axes(const RectangleSpec& r, Vec3& u, Vec3& v);
-using ShapeSpec = std::variant<PlaneSpec, BoxSpec, CylinderSpec, RectangleSpec>;
+/// A triangle-mesh wall: from an STL file (`file`), or a shape tessellated at setup (disk, cone,
+/// or a plane, box, cylinder or rectangle with `as_mesh`). `mesh` is placed in the world at t = 0.
+struct MeshSpec {
+  std::string file;  ///< empty for a generated shape
+  TriMesh mesh;
+};
+using ShapeSpec = std::variant<PlaneSpec, BoxSpec, CylinderSpec, RectangleSpec, MeshSpec>;
 
 struct GeometrySpec {
   std::string name;
   ShapeSpec shape;
-  int material = -1;        ///< -1 only for a virtual geometry
-  bool is_virtual = false;  ///< no contact; serves factories and measurements
-  Vec3 torque_point;        ///< m; loads' torque is taken about this point
+  int material = -1;               ///< -1 only for a virtual geometry
+  bool is_virtual = false;         ///< no contact; serves factories and measurements
+  Vec3 torque_point;               ///< m; loads' torque is taken about this point (at t = 0; it
+                                   ///< travels with the translation of a moving geometry)
+  Kinematics motion;               ///< prescribed motion (meshes only)
+  std::vector<std::string> notes;  ///< what the mesh checks found, for the run's warnings
   SourceLocation where;
 };
 

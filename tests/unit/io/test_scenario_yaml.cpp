@@ -372,3 +372,115 @@ TEST(ScenarioYaml, MissingFileIsAnInputError) {
 
 }  // namespace
 }  // namespace clod
+
+namespace clod {
+namespace {
+
+TEST(ScenarioYaml, MeshGeometriesAndMotion) {
+  const std::string text = edited(
+      "  lid: {plane: {point: [0, 0, 0.1], normal: [0, 0, -1]}, virtual: true}",
+      "  lid: {plane: {point: [0, 0, 0.1], normal: [0, 0, -1]}, virtual: true}\n"
+      "  plate: {rectangle: {center: [0.1, 0.02, 0.2], size: [0.2, 0.04], divisions: [4, 2]},\n"
+      "          as_mesh: true, material: steel,\n"
+      "          motion: [{translate: {velocity: [0, 0, -0.1]}, start: 0.5, end: 1.0},\n"
+      "                   {translate: {profile: [[1.0, 0.2, 0, 0], [1.5, 0, 0, 0]]}},\n"
+      "                   {rotate: {axis: [0, 2, 0], center: [0.1, 0.02, 0.3], rpm: 60}}]}\n"
+      "  wheel: {disk: {center: [0, 0, 1], normal: [1, 0, 0], radius: 0.1, segments: 10}, "
+      "material: steel}\n"
+      "  funnel: {cone: {center: [0, 0, 1], radii: [0.01, 0.05], length: 0.1, segments: 20}, "
+      "material: steel}\n"
+      "  box2: {box: {min: [0, 0, 0], max: [1, 1, 1], divisions: 2}, as_mesh: true, material: "
+      "steel}");
+  const Scenario sc = load_scenario_text(text, "s.yaml").scenario;
+  ASSERT_EQ(sc.geometries.size(), 8u);
+  const GeometrySpec& plate = sc.geometries[4];
+  ASSERT_TRUE(std::holds_alternative<MeshSpec>(plate.shape));
+  EXPECT_EQ(std::get<MeshSpec>(plate.shape).mesh.triangles.size(), 16u);
+  ASSERT_EQ(plate.motion.translations.size(), 2u);
+  EXPECT_EQ(plate.motion.translations[0].start, 0.5);
+  EXPECT_EQ(plate.motion.translations[1].profile.size(), 2u);
+  ASSERT_TRUE(plate.motion.rotation.has_value());
+  EXPECT_NEAR(plate.motion.rotation->omega, 2.0 * M_PI, 1e-15);
+  EXPECT_EQ(plate.motion.rotation->axis, Vec3(0, 1, 0));
+  EXPECT_EQ(plate.torque_point, Vec3(0.1, 0.02, 0.3));  // the rotation centre
+  EXPECT_EQ(std::get<MeshSpec>(sc.geometries[5].shape).mesh.triangles.size(), 10u);
+  EXPECT_EQ(std::get<MeshSpec>(sc.geometries[6].shape).mesh.triangles.size(), 40u);
+  const TriMesh& box = std::get<MeshSpec>(sc.geometries[7].shape).mesh;
+  EXPECT_EQ(box.triangles.size(), 48u);
+  EXPECT_TRUE(check_mesh(box).closed_manifold());
+}
+
+TEST(ScenarioYaml, MeshErrorsNameTheKey) {
+  const std::string lid = "  lid: {plane: {point: [0, 0, 0.1], normal: [0, 0, -1]}, virtual: true}";
+  struct Case {
+    std::string replacement, key, says;
+  };
+  const std::vector<Case> cases = {
+      {"  lid: {mesh: {file: missing.stl}, virtual: true}", "geometries.lid.mesh.file",
+       "cannot open"},
+      {"  lid: {plane: {normal: [0, 0, 1]}, as_mesh: true, virtual: true}", "geometries.lid.plane",
+       "finite size"},
+      {"  lid: {disk: {radius: 1}, as_mesh: true, virtual: true}", "geometries.lid.as_mesh",
+       "applies to plane"},
+      {"  lid: {disk: {radius: 1}, virtual: true, motion: [{translate: {velocity: [1, 0, 0], "
+       "profile: [[0, 1, 0, 0]]}}]}",
+       "geometries.lid.motion.0.translate", "exactly one of velocity"},
+      {"  lid: {disk: {radius: 1}, virtual: true, motion: [{translate: {profile: [[1, 1, 0, 0], "
+       "[0.5, 0, 0, 0]]}}]}",
+       "geometries.lid.motion.0.translate.profile.1", "increase"},
+      {"  lid: {disk: {radius: 1}, virtual: true, motion: [{translate: {velocity: [1, 0, 0]}, "
+       "start: 2, end: 1}]}",
+       "geometries.lid.motion.0.end", "> start"},
+      {"  lid: {cone: {radii: [0, 0], length: 1}, virtual: true}", "geometries.lid.cone.radii",
+       "not both 0"},
+  };
+  for (const Case& c : cases) {
+    const InputError e = load_error(edited(lid, c.replacement));
+    EXPECT_EQ(e.key(), c.key) << c.replacement << ": " << e.what();
+    EXPECT_NE(std::string(e.what()).find(c.says), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace clod
+
+namespace clod {
+namespace {
+
+TEST(ScenarioYaml, StlMeshIsPlacedWeldedAndChecked) {
+  const fs::path dir = fs::temp_directory_path() / "clod_mesh_yaml_test";
+  fs::create_directories(dir);
+  // Two triangles of a unit square whose shared corners differ by 1e-13 (welded), and one
+  // triangle with three collinear corners (degenerate, removed).
+  std::ofstream(dir / "square.stl")
+      << "solid s\n"
+         "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
+         "vertex 1 1 0\nendloop\nendfacet\n"
+         "facet normal 0 0 1\nouter loop\nvertex 1e-13 0 0\n"
+         "vertex 1 1 0\nvertex 0 1 0\nendloop\nendfacet\n"
+         "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 0.5 0 0\n"
+         "vertex 1 0 0\nendloop\nendfacet\nendsolid s\n";
+  const std::string text = edited(
+      "  lid: {plane: {point: [0, 0, 0.1], normal: [0, 0, -1]}, virtual: true}",
+      "  lid: {mesh: {file: square.stl, scale: 0.1, rotate: [0, 0, 90], translate: [1, 2, 3]},\n"
+      "        material: steel}");
+  std::ofstream((dir / "s.yaml").string()) << text;
+  const Scenario sc = load_scenario((dir / "s.yaml").string()).scenario;
+  const GeometrySpec& g = sc.geometries.back();
+  const TriMesh& m = std::get<MeshSpec>(g.shape).mesh;
+  EXPECT_EQ(m.triangles.size(), 2u);
+  EXPECT_EQ(m.vertices.size(), 4u);
+  // Scaled by 0.1, turned 90 degrees about z, moved by (1, 2, 3): (1, 0, 0) -> (1, 2.1, 3).
+  bool found = false;
+  for (const Vec3& p : m.vertices) found = found || norm(p - Vec3(1, 2.1, 3)) < 1e-15;
+  EXPECT_TRUE(found);
+  EXPECT_NEAR(norm(g.torque_point - Vec3(0.95, 2.05, 3)), 0.0, 1e-15);  // the surface centroid
+  ASSERT_EQ(g.notes.size(), 1u);
+  EXPECT_NE(g.notes[0].find("1 vertices welded"), std::string::npos) << g.notes[0];
+  EXPECT_NE(g.notes[0].find("1 degenerate triangles removed"), std::string::npos) << g.notes[0];
+  EXPECT_NE(g.notes[0].find("4 open edges"), std::string::npos) << g.notes[0];
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace clod
