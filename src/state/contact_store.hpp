@@ -17,10 +17,10 @@ struct PairLoad {
 };
 
 struct SpherePairs {
-  std::vector<std::int32_t> begin;    ///< CSR over spheres i: pairs [begin[i], begin[i+1])
-  std::vector<std::int32_t> j;        ///< second sphere
-  std::vector<std::uint8_t> active;   ///< in contact at the last evaluation
-  std::vector<Vec3> tangential;       ///< m, Hertz-Mindlin tangential spring xi (history)
+  std::vector<std::int32_t> begin;   ///< CSR over spheres i: pairs [begin[i], begin[i+1])
+  std::vector<std::int32_t> j;       ///< second sphere
+  std::vector<std::uint8_t> active;  ///< in contact at the last evaluation
+  std::vector<Vec3> tangential;      ///< m, Hertz-Mindlin tangential spring xi (history)
   /// Force and torque on j (zero where not active), stored in j-side order: the loads on sphere
   /// j are load_j[j_begin[j] .. j_begin[j+1]), so their sum streams through memory.
   std::vector<PairLoad> load_j;
