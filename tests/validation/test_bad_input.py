@@ -15,51 +15,13 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import clodtest as ct
 
 t = ct.Test(__doc__)
-BASE = ct.read_text(ct.scenario_path("bad_input_base.yaml"))
+B = ct.BadInput(t, "bad_input_base.yaml")
+BASE = B.base
 GOOD_CSV = "id,x,y,z\n1,0,0,0.02\n2,0.05,0,0.02\n"
 ct.write_text(t.path("good.csv"), GOOD_CSV)
 ct.write_text(t.path("bad.csv"), "id,x,y,z\n1,0,0,0.02\n2,0.05,abc,0.02\n")
 ct.write_text(t.path("base.yaml"), BASE)
-
-
-def variant(name, old, new):
-    assert old in BASE, old
-    return ct.write_text(t.path(name + ".yaml"), BASE.replace(old, new, 1))
-
-
-def line_of(path, marker):
-    for k, line in enumerate(ct.read_text(path).splitlines(), 1):
-        if marker in line:
-            return k
-    raise ValueError(marker)
-
-
-def run(scenario, out, sets=()):
-    args = ["run", scenario, "--out", out]
-    for s in sets:
-        args += ["--set", s]
-    return t.run(args)
-
-
-def expect_error(name, scenario, key, marker=None, says=(), sets=(), where=None):
-    """exit 2, one stderr line 'clod: error: WHERE:LINE: KEY: ...' containing every text in `says`;
-    WHERE is the scenario (or `where`), LINE the line holding `marker` (no line when marker is None)."""
-    out = t.path("out_" + name)
-    r = run(scenario, out, sets)
-    lines = r.stderr.strip().splitlines()
-    msg = lines[0] if lines else ""
-    print("        %s -> exit %d: %s" % (name, r.returncode, r.stderr.strip()))
-    file = where or scenario
-    prefix = "clod: error: " + file
-    if marker is not None:
-        prefix += ":%d" % line_of(file, marker)
-    prefix += ": " + (key + ": " if key else "")
-    t.check(r.returncode == 2, "%s: exit code 2 (got %d)" % (name, r.returncode))
-    t.check(len(lines) == 1, "%s: one line on stderr (got %d)" % (name, len(lines)))
-    t.check(msg.startswith(prefix), "%s: the line starts with '%s'" % (name, prefix))
-    for s in says:
-        t.check(s in msg, "%s: the line says '%s'" % (name, s))
-    t.check(not os.path.exists(out), "%s: no results folder written" % name)
+variant, line_of, run, expect_error = B.variant, B.line_of, B.run, B.expect_error
 
 
 # One case per acceptance item of the issue.

@@ -11,34 +11,9 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import clodtest as ct
 
 t = ct.Test(__doc__)
-BASE = ct.read_text(ct.scenario_path("factory_bin.yaml"))
-
-
-def variant(name, old, new):
-    assert old in BASE, old
-    return ct.write_text(t.path(name + ".yaml"), BASE.replace(old, new, 1))
-
-
-def line_of(path, marker):
-    for k, line in enumerate(ct.read_text(path).splitlines(), 1):
-        if marker in line:
-            return k
-    raise ValueError(marker)
-
-
-def expect_error(name, scenario, key, marker, says=()):
-    out = t.path("out_" + name)
-    r = t.run(["run", scenario, "--out", out])
-    lines = r.stderr.strip().splitlines()
-    msg = lines[0] if lines else ""
-    print("        %s -> exit %d: %s" % (name, r.returncode, r.stderr.strip()))
-    prefix = "clod: error: %s:%d: %s: " % (scenario, line_of(scenario, marker), key)
-    t.check(r.returncode == 2, "%s: exit code 2 (got %d)" % (name, r.returncode))
-    t.check(len(lines) == 1, "%s: one line on stderr (got %d)" % (name, len(lines)))
-    t.check(msg.startswith(prefix), "%s: the line starts with '%s'" % (name, prefix))
-    for s in says:
-        t.check(s in msg, "%s: the line says '%s'" % (name, s))
-    t.check(not os.path.exists(out), "%s: no results folder written" % name)
+B = ct.BadInput(t, "factory_bin.yaml")
+BASE = B.base
+variant, expect_error = B.variant, B.expect_error
 
 
 two_spheres = """    spheres:
