@@ -87,6 +87,26 @@ class VtuWriter {
   std::vector<Array> arrays_;
 };
 
+/// The `TimeValue` field data that ParaView reads as the frame's time.
+std::string time_field(double time) {
+  return fmt::format(
+      "<FieldData><DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
+      "format=\"ascii\">{:.17g}</DataArray></FieldData>\n",
+      time);
+}
+
+/// Cells of n points drawn as one VTK_VERTEX each.
+void add_vertex_cells(VtuWriter& w, std::size_t n) {
+  std::vector<std::int64_t> conn(n), offsets(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    conn[k] = static_cast<std::int64_t>(k);
+    offsets[k] = static_cast<std::int64_t>(k + 1);
+  }
+  w.add_int64("connectivity", 1, std::move(conn));
+  w.add_int64("offsets", 1, std::move(offsets));
+  w.add_uint8("types", std::vector<std::uint8_t>(n, 1));
+}
+
 void push(std::vector<double>& out, const Vec3& v) {
   out.push_back(v.x);
   out.push_back(v.y);
@@ -112,8 +132,7 @@ void write_particles_vtu(const std::string& path, const Simulation& sim) {
   const BodyStore& b = sim.bodies();
   const std::size_t n = s.size();
   std::vector<double> points, radius, velocity, omega;
-  std::vector<std::int64_t> id, component, conn, offsets;
-  std::vector<std::uint8_t> types(n, 1);  // VTK_VERTEX
+  std::vector<std::int64_t> id, component;
   points.reserve(3 * n);
   for (std::size_t k = 0; k < n; ++k) {
     const auto body = static_cast<std::size_t>(s.body[k]);
@@ -125,8 +144,6 @@ void write_particles_vtu(const std::string& path, const Simulation& sim) {
     push(omega, b.angular_velocity[body]);
     id.push_back(b.id[body]);
     component.push_back(static_cast<std::int64_t>(k) - b.sphere_begin[body]);
-    conn.push_back(static_cast<std::int64_t>(k));
-    offsets.push_back(static_cast<std::int64_t>(k + 1));
   }
   VtuWriter w;
   w.add_float64("Points", 3, std::move(points));
@@ -135,13 +152,8 @@ void write_particles_vtu(const std::string& path, const Simulation& sim) {
   w.add_float64("angular_velocity", 3, std::move(omega));
   w.add_int64("id", 1, std::move(id));
   w.add_int64("component", 1, std::move(component));
-  w.add_int64("connectivity", 1, std::move(conn));
-  w.add_int64("offsets", 1, std::move(offsets));
-  w.add_uint8("types", std::move(types));
-  const std::string field = fmt::format(
-      "<FieldData><DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
-      "format=\"ascii\">{:.17g}</DataArray></FieldData>\n",
-      sim.time());
+  add_vertex_cells(w, n);
+  const std::string field = time_field(sim.time());
   w.write(path, n, n, {"radius", "velocity", "angular_velocity", "id", "component"}, {}, field);
 }
 
@@ -149,8 +161,7 @@ void write_bodies_vtu(const std::string& path, const Simulation& sim) {
   const BodyStore& b = sim.bodies();
   const std::size_t n = b.size();
   std::vector<double> points, scale, mass, velocity, omega, quat, a1, a2, a3;
-  std::vector<std::int64_t> id, tmpl, conn, offsets;
-  std::vector<std::uint8_t> types(n, 1);  // VTK_VERTEX
+  std::vector<std::int64_t> id, tmpl;
   for (std::size_t k = 0; k < n; ++k) {
     push(points, b.position[k]);
     scale.push_back(b.scale[k]);
@@ -164,8 +175,6 @@ void write_bodies_vtu(const std::string& path, const Simulation& sim) {
     push(a3, rotate(q, Vec3{0, 0, 1}));
     id.push_back(b.id[k]);
     tmpl.push_back(b.template_index[k]);
-    conn.push_back(static_cast<std::int64_t>(k));
-    offsets.push_back(static_cast<std::int64_t>(k + 1));
   }
   VtuWriter w;
   w.add_float64("Points", 3, std::move(points));
@@ -179,13 +188,8 @@ void write_bodies_vtu(const std::string& path, const Simulation& sim) {
   w.add_float64("axis_1", 3, std::move(a1));
   w.add_float64("axis_2", 3, std::move(a2));
   w.add_float64("axis_3", 3, std::move(a3));
-  w.add_int64("connectivity", 1, std::move(conn));
-  w.add_int64("offsets", 1, std::move(offsets));
-  w.add_uint8("types", std::move(types));
-  const std::string field = fmt::format(
-      "<FieldData><DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
-      "format=\"ascii\">{:.17g}</DataArray></FieldData>\n",
-      sim.time());
+  add_vertex_cells(w, n);
+  const std::string field = time_field(sim.time());
   w.write(path, n, n,
           {"id", "template", "scale", "mass", "velocity", "angular_velocity", "orientation",
            "axis_1", "axis_2", "axis_3"},
@@ -197,7 +201,7 @@ void write_bonds_vtu(const std::string& path, const Simulation& sim) {
   const BondStore& bonds = sim.bonds();
   const std::size_t n = s.size(), nb = bonds.size();
   std::vector<double> points, stress;
-  std::vector<std::int64_t> conn, offsets, id_i, id_j, end;
+  std::vector<std::int64_t> conn, offsets, end;
   std::vector<std::uint8_t> types(nb, 3), intact;  // VTK_LINE
   points.reserve(3 * n);
   for (std::size_t k = 0; k < n; ++k) push(points, s.position[k]);
@@ -217,10 +221,7 @@ void write_bonds_vtu(const std::string& path, const Simulation& sim) {
   w.add_int64("connectivity", 1, std::move(conn));
   w.add_int64("offsets", 1, std::move(offsets));
   w.add_uint8("types", std::move(types));
-  const std::string field = fmt::format(
-      "<FieldData><DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
-      "format=\"ascii\">{:.17g}</DataArray></FieldData>\n",
-      sim.time());
+  const std::string field = time_field(sim.time());
   w.write(path, n, nb, {}, {"intact", "end", "normal_stress"}, field);
 }
 
