@@ -113,8 +113,9 @@ struct BondResult {
 /// returns the forces and stresses for the new state. The relative velocity at the contact point
 /// includes the rotation of both spheres (v_i + w_i x l_i - v_j - w_j x l_j): without it a bent
 /// chain is too soft.
-inline BondResult bond_update(const BondParams& p, const BondSection& s, const BondKinematics& k,
-                              double dt, BondLoads& loads) {
+[[gnu::always_inline]] inline BondResult bond_update(const BondParams& p, const BondSection& s,
+                                                     const BondKinematics& k, double dt,
+                                                     BondLoads& loads) {
   const Vec3 n = k.normal;
   // The stored shear force and bending moment turn with the bond: the axis change plus the mean
   // spin of the pair about the axis over the step.
