@@ -25,7 +25,6 @@ BondTable BondTable::build(const Scenario& scenario) {
     table.laws_[static_cast<std::size_t>(row.material_a * table.count_ + row.material_b)] = law;
     table.laws_[static_cast<std::size_t>(row.material_b * table.count_ + row.material_a)] = law;
     table.any_ = true;
-    table.max_contact_radius_ = std::max(table.max_contact_radius_, spec.contact_radius);
   }
   return table;
 }

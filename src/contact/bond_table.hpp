@@ -28,14 +28,10 @@ class BondTable {
   const std::vector<BondLaw>& laws() const { return laws_; }
   bool any() const { return any_; }
   int material_count() const { return count_; }
-  /// Largest contact radius any bonded pair asks for beyond the physical radius is not known
-  /// here (it depends on the spheres); the largest absolute contact radius is (m, 0 if none).
-  double max_contact_radius() const { return max_contact_radius_; }
 
  private:
   int count_ = 0;
   bool any_ = false;
-  double max_contact_radius_ = 0.0;
   std::vector<BondLaw> laws_;
 };
 

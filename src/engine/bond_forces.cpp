@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <tuple>
 #include <utility>
 
 namespace clod {
@@ -54,7 +55,7 @@ std::int64_t form_bonds(BondStore& bonds, const SphereStore& spheres, const Bond
     while (last != cells.end() && last->first == key) ++last;
     return std::pair{first, last};
   };
-  std::vector<std::pair<std::uint64_t, std::uint64_t>> found;
+  std::vector<std::tuple<std::uint64_t, std::uint64_t, std::int32_t, std::int32_t>> found;
   for (const auto& [key, s] : cells) {
     const std::int64_t cx = static_cast<std::int64_t>(key >> 42), cy = (key >> 21) & 0x1FFFFF,
                        cz = key & 0x1FFFFF;
@@ -78,26 +79,15 @@ std::int64_t form_bonds(BondStore& bonds, const SphereStore& spheres, const Bond
             const double reach = contact_radius(law.params, spheres.radius[su]) +
                                  contact_radius(law.params, spheres.radius[tu]);
             if (norm2(spheres.position[su] - spheres.position[tu]) < reach * reach) {
-              found.emplace_back(spheres.key[su], spheres.key[tu]);
+              found.emplace_back(spheres.key[su], spheres.key[tu], s, t);
             }
           }
         }
       }
     }
   }
-  std::sort(found.begin(), found.end());
-  // Keys to local indices for the geometry of the new bonds.
-  std::vector<std::pair<std::uint64_t, std::int32_t>> by_key(spheres.size());
-  for (std::size_t s = 0; s < spheres.size(); ++s)
-    by_key[s] = {spheres.key[s], static_cast<std::int32_t>(s)};
-  std::sort(by_key.begin(), by_key.end());
-  auto local = [&](std::uint64_t key) {
-    return std::lower_bound(by_key.begin(), by_key.end(),
-                            std::pair<std::uint64_t, std::int32_t>{key, -1})
-        ->second;
-  };
-  for (const auto& [ki, kj] : found) {
-    const std::int32_t i = local(ki), j = local(kj);
+  std::sort(found.begin(), found.end());  // by (key_i, key_j): independent of sphere order
+  for (const auto& [ki, kj, i, j] : found) {
     const auto iu = static_cast<std::size_t>(i), ju = static_cast<std::size_t>(j);
     bonds.key_i.push_back(ki);
     bonds.key_j.push_back(kj);
@@ -111,7 +101,6 @@ std::int64_t form_bonds(BondStore& bonds, const SphereStore& spheres, const Bond
     bonds.mt.emplace_back();
     bonds.normal.push_back(normalized(spheres.position[iu] - spheres.position[ju]));
     bonds.end.push_back(static_cast<std::uint8_t>(BondEnd::intact));
-    bonds.end_time.push_back(0.0);
     bonds.sigma.push_back(0.0);
   }
   return static_cast<std::int64_t>(found.size());
@@ -169,7 +158,6 @@ void index_bonds(BondStore& bonds, const SphereStore& spheres) {
   permute(bonds.mt, order);
   permute(bonds.normal, order);
   permute(bonds.end, order);
-  permute(bonds.end_time, order);
   permute(bonds.sigma, order);
   bonds.intact_count = 0;
   while (bonds.intact_count < nb && bonds.end[bonds.intact_count] == 0) ++bonds.intact_count;
@@ -193,7 +181,7 @@ void index_bonds(BondStore& bonds, const SphereStore& spheres) {
 }
 
 void evaluate_bonds(BondStore& bonds, SphereStore& spheres, const BondTable& table, double dt,
-                    double time, std::int64_t parallel_min) {
+                    std::int64_t parallel_min) {
   const auto nb = static_cast<std::int64_t>(bonds.intact_count);
   if (nb == 0) return;
   const std::vector<BondLaw>& laws = table.laws();
@@ -210,7 +198,6 @@ void evaluate_bonds(BondStore& bonds, SphereStore& spheres, const BondTable& tab
       const double reach = contact_radius(p, si.radius) + contact_radius(p, sj.radius);
       if (dist >= reach) {
         bonds.end[b] = static_cast<std::uint8_t>(BondEnd::separation);
-        bonds.end_time[b] = time;
         bonds.slots[static_cast<std::size_t>(bonds.slot_i[b])] = BondSlot{};
         bonds.slots[static_cast<std::size_t>(bonds.slot_j[b])] = BondSlot{};
         continue;
@@ -238,7 +225,6 @@ void evaluate_bonds(BondStore& bonds, SphereStore& spheres, const BondTable& tab
       const BondEnd end = bond_breakage(p, r);
       if (end != BondEnd::intact) {
         bonds.end[b] = static_cast<std::uint8_t>(end);
-        bonds.end_time[b] = time;
         bonds.slots[static_cast<std::size_t>(bonds.slot_i[b])] = BondSlot{};
         bonds.slots[static_cast<std::size_t>(bonds.slot_j[b])] = BondSlot{};
         continue;

@@ -21,11 +21,11 @@ std::int64_t form_bonds(BondStore& bonds, const SphereStore& spheres, const Bond
 void index_bonds(BondStore& bonds, const SphereStore& spheres);
 
 /// Updates every intact bond over one step of length `dt` (0: forces of the current state, no
-/// change of the stored loads and no breakage), marks the broken ones at `time`, and adds the
+/// change of the stored loads and no breakage), marks the broken ones, and adds the
 /// bond forces and torques to spheres.force / spheres.torque.
 /// Reads the spheres' packed copies (`spheres.hot`, refreshed every step).
 void evaluate_bonds(BondStore& bonds, SphereStore& spheres, const BondTable& table, double dt,
-                    double time, std::int64_t parallel_min);
+                    std::int64_t parallel_min);
 
 /// Counts by state.
 BondCounts count_bonds(const BondStore& bonds);

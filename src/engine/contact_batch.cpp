@@ -12,6 +12,33 @@ namespace clod {
 #define CLOD_MULTIVERSION
 #endif
 
+/// Per-row law parameters, needed only when the rows' laws differ.
+void fill_laws(ContactBatch& b) {
+  using F = ContactBatch::Field;
+  constexpr double kNoLimit = std::numeric_limits<double>::infinity();
+  if (!b.mixed) return;
+  for (std::size_t k = 0; k < b.size; ++k) {
+    const PairLaw& law = *b.law[k];
+    b.f[F::kEStar][k] = law.hertz.e_star;
+    b.f[F::kGStar][k] = law.hertz.g_star;
+    b.f[F::kDamping][k] = law.hertz.damping;
+    b.f[F::kTanRatio][k] = law.hertz.tangential_ratio;
+    b.f[F::kFriction][k] = law.hertz.friction;
+    b.f[F::kClamp][k] = law.hertz.clamp_tension ? 0.0 : -kNoLimit;
+    b.f[F::kMuRoll][k] = law.rolling == RollingModel::standard ? law.rolling_friction : 0.0;
+  }
+  if (!b.extended) return;
+  for (std::size_t k = 0; k < b.size; ++k) {
+    const PairLaw& law = *b.law[k];
+    b.f[F::kJkrC][k] = law.cohesive ? law.jkr.c : 0.0;
+    b.f[F::kJkrAtt][k] = law.jkr.attraction;
+    b.f[F::kJkrCut][k] = law.jkr.cutoff_factor;
+    b.f[F::kJkrStart][k] = law.jkr.start_factor;
+    b.f[F::kMuRollC][k] = law.rolling == RollingModel::epsd ? law.rolling_friction : 0.0;
+    b.f[F::kRollDamp][k] = law.rolling_damping;
+  }
+}
+
 CLOD_MULTIVERSION void batch_pair_geometry(ContactBatch& b) {
   auto& f = b.f;
   const std::size_t n = b.size;

@@ -110,6 +110,9 @@ struct ContactBatch {
 
 /// Pairs only: normal, overlap, levers r - delta/2 (also set as the rolling levers, right for
 /// bodies of one sphere), R* and m* from dx, dist2, radii and inverse masses.
+/// Copies each row's law parameters into the per-row fields, needed only when the rows' laws
+/// differ (`mixed`; the JKR and type C fields also when `extended`).
+void fill_laws(ContactBatch& b);
 void batch_pair_geometry(ContactBatch& b);
 /// Hertz-Mindlin with the tangential spring and standard rolling resistance (MODELS.md 1-2) on
 /// every row; `history_dt` advances the springs (0 = set-up evaluation). A batch with `extended`

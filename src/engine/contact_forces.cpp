@@ -40,31 +40,6 @@ inline std::size_t begin_row(ContactBatch& b, std::int32_t index, std::int32_t o
   return k;
 }
 
-/// Per-row law parameters, needed only when the rows' laws differ.
-void fill_laws(ContactBatch& b) {
-  if (!b.mixed) return;
-  for (std::size_t k = 0; k < b.size; ++k) {
-    const PairLaw& law = *b.law[k];
-    b.f[F::kEStar][k] = law.hertz.e_star;
-    b.f[F::kGStar][k] = law.hertz.g_star;
-    b.f[F::kDamping][k] = law.hertz.damping;
-    b.f[F::kTanRatio][k] = law.hertz.tangential_ratio;
-    b.f[F::kFriction][k] = law.hertz.friction;
-    b.f[F::kClamp][k] = law.hertz.clamp_tension ? 0.0 : -kNoLimit;
-    b.f[F::kMuRoll][k] = law.rolling == RollingModel::standard ? law.rolling_friction : 0.0;
-  }
-  if (!b.extended) return;
-  for (std::size_t k = 0; k < b.size; ++k) {
-    const PairLaw& law = *b.law[k];
-    b.f[F::kJkrC][k] = law.cohesive ? law.jkr.c : 0.0;
-    b.f[F::kJkrAtt][k] = law.jkr.attraction;
-    b.f[F::kJkrCut][k] = law.jkr.cutoff_factor;
-    b.f[F::kJkrStart][k] = law.jkr.start_factor;
-    b.f[F::kMuRollC][k] = law.rolling == RollingModel::epsd ? law.rolling_friction : 0.0;
-    b.f[F::kRollDamp][k] = law.rolling_damping;
-  }
-}
-
 /// One sphere-wall contact as a batch row: the law of every kind of wall (analytic primitives,
 /// triangle meshes) is this row, evaluated by the batch like a pair whose second body is fixed
 /// (R* = r, m* = m, no rolling torque on the wall). `gap` is the distance from the sphere centre

@@ -542,6 +542,10 @@ void Simulation::setup_geometries() {
 }
 
 void Simulation::kick_drift() {
+  if (!single_spheres_) {
+    kick_drift_clumps();
+    return;
+  }
   const double h = 0.5 * dt_, dt = dt_;
   const Vec3 g = scenario_.simulation.gravity;
   BodyStore& b = bodies_;
@@ -558,10 +562,6 @@ void Simulation::kick_drift() {
   const Vec3* __restrict inv_i = b.inv_inertia.data();
   // The exponential map keeps |q| = 1 to round-off; renormalising every 64 steps bounds the drift.
   const bool renormalise = (step_ & 63) == 0;
-  if (!single_spheres_) {
-    kick_drift_clumps();
-    return;
-  }
 #pragma omp parallel for schedule(static) if (n >= light_min_)
   for (std::int64_t k = 0; k < n; ++k) {
     v[k] += (f[k] * inv_m[k] + g) * h;
@@ -731,7 +731,7 @@ void Simulation::compute_contacts(double history_dt, double bond_dt) {
   }
   if (bonds_.size() > 0) {
     StageTimer t(stage_seconds_, Stage::bonds);
-    evaluate_bonds(bonds_, spheres_, bond_table_, bond_dt, time_ + bond_dt, heavy_min_);
+    evaluate_bonds(bonds_, spheres_, bond_table_, bond_dt, heavy_min_);
   }
 }
 

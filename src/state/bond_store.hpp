@@ -1,9 +1,9 @@
 #pragma once
 // Bonds between spheres (MODELS.md section 4), struct of arrays. A bond is keyed by the stable keys
 // of its two spheres; the local indices are refreshed whenever the engine reorders the spheres.
-// Bonds are never removed from the store while a run lasts (a broken one keeps its row, state and
-// time). Each reindexing (after formation and after every reorder of the spheres) sorts the
-// bonds, intact first, in the spheres' memory order: an order that depends only on the state.
+// Bonds are never removed from the store while a run lasts (a broken one keeps its row and state).
+// Each reindexing (after formation and after every reorder of the spheres) sorts the bonds, intact
+// first, in the spheres' memory order: an order that depends only on the state.
 #include <cstdint>
 #include <vector>
 
@@ -31,7 +31,6 @@ struct BondStore {
   std::vector<Vec3> mt;           ///< N m, bending moment on i
   std::vector<Vec3> normal;       ///< unit, j -> i, the frame of the stored loads
   std::vector<std::uint8_t> end;  ///< BondEnd: 0 intact, 1 tension, 2 shear, 3 separation
-  std::vector<double> end_time;   ///< s, when it broke
   std::vector<double> sigma;      ///< Pa, tensile stress of the criterion (for VTK)
   // Per-sphere slots, in increasing bond order: the loads on sphere s are
   // slots[sphere_begin[s] .. sphere_begin[s+1]); bond b writes its load on i to slot_i[b] and on j

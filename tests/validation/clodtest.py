@@ -282,3 +282,14 @@ class BadInput:
         print("        %s -> exit %d: %s" % (name, r.returncode, r.stderr.strip().splitlines()[:1]))
         self.t.check(r.returncode == 0, "%s: exit 0 (got %d)" % (name, r.returncode))
         self.t.check(re.search(pattern, r.stderr) is not None, "%s: a warning matching '%s'" % (name, pattern))
+
+
+def bed_csv(test, n=500, radius=0.004, side=0.08, seed=7, name="bed.csv"):
+    """n resting spheres on a jittered lattice over a side x side floor (the settled-bed tests):
+    spacing 2.2 r, jitter 0.1 r, the lowest layer 2 mm above contact. Returns the CSV path."""
+    import numpy as np
+    rng = np.random.default_rng(seed)
+    spacing = 2.2 * radius
+    lo = [spacing / 2, spacing / 2, radius + 0.002]
+    pos = lattice(n, lo, [side - spacing / 2, side - spacing / 2, 1.0], spacing, 0.1 * radius, rng)
+    return write_particle_csv(test.path(name), [(k + 1, *pos[k], 0, 0, 0, 0, 0, 0) for k in range(n)])

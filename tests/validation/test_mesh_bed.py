@@ -22,11 +22,7 @@ import clodtest as ct
 
 R, L, N, G = 0.004, 0.08, 500, 9.81
 t = ct.Test(__doc__)
-rng = np.random.default_rng(7)
-spacing = 2.2 * R
-lo = [spacing / 2, spacing / 2, R + 0.002]
-pos = ct.lattice(N, lo, [L - spacing / 2, L - spacing / 2, 1.0], spacing, 0.1 * R, rng)
-csv_path = ct.write_particle_csv(t.path("bed.csv"), [(k + 1, *pos[k], 0, 0, 0, 0, 0, 0) for k in range(N)])
+csv_path = ct.bed_csv(t, N, R, L)
 sets = ["particles.file=" + csv_path, "simulation.gravity=[0, 0, %r]" % -G]
 mesh_sets = ["geometries.floor.as_mesh=true", "geometries.floor.plane.size=[0.08, 0.08]",
              "geometries.floor.plane.point=[0.04, 0.04, 0]", "geometries.sides.as_mesh=true"]

@@ -19,11 +19,7 @@ import clodtest as ct
 
 R, L, N, G = 0.004, 0.08, 500, 9.81
 t = ct.Test(__doc__)
-rng = np.random.default_rng(7)
-spacing = 2.2 * R
-lo = [spacing / 2, spacing / 2, R + 0.002]
-pos = ct.lattice(N, lo, [L - spacing / 2, L - spacing / 2, 1.0], spacing, 0.1 * R, rng)
-csv_path = ct.write_particle_csv(t.path("bed.csv"), [(k + 1, *pos[k], 0, 0, 0, 0, 0, 0) for k in range(N)])
+csv_path = ct.bed_csv(t, N, R, L)
 res = t.run_scenario("settled_bed.yaml", "bed", sets=["particles.file=" + csv_path,
                                                        "simulation.gravity=[0, 0, %r]" % -G])
 final = res.final

@@ -75,25 +75,7 @@ void fill(ContactBatch& b, const PairLaw* const* laws, std::size_t n, unsigned s
     b.f[ContactBatch::kInvIj][k] = 5e6;
     b.size = k + 1;
   }
-  if (b.mixed) {
-    for (std::size_t k = 0; k < n; ++k) {
-      const PairLaw& law = *b.law[k];
-      b.f[ContactBatch::kEStar][k] = law.hertz.e_star;
-      b.f[ContactBatch::kGStar][k] = law.hertz.g_star;
-      b.f[ContactBatch::kDamping][k] = law.hertz.damping;
-      b.f[ContactBatch::kTanRatio][k] = law.hertz.tangential_ratio;
-      b.f[ContactBatch::kFriction][k] = law.hertz.friction;
-      b.f[ContactBatch::kClamp][k] = -INFINITY;
-      b.f[ContactBatch::kMuRoll][k] =
-          law.rolling == RollingModel::standard ? law.rolling_friction : 0;
-      b.f[ContactBatch::kJkrC][k] = law.cohesive ? law.jkr.c : 0.0;
-      b.f[ContactBatch::kJkrAtt][k] = law.jkr.attraction;
-      b.f[ContactBatch::kJkrCut][k] = law.jkr.cutoff_factor;
-      b.f[ContactBatch::kJkrStart][k] = law.jkr.start_factor;
-      b.f[ContactBatch::kMuRollC][k] = law.rolling == RollingModel::epsd ? law.rolling_friction : 0;
-      b.f[ContactBatch::kRollDamp][k] = law.rolling_damping;
-    }
-  }
+  fill_laws(b);  // the force stage's own copy of the per-row law fields
   batch_pair_geometry(b);
   // The force stage brings R*^{1/3} of JKR rows from the neighbour list.
   for (std::size_t k = 0; k < n; ++k) {
