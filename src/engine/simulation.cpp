@@ -142,6 +142,7 @@ Simulation::Simulation(const Scenario& scenario)
   }
   setup_bodies();
   setup_geometries();
+  update_activity(0.0);
   factory_state_.resize(scenario_.factories.size());
   for (std::size_t f = 0; f < scenario_.factories.size(); ++f) {
     FactoryReport& r = factory_reports_.emplace_back();
@@ -445,15 +446,12 @@ void Simulation::place_particles(std::size_t f, std::int64_t due) {
           free = false;
           break;
         }
-        // Walls: no overlap with any touching primitive; nothing behind a plane.
+        // Walls present now: no overlap with any; nothing behind a plane or inside a rod.
         for (const Primitive& prim : primitives_) {
-          const WallDistance wd = wall_distance(prim, xk, rk);
-          if (prim.kind == PrimitiveKind::plane) {
-            if (dot(xk - prim.origin, prim.normal) < rk) free = false;
-          } else if (wd.found && wd.gap < rk) {
+          if (prim.active && blocks_placement(prim, xk, rk)) {
             free = false;
+            break;
           }
-          if (!free) break;
         }
       }
       if (!free) continue;
@@ -530,7 +528,7 @@ void Simulation::setup_geometries() {
       primitives_.push_back(p);
     } else if (const auto* cyl = std::get_if<CylinderSpec>(&spec.shape)) {
       Primitive p = base;
-      p.kind = PrimitiveKind::cylinder;
+      p.kind = cyl->outside ? PrimitiveKind::rod : PrimitiveKind::cylinder;
       p.origin = cyl->center;
       p.normal = normalized(cyl->axis);
       p.radius = cyl->radius;
@@ -694,6 +692,25 @@ void Simulation::rebuild_neighbors() {
   resolve_special_bodies();
 }
 
+bool Simulation::update_activity(double t) {
+  bool changed = false;
+  auto active_at = [&](std::int32_t g) {
+    const GeometrySpec& spec = scenario_.geometries[static_cast<std::size_t>(g)];
+    return spec.active_from <= t && t < spec.active_until;
+  };
+  for (Primitive& p : primitives_) {
+    const bool a = active_at(p.geometry);
+    changed = changed || a != p.active;
+    p.active = a;
+  }
+  for (MeshWall& m : meshes_) {
+    const bool a = active_at(m.geometry);
+    changed = changed || a != m.active;
+    m.active = a;
+  }
+  return changed;
+}
+
 void Simulation::move_meshes(double t) {
   mesh_time_ = t;
   for (MeshWall& m : meshes_) m.move_to(t);
@@ -792,7 +809,9 @@ void Simulation::step() {
   }
   {
     StageTimer t(stage_seconds_, Stage::neighbor);
-    if (neighbors_.needs_rebuild(spheres_, mesh_travel())) rebuild_neighbors();
+    // A wall that appears or goes (its activity window) changes the candidates: rebuild.
+    const bool switched = update_activity(time_ + dt_);
+    if (switched || neighbors_.needs_rebuild(spheres_, mesh_travel())) rebuild_neighbors();
   }
   {
     form_due_bonds(time_ + dt_);

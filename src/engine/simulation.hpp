@@ -126,6 +126,8 @@ class Simulation {
   void hold_angular_momentum(std::size_t body);
   void accumulate_loads();
   void move_meshes(double t);
+  /// Sets which walls act at time t (the geometries' activity windows); true if any changed.
+  bool update_activity(double t);
   /// Calls f(row) for every active mesh contact row of sphere i.
   template <typename F>
   void for_mesh_rows(std::size_t i, F&& f) const {

@@ -37,6 +37,7 @@ struct MeshWall {
   double arm = 0.0;  ///< m, largest distance of a vertex from the rotation centre at t = 0
   // The motion now (refreshed by `move_to`): v(x) = velocity + omega x (x - center).
   Vec3 velocity, omega, center;
+  bool active = true;  ///< inside its geometry's activity window now (else no contacts)
 
   /// Moves the vertices to time t and refreshes the velocity field.
   void move_to(double t);

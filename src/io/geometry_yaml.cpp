@@ -139,7 +139,7 @@ Kinematics parse_motion(const YamlValue& list) {
 void parse_geometries(const YamlValue& v, Scenario& sc) {
   for (auto& [name, g] : v.entries()) {
     g.expect_map({"plane", "box", "cylinder", "mesh", "rectangle", "disk", "cone", "material",
-                  "virtual", "torque_point", "as_mesh", "motion"});
+                  "virtual", "torque_point", "as_mesh", "motion", "active_from", "active_until"});
     GeometrySpec spec;
     spec.name = name;
     spec.where = g.where();
@@ -188,7 +188,7 @@ void parse_geometries(const YamlValue& v, Scenario& sc) {
     }
     if (auto c = g.optional("cylinder")) {
       ++shapes;
-      c->expect_map({"center", "axis", "radius", "length", "segments"});
+      c->expect_map({"center", "axis", "radius", "length", "segments", "side"});
       CylinderSpec s;
       s.center = c->get_vec3("center", Vec3{});
       s.axis = unit(*c, "axis", {0, 0, 1});
@@ -204,6 +204,14 @@ void parse_geometries(const YamlValue& v, Scenario& sc) {
         is_mesh = true;
       } else if (c->has("segments")) {
         (*c)["segments"].fail("applies only with as_mesh: true");
+      }
+      if (auto side = c->optional("side")) {
+        const std::string v = side->as_string();
+        if (v != "inside" && v != "outside")
+          side->fail("expected inside or outside, got '" + v + "'");
+        if (as_mesh) side->fail("applies to the analytic cylinder (a mesh is two-sided)");
+        s.outside = v == "outside";
+        spec.shape = s;
       }
     }
     if (auto r = g.optional("rectangle")) {
@@ -302,6 +310,16 @@ void parse_geometries(const YamlValue& v, Scenario& sc) {
       g.fail("a geometry that particles touch needs a material (or virtual: true)");
     }
     spec.torque_point = g.get_vec3("torque_point", spec.torque_point);
+    if (auto a = g.optional("active_from")) {
+      spec.active_from = a->as_double();
+      if (spec.active_from < 0.0) a->fail("must be >= 0 (s)");
+    }
+    if (auto a = g.optional("active_until")) {
+      spec.active_until = a->as_double();
+      if (!(spec.active_until > spec.active_from)) {
+        a->fail(fmt::format("must be greater than active_from ({} s)", spec.active_from));
+      }
+    }
     sc.geometries.push_back(std::move(spec));
   }
 }

@@ -13,6 +13,7 @@
 #include "io/geometry_yaml.hpp"
 #include "io/particle_csv.hpp"
 #include "io/yaml_reader.hpp"
+#include "model/specimen.hpp"
 
 namespace clod {
 namespace {
@@ -390,6 +391,10 @@ void parse_factories(const YamlValue& v, Scenario& sc) {
     if (const auto* c = std::get_if<CylinderSpec>(&shape); c && c->length <= 0.0) {
       region.fail("a cylinder region needs a finite length");
     }
+    if (const auto* c = std::get_if<CylinderSpec>(&shape); c && c->outside) {
+      region.fail(
+          "a solid rod (side: outside) cannot be a factory region: particles stay outside it");
+    }
     auto templates = f["templates"];
     double sum = 0.0;
     for (auto& [name, frac] : templates.entries()) {
@@ -457,6 +462,102 @@ void parse_factories(const YamlValue& v, Scenario& sc) {
       spec.max_attempts = static_cast<int>(n);
     }
     sc.factories.push_back(spec);
+  }
+}
+
+/// `specimens`: building blocks expanded into geometries and a factory (model/specimen.hpp).
+void parse_specimens(const YamlValue& v, Scenario& sc) {
+  std::size_t index = 0;
+  for (const YamlValue& s : v.items()) {
+    s.expect_map({"name", "tube", "template", "material", "base", "packing", "press_speed",
+                  "release_at", "max_attempts"});
+    TubeSpecimenSpec spec;
+    spec.where = s.where();
+    spec.name = s.get_string("name", fmt::format("specimen{}", index++));
+    auto tube = s["tube"];
+    tube.expect_map({"outer_diameter", "inner_diameter", "length"});
+    auto length = [&](const char* key) {
+      auto x = tube[key];
+      const double d = x.as_double();
+      if (!(d > 0.0)) x.fail("must be > 0 (m)");
+      return d;
+    };
+    spec.outer_diameter = length("outer_diameter");
+    spec.inner_diameter = length("inner_diameter");
+    spec.length = length("length");
+    auto tmpl = s["template"];
+    spec.template_index = template_index(sc, tmpl);
+    const TemplateSpec& t = sc.templates[static_cast<std::size_t>(spec.template_index)];
+    if (t.spheres.size() != 1)
+      tmpl.fail("a tube is made of one-sphere particles; this template has " +
+                std::to_string(t.spheres.size()) + " spheres");
+    const double r = t.spheres.front().radius;
+    if (spec.inner_diameter >= spec.outer_diameter) {
+      tube["inner_diameter"].fail(
+          fmt::format("must be less than outer_diameter ({} m)", spec.outer_diameter));
+    }
+    if (0.5 * (spec.outer_diameter - spec.inner_diameter) < 2.0 * r) {
+      tube["inner_diameter"].fail(
+          fmt::format("the wall ({} m) is thinner than one particle (diameter {} m)",
+                      0.5 * (spec.outer_diameter - spec.inner_diameter), 2.0 * r));
+    }
+    if (spec.length < 2.0 * r) {
+      tube["length"].fail(fmt::format("is shorter than one particle (diameter {} m)", 2.0 * r));
+    }
+    spec.material = material_index(sc, s["material"]);
+    spec.base = s.get_vec3("base", Vec3{});
+    if (auto p = s.optional("packing")) {
+      spec.packing = p->as_double();
+      if (!(spec.packing > 0.0 && spec.packing <= 0.74)) {
+        p->fail("must be in (0, 0.74] (solid fraction)");
+      }
+    }
+    if (auto p = s.optional("press_speed")) {
+      spec.press_speed = p->as_double();
+      if (!(spec.press_speed > 0.0)) p->fail("must be > 0 (m/s)");
+    }
+    if (auto a = s.optional("max_attempts")) {
+      const std::int64_t n = a->as_int();
+      if (n < 1 || n > 1000000) a->fail("must be in 1 .. 1000000");
+      spec.max_attempts = static_cast<int>(n);
+    }
+    if (norm(sc.simulation.gravity) == 0.0) {
+      s.fail("a tube is made standing against gravity: simulation.gravity must not be zero");
+    }
+    // The tube is bonded: the particles' material needs a bond with itself.
+    const BondSpec* bond = self_bond(sc, t.material);
+    if (bond == nullptr) {
+      tmpl.fail(
+          fmt::format("material '{}' has no bond with itself in the interaction table (a "
+                      "tube is bonded: add bond: {{...}} to its pair)",
+                      sc.materials[static_cast<std::size_t>(t.material)].name));
+    }
+    spec.release_at = bond->form_at;
+    if (auto a = s.optional("release_at")) {
+      spec.release_at = a->as_double();
+      if (spec.release_at < bond->form_at) {
+        a->fail(fmt::format("is before the bonds form (form_at = {} s): the tube would fall apart",
+                            bond->form_at));
+      }
+    }
+    const TubePlan plan = plan_tube(spec, sc);
+    if (plan.press_arrival > bond->form_at) {
+      (s.has("press_speed") ? s["press_speed"] : s)
+          .fail(fmt::format(
+              "the press reaches the tube's length at {:.4g} s, after the bonds form (form_at = {} "
+              "s): raise press_speed or form_at",
+              plan.press_arrival, bond->form_at));
+    }
+    for (const char* suffix : {"floor", "mould", "core", "press", "fill"}) {
+      const std::string g = spec.name + "_" + suffix;
+      for (const GeometrySpec& other : sc.geometries) {
+        if (other.name == g) s.fail(fmt::format("its geometry '{}' is already defined", g));
+      }
+    }
+    for (const FactorySpec& f : sc.factories) {
+      if (f.name == spec.name) s.fail(fmt::format("a factory is already named '{}'", spec.name));
+    }
+    expand_tube(spec, sc);
   }
 }
 
@@ -532,7 +633,7 @@ ScenarioLoad load_scenario_text(const std::string& text, const std::string& name
   sc.digest = fnv1a_hex(doc.resolved_text());
   const YamlValue root = doc.root();
   root.expect_map({"simulation", "materials", "interactions", "templates", "particles",
-                   "geometries", "factories", "output"});
+                   "geometries", "factories", "specimens", "output"});
   parse_simulation(root["simulation"], sc);
   parse_materials(root["materials"], sc);
   if (auto v = root.optional("interactions")) parse_interactions(*v, sc, out.warnings);
@@ -547,6 +648,7 @@ ScenarioLoad load_scenario_text(const std::string& text, const std::string& name
   }
   if (auto v = root.optional("geometries")) parse_geometries(*v, sc);
   if (auto v = root.optional("factories")) parse_factories(*v, sc);
+  if (auto v = root.optional("specimens")) parse_specimens(*v, sc);
   if (auto v = root.optional("output")) parse_output(*v, sc);
   check_pairs(root, sc);
   sc.locations = doc.locations();

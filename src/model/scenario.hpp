@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <limits>
 #include <string>
 #include <variant>
 #include <vector>
@@ -104,6 +105,7 @@ struct CylinderSpec {
   Vec3 axis{0, 0, 1};   ///< unit
   double radius = 0.0;  ///< m
   double length = 0.0;  ///< m
+  bool outside = false;  ///< a solid rod: spheres are pushed away from the axis (analytic only)
 };
 /// A finite rectangle (used as a virtual factory region): centre, side lengths along its in-plane
 /// axes u and v, and its normal; u is the world axis most perpendicular to the normal, projected.
@@ -130,6 +132,8 @@ struct GeometrySpec {
   Vec3 torque_point;               ///< m; loads' torque is taken about this point (at t = 0; it
                                    ///< travels with the translation of a moving geometry)
   Kinematics motion;               ///< prescribed motion (meshes only)
+  double active_from = 0.0;        ///< s; the geometry acts for active_from <= t < active_until
+  double active_until = std::numeric_limits<double>::infinity();  ///< s
   std::vector<std::string> notes;  ///< what the mesh checks found, for the run's warnings
   SourceLocation where;
 };

@@ -275,6 +275,7 @@ void NeighborList::build_walls(const SphereStore& spheres, WallPairs& walls,
     walls.begin[s] = static_cast<std::int32_t>(walls.primitive.size());
     for (std::size_t w = 0; w < primitives.size(); ++w) {
       const Primitive& p = primitives[w];
+      if (!p.active) continue;  // outside its activity window: no candidates
       const double reach = spheres.radius[s] + ranges(spheres.material[s], p.material) + skin_;
       const WallDistance d = wall_distance(p, spheres.position[s], reach);
       if (d.found && d.gap < reach) walls.primitive.push_back(static_cast<std::int32_t>(w));
@@ -329,6 +330,7 @@ void NeighborList::build_mesh_walls(const SphereStore& spheres, WallPairs& walls
       }
       for (std::size_t m = 0; m < meshes.size(); ++m) {
         const MeshWall& mesh = meshes[m];
+        if (!mesh.active) continue;  // outside its activity window: no candidates
         double range = 0.0;
         for (int a = 0; a < ranges.count; ++a) range = std::max(range, ranges(a, mesh.material));
         const double pad = r_max + range + skin_;
