@@ -153,6 +153,7 @@ Simulation::Simulation(const Scenario& scenario)
   run_factories(false);
   update_spheres();
   rebuild_neighbors();
+  load_bonds();
   form_due_bonds(0.0);
 
   // Explicitly placed spheres that overlap at the start are probably a mistake: say which.
@@ -200,7 +201,8 @@ void Simulation::setup_bodies() {
   bodies_.sphere_begin.assign(1, 0);
   for (const ParticleSpec& p : scenario_.particles) {
     const std::int64_t id = p.id >= 0 ? p.id : next_id_++;
-    add_body(p.template_index, 1.0, id, p.position, p.velocity, p.angular_velocity, p.orientation);
+    add_body(p.template_index, p.scale, id, p.position, p.velocity, p.angular_velocity,
+             p.orientation);
   }
   single_spheres_ = spheres_.size() == bodies_.size();
   for (std::size_t k = 0; k < scenario_.particles.size(); ++k) {
@@ -278,6 +280,44 @@ void Simulation::form_due_bonds(double at_time) {
     formed = true;
   }
   if (formed) index_bonds(bonds_, spheres_);
+}
+
+void Simulation::load_bonds() {
+  if (scenario_.bonds.empty()) return;
+  std::vector<std::pair<std::uint64_t, std::int32_t>> by_key(spheres_.size());
+  for (std::size_t s = 0; s < spheres_.size(); ++s)
+    by_key[s] = {spheres_.key[s], static_cast<std::int32_t>(s)};
+  std::sort(by_key.begin(), by_key.end());
+  auto local = [&](std::int64_t id, int component, const BondRecord& r) {
+    const std::uint64_t key = sphere_key(id, component);
+    const auto it = std::lower_bound(by_key.begin(), by_key.end(),
+                                     std::pair<std::uint64_t, std::int32_t>{key, -1});
+    if (it == by_key.end() || it->first != key) {
+      throw InputError(r.where, "id_i", fmt::format("body {} has no sphere {}", id, component));
+    }
+    return it->second;
+  };
+  for (const BondRecord& r : scenario_.bonds) {
+    const std::int32_t i = local(r.id_i, r.sphere_i, r), j = local(r.id_j, r.sphere_j, r);
+    const int a = spheres_.material[static_cast<std::size_t>(i)];
+    const int b = spheres_.material[static_cast<std::size_t>(j)];
+    const int law = bond_table_.index(std::min(a, b), std::max(a, b));
+    bonds_due_[static_cast<std::size_t>(law)] = 0;  // loading is this pair's formation
+    bonds_.key_i.push_back(sphere_key(r.id_i, r.sphere_i));
+    bonds_.key_j.push_back(sphere_key(r.id_j, r.sphere_j));
+    bonds_.i.push_back(i);
+    bonds_.j.push_back(j);
+    bonds_.law.push_back(law);
+    bonds_.radius.push_back(r.radius);
+    bonds_.fn.push_back(r.fn);
+    bonds_.ft.push_back(r.ft);
+    bonds_.mn.push_back(r.mn);
+    bonds_.mt.push_back(r.mt);
+    bonds_.normal.push_back(r.normal);
+    bonds_.end.push_back(static_cast<std::uint8_t>(BondEnd::intact));
+    bonds_.sigma.push_back(0.0);
+  }
+  index_bonds(bonds_, spheres_);
 }
 
 BondCounts Simulation::bond_counts() const { return count_bonds(bonds_); }

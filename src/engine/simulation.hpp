@@ -120,6 +120,9 @@ class Simulation {
   /// `bond_dt`; 0 = the current loads, as at set-up).
   void compute_contacts(double history_dt, double bond_dt);
   void form_due_bonds(double at_time);
+  /// The bonds read with the particle files (scenario.bonds), with their stored loads; their
+  /// material pairs count as formed (their form_at is not used).
+  void load_bonds();
   void resolve_special_bodies();
   void hold_fixed_bodies(bool after_drift);
   void add_external_loads();

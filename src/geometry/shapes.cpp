@@ -122,14 +122,24 @@ TriMesh make_cone(const Vec3& center, const Vec3& axis, double r0, double r1, do
 }
 
 void transform_mesh(TriMesh& mesh, double scale, const Vec3& rot_deg, const Vec3& translate) {
+  for (Vec3& p : mesh.vertices) p = rotate_fixed_axes(scale * p, rot_deg) + translate;
+}
+
+Vec3 rotate_fixed_axes(const Vec3& v, const Vec3& rot_deg) {
   const double k = std::numbers::pi / 180.0;
-  for (Vec3& p : mesh.vertices) {
-    Vec3 q = scale * p;
-    q = rotate_about(q, {1, 0, 0}, rot_deg.x * k);
-    q = rotate_about(q, {0, 1, 0}, rot_deg.y * k);
-    q = rotate_about(q, {0, 0, 1}, rot_deg.z * k);
-    p = q + translate;
-  }
+  Vec3 q = rotate_about(v, {1, 0, 0}, rot_deg.x * k);
+  q = rotate_about(q, {0, 1, 0}, rot_deg.y * k);
+  return rotate_about(q, {0, 0, 1}, rot_deg.z * k);
+}
+
+Quat fixed_axes_rotation(const Vec3& rot_deg) {
+  const double k = std::numbers::pi / 180.0;
+  const auto about = [](double angle, const Vec3& axis) {
+    const double s = std::sin(0.5 * angle);
+    return Quat{std::cos(0.5 * angle), axis.x * s, axis.y * s, axis.z * s};
+  };
+  return normalized(about(rot_deg.z * k, {0, 0, 1}) * about(rot_deg.y * k, {0, 1, 0}) *
+                    about(rot_deg.x * k, {1, 0, 0}));
 }
 
 Vec3 surface_centroid(const TriMesh& mesh) {

@@ -4,6 +4,7 @@
 // read from a file. Triangles are counter-clockwise about the stated normal.
 #include <array>
 
+#include "core/quat.hpp"
 #include "geometry/trimesh.hpp"
 
 namespace clod {
@@ -33,6 +34,11 @@ TriMesh make_cone(const Vec3& center, const Vec3& axis, double r0, double r1, do
 /// Places a mesh: scales about the origin, rotates by rot_deg (degrees about x, then y, then z,
 /// fixed axes), then translates.
 void transform_mesh(TriMesh& mesh, double scale, const Vec3& rot_deg, const Vec3& translate);
+/// The rotation of `transform_mesh` (and of a particle file's `rotate`): rot_deg degrees about the
+/// fixed x, then y, then z axes, applied to v.
+Vec3 rotate_fixed_axes(const Vec3& v, const Vec3& rot_deg);
+/// The same rotation as a unit quaternion (q_z q_y q_x), for orientations.
+Quat fixed_axes_rotation(const Vec3& rot_deg);
 
 /// Area-weighted centroid of the surface (m).
 Vec3 surface_centroid(const TriMesh& mesh);

@@ -16,4 +16,13 @@ void read_particle_csv(const std::string& path, int template_index, const Source
                        const std::string& key, std::vector<ParticleSpec>& out,
                        const std::string* only_template = nullptr);
 
+/// Appends the intact bonds of a bonds.csv (docs/results.md) between the bodies
+/// sc.particles[first, end) of one file source; rows with intact = 0 are skipped (history). Each
+/// row must join spheres of two different bodies of the source, at most once, of a material pair
+/// with a `bond` in sc.interactions. A row is stored with i the smaller sphere key (a row given the
+/// other way round turns its vectors). `where` and `key` name the scenario key of the file (for a
+/// missing file); bad rows are reported with the CSV file, line and column.
+void read_bond_csv(const std::string& path, const SourceLocation& where, const std::string& key,
+                   const Scenario& sc, std::size_t first, std::vector<BondRecord>& out);
+
 }  // namespace clod

@@ -8,6 +8,8 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <stdexcept>
@@ -108,6 +110,30 @@ void ResultsWriter::vtk_frame(const Simulation& sim) {
   ++vtk_index_;
 }
 
+namespace {
+
+/// Appends ",x" for each value, with 17 significant digits (round-trip exact): the numbers of
+/// final.csv and bonds.csv.
+void append_exact(std::string& row, std::initializer_list<double> values) {
+  for (double x : values) fmt::format_to(std::back_inserter(row), ",{:.17g}", x);
+}
+
+const char* bond_cause(std::uint8_t end) {
+  switch (static_cast<BondEnd>(end)) {
+    case BondEnd::intact:
+      return "intact";
+    case BondEnd::tension:
+      return "tension";
+    case BondEnd::shear:
+      return "shear";
+    case BondEnd::separation:
+      return "separation";
+  }
+  return "?";
+}
+
+}  // namespace
+
 void write_final_csv(const std::string& path, const Simulation& sim) {
   const BodyStore& b = sim.bodies();
   std::vector<std::size_t> order(b.size());
@@ -122,11 +148,35 @@ void write_final_csv(const std::string& path, const Simulation& sim) {
     const TemplateSpec& t = sc.templates[static_cast<std::size_t>(b.template_index[k])];
     const Vec3 &x = b.position[k], &v = b.velocity[k], &w = b.angular_velocity[k];
     const Quat& q = b.orientation[k];
-    out << fmt::format(
-        "{},{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
-        "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n",
-        b.id[k], t.name, sc.materials[static_cast<std::size_t>(t.material)].name, b.mass[k],
-        b.scale[k], x.x, x.y, x.z, v.x, v.y, v.z, w.x, w.y, w.z, q.w, q.x, q.y, q.z);
+    std::string row = fmt::format("{},{},{}", b.id[k], t.name,
+                                  sc.materials[static_cast<std::size_t>(t.material)].name);
+    append_exact(row, {b.mass[k], b.scale[k], x.x, x.y, x.z, v.x, v.y, v.z, w.x, w.y, w.z, q.w, q.x,
+                       q.y, q.z});
+    row += '\n';
+    out << row;
+  }
+}
+
+void write_bonds_csv(const std::string& path, const Simulation& sim) {
+  const BondStore& bs = sim.bonds();
+  std::vector<std::size_t> order(bs.size());
+  std::iota(order.begin(), order.end(), 0);
+  // key = id << 8 | component, so key order is (id_i, sphere_i, id_j, sphere_j) order.
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t c) {
+    return std::pair{bs.key_i[a], bs.key_j[a]} < std::pair{bs.key_i[c], bs.key_j[c]};
+  });
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(fmt::format("cannot write {}", path));
+  out << "id_i,sphere_i,id_j,sphere_j,intact,cause,radius,fn,ftx,fty,ftz,mn,mtx,mty,mtz,nx,ny,nz\n";
+  for (std::size_t k : order) {
+    const std::uint64_t ki = bs.key_i[k], kj = bs.key_j[k];
+    std::string row = fmt::format("{},{},{},{},{},{}", ki >> 8, ki & 0xFFu, kj >> 8, kj & 0xFFu,
+                                  bs.end[k] == 0 ? 1 : 0, bond_cause(bs.end[k]));
+    const Vec3 &ft = bs.ft[k], &mt = bs.mt[k], &n = bs.normal[k];
+    append_exact(
+        row, {bs.radius[k], bs.fn[k], ft.x, ft.y, ft.z, bs.mn[k], mt.x, mt.y, mt.z, n.x, n.y, n.z});
+    row += '\n';
+    out << row;
   }
 }
 
@@ -177,6 +227,12 @@ void ResultsWriter::finish(const Simulation& sim, const RunInfo& info) {
     timeseries_ = nullptr;
   }
   write_final_csv(dir_ + "/final.csv", sim);
+  // bonds.csv only when bonds exist; one left by an earlier run in this folder would mislead.
+  if (sim.bonds().size() > 0) {
+    write_bonds_csv(dir_ + "/bonds.csv", sim);
+  } else {
+    fs::remove(dir_ + "/bonds.csv");
+  }
   using nlohmann::json;
   json s;
   json geos = json::object();

@@ -1,6 +1,7 @@
 #pragma once
 // The results folder of one run (DESIGN.md "Results folder"): run.json, timeseries.csv,
-// summary.json, final.csv and vtk/. Observers: they read the simulation between steps only.
+// summary.json, final.csv, bonds.csv and vtk/. Observers: they read the simulation between steps
+// only.
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -50,6 +51,9 @@ class ResultsWriter {
 
 /// final.csv alone (used by the writer; public for tests).
 void write_final_csv(const std::string& path, const Simulation& sim);
+/// bonds.csv alone: every bond ever formed, in (id_i, sphere_i, id_j, sphere_j) order, with its
+/// state and stored loads (docs/results.md).
+void write_bonds_csv(const std::string& path, const Simulation& sim);
 /// Current UTC time as ISO 8601.
 std::string utc_now();
 /// Peak resident set size of this process (bytes), 0 when unknown.

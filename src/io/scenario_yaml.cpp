@@ -10,6 +10,7 @@
 #include <sstream>
 #include <unordered_set>
 
+#include "geometry/shapes.hpp"
 #include "io/geometry_yaml.hpp"
 #include "io/particle_csv.hpp"
 #include "io/yaml_reader.hpp"
@@ -249,7 +250,7 @@ void parse_particle_source(const YamlValue& p, Scenario& sc,
                            std::unordered_set<std::int64_t>& seen) {
   const std::size_t first = sc.particles.size();
   if (p.has("file")) {
-    p.expect_map({"file", "template", "only_template"});
+    p.expect_map({"file", "template", "only_template", "bonds", "rotate", "translate"});
     const int t = template_index(sc, p["template"]);
     auto file = p["file"];
     const std::string path = resolve_path(sc.source_file, file.as_string());
@@ -257,11 +258,39 @@ void parse_particle_source(const YamlValue& p, Scenario& sc,
     read_particle_csv(path, t, file.where(), file.path(), sc.particles,
                       only ? &sc.templates[static_cast<std::size_t>(t)].name : nullptr);
     check_new_ids(sc, first, seen, "");
-    // The digest says what the run was made from: the particle file's bytes count too.
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream bytes;
-    bytes << in.rdbuf();
-    sc.digest = fnv1a_hex(sc.digest + fnv1a_hex(bytes.str()));
+    // The digest says what the run was made from: the files' bytes count too.
+    auto digest_file = [&](const std::string& f) {
+      std::ifstream in(f, std::ios::binary);
+      std::stringstream bytes;
+      bytes << in.rdbuf();
+      sc.digest = fnv1a_hex(sc.digest + fnv1a_hex(bytes.str()));
+    };
+    digest_file(path);
+    const std::size_t first_bond = sc.bonds.size();
+    if (auto b = p.optional("bonds")) {
+      const std::string bonds = resolve_path(sc.source_file, b->as_string());
+      read_bond_csv(bonds, b->where(), b->path(), sc, first, sc.bonds);
+      digest_file(bonds);
+    }
+    // Placement: p' = R p + t; velocities, spins and the bonds' vectors turn with R.
+    const Vec3 rot = p.get_vec3("rotate", Vec3{}), shift = p.get_vec3("translate", Vec3{});
+    if (rot != Vec3{} || shift != Vec3{}) {
+      const Quat q = fixed_axes_rotation(rot);
+      auto turn = [&](const Vec3& v) { return rot == Vec3{} ? v : rotate_fixed_axes(v, rot); };
+      for (std::size_t k = first; k < sc.particles.size(); ++k) {
+        ParticleSpec& s = sc.particles[k];
+        s.position = turn(s.position) + shift;
+        s.velocity = turn(s.velocity);
+        s.angular_velocity = turn(s.angular_velocity);
+        if (rot != Vec3{}) s.orientation = normalized(q * s.orientation);
+      }
+      for (std::size_t k = first_bond; k < sc.bonds.size(); ++k) {
+        BondRecord& r = sc.bonds[k];
+        r.ft = turn(r.ft);
+        r.mt = turn(r.mt);
+        r.normal = turn(r.normal);
+      }
+    }
     return;
   }
   p.expect_map({"template", "position", "velocity", "angular_velocity", "orientation", "id",

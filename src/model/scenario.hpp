@@ -90,6 +90,21 @@ struct ParticleSpec {
   SourceLocation where;
 };
 
+/// A bond read back from a bonds.csv (a particle file source's `bonds`, DESIGN.md "bonds.csv"):
+/// its two spheres by body id and component (i before j in key order), R_B and the stored loads
+/// of the bond store (MODELS.md section 4), placed like the bodies of the source.
+struct BondRecord {
+  std::int64_t id_i = 0, id_j = 0;
+  int sphere_i = 0, sphere_j = 0;
+  double radius = 0.0;  ///< m, R_B
+  double fn = 0.0;      ///< N, compression positive
+  Vec3 ft;              ///< N, shear force on i
+  double mn = 0.0;      ///< N m, twisting moment on i
+  Vec3 mt;              ///< N m, bending moment on i
+  Vec3 normal;          ///< unit, j -> i
+  SourceLocation where;
+};
+
 struct PlaneSpec {
   Vec3 point;
   Vec3 normal{0, 0, 1};  ///< unit, towards the particles
@@ -192,6 +207,7 @@ struct Scenario {
   std::vector<InteractionSpec> interactions;
   std::vector<TemplateSpec> templates;
   std::vector<ParticleSpec> particles;
+  std::vector<BondRecord> bonds;  ///< intact bonds read with the particle files (`bonds`)
   std::vector<GeometrySpec> geometries;
   std::vector<FactorySpec> factories;
   /// Where each parsed key stood ("simulation.time_step" -> file:line), for later messages.

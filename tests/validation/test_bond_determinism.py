@@ -2,7 +2,8 @@
 """Bonds are deterministic across thread counts: a block of 1,024 bonded straw grains (simple cubic,
 2.02 mm spacing, contact radius 1.05 mm, so 6 bonds a grain inside) falls at 5 m/s onto a steel floor
 and cracks. --threads 1 and --threads 2 (parallel_min = 1, so the bond loop really splits) must give
-byte-identical final.csv and timeseries.csv (with the bond counts), and some bonds must break.
+byte-identical final.csv, timeseries.csv (with the bond counts) and bonds.csv (every bond's state and
+stored loads), and some bonds must break (bonds.csv has a row for each, intact 0 with its cause).
 """
 import filecmp
 import os
@@ -29,6 +30,12 @@ t.check(bonds["broken"] > 0, "the impact broke %d bonds (%.2f %%: tension %d, sh
         % (bonds["broken"], bonds["broken_percent"], bonds["broken_tension"], bonds["broken_shear"],
            bonds["broken_separation"]))
 t.check(one.run_info["threads"] == 1 and two.run_info["threads"] == 2, "ran on 1 and 2 threads")
-for name in ("final.csv", "timeseries.csv", "summary.json"):
+with open(one.file("bonds.csv"), encoding="utf-8") as f:
+    lines = f.read().splitlines()
+broken = sum(1 for line in lines[1:] if line.split(",")[4] == "0")
+t.check(len(lines) - 1 == bonds["formed"] and broken == bonds["broken"],
+        "bonds.csv: %d rows (formed %d), %d broken (summary %d)" % (len(lines) - 1, bonds["formed"], broken,
+                                                                  bonds["broken"]))
+for name in ("final.csv", "timeseries.csv", "summary.json", "bonds.csv"):
     t.check(filecmp.cmp(one.file(name), two.file(name), shallow=False), "%s byte-identical on 1 and 2 threads" % name)
 t.finish()

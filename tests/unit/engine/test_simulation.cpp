@@ -287,6 +287,22 @@ TEST(Simulation, KineticEnergyIncludesRotation) {
   EXPECT_NEAR(sim.kinetic_energy(), expected, 1e-12 * expected);
 }
 
+// A particle's `scale` (a final.csv row of a factory-made body read back) sizes its body: radius
+// x s, mass x s^3 (it was once ignored for explicit particles).
+TEST(Simulation, ExplicitParticleScaleSizesTheBody) {
+  Scenario sc = one_material(0.5, 0.3);
+  sc.simulation.gravity = {0, 0, 0};
+  const double r = 0.01;
+  const int ball = add_ball(sc, r);
+  add_particle(sc, ball, {0, 0, 0});
+  add_particle(sc, ball, {1, 0, 0});
+  sc.particles[1].scale = 0.5;
+  const Simulation sim(sc);
+  EXPECT_EQ(sim.spheres().radius[0] + sim.spheres().radius[1], 1.5 * r);
+  EXPECT_NEAR(sim.bodies().mass[0] + sim.bodies().mass[1], 1.125 * sphere_mass(sc, r),
+              1e-15 * sphere_mass(sc, r));
+}
+
 /// Spheres in a closed box (with a torque point off-centre), dropped with random velocities.
 Scenario spheres_in_a_box(int nx, int ny, int nz, double friction, double rolling_friction,
                           std::int64_t parallel_min = 4096) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "geometry/shapes.hpp"
 #include "mesh_fixtures.hpp"
 
 namespace clod {
@@ -177,6 +178,24 @@ TEST(SelfIntersection, HundredThousandTrianglesInWellUnderASecond) {
 #ifdef NDEBUG
   EXPECT_LT(seconds, 1.0);
 #endif
+}
+
+// The placement rotation (mesh `rotate`, a particle file's `rotate`): about fixed x, then y, then
+// z; the quaternion form turns vectors the same way, and transform_mesh applies it.
+TEST(Shapes, FixedAxesRotationAsVectorsAndAsQuaternion) {
+  EXPECT_NEAR(norm(rotate_fixed_axes({0, 1, 0}, {90, 0, 0}) - Vec3{0, 0, 1}), 0.0, 1e-15);
+  EXPECT_NEAR(norm(rotate_fixed_axes({1, 0, 0}, {0, 0, 90}) - Vec3{0, 1, 0}), 0.0, 1e-15);
+  // x first, then z: (0, 0, 1) -> (0, -1, 0) -> (-1, 0, 0); z first would give (0, -1, 0).
+  EXPECT_NEAR(norm(rotate_fixed_axes({0, 0, 1}, {90, 0, -90}) - Vec3{-1, 0, 0}), 0.0, 1e-15);
+  const Vec3 angles{37, -20, 110};
+  const Quat q = fixed_axes_rotation(angles);
+  for (const Vec3& v : {Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0.3, -0.7, 2.0}}) {
+    EXPECT_NEAR(norm(rotate(q, v) - rotate_fixed_axes(v, angles)), 0.0, 1e-15 * (1 + norm(v)));
+  }
+  TriMesh m;
+  m.vertices = {{0.3, -0.7, 2.0}};
+  transform_mesh(m, 2.0, angles, {1, 2, 3});
+  EXPECT_EQ(m.vertices[0], (rotate_fixed_axes(Vec3{0.6, -1.4, 4.0}, angles) + Vec3{1, 2, 3}));
 }
 
 }  // namespace

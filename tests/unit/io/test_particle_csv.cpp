@@ -112,5 +112,57 @@ TEST_F(ParticleCsv, MissingFileIsReportedAtTheScenarioKey) {
   EXPECT_TRUE(out.empty());
 }
 
+// bonds.csv read back: rows in key order, a row given the other way round turns its vectors, a
+// broken row is skipped, and the pair must have a bond law.
+TEST_F(ParticleCsv, BondRowsAreKeyOrderedAndBrokenOnesSkipped) {
+  Scenario sc;
+  sc.materials.push_back(MaterialSpec{"straw", 470, 0.4, 4.76e6, 1.7e6, {}});
+  InteractionSpec row;
+  row.bond = BondSpec{};
+  sc.interactions.push_back(row);
+  TemplateSpec pair;
+  pair.name = "pair";
+  pair.spheres = {SphereSpec{{-1e-3, 0, 0}, 1e-3}, SphereSpec{{1e-3, 0, 0}, 1e-3}};
+  sc.templates.push_back(pair);
+  sc.particles.resize(3);
+  sc.particles[0].id = 99;  // an earlier source's body
+  sc.particles[1].id = 4;
+  sc.particles[2].id = 2;
+  const std::string path = (dir_ / "bonds.csv").string();
+  std::ofstream(path) << "id_i,sphere_i,id_j,sphere_j,intact,cause,radius,fn,ftx,fty,ftz,mn,mtx,"
+                         "mty,mtz,nx,ny,nz\n"
+                         "4,1,2,0,1,intact,0.001,1.5,0.25,0,0,-0.125,0,0.5,0,0,0,1\n"
+                         "2,1,4,0,0,tension,0.001,1,0,0,0,0,0,0,0,1,0,0\n";
+  std::vector<BondRecord> out;
+  read_bond_csv(path, {}, "particles.bonds", sc, 1, out);
+  ASSERT_EQ(out.size(), 1u);
+  const BondRecord& b = out[0];
+  EXPECT_EQ(b.id_i, 2);
+  EXPECT_EQ(b.sphere_i, 0);
+  EXPECT_EQ(b.id_j, 4);
+  EXPECT_EQ(b.sphere_j, 1);
+  EXPECT_EQ(b.radius, 1e-3);
+  EXPECT_EQ(b.fn, 1.5);     // scalars stay
+  EXPECT_EQ(b.mn, -0.125);  // the twist about n on i is the twist about -n on j
+  EXPECT_EQ(b.ft, (Vec3{-0.25, 0, 0}));
+  EXPECT_EQ(b.mt, (Vec3{0, -0.5, 0}));
+  EXPECT_EQ(b.normal, (Vec3{0, 0, -1}));
+  EXPECT_EQ(b.where.line, 2);
+  // Body 99 belongs to another source.
+  std::ofstream(path, std::ios::app) << "99,0,2,0,1,intact,0.001,1,0,0,0,0,0,0,0,1,0,0\n";
+  out.clear();
+  try {
+    read_bond_csv(path, {}, "particles.bonds", sc, 1, out);
+    ADD_FAILURE() << "accepted a body of another source";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "id_i");
+    EXPECT_EQ(e.where().line, 4);
+  }
+  // Without a bond law for the pair.
+  sc.interactions[0].bond.reset();
+  out.clear();
+  EXPECT_THROW(read_bond_csv(path, {}, "particles.bonds", sc, 1, out), InputError);
+}
+
 }  // namespace
 }  // namespace clod
