@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <unordered_map>
 
 #include "contact/rolling.hpp"
 #include "core/parallel.hpp"
@@ -158,11 +159,23 @@ Simulation::Simulation(const Scenario& scenario)
   form_due_bonds(0.0);
 
   // Explicitly placed spheres that overlap at the start are probably a mistake: say which.
+  // Spheres of one saved specimen (a file with its bonds) overlap by design: not counted.
+  std::unordered_map<std::int64_t, int> specimen_of;
+  for (const ParticleSpec& p : scenario_.particles) {
+    if (p.specimen >= 0) specimen_of[p.id] = p.specimen;
+  }
+  auto same_specimen = [&](std::size_t i, std::size_t j) {
+    if (specimen_of.empty()) return false;
+    const auto a = specimen_of.find(bodies_.id[static_cast<std::size_t>(spheres_.body[i])]);
+    const auto b = specimen_of.find(bodies_.id[static_cast<std::size_t>(spheres_.body[j])]);
+    return a != specimen_of.end() && b != specimen_of.end() && a->second == b->second;
+  };
   std::vector<std::string> overlapping;
   std::size_t count = 0;
   for (std::size_t i = 0; i + 1 < pairs_.begin.size(); ++i) {
     for (std::int32_t p = pairs_.begin[i]; p < pairs_.begin[i + 1]; ++p) {
       const auto j = static_cast<std::size_t>(pairs_.j[static_cast<std::size_t>(p)]);
+      if (same_specimen(i, j)) continue;
       const double gap = norm(spheres_.position[i] - spheres_.position[j]) - spheres_.radius[i] -
                          spheres_.radius[j];
       if (gap < 0.0) {

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "core/parse.hpp"
 #include "state/stores.hpp"
 
 namespace clod {
@@ -49,14 +50,8 @@ double csv_number(const std::vector<std::string>& cells, int c, const std::strin
   if (cu >= cells.size()) {
     throw InputError(SourceLocation{path, line_no, 0}, name, "the row is missing this column");
   }
-  std::size_t used = 0;
   double value = 0.0;
-  try {
-    value = std::stod(cells[cu], &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != cells[cu].size() || !std::isfinite(value)) {
+  if (!parse_finite(cells[cu], value)) {
     throw InputError(SourceLocation{path, line_no, 0}, name,
                      fmt::format("expected a number, got '{}'", cells[cu]));
   }

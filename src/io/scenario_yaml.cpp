@@ -272,6 +272,10 @@ void parse_particle_source(const YamlValue& p, Scenario& sc,
       const std::string bonds = resolve_path(sc.source_file, b->as_string());
       read_bond_csv(bonds, b->where(), b->path(), sc, first, sc.bonds);
       digest_file(bonds);
+      // The source's first body index names the specimen (unique per source).
+      for (std::size_t k = first; k < sc.particles.size(); ++k) {
+        sc.particles[k].specimen = static_cast<int>(first);
+      }
     }
     // Placement: p' = R p + t; velocities, spins and the bonds' vectors turn with R.
     const Vec3 rot = p.get_vec3("rotate", Vec3{}), shift = p.get_vec3("translate", Vec3{});

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/parse.hpp"
+
 namespace clod {
 
 std::size_t edit_distance(const std::string& a, const std::string& b) {
@@ -143,13 +145,7 @@ double YamlValue::as_double() const {
   if (!node_.IsScalar()) fail(fmt::format("expected a number, got {}", describe(node_)));
   const std::string& s = node_.Scalar();
   double value = 0.0;
-  std::size_t used = 0;
-  try {
-    value = std::stod(s, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != s.size() || !std::isfinite(value)) {
+  if (!parse_finite(s, value)) {
     fail(fmt::format("expected a number, got '{}'", s));
   }
   return value;

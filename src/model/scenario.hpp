@@ -3,9 +3,9 @@
 // (names are kept for output and messages only). Built by io/scenario_yaml.cpp from a YAML file, or
 // directly in C++ by the study commands and tests.
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <optional>
-#include <limits>
 #include <string>
 #include <variant>
 #include <vector>
@@ -88,6 +88,9 @@ struct ParticleSpec {
   bool fixed = false;     ///< moves only with its initial velocity and spin (clamped when zero)
   Vec3 external_force;    ///< N, applied every step at the centre of mass
   Vec3 external_torque;   ///< N m, world frame
+  /// Saved specimen (a file source with `bonds`) the body belongs to, -1 for none: overlaps
+  /// within one specimen are its state, not a placement mistake (no start-overlap warning).
+  int specimen = -1;
   SourceLocation where;
 };
 
@@ -117,9 +120,9 @@ struct BoxSpec {
 /// Inside wall of a cylinder (no caps), centred at `center`; infinite when length <= 0.
 struct CylinderSpec {
   Vec3 center;
-  Vec3 axis{0, 0, 1};   ///< unit
-  double radius = 0.0;  ///< m
-  double length = 0.0;  ///< m
+  Vec3 axis{0, 0, 1};    ///< unit
+  double radius = 0.0;   ///< m
+  double length = 0.0;   ///< m
   bool outside = false;  ///< a solid rod: spheres are pushed away from the axis (analytic only)
 };
 /// A finite rectangle (used as a virtual factory region): centre, side lengths along its in-plane
@@ -142,12 +145,12 @@ using ShapeSpec = std::variant<PlaneSpec, BoxSpec, CylinderSpec, RectangleSpec, 
 struct GeometrySpec {
   std::string name;
   ShapeSpec shape;
-  int material = -1;               ///< -1 only for a virtual geometry
-  bool is_virtual = false;         ///< no contact; serves factories and measurements
-  Vec3 torque_point;               ///< m; loads' torque is taken about this point (at t = 0; it
-                                   ///< travels with the translation of a moving geometry)
-  Kinematics motion;               ///< prescribed motion (meshes only)
-  double active_from = 0.0;        ///< s; the geometry acts for active_from <= t < active_until
+  int material = -1;         ///< -1 only for a virtual geometry
+  bool is_virtual = false;   ///< no contact; serves factories and measurements
+  Vec3 torque_point;         ///< m; loads' torque is taken about this point (at t = 0; it
+                             ///< travels with the translation of a moving geometry)
+  Kinematics motion;         ///< prescribed motion (meshes only)
+  double active_from = 0.0;  ///< s; the geometry acts for active_from <= t < active_until
   double active_until = std::numeric_limits<double>::infinity();  ///< s
   std::vector<std::string> notes;  ///< what the mesh checks found, for the run's warnings
   SourceLocation where;

@@ -97,6 +97,18 @@ TEST_F(ParticleCsv, NonNumericCellGivesLineAndColumn) {
   EXPECT_EQ(error("id,x,y,z\n-1,0,0,0\n").key(), "id");
 }
 
+TEST_F(ParticleCsv, SubnormalValuesReadBackExactly) {
+  // A final.csv can hold a decayed spin such as 8.98e-317 (subnormal: strtod flags it ERANGE,
+  // std::stod throws); it must read back, bit for bit. Overflow is still an error.
+  const std::string path = write("id,x,y,z,wz\n1,0,0,0,8.9841386164761654e-317\n");
+  std::vector<ParticleSpec> out;
+  read_particle_csv(path, 0, {}, "k", out);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].angular_velocity.z, 8.9841386164761654e-317);
+  EXPECT_GT(out[0].angular_velocity.z, 0.0);
+  EXPECT_EQ(error("id,x,y,z\n1,0,0,1e999\n").key(), "z");
+}
+
 TEST_F(ParticleCsv, MissingFileIsReportedAtTheScenarioKey) {
   std::vector<ParticleSpec> out;
   try {
