@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps configure build demo test test-slow bench format tidy clean
+.PHONY: all deps configure build demo test test-slow bench bench-straw format tidy clean
 
 all: build
 
@@ -29,6 +29,9 @@ test-slow: build
 
 bench: build
 	scripts/bench-workload $(BUILD)/bin/clod
+
+bench-straw: build
+	scripts/bench-straw $(BUILD)/bin/clod
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')
