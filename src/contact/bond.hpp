@@ -66,6 +66,9 @@ struct BondKinematics {
 /// `to` (unit vectors): the smallest rotation taking one onto the other (Rodrigues), then a turn
 /// about `to` by the angle `twist`. This is how the shear force and bending moment follow the
 /// bond as the pair rotates rigidly; lengths are kept.
+/// kSmallTwist: the caller guarantees |twist| < 1e-2 (no cos/sin: the batched, vectorised loop;
+/// rows with a larger twist are redone without it), giving the same bits as the general form.
+template <bool kSmallTwist = false>
 class BondFollow {
  public:
   BondFollow(const Vec3& from, const Vec3& to, double twist) : k_(cross(from, to)), to_(to) {
@@ -77,7 +80,7 @@ class BondFollow {
     // The twist of a step is tiny: Taylor series of cos and sin, exact in double below 1e-2
     // (the first omitted terms are below 3e-18 of the result).
     const double t2 = twist * twist;
-    if (std::fabs(twist) < 1e-2) {
+    if (kSmallTwist || std::fabs(twist) < 1e-2) {
       ct_ = 1.0 - t2 * (0.5 - t2 * (1.0 / 24.0 - t2 * (1.0 / 720.0)));
       st_ = twist * (1.0 - t2 * (1.0 / 6.0 - t2 * (1.0 / 120.0 - t2 * (1.0 / 5040.0))));
     } else {
@@ -96,7 +99,12 @@ class BondFollow {
 };
 
 inline Vec3 follow_bond(const Vec3& v, const Vec3& from, const Vec3& to, double twist) {
-  return BondFollow(from, to, twist)(v);
+  return BondFollow<>(from, to, twist)(v);
+}
+
+/// The twist of one step, 0.5 (w_i + w_j).n dt: BondFollow's turn about the new normal.
+inline double bond_twist(const Vec3& wi, const Vec3& wj, const Vec3& n, double dt) {
+  return 0.5 * dot(wi + wj, n) * dt;
 }
 
 /// Result of one bond update: the force on i (-F on j), the moments about each centre, and the
@@ -113,14 +121,16 @@ struct BondResult {
 /// returns the forces and stresses for the new state. The relative velocity at the contact point
 /// includes the rotation of both spheres (v_i + w_i x l_i - v_j - w_j x l_j): without it a bent
 /// chain is too soft.
+/// kSmallTwist: see BondFollow (|bond_twist| < 1e-2 guaranteed by the caller).
+template <bool kSmallTwist = false>
 [[gnu::always_inline]] inline BondResult bond_update(const BondParams& p, const BondSection& s,
                                                      const BondKinematics& k, double dt,
                                                      BondLoads& loads) {
   const Vec3 n = k.normal;
   // The stored shear force and bending moment turn with the bond: the axis change plus the mean
   // spin of the pair about the axis over the step.
-  const double twist = 0.5 * dot(k.wi + k.wj, n) * dt;
-  const BondFollow follow(loads.normal, n, twist);
+  const double twist = bond_twist(k.wi, k.wj, n, dt);
+  const BondFollow<kSmallTwist> follow(loads.normal, n, twist);
   loads.ft = follow(loads.ft);
   loads.mt = follow(loads.mt);
   // Keep them exactly in the new tangent plane (round-off).

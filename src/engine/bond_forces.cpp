@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <tuple>
 #include <utility>
+
+#include "engine/bond_batch.hpp"
 
 namespace clod {
 namespace {
@@ -180,58 +183,146 @@ void index_bonds(BondStore& bonds, const SphereStore& spheres) {
   bonds.slots.assign(static_cast<std::size_t>(bonds.sphere_begin[ns]), BondSlot{});
 }
 
+namespace {
+
+/// One bond with the scalar law (the reference the batch reproduces bit for bit; used for the
+/// rows whose twist is too large for the batch's small-twist rotation).
+void update_bond_scalar(BondStore& bonds, const SphereHot* hot, const std::vector<BondLaw>& laws,
+                        std::size_t b, double dt) {
+  const SphereHot& si = hot[bonds.i[b]];
+  const SphereHot& sj = hot[bonds.j[b]];
+  const BondParams& p = laws[static_cast<std::size_t>(bonds.law[b])].params;
+  const Vec3 d = si.position - sj.position;
+  const double dist = std::sqrt(norm2(d));
+  if (p.break_on_separation && dt > 0.0) {
+    const double reach = contact_radius(p, si.radius) + contact_radius(p, sj.radius);
+    if (dist >= reach) {
+      bonds.end[b] = static_cast<std::uint8_t>(BondEnd::separation);
+      bonds.slots[static_cast<std::size_t>(bonds.slot_i[b])] = BondSlot{};
+      bonds.slots[static_cast<std::size_t>(bonds.slot_j[b])] = BondSlot{};
+      return;
+    }
+  }
+  const BondSection section = bond_section(bonds.radius[b]);
+  BondKinematics k;
+  k.normal = d * (1.0 / dist);
+  const double overlap = si.radius + sj.radius - dist;
+  k.lever_i = si.radius - 0.5 * overlap;
+  k.lever_j = sj.radius - 0.5 * overlap;
+  k.vi = si.velocity;
+  k.vj = sj.velocity;
+  k.wi = si.angular_velocity;
+  k.wj = sj.angular_velocity;
+  BondLoads loads{bonds.fn[b], bonds.ft[b], bonds.mn[b], bonds.mt[b], bonds.normal[b]};
+  const BondResult r = bond_update(p, section, k, dt, loads);
+  bonds.sigma[b] = r.sigma;
+  if (dt > 0.0) {
+    bonds.fn[b] = loads.fn;
+    bonds.ft[b] = loads.ft;
+    bonds.mn[b] = loads.mn;
+    bonds.mt[b] = loads.mt;
+    bonds.normal[b] = loads.normal;
+    const BondEnd end = bond_breakage(p, r);
+    if (end != BondEnd::intact) {
+      bonds.end[b] = static_cast<std::uint8_t>(end);
+      bonds.slots[static_cast<std::size_t>(bonds.slot_i[b])] = BondSlot{};
+      bonds.slots[static_cast<std::size_t>(bonds.slot_j[b])] = BondSlot{};
+      return;
+    }
+  }
+  bonds.slots[static_cast<std::size_t>(bonds.slot_i[b])] = BondSlot{r.force, r.torque_i};
+  bonds.slots[static_cast<std::size_t>(bonds.slot_j[b])] = BondSlot{-r.force, r.torque_j};
+}
+
+}  // namespace
+
 void evaluate_bonds(BondStore& bonds, SphereStore& spheres, const BondTable& table, double dt,
                     std::int64_t parallel_min) {
+  using F = BondBatch::Field;
   const auto nb = static_cast<std::int64_t>(bonds.intact_count);
   if (nb == 0) return;
   const std::vector<BondLaw>& laws = table.laws();
   const SphereHot* hot = spheres.hot.data();
+  constexpr auto kRows = static_cast<std::int64_t>(BondBatch::kCapacity);
+  const std::int64_t blocks = (nb + kRows - 1) / kRows;
+  // Blocks of bonds: gather the intact ones into a batch (struct of arrays), run the law over it
+  // vectorised, then store the new loads and each bond's load on its two spheres, in bond order.
 #pragma omp parallel for schedule(static) if (nb >= parallel_min)
-  for (std::int64_t b = 0; b < nb; ++b) {
-    if (bonds.end[b] != 0) continue;  // broken earlier in this stretch between reindexings
-    const SphereHot& si = hot[bonds.i[b]];
-    const SphereHot& sj = hot[bonds.j[b]];
-    const BondParams& p = laws[static_cast<std::size_t>(bonds.law[b])].params;
-    const Vec3 d = si.position - sj.position;
-    const double dist = std::sqrt(norm2(d));
-    if (p.break_on_separation && dt > 0.0) {
-      const double reach = contact_radius(p, si.radius) + contact_radius(p, sj.radius);
-      if (dist >= reach) {
+  for (std::int64_t blk = 0; blk < blocks; ++blk) {
+    static thread_local BondBatch batch;
+    BondBatch& B = batch;
+    auto& f = B.f;
+    B.size = 0;
+    const std::int64_t b1 = std::min(nb, (blk + 1) * kRows);
+    for (std::int64_t b = blk * kRows; b < b1; ++b) {
+      if (bonds.end[b] != 0) continue;  // broken earlier in this stretch between reindexings
+      const SphereHot& si = hot[bonds.i[b]];
+      const SphereHot& sj = hot[bonds.j[b]];
+      const BondParams& p = laws[static_cast<std::size_t>(bonds.law[b])].params;
+      const std::size_t k = B.size++;
+      B.index[k] = static_cast<std::int32_t>(b);
+      auto put = [&](int x, const Vec3& v) {
+        f[x][k] = v.x;
+        f[x + 1][k] = v.y;
+        f[x + 2][k] = v.z;
+      };
+      put(F::kDx, si.position - sj.position);
+      f[F::kRi][k] = si.radius;
+      f[F::kRj][k] = sj.radius;
+      put(F::kVix, si.velocity);
+      put(F::kVjx, sj.velocity);
+      put(F::kWix, si.angular_velocity);
+      put(F::kWjx, sj.angular_velocity);
+      f[F::kRadius][k] = bonds.radius[b];
+      f[F::kSn][k] = p.normal_stiffness;
+      f[F::kSt][k] = p.shear_stiffness;
+      f[F::kReach][k] = p.break_on_separation && dt > 0.0
+                            ? contact_radius(p, si.radius) + contact_radius(p, sj.radius)
+                            : std::numeric_limits<double>::infinity();
+      f[F::kFn][k] = bonds.fn[b];
+      put(F::kFtx, bonds.ft[b]);
+      f[F::kMn][k] = bonds.mn[b];
+      put(F::kMtx, bonds.mt[b]);
+      put(F::kNx, bonds.normal[b]);
+    }
+    batch_bond_update(B, dt);
+    auto get = [&](int x, std::size_t k) { return Vec3{f[x][k], f[x + 1][k], f[x + 2][k]}; };
+    for (std::size_t k = 0; k < B.size; ++k) {
+      const auto b = static_cast<std::size_t>(B.index[k]);
+      if (f[F::kBigTwist][k] != 0.0) {
+        update_bond_scalar(bonds, hot, laws, b, dt);  // the store still holds the old loads
+        continue;
+      }
+      const auto si = static_cast<std::size_t>(bonds.slot_i[b]);
+      const auto sj = static_cast<std::size_t>(bonds.slot_j[b]);
+      if (f[F::kApart][k] != 0.0) {
         bonds.end[b] = static_cast<std::uint8_t>(BondEnd::separation);
-        bonds.slots[static_cast<std::size_t>(bonds.slot_i[b])] = BondSlot{};
-        bonds.slots[static_cast<std::size_t>(bonds.slot_j[b])] = BondSlot{};
+        bonds.slots[si] = BondSlot{};
+        bonds.slots[sj] = BondSlot{};
         continue;
       }
-    }
-    const BondSection section = bond_section(bonds.radius[b]);
-    BondKinematics k;
-    k.normal = d * (1.0 / dist);
-    const double overlap = si.radius + sj.radius - dist;
-    k.lever_i = si.radius - 0.5 * overlap;
-    k.lever_j = sj.radius - 0.5 * overlap;
-    k.vi = si.velocity;
-    k.vj = sj.velocity;
-    k.wi = si.angular_velocity;
-    k.wj = sj.angular_velocity;
-    BondLoads loads{bonds.fn[b], bonds.ft[b], bonds.mn[b], bonds.mt[b], bonds.normal[b]};
-    const BondResult r = bond_update(p, section, k, dt, loads);
-    bonds.sigma[b] = r.sigma;
-    if (dt > 0.0) {
-      bonds.fn[b] = loads.fn;
-      bonds.ft[b] = loads.ft;
-      bonds.mn[b] = loads.mn;
-      bonds.mt[b] = loads.mt;
-      bonds.normal[b] = loads.normal;
-      const BondEnd end = bond_breakage(p, r);
-      if (end != BondEnd::intact) {
-        bonds.end[b] = static_cast<std::uint8_t>(end);
-        bonds.slots[static_cast<std::size_t>(bonds.slot_i[b])] = BondSlot{};
-        bonds.slots[static_cast<std::size_t>(bonds.slot_j[b])] = BondSlot{};
-        continue;
+      bonds.sigma[b] = f[F::kSigma][k];
+      const Vec3 force = get(F::kForceX, k);
+      if (dt > 0.0) {
+        bonds.fn[b] = f[F::kFn][k];
+        bonds.ft[b] = get(F::kFtx, k);
+        bonds.mn[b] = f[F::kMn][k];
+        bonds.mt[b] = get(F::kMtx, k);
+        bonds.normal[b] = get(F::kNx, k);
+        BondResult r;
+        r.sigma = f[F::kSigma][k];
+        r.tau = f[F::kTau][k];
+        const BondEnd end = bond_breakage(laws[static_cast<std::size_t>(bonds.law[b])].params, r);
+        if (end != BondEnd::intact) {
+          bonds.end[b] = static_cast<std::uint8_t>(end);
+          bonds.slots[si] = BondSlot{};
+          bonds.slots[sj] = BondSlot{};
+          continue;
+        }
       }
+      bonds.slots[si] = BondSlot{force, get(F::kTix, k)};
+      bonds.slots[sj] = BondSlot{-force, get(F::kTjx, k)};
     }
-    bonds.slots[static_cast<std::size_t>(bonds.slot_i[b])] = BondSlot{r.force, r.torque_i};
-    bonds.slots[static_cast<std::size_t>(bonds.slot_j[b])] = BondSlot{-r.force, r.torque_j};
   }
   // Sum per sphere over its slots, in bond order. A bond broken this step left zeros in its slots
   // until the next reindexing drops it.
