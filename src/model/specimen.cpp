@@ -1,6 +1,7 @@
 #include "model/specimen.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "geometry/shapes.hpp"
@@ -52,7 +53,12 @@ void expand_tube(const TubeSpecimenSpec& spec, Scenario& sc) {
   };
   add("floor", PlaneSpec{spec.base, p.axis}, spec.base);
   add("mould", CylinderSpec{wall_center, p.axis, ro, wall_length, false}, wall_center);
-  const double release = spec.release_at;
+  // release_at < 0: when the particles' own bonds form (never, without a bond).
+  const BondSpec* bond =
+      self_bond(sc, sc.templates[static_cast<std::size_t>(spec.template_index)].material);
+  const double release = spec.release_at >= 0.0 ? spec.release_at
+                         : bond != nullptr      ? bond->form_at
+                                                : std::numeric_limits<double>::infinity();
   add("core", CylinderSpec{wall_center, p.axis, ri, wall_length, true}, wall_center).active_until =
       release;
   // The press: a disk a little wider than the mould, facing the particles, that comes down and

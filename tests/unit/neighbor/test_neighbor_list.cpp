@@ -438,6 +438,59 @@ TEST_F(NeighborListTest, CylinderIgnoresSpheresFarOutsideItsMantle) {
   EXPECT_EQ(w.walls.size(), 0u);
 }
 
+Primitive rod_r2() {
+  Primitive rod;  // a solid core of radius 2 about the axis x = 60, y = 0, z in [0, 10]
+  rod.kind = PrimitiveKind::rod;
+  rod.origin = {60, 0, 5};
+  rod.normal = {0, 0, 1};
+  rod.radius = 2.0;
+  rod.half_length = 5.0;
+  return rod;
+}
+
+// Reach = r + skin = 1.1 about the rod's mantle, on both sides of it; nothing beyond its ends or
+// deeper inside than the reach.
+TEST_F(NeighborListTest, RodWallPairsWithinReach) {
+  const std::vector<WallCase> cases = {
+      {{63.0, 0, 5.0}, {0}, "1.0 outside the mantle"},
+      {{60.0, 3.05, 2.0}, {0}, "1.05 outside the mantle"},
+      {{60.0, -3.2, 9.0}, {}, "1.2 outside the mantle"},
+      {{61.5, 0, 5.0}, {0}, "0.5 inside the rod"},
+      {{60.5, 0, 5.0}, {}, "1.5 inside the rod"},
+      {{60.0, 0, 5.0}, {}, "on the axis"},
+      {{63.0, 0, 10.5}, {}, "beyond the end"},
+  };
+  World w;
+  std::int64_t id = 1;
+  for (const WallCase& c : cases) w.add_sphere(id++, c.x, 1.0, 0);
+  NeighborList list(0.1);
+  list.build(w.bodies, w.spheres, w.pairs, w.walls, {rod_r2()}, ranges(1, 0.0), false);
+  const auto found = listed_walls(w);
+  for (std::size_t s = 0; s < cases.size(); ++s)
+    EXPECT_EQ(found[s], cases[s].expected) << cases[s].what;
+}
+
+// A primitive outside its geometry's activity window gives no candidates; the others still do.
+TEST_F(NeighborListTest, InactivePrimitivesGiveNoWallPairs) {
+  std::vector<Primitive> prims{plane_z0(), rod_r2()};
+  prims[1].geometry = 1;
+  World w;
+  w.add_sphere(1, {0.0, 0.0, 0.95}, 1.0);  // on the plane
+  w.add_sphere(2, {63.0, 0.0, 5.0}, 1.0);  // against the rod (and above the plane)
+  NeighborList list(0.1);
+  list.build(w.bodies, w.spheres, w.pairs, w.walls, prims, ranges(1, 0.0), false);
+  EXPECT_EQ(listed_walls(w), (std::vector<std::vector<std::int32_t>>{{0}, {1}}));
+  prims[0].active = false;
+  list.build(w.bodies, w.spheres, w.pairs, w.walls, prims, ranges(1, 0.0), false);
+  EXPECT_EQ(listed_walls(w), (std::vector<std::vector<std::int32_t>>{{}, {1}}));
+  prims[1].active = false;
+  list.build(w.bodies, w.spheres, w.pairs, w.walls, prims, ranges(1, 0.0), false);
+  EXPECT_EQ(w.walls.size(), 0u);
+  prims[0].active = true;
+  list.build(w.bodies, w.spheres, w.pairs, w.walls, prims, ranges(1, 0.0), false);
+  EXPECT_EQ(listed_walls(w), (std::vector<std::vector<std::int32_t>>{{0}, {}}));
+}
+
 TEST_F(NeighborListTest, WallHistoryIsCarriedByKeyAndPrimitive) {
   std::vector<Primitive> prims{plane_z0()};
   World w;
