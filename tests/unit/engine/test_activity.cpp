@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <numbers>
+#include <utility>
 
 #include "engine/simulation.hpp"
 #include "geometry/shapes.hpp"
@@ -141,6 +142,47 @@ TEST(ActivityWindow, PlaneThatComesActsOnlyFromThen) {
   EXPECT_GT(sim.load_stats()[0].peak_time, std::sqrt(2.0 * (late.z - kR) / 9.81) - 0.01);
   EXPECT_GT(sim.load_stats()[0].peak, weight);                      // the impact
   expect_vec_rel(sim.loads()[0].force, {0, 0, -weight}, 0.2, 0.0);  // nearly at rest by now
+}
+
+/// A factory of 300 spheres (r = 2 mm) in a cylinder of radius 40 mm around a solid rod of radius
+/// 20 mm (the tube's core), the rod active from `rod_from`; returns the number of spheres placed
+/// and how many of them lie closer to the axis than R + r (inside or touching the rod).
+std::pair<std::int64_t, int> fill_around_a_rod(double rod_from) {
+  Scenario sc = one_material(0.5, 0.3);
+  sc.simulation.gravity = {0, 0, 0};
+  const double r = 0.002, rod_radius = 0.02;
+  const int ball = add_ball(sc, r);
+  add_geometry(sc, "core", CylinderSpec{{0, 0, 0.05}, {0, 0, 1}, rod_radius, 0.1, true});
+  sc.geometries[0].active_from = rod_from;
+  add_geometry(sc, "fill", CylinderSpec{{0, 0, 0.05}, {0, 0, 1}, 0.04, 0.08, false});
+  sc.geometries[1].is_virtual = true;
+  sc.geometries[1].material = -1;
+  FactorySpec f;
+  f.name = "f";
+  f.region = 1;
+  f.templates = {ball};
+  f.fractions = {1.0};
+  f.count = 300;
+  sc.factories.push_back(f);
+  const Simulation sim(sc);
+  int near_axis = 0;
+  for (std::size_t b = 0; b < sim.bodies().size(); ++b) {
+    const Vec3 x = sim.bodies().position[b];
+    if (std::hypot(x.x, x.y) < rod_radius + r) ++near_axis;
+  }
+  return {sim.factory_reports()[0].placed, near_axis};
+}
+
+// The factory rule with a rod (blocks_placement): no sphere inside or touching a rod that is
+// there at t = 0; a rod that comes later does not keep the spheres out (the inner disk is ~28 %
+// of the region's cross-section, so ~80 of 300 fall there).
+TEST(ActivityWindow, FactoryKeepsOutOfARodOnlyWhileItActs) {
+  const auto [placed, inside] = fill_around_a_rod(0.0);
+  EXPECT_EQ(placed, 300);
+  EXPECT_EQ(inside, 0);
+  const auto [placed_later, inside_later] = fill_around_a_rod(1.0);
+  EXPECT_EQ(placed_later, 300);
+  EXPECT_GT(inside_later, 30);
 }
 
 }  // namespace
