@@ -122,15 +122,38 @@ void permute(std::vector<T>& v, const std::vector<std::int32_t>& order) {
 
 void index_bonds(BondStore& bonds, const SphereStore& spheres) {
   const std::size_t ns = spheres.size();
-  std::vector<std::pair<std::uint64_t, std::int32_t>> by_key(ns);
-  for (std::size_t s = 0; s < ns; ++s) by_key[s] = {spheres.key[s], static_cast<std::int32_t>(s)};
-  std::sort(by_key.begin(), by_key.end());
-  auto local = [&](std::uint64_t key) {
+  const std::size_t nb = bonds.size();
+  // Stable key -> local index. Keys are id << 8 | component; the ids are usually dense, so a
+  // table by id of the body's first sphere does it in linear time (checked per key, which also
+  // covers any layout it would not fit); sparse ids fall back to a sorted search.
+  std::uint64_t max_id = 0;
+  for (std::size_t s = 0; s < ns; ++s) max_id = std::max(max_id, spheres.key[s] >> 8);
+  std::vector<std::int32_t> first;
+  std::vector<std::pair<std::uint64_t, std::int32_t>> by_key;
+  if (max_id < 4 * static_cast<std::uint64_t>(ns) + 1024) {
+    first.assign(static_cast<std::size_t>(max_id) + 1, -1);
+    for (std::size_t s = ns; s-- > 0;) first[spheres.key[s] >> 8] = static_cast<std::int32_t>(s);
+  } else {
+    by_key.resize(ns);
+    for (std::size_t s = 0; s < ns; ++s) by_key[s] = {spheres.key[s], static_cast<std::int32_t>(s)};
+    std::sort(by_key.begin(), by_key.end());
+  }
+  auto local = [&](std::uint64_t key) -> std::int32_t {
+    if (!first.empty() && (key >> 8) < first.size()) {
+      const std::int32_t f = first[key >> 8];
+      const auto s = static_cast<std::size_t>(f) + (key & 0xFFu);
+      if (f >= 0 && s < ns && spheres.key[s] == key) return static_cast<std::int32_t>(s);
+    }
+    if (by_key.empty()) {  // not where the table says: search (built once, on demand)
+      by_key.resize(ns);
+      for (std::size_t t = 0; t < ns; ++t)
+        by_key[t] = {spheres.key[t], static_cast<std::int32_t>(t)};
+      std::sort(by_key.begin(), by_key.end());
+    }
     const auto it = std::lower_bound(by_key.begin(), by_key.end(),
                                      std::pair<std::uint64_t, std::int32_t>{key, -1});
     return (it != by_key.end() && it->first == key) ? it->second : -1;
   };
-  const std::size_t nb = bonds.size();
   for (std::size_t b = 0; b < nb; ++b) {
     bonds.i[b] = local(bonds.key_i[b]);
     bonds.j[b] = local(bonds.key_j[b]);
@@ -138,17 +161,30 @@ void index_bonds(BondStore& bonds, const SphereStore& spheres) {
   // Bonds in the spheres' memory order (the engine sorts spheres for locality), intact first:
   // the update streams through them and the broken ones stay out of the loop. The order depends
   // only on the state, so the per-sphere sums below keep the same bits for any thread count.
-  std::vector<std::int32_t> order(nb);
+  // Sorted by (broken, min(i, j), max(i, j)) with three stable counting passes, last key first
+  // (two bonds never join the same two spheres: a pair bonds once).
+  std::vector<std::int32_t> order(nb), next(nb);
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t c) {
-    const auto ua = static_cast<std::size_t>(a), uc = static_cast<std::size_t>(c);
-    const bool ba = bonds.end[ua] != 0, bc = bonds.end[uc] != 0;
-    if (ba != bc) return bc;
-    const auto ka = std::minmax(bonds.i[ua], bonds.j[ua]),
-               kc = std::minmax(bonds.i[uc], bonds.j[uc]);
-    if (ka != kc) return ka < kc;
-    return bonds.key_i[ua] < bonds.key_i[uc];
-  });
+  std::vector<std::int32_t> count;
+  auto pass = [&](std::size_t buckets, auto key_of) {
+    count.assign(buckets + 1, 0);
+    for (std::size_t k = 0; k < nb; ++k) ++count[key_of(static_cast<std::size_t>(order[k])) + 1];
+    std::partial_sum(count.begin(), count.end(), count.begin());
+    for (std::size_t k = 0; k < nb; ++k) {
+      next[static_cast<std::size_t>(count[key_of(static_cast<std::size_t>(order[k]))]++)] =
+          order[k];
+    }
+    order.swap(next);
+  };
+  auto lo = [&](std::size_t b) {
+    return static_cast<std::size_t>(std::min(bonds.i[b], bonds.j[b]));
+  };
+  auto hi = [&](std::size_t b) {
+    return static_cast<std::size_t>(std::max(bonds.i[b], bonds.j[b]));
+  };
+  pass(ns, hi);
+  pass(ns, lo);
+  pass(2, [&](std::size_t b) -> std::size_t { return bonds.end[b] != 0 ? 1 : 0; });
   permute(bonds.key_i, order);
   permute(bonds.key_j, order);
   permute(bonds.i, order);
