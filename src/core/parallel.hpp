@@ -11,6 +11,10 @@ namespace clod {
 /// hundred nanoseconds per sphere (contacts, neighbour lists) runs on a thread team.
 inline constexpr std::int64_t kDefaultParallelMin = 4096;
 /// Loops of a few nanoseconds per element (integration, copies, sums) need this many times more.
-inline constexpr std::int64_t kLightLoopFactor = 4;
+/// 1: once the heavy loops run on a team, the light ones must too, or the serial thread pulls
+/// every array the other threads just wrote across the cores (measured on the 10,313-sphere
+/// straw tube on 2 threads: integration 1.4 s -> 0.7 s per 3,000 steps with the light loops on
+/// the team; a factor of 4 kept them serial up to 16,384 spheres).
+inline constexpr std::int64_t kLightLoopFactor = 1;
 
 }  // namespace clod
