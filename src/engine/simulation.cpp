@@ -601,6 +601,7 @@ void Simulation::kick_drift() {
   const Vec3 g = scenario_.simulation.gravity;
   BodyStore& b = bodies_;
   const auto n = static_cast<std::int64_t>(b.size());
+  spheres_.hot.resize(spheres_.size());  // a factory may have added bodies this step
   Vec3* __restrict x = b.position.data();
   Vec3* __restrict v = b.velocity.data();
   Vec3* __restrict w = b.angular_velocity.data();
@@ -625,6 +626,7 @@ void Simulation::kick_drift() {
     const Spin s = spin_of(wk);
     spin_dir[k] = s.direction;
     spin_rate[k] = s.rate;
+    pack_single_sphere(static_cast<std::size_t>(k));  // while the body is in cache
   }
 }
 
@@ -705,20 +707,22 @@ void Simulation::kick() {
   }
 }
 
+[[gnu::always_inline]] inline void Simulation::pack_single_sphere(std::size_t k) {
+  spheres_.position[k] = bodies_.position[k];
+  spheres_.velocity[k] = bodies_.velocity[k];
+  spheres_.hot[k] = {
+      bodies_.position[k],         spheres_.radius[k],           bodies_.velocity[k],
+      spheres_.material[k],        static_cast<std::int32_t>(k), bodies_.inv_mass[k],
+      bodies_.angular_velocity[k], bodies_.spin_direction[k],    bodies_.inv_inertia[k].x};
+}
+
 void Simulation::update_spheres() {
   const auto n = static_cast<std::int64_t>(bodies_.size());
   spheres_.hot.resize(spheres_.size());
   SphereHot* hot = spheres_.hot.data();
   if (single_spheres_) {
 #pragma omp parallel for schedule(static) if (n >= light_min_)
-    for (std::int64_t k = 0; k < n; ++k) {
-      spheres_.position[k] = bodies_.position[k];
-      spheres_.velocity[k] = bodies_.velocity[k];
-      hot[k] = {
-          bodies_.position[k],         spheres_.radius[k],           bodies_.velocity[k],
-          spheres_.material[k],        static_cast<std::int32_t>(k), bodies_.inv_mass[k],
-          bodies_.angular_velocity[k], bodies_.spin_direction[k],    bodies_.inv_inertia[k].x};
-    }
+    for (std::int64_t k = 0; k < n; ++k) pack_single_sphere(static_cast<std::size_t>(k));
     return;
   }
 #pragma omp parallel for schedule(static) if (n >= light_min_)
@@ -854,9 +858,15 @@ void Simulation::step() {
     StageTimer t(stage_seconds_, Stage::integrate);
     if (factories_pending_) run_factories(true);
     hold_fixed_bodies(false);
-    kick_drift();
+    kick_drift();  // one-sphere bodies: also packs their spheres (no second pass)
     hold_fixed_bodies(true);
-    update_spheres();
+    if (single_spheres_) {
+      for (const SpecialBody& sb : special_) {
+        if (sb.fixed) pack_single_sphere(static_cast<std::size_t>(sb.local));
+      }
+    } else {
+      update_spheres();
+    }
     // The walls where they are at the end of the step, like the spheres.
     if (!meshes_.empty()) move_meshes(static_cast<double>(step_ + 1) * dt_);
   }

@@ -115,6 +115,8 @@ class Simulation {
   void kick_drift_clumps();
   void kick();
   void update_spheres();
+  /// One-sphere body k: its sphere copies (position, velocity, the packed SphereHot) from the body.
+  void pack_single_sphere(std::size_t k);
   void rebuild_neighbors();
   /// Contact forces (springs advanced by `history_dt`) and bond forces (loads advanced by
   /// `bond_dt`; 0 = the current loads, as at set-up).
