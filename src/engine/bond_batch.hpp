@@ -11,7 +11,7 @@
 namespace clod {
 
 struct BondBatch {
-  static constexpr std::size_t kCapacity = 128;
+  static constexpr std::size_t kCapacity = 64;
   enum Field : int {
     // in: the pair (d = x_i - x_j), radii, motion, the bond's law and stored loads
     kDx,

@@ -88,7 +88,7 @@ bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; 
 TEST(ContactBatch, PlainRowsGiveTheSameBitsInAnExtendedBatch) {
   const PairLaw plain = make_law(0.0, false, RollingModel::standard);
   const PairLaw sticky = make_law(0.5, true, RollingModel::epsd);
-  const std::size_t n = 96;
+  const std::size_t n = ContactBatch::kCapacity * 3 / 4;
   std::vector<const PairLaw*> only_plain(n, &plain), mixed(n, &plain);
   for (std::size_t k = 0; k < n; k += 3) mixed[k] = &sticky;  // every third row is cohesive
   auto a = std::make_unique<ContactBatch>(), b = std::make_unique<ContactBatch>();
