@@ -3,14 +3,9 @@
 #include <cmath>
 
 #include "contact/bond.hpp"
+#include "core/multiversion.hpp"
 
 namespace clod {
-
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define CLOD_MULTIVERSION __attribute__((target_clones("avx2", "default")))
-#else
-#define CLOD_MULTIVERSION
-#endif
 
 namespace {
 using F = BondBatch::Field;
@@ -68,7 +63,5 @@ CLOD_MULTIVERSION void batch_bond_update(BondBatch& b, double dt) {
     f[F::kTau][k] = r.tau;
   }
 }
-
-#undef CLOD_MULTIVERSION
 
 }  // namespace clod

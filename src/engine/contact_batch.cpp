@@ -4,13 +4,9 @@
 #include <cmath>
 #include <limits>
 
-namespace clod {
+#include "core/multiversion.hpp"
 
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define CLOD_MULTIVERSION __attribute__((target_clones("avx2", "default")))
-#else
-#define CLOD_MULTIVERSION
-#endif
+namespace clod {
 
 /// Per-row law parameters, needed only when the rows' laws differ.
 void fill_laws(ContactBatch& b) {
@@ -399,7 +395,5 @@ CLOD_MULTIVERSION void batch_hertz_mindlin(ContactBatch& b, double history_dt) {
                    &law.rolling_damping};
   dispatch<false>(b, history_dt, lv);
 }
-
-#undef CLOD_MULTIVERSION
 
 }  // namespace clod

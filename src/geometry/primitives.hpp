@@ -53,23 +53,19 @@ inline WallDistance wall_distance(const Primitive& p, const Vec3& x, double reac
       if (dist > 1e-14) return {true, d / dist, dist};
       return {true, p.normal, 0.0};
     }
-    case PrimitiveKind::cylinder: {
-      const Vec3 w = x - p.origin;
-      const double z = dot(w, p.normal);
-      if (p.half_length > 0.0 && std::fabs(z) > p.half_length) return out;
-      const Vec3 radial = w - z * p.normal;
-      const double rho = norm(radial);
-      if (rho <= 0.0 || p.radius - rho < -reach) return out;  // on the axis, or far outside
-      return {true, radial * (-1.0 / rho), p.radius - rho};
-    }
+    case PrimitiveKind::cylinder:
     case PrimitiveKind::rod: {
+      // The mantle: a pipe pushes towards the axis (gap = R - rho), a rod away from it
+      // (gap = rho - R); the same geometry with the side's sign.
       const Vec3 w = x - p.origin;
       const double z = dot(w, p.normal);
       if (p.half_length > 0.0 && std::fabs(z) > p.half_length) return out;
       const Vec3 radial = w - z * p.normal;
       const double rho = norm(radial);
-      if (rho <= 0.0 || rho - p.radius < -reach) return out;  // on the axis, or deep inside
-      return {true, radial * (1.0 / rho), rho - p.radius};
+      const double side = p.kind == PrimitiveKind::rod ? 1.0 : -1.0;
+      const double gap = side * (rho - p.radius);
+      if (rho <= 0.0 || gap < -reach) return out;  // on the axis, or far behind the mantle
+      return {true, radial * (side / rho), gap};
     }
   }
   return out;

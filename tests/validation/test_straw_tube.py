@@ -14,21 +14,6 @@ diameter 60 / 40 mm as in the study) so that the suite stays fast:
   one 3 mm step of the ram's travel to the next (under 0.1 % before the ram touches). The crushed tube is made
   with contact radius 1.1 mm (EDEM's advice, MODELS.md section 4): with the study's 1 mm a bond
   breaks as soon as its spheres part, and the tube laid down breaks under its own weight.
-The straw tube specimen (issue 6; docs/scenario.md `specimens`), built by the real example
-examples/straw/tube.yaml, shortened to a 12 mm tube (about 2,100 particles of r = 1 mm; outer / inner
-diameter 60 / 40 mm as in the study) so that the suite stays fast:
-- the factory places every planned particle (0.46 of the tube's volume), outside the core;
-- the pack is at rest when the bonds form (kinetic energy per particle < 1e-3 m g r);
-- the finished tube keeps its cavity and its length: every centre between R_i + r/2 and
-  R_o - r/2 from the axis, the highest within (L - 2 r, L - r/2) (the press), the lowest above r/2;
-- bonds form (2 to 8 per particle) and fewer than 5 % break when the core is removed;
-- the count of formed bonds is reported in summary.json and the same on every run with the seed;
-  1 and 2 threads give byte-identical final.csv, bonds.csv, timeseries.csv and summary.json;
-- crushed across its diameter between two plates (examples/straw/crush.yaml, the tube laid down from
-  its final.csv + bonds.csv), the tube breaks bonds, and the broken percentage rises strictly from
-  one 3 mm step of the ram's travel to the next (under 0.1 % before the ram touches). The crushed tube is made
-  with contact radius 1.1 mm (EDEM's advice, MODELS.md section 4): with the study's 1 mm a bond
-  breaks as soon as its spheres part, and the tube laid down breaks under its own weight.
 """
 import csv
 import filecmp
