@@ -13,7 +13,9 @@ diameter 60 / 40 mm as in the study) so that the suite stays fast:
   its final.csv + bonds.csv), the tube breaks bonds, and the broken percentage rises strictly from
   one 3 mm step of the ram's travel to the next (under 0.1 % before the ram touches). The crushed tube is made
   with contact radius 1.1 mm (EDEM's advice, MODELS.md section 4): with the study's 1 mm a bond
-  breaks as soon as its spheres part, and the tube laid down breaks under its own weight.
+  breaks as soon as its spheres part, and the tube laid down breaks under its own weight;
+- laid down on its support (examples/straw/on_support.yaml: hung on a plate through its cavity),
+  the tube is carried by the plate, hangs clear of the ground and keeps over 98 % of its bonds.
 """
 import csv
 import filecmp
@@ -97,4 +99,26 @@ t.check(all(b > a for a, b in zip(at, at[1:])),
 t.check(at[-1] > 1.0, "crushing by 18 mm broke %.2f %% of the bonds (> 1 %%)" % at[-1])
 fz = ts["ram.fz"][(travel > 0.001) & (travel < 0.018)]
 t.check(fz.mean() > 0.0, "the tube pushes the ram up while crushed: mean ram.fz %.3f N" % fz.mean())
+
+# On its support (examples/straw/on_support.yaml): the same tube laid down and hung on a plate
+# through its cavity, 2 mm above the ground, for 0.05 s: the plate carries it (the tube falls 1 mm
+# onto the plate's edges, so the load swings about its weight; the short, loosely packed ring sags
+# onto the ground for a moment and springs back), it hangs clear of the ground, and it holds
+# together.
+support = os.path.join(t.args.source, "examples", "straw", "on_support.yaml")
+ssets = ["particles.file=" + wide.file("final.csv"), "particles.bonds=" + wide.file("bonds.csv"),
+         "particles.translate=[0, %g, 0.032]" % (LENGTH / 2), "interactions.0.bond.contact_radius=0.0011",
+         "output.vtk_every=0", "output.timeseries_every=0.0005"]
+h = t.run_scenario(support, "support", sets=ssets, threads=1)
+hs = h.timeseries
+mass = wide.summary["factories"][0]["placed_mass"]
+end = hs["time"] > 0.03
+t.check(float(abs(hs["ground.fz"][end]).max()) == 0.0,
+        "hung on its support, the tube is clear of the ground after 0.03 s (it sagged onto it for a moment "
+        "after the drop: largest ground.fz %.4f N)" % float(abs(hs["ground.fz"]).max()))
+late = hs["support.fz"][hs["time"] > 0.02]
+t.check(late.mean() < 0.0 and abs(late.mean()) > 0.3 * mass * 9.81,
+        "the support carries it: mean support.fz after 0.02 s %.4f N (its weight %.4f N)" % (late.mean(), mass * 9.81))
+t.check(h.summary["bonds"]["broken_percent"] < 2.0,
+        "it holds together on its support: %.2f %% of its bonds broken (< 2 %%)" % h.summary["bonds"]["broken_percent"])
 t.finish()
