@@ -229,10 +229,23 @@ namespace {
 
 /// A mesh geometry: its triangles where they are now, with the normal pressure the particles put
 /// on each (sum of the normal contact forces on the triangle over its area, Pa) as cell data.
+/// A geometry frame's field data: the time (ParaView's TimeValue) and the geometry's load.
+std::string geometry_field_data(const Simulation& sim, int geometry) {
+  const GeometryLoad& load = sim.loads()[static_cast<std::size_t>(geometry)];
+  return fmt::format(
+      "<FieldData><DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
+      "format=\"ascii\">{:.17g}</DataArray><DataArray type=\"Float64\" Name=\"force\" "
+      "NumberOfComponents=\"3\" NumberOfTuples=\"1\" format=\"ascii\">{:.9g} {:.9g} {:.9g}"
+      "</DataArray></FieldData>\n",
+      sim.time(), load.force.x, load.force.y, load.force.z);
+}
+
+/// A removed geometry (outside its activity window) is written with no cells, so that ParaView
+/// shows it gone while its series keeps one frame per step.
 void write_mesh_vtu(const std::string& path, const Simulation& sim, int geometry,
                     const std::string& field) {
   const MeshWall& mesh = sim.meshes()[static_cast<std::size_t>(sim.mesh_of(geometry))];
-  const std::size_t nt = mesh.triangles.size();
+  const std::size_t nt = mesh.active ? mesh.triangles.size() : 0;
   std::vector<double> force_n(nt, 0.0);
   const WallPairs& w = sim.wall_pairs();
   for (std::size_t q = static_cast<std::size_t>(w.mesh_row0); q < w.size(); ++q) {
@@ -242,7 +255,9 @@ void write_mesh_vtu(const std::string& path, const Simulation& sim, int geometry
   std::vector<double> points, pressure(nt);
   std::vector<std::int64_t> conn, offsets;
   std::vector<std::uint8_t> types(nt, 5);  // VTK_TRIANGLE
-  for (const Vec3& p : mesh.vertices) push(points, p);
+  if (mesh.active) {
+    for (const Vec3& p : mesh.vertices) push(points, p);
+  }
   for (std::size_t t = 0; t < nt; ++t) {
     for (std::int32_t v : mesh.triangles[t]) conn.push_back(v);
     offsets.push_back(static_cast<std::int64_t>(conn.size()));
@@ -252,27 +267,21 @@ void write_mesh_vtu(const std::string& path, const Simulation& sim, int geometry
                                              mesh.vertex(static_cast<std::int32_t>(t), 0)));
     pressure[t] = area > 0.0 ? force_n[t] / area : 0.0;
   }
+  const std::size_t npts = points.size() / 3;
   VtuWriter wr;
   wr.add_float64("Points", 3, std::move(points));
   wr.add_float64("pressure", 1, std::move(pressure));
   wr.add_int64("connectivity", 1, std::move(conn));
   wr.add_int64("offsets", 1, std::move(offsets));
   wr.add_uint8("types", std::move(types));
-  wr.write(path, mesh.vertices.size(), nt, {}, {"pressure"}, field);
+  wr.write(path, npts, nt, {}, {"pressure"}, field);
 }
 
 }  // namespace
 
 void write_geometry_vtu(const std::string& path, const Simulation& sim, int geometry) {
   if (sim.mesh_of(geometry) >= 0) {
-    const GeometryLoad& load = sim.loads()[static_cast<std::size_t>(geometry)];
-    const std::string field = fmt::format(
-        "<FieldData><DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
-        "format=\"ascii\">{:.17g}</DataArray><DataArray type=\"Float64\" Name=\"force\" "
-        "NumberOfComponents=\"3\" NumberOfTuples=\"1\" format=\"ascii\">{:.9g} {:.9g} {:.9g}"
-        "</DataArray></FieldData>\n",
-        sim.time(), load.force.x, load.force.y, load.force.z);
-    write_mesh_vtu(path, sim, geometry, field);
+    write_mesh_vtu(path, sim, geometry, geometry_field_data(sim, geometry));
     return;
   }
   std::vector<double> points;
@@ -289,7 +298,7 @@ void write_geometry_vtu(const std::string& path, const Simulation& sim, int geom
   double extent = 0.0;
   for (const Vec3& x : sim.spheres().position) extent = std::fmax(extent, norm(x));
   for (const Primitive& p : sim.primitives()) {
-    if (p.geometry != geometry) continue;
+    if (p.geometry != geometry || !p.active) continue;  // removed: no cells
     if (p.kind == PrimitiveKind::rectangle || p.kind == PrimitiveKind::plane) {
       Vec3 u = p.u, v = p.v;
       double hu = p.half_u, hv = p.half_v;
@@ -316,20 +325,13 @@ void write_geometry_vtu(const std::string& path, const Simulation& sim, int geom
       }
     }
   }
-  const GeometryLoad& load = sim.loads()[static_cast<std::size_t>(geometry)];
   const std::size_t cells = types.size(), npts = points.size() / 3;
   VtuWriter w;
   w.add_float64("Points", 3, std::move(points));
   w.add_int64("connectivity", 1, std::move(conn));
   w.add_int64("offsets", 1, std::move(offsets));
   w.add_uint8("types", std::move(types));
-  const std::string field = fmt::format(
-      "<FieldData><DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
-      "format=\"ascii\">{:.17g}</DataArray><DataArray type=\"Float64\" Name=\"force\" "
-      "NumberOfComponents=\"3\" NumberOfTuples=\"1\" format=\"ascii\">{:.9g} {:.9g} {:.9g}"
-      "</DataArray></FieldData>\n",
-      sim.time(), load.force.x, load.force.y, load.force.z);
-  w.write(path, npts, cells, {}, {}, field);
+  w.write(path, npts, cells, {}, {}, geometry_field_data(sim, geometry));
 }
 
 }  // namespace clod

@@ -78,7 +78,8 @@ void check_appended(const Vtu& v) {
     ASSERT_LE(v.data_start + a.offset + 8, v.bytes.size());
     std::uint64_t n = 0;
     std::memcpy(&n, v.bytes.data() + v.data_start + a.offset, sizeof n);
-    const bool per_cell = a.name == "connectivity" || a.name == "offsets" || a.name == "types";
+    const bool per_cell = a.name == "connectivity" || a.name == "offsets" || a.name == "types" ||
+                          a.name == "pressure";  // a mesh's cell data
     if (a.name != "connectivity") {
       const std::size_t tuples = per_cell ? v.cells : v.points;
       EXPECT_EQ(n, tuples * static_cast<std::size_t>(a.components) * type_size(a.type));
@@ -175,6 +176,35 @@ TEST_F(Vtk, GeometryFilesAreValid) {
     EXPECT_EQ(array_data<std::uint8_t>(v, "types"), std::vector<std::uint8_t>(e.quads, 9));
     EXPECT_NE(v.bytes.find("Name=\"force\""), std::string::npos);
   }
+}
+
+TEST_F(Vtk, RemovedGeometriesAreWrittenWithoutCells) {
+  // A core (analytic rod, 48 facets) and a press (mesh disk, 12 triangles) that go at t = 2 ms:
+  // their frames have their cells before and none after, so ParaView shows them gone.
+  const char* text = R"(simulation: {duration: 0.01, time_step: 1.0e-4, gravity: [0, 0, -9.81]}
+materials: {glass: {density: 2500, poisson: 0.3, youngs_modulus: 1.0e7}}
+interactions: [{pair: [glass, glass], restitution: 0.5, friction: 0.3}]
+templates: {ball: {material: glass, spheres: [{radius: 0.01}]}}
+particles: [{template: ball, position: [0.5, 0, 0.5]}]
+geometries:
+  core: {cylinder: {center: [0, 0, 0], radius: 0.1, length: 0.4, side: outside}, material: glass,
+         active_until: 0.002}
+  press: {disk: {center: [0, 0, 0.3], radius: 0.2, segments: 12}, material: glass,
+          active_until: 0.002}
+)";
+  Simulation sim(load_scenario_text(text, "removed.yaml").scenario);
+  auto cells = [&](int g, const char* name) {
+    const fs::path path = dir_ / name;
+    write_geometry_vtu(path.string(), sim, g);
+    const Vtu v = parse(path);
+    check_appended(v);
+    return v.cells;
+  };
+  EXPECT_EQ(cells(0, "core0.vtu"), 48u);
+  EXPECT_EQ(cells(1, "press0.vtu"), 12u);
+  while (sim.time() < 0.0025) sim.step();
+  EXPECT_EQ(cells(0, "core1.vtu"), 0u);
+  EXPECT_EQ(cells(1, "press1.vtu"), 0u);
 }
 
 TEST_F(Vtk, SeriesIndexListsEveryFrame) {
