@@ -53,7 +53,9 @@ add_library(clod_warnings INTERFACE)
 target_compile_options(clod_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror
   # sqrt without the errno fallback call, and selects between FP values without assuming that a
   # trap could be observed: IEEE results are unchanged, but the contact batches vectorise.
-  -fno-math-errno -fno-trapping-math)
+  # No contraction of a * b + c to one FMA (g++ contracts by default in C++, where the target
+  # has FMA): the AVX-512, AVX2 and SSE2 versions of a kernel then give the same bits.
+  -fno-math-errno -fno-trapping-math -ffp-contract=off)
 if(CLOD_NATIVE)
   target_compile_options(clod_warnings INTERFACE -march=native)
 endif()

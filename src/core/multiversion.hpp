@@ -4,7 +4,7 @@
 // contract to FMA and IEEE add, multiply, divide and square root are correctly rounded in both,
 // so the versions give the same bits.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define CLOD_MULTIVERSION __attribute__((target_clones("avx2", "default")))
+#define CLOD_MULTIVERSION __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
 #else
 #define CLOD_MULTIVERSION
 #endif
