@@ -223,8 +223,8 @@ namespace {
 
 /// One bond with the scalar law (the reference the batch reproduces bit for bit; used for the
 /// rows whose twist is too large for the batch's small-twist rotation).
-void update_bond_scalar(BondStore& bonds, const SphereHot* hot, const std::vector<BondLaw>& laws,
-                        std::size_t b, double dt) {
+void update_bond_scalar(BondStore& bonds, const SphereHot* hot, const SphereSpin* spin,
+                        const std::vector<BondLaw>& laws, std::size_t b, double dt) {
   const SphereHot& si = hot[bonds.i[b]];
   const SphereHot& sj = hot[bonds.j[b]];
   const BondParams& p = laws[static_cast<std::size_t>(bonds.law[b])].params;
@@ -247,8 +247,8 @@ void update_bond_scalar(BondStore& bonds, const SphereHot* hot, const std::vecto
   k.lever_j = sj.radius - 0.5 * overlap;
   k.vi = si.velocity;
   k.vj = sj.velocity;
-  k.wi = si.angular_velocity;
-  k.wj = sj.angular_velocity;
+  k.wi = spin[bonds.i[b]].angular_velocity;
+  k.wj = spin[bonds.j[b]].angular_velocity;
   BondLoads loads{bonds.fn[b], bonds.ft[b], bonds.mn[b], bonds.mt[b], bonds.normal[b]};
   const BondResult r = bond_update(p, section, k, dt, loads);
   bonds.sigma[b] = r.sigma;
@@ -279,6 +279,7 @@ void evaluate_bonds(BondStore& bonds, SphereStore& spheres, const BondTable& tab
   if (nb == 0) return;
   const std::vector<BondLaw>& laws = table.laws();
   const SphereHot* hot = spheres.hot.data();
+  const SphereSpin* spin = spheres.spin.data();
   constexpr auto kRows = static_cast<std::int64_t>(BondBatch::kCapacity);
   const std::int64_t blocks = (nb + kRows - 1) / kRows;
   // Blocks of bonds: gather the intact ones into a batch (struct of arrays), run the law over it
@@ -307,8 +308,8 @@ void evaluate_bonds(BondStore& bonds, SphereStore& spheres, const BondTable& tab
       f[F::kRj][k] = sj.radius;
       put(F::kVix, si.velocity);
       put(F::kVjx, sj.velocity);
-      put(F::kWix, si.angular_velocity);
-      put(F::kWjx, sj.angular_velocity);
+      put(F::kWix, spin[bonds.i[b]].angular_velocity);
+      put(F::kWjx, spin[bonds.j[b]].angular_velocity);
       f[F::kRadius][k] = bonds.radius[b];
       f[F::kSn][k] = p.normal_stiffness;
       f[F::kSt][k] = p.shear_stiffness;
@@ -326,7 +327,7 @@ void evaluate_bonds(BondStore& bonds, SphereStore& spheres, const BondTable& tab
     for (std::size_t k = 0; k < B.size; ++k) {
       const auto b = static_cast<std::size_t>(B.index[k]);
       if (f[F::kBigTwist][k] != 0.0) {
-        update_bond_scalar(bonds, hot, laws, b, dt);  // the store still holds the old loads
+        update_bond_scalar(bonds, hot, spin, laws, b, dt);  // the store still holds the old loads
         continue;
       }
       const auto si = static_cast<std::size_t>(bonds.slot_i[b]);

@@ -59,6 +59,26 @@ CLOD_MULTIVERSION void batch_pair_geometry(ContactBatch& b) {
   }
 }
 
+CLOD_MULTIVERSION void batch_spin_directions(ContactBatch& b) {
+  auto& f = b.f;
+  const std::size_t n = b.size;
+  // spin_of: rate = |w| = sqrt((x x + y y) + z z), direction w (1 / rate), zero when w = 0.
+  auto unit = [&](int w, int s, std::size_t k) {
+    const double x = f[w][k], y = f[w + 1][k], z = f[w + 2][k];
+    const double rate = std::sqrt(x * x + y * y + z * z);
+    const bool spinning = rate > 0.0;
+    const double inv = 1.0 / (spinning ? rate : 1.0);
+    f[s][k] = spinning ? x * inv : 0.0;
+    f[s + 1][k] = spinning ? y * inv : 0.0;
+    f[s + 2][k] = spinning ? z * inv : 0.0;
+  };
+#pragma GCC ivdep
+  for (std::size_t k = 0; k < n; ++k) {
+    unit(ContactBatch::kWix, ContactBatch::kSix, k);
+    unit(ContactBatch::kWjx, ContactBatch::kSjx, k);
+  }
+}
+
 namespace {
 
 /// The law's parameters either as one value for the whole batch or per row.

@@ -115,6 +115,9 @@ struct ContactBatch {
 /// differ (`mixed`; the JKR and type C fields also when `extended`).
 void fill_laws(ContactBatch& b);
 void batch_pair_geometry(ContactBatch& b);
+/// The spin directions w/|w| (kSix.., kSjx..; zero where w = 0) from the angular velocities, to
+/// the bit what spin_of gives.
+void batch_spin_directions(ContactBatch& b);
 /// Hertz-Mindlin with the tangential spring and standard rolling resistance (MODELS.md 1-2) on
 /// every row; `history_dt` advances the springs (0 = set-up evaluation). A batch with `extended`
 /// set also evaluates JKR cohesion (MODELS.md 3: the force on the contact radius, damping and

@@ -46,9 +46,10 @@ inline std::size_t begin_row(ContactBatch& b, std::int32_t index, std::int32_t o
 /// to the wall along `normal` (unit, from the wall to the centre); `offset` the sphere's centre
 /// from its body's centre of mass; `limit` the rolling limiter's cap.
 inline void put_wall_row(ContactBatch& b, std::int32_t q, std::int32_t i, const PairLaw& law,
-                         const SphereHot& hi, const Vec3& offset, bool single, const Vec3& normal,
-                         double gap, const Vec3& wall_velocity, const Vec3& spring,
-                         const Vec3& rolling_spring, double limit) {
+                         const SphereHot& hi, const SphereSpin& wi, double inv_inertia,
+                         const Vec3& offset, bool single, const Vec3& normal, double gap,
+                         const Vec3& wall_velocity, const Vec3& spring, const Vec3& rolling_spring,
+                         double limit) {
   const double ri = hi.radius;
   const double overlap = ri - gap;
   const double lever = ri - 0.5 * overlap;
@@ -60,21 +61,19 @@ inline void put_wall_row(ContactBatch& b, std::int32_t q, std::int32_t i, const 
   b.f[F::kRollI][k] = single ? lever : norm(offset - lever * normal);
   b.f[F::kRollJ][k] = 0.0;
   b.f[F::kREff][k] = ri;
-  b.f[F::kMEff][k] = 1.0 / hi.inv_mass;
+  b.f[F::kMEff][k] = 1.0 / wi.inv_mass;
   put3(b, F::kDvx, k, hi.velocity - wall_velocity);
-  put3(b, F::kWix, k, hi.angular_velocity);
+  put3(b, F::kWix, k, wi.angular_velocity);
   put3(b, F::kWjx, k, Vec3{});
-  put3(b, F::kSix, k, hi.spin_direction);
-  put3(b, F::kSjx, k, Vec3{});
   b.f[F::kLimitI][k] = limit;
   b.f[F::kLimitJ][k] = kNoLimit;
   put3(b, F::kXix, k, spring);
   if (law.cohesive) b.f[F::kCbrtR][k] = std::cbrt(ri);
   if (law.rolling == RollingModel::epsd) {
     put3(b, F::kMkx, k, rolling_spring);
-    b.f[F::kInvMi][k] = hi.inv_mass;
+    b.f[F::kInvMi][k] = wi.inv_mass;
     b.f[F::kInvMj][k] = 0.0;
-    b.f[F::kInvIi][k] = hi.inv_inertia;
+    b.f[F::kInvIi][k] = inv_inertia;
     b.f[F::kInvIj][k] = 0.0;
   }
 }
@@ -154,6 +153,7 @@ void evaluate_contacts(const ForceStage& st) {
   PairLoad* load_j = pairs.load_j.data();
   const std::int32_t* jslot = pairs.j_slot.data();
   const SphereHot* hot = spheres.hot.data();
+  const SphereSpin* spin = spheres.spin.data();
 
   const std::int32_t* wb = walls.begin.data();
   const std::int32_t* wp = walls.primitive.data();
@@ -205,6 +205,7 @@ void evaluate_contacts(const ForceStage& st) {
           bp.f[F::kRollJ][k] = norm(d[j] + bp.f[F::kLeverJ][k] * nrm);
         }
       }
+      batch_spin_directions(bp);
       batch_hertz_mindlin(bp, hdt);
       for (std::size_t k = 0; k < bp.size; ++k) {
         const std::int32_t p = bp.index[k];
@@ -228,6 +229,7 @@ void evaluate_contacts(const ForceStage& st) {
     };
     auto flush_walls = [&] {
       fill_laws(bw);
+      batch_spin_directions(bw);
       batch_hertz_mindlin(bw, hdt);
       for (std::size_t k = 0; k < bw.size; ++k) {
         const std::int32_t q = bw.index[k];
@@ -257,6 +259,7 @@ void evaluate_contacts(const ForceStage& st) {
       f_acc[i - i0] = Vec3{};
       t_acc[i - i0] = Vec3{};
       const SphereHot hi = hot[i];
+      const SphereSpin wi = spin[i];
       for (std::int32_t p = pb[i]; p < pb[i + 1]; ++p) {
         const SphereHot& hj = hot[pj[p]];
         const Vec3 dx = hi.position - hj.position;
@@ -279,21 +282,20 @@ void evaluate_contacts(const ForceStage& st) {
         bp.f[F::kDist2][k] = dist2;
         bp.f[F::kRi][k] = hi.radius;
         bp.f[F::kRj][k] = hj.radius;
-        bp.f[F::kInvMi][k] = hi.inv_mass;
-        bp.f[F::kInvMj][k] = hj.inv_mass;
+        const SphereSpin& wj = spin[pj[p]];
+        bp.f[F::kInvMi][k] = wi.inv_mass;
+        bp.f[F::kInvMj][k] = wj.inv_mass;
         put3(bp, F::kDvx, k, hi.velocity - hj.velocity);
-        put3(bp, F::kWix, k, hi.angular_velocity);
-        put3(bp, F::kWjx, k, hj.angular_velocity);
-        put3(bp, F::kSix, k, hi.spin_direction);
-        put3(bp, F::kSjx, k, hj.spin_direction);
+        put3(bp, F::kWix, k, wi.angular_velocity);
+        put3(bp, F::kWjx, k, wj.angular_velocity);
         bp.f[F::kLimitI][k] = law.rolling_limiter ? limit_of(hi.body) : kNoLimit;
         bp.f[F::kLimitJ][k] = law.rolling_limiter ? limit_of(hj.body) : kNoLimit;
         put3(bp, F::kXix, k, xi[p]);
         if (law.cohesive) bp.f[F::kCbrtR][k] = cbrt_r[p];
         if (law.rolling == RollingModel::epsd) {
           put3(bp, F::kMkx, k, mk[p]);
-          bp.f[F::kInvIi][k] = hi.inv_inertia;
-          bp.f[F::kInvIj][k] = hj.inv_inertia;
+          bp.f[F::kInvIi][k] = inv_i[hi.body].x;
+          bp.f[F::kInvIj][k] = inv_i[hj.body].x;
         }
       }
     }
@@ -304,8 +306,8 @@ void evaluate_contacts(const ForceStage& st) {
     auto wall_row = [&](std::int32_t q, std::int64_t i, const SphereHot& hi, const PairLaw& law,
                         const Vec3& normal, double gap, const Vec3& wall_velocity) {
       if (bw.size == ContactBatch::kCapacity) flush_walls();
-      put_wall_row(bw, q, static_cast<std::int32_t>(i), law, hi, d[i], single, normal, gap,
-                   wall_velocity, wxi[q], wmk[q],
+      put_wall_row(bw, q, static_cast<std::int32_t>(i), law, hi, spin[i], inv_i[hi.body].x, d[i],
+                   single, normal, gap, wall_velocity, wxi[q], wmk[q],
                    law.rolling_limiter ? limit_of(hi.body) : kNoLimit);
     };
 
@@ -399,15 +401,14 @@ void evaluate_contacts(const ForceStage& st) {
   }
 }
 
-void reduce_to_bodies(const SphereStore& spheres, BodyStore& bodies, bool single_spheres,
+void reduce_to_bodies(SphereStore& spheres, BodyStore& bodies, bool single_spheres,
                       std::int64_t parallel_min) {
   const auto n = static_cast<std::int64_t>(bodies.size());
-  if (single_spheres) {
-#pragma omp parallel for schedule(static) if (n >= parallel_min)
-    for (std::int64_t b = 0; b < n; ++b) {
-      bodies.force[b] = spheres.force[b];
-      bodies.torque[b] = spheres.torque[b];
-    }
+  if (single_spheres && spheres.force.size() == bodies.force.size()) {
+    // The same values, without a pass over memory: the spheres' arrays are rewritten whole by
+    // the next force stage before anything reads them.
+    bodies.force.swap(spheres.force);
+    bodies.torque.swap(spheres.torque);
     return;
   }
 #pragma omp parallel for schedule(static) if (n >= parallel_min)

@@ -35,8 +35,9 @@ struct ForceStage {
 /// spheres.force / spheres.torque.
 void evaluate_contacts(const ForceStage& stage);
 
-/// Sums sphere forces onto their bodies (torque about the centre of mass).
-void reduce_to_bodies(const SphereStore& spheres, BodyStore& bodies, bool single_spheres,
+/// Sums sphere forces onto their bodies (torque about the centre of mass). Bodies of one sphere
+/// each take their spheres' arrays by a swap (the force stage overwrites the spheres' loads).
+void reduce_to_bodies(SphereStore& spheres, BodyStore& bodies, bool single_spheres,
                       std::int64_t parallel_min);
 
 }  // namespace clod

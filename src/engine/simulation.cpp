@@ -602,11 +602,11 @@ void Simulation::kick_drift() {
   BodyStore& b = bodies_;
   const auto n = static_cast<std::int64_t>(b.size());
   spheres_.hot.resize(spheres_.size());  // a factory may have added bodies this step
+  spheres_.spin.resize(spheres_.size());
   Vec3* __restrict x = b.position.data();
   Vec3* __restrict v = b.velocity.data();
   Vec3* __restrict w = b.angular_velocity.data();
   Quat* __restrict q = b.orientation.data();
-  Vec3* __restrict spin_dir = b.spin_direction.data();
   double* __restrict spin_rate = b.spin_rate.data();
   const Vec3* __restrict f = b.force.data();
   const Vec3* __restrict t = b.torque.data();
@@ -623,9 +623,7 @@ void Simulation::kick_drift() {
     w[k] = wk;
     const Quat qk = from_rotation_vector(wk * dt) * q[k];
     q[k] = renormalise ? normalized(qk) : qk;
-    const Spin s = spin_of(wk);
-    spin_dir[k] = s.direction;
-    spin_rate[k] = s.rate;
+    spin_rate[k] = norm(wk);  // |w| (spin_of's rate), for the rolling limiter
     pack_single_sphere(static_cast<std::size_t>(k));  // while the body is in cache
   }
 }
@@ -708,18 +706,20 @@ void Simulation::kick() {
 }
 
 [[gnu::always_inline]] inline void Simulation::pack_single_sphere(std::size_t k) {
+  // One-sphere bodies: the sphere's position is the body's (the neighbour list reads it); its
+  // velocity lives only in the packed copy.
   spheres_.position[k] = bodies_.position[k];
-  spheres_.velocity[k] = bodies_.velocity[k];
-  spheres_.hot[k] = {
-      bodies_.position[k],         spheres_.radius[k],           bodies_.velocity[k],
-      spheres_.material[k],        static_cast<std::int32_t>(k), bodies_.inv_mass[k],
-      bodies_.angular_velocity[k], bodies_.spin_direction[k],    bodies_.inv_inertia[k].x};
+  spheres_.hot[k] = {bodies_.position[k], spheres_.radius[k], bodies_.velocity[k],
+                     spheres_.material[k], static_cast<std::int32_t>(k)};
+  spheres_.spin[k] = {bodies_.angular_velocity[k], bodies_.inv_mass[k]};
 }
 
 void Simulation::update_spheres() {
   const auto n = static_cast<std::int64_t>(bodies_.size());
   spheres_.hot.resize(spheres_.size());
+  spheres_.spin.resize(spheres_.size());
   SphereHot* hot = spheres_.hot.data();
+  SphereSpin* spin = spheres_.spin.data();
   if (single_spheres_) {
 #pragma omp parallel for schedule(static) if (n >= light_min_)
     for (std::int64_t k = 0; k < n; ++k) pack_single_sphere(static_cast<std::size_t>(k));
@@ -732,10 +732,9 @@ void Simulation::update_spheres() {
       spheres_.offset[s] = offset;
       spheres_.position[s] = bodies_.position[k] + offset;
       spheres_.velocity[s] = bodies_.velocity[k] + cross(bodies_.angular_velocity[k], offset);
-      hot[s] = {
-          spheres_.position[s],        spheres_.radius[s],           spheres_.velocity[s],
-          spheres_.material[s],        static_cast<std::int32_t>(k), bodies_.inv_mass[k],
-          bodies_.angular_velocity[k], bodies_.spin_direction[k],    bodies_.inv_inertia[k].x};
+      hot[s] = {spheres_.position[s], spheres_.radius[s], spheres_.velocity[s],
+                spheres_.material[s], static_cast<std::int32_t>(k)};
+      spin[s] = {bodies_.angular_velocity[k], bodies_.inv_mass[k]};
     }
   }
 }

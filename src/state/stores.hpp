@@ -18,7 +18,7 @@ struct BodyStore {
   std::vector<Vec3> force;             ///< N, total contact force this step
   std::vector<Vec3> torque;            ///< N m, about the centre of mass, world frame
   std::vector<Quat> orientation;       ///< body -> world
-  std::vector<Vec3> spin_direction;    ///< w / |w| (0 when w = 0), refreshed with w each step
+  std::vector<Vec3> spin_direction;    ///< w / |w| (0 when w = 0), each drift; clumps only
   std::vector<double> spin_rate;       ///< |w|, rad/s
   std::vector<double> inv_mass;        ///< 1/kg
   std::vector<Vec3> inv_inertia;       ///< 1/(kg m^2), principal, body frame
@@ -32,28 +32,30 @@ struct BodyStore {
   std::size_t size() const { return position.size(); }
 };
 
-/// What the force stage reads of a sphere as the second partner of a pair, packed into two cache
-/// lines and refreshed from the stores once per step (one random access per neighbour instead of
-/// one per array).
+/// What the force stage reads of a sphere as the second partner of a pair, packed into one cache
+/// line and refreshed from the stores once per step (one random access per neighbour instead of
+/// one per array): all that the distance test needs, and the velocity.
 struct alignas(64) SphereHot {
-  // First cache line: all that the distance test needs, and the velocity.
   Vec3 position;        ///< m
   double radius = 0.0;  ///< m
   Vec3 velocity;        ///< m/s, of the sphere's centre
   std::int32_t material = 0;
   std::int32_t body = 0;
-  // Second cache line: read only for pairs in contact.
-  double inv_mass = 0.0;     ///< 1/kg, of its body
-  Vec3 angular_velocity;     ///< rad/s, of its body
-  Vec3 spin_direction;       ///< w / |w| of its body
-  double inv_inertia = 0.0;  ///< 1/(kg m^2) of its body (spheres: isotropic), for type C rolling
 };
-static_assert(sizeof(SphereHot) == 128, "SphereHot is meant to fill two cache lines");
+static_assert(sizeof(SphereHot) == 64, "SphereHot is meant to fill one cache line");
+
+/// The rest of what a contact reads of a sphere, half a cache line beside SphereHot (read only for
+/// pairs in contact). The spin direction w/|w| is derived in the force stage's batches.
+struct alignas(32) SphereSpin {
+  Vec3 angular_velocity;  ///< rad/s, of its body
+  double inv_mass = 0.0;  ///< 1/kg, of its body
+};
+static_assert(sizeof(SphereSpin) == 32, "SphereSpin is meant to fill half a cache line");
 
 /// The spheres that make up the bodies, ordered by body.
 struct SphereStore {
   std::vector<Vec3> position;      ///< m, world
-  std::vector<Vec3> velocity;      ///< m/s, velocity of the sphere's centre (v + w x d)
+  std::vector<Vec3> velocity;      ///< m/s, of the sphere's centre (v + w x d); clumps only
   std::vector<Vec3> offset;        ///< m, d = centre - body centre of mass, world frame
   std::vector<Vec3> local_offset;  ///< m, the same in the body frame
   std::vector<double> radius;      ///< m
@@ -63,6 +65,7 @@ struct SphereStore {
   std::vector<Vec3> force;         ///< N, contact force on the sphere this step
   std::vector<Vec3> torque;        ///< N m, contact torque about the sphere's centre
   std::vector<SphereHot> hot;      ///< packed copy for the force stage (derived, per step)
+  std::vector<SphereSpin> spin;    ///< packed copy for the force stage (derived, per step)
 
   std::size_t size() const { return position.size(); }
 };
