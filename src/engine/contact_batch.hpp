@@ -12,11 +12,11 @@ namespace clod {
 
 /// A fixed-capacity batch of sphere-sphere or sphere-wall contacts, one array per scalar. The
 /// capacity is a compile-time constant so that every field is a constant offset from one base:
-/// filling a row is one store per value. 512 B per field (the plain fields, 24 KiB, fit in L1);
-/// a batch without JKR or type C rows
+/// filling a row is one store per value. 256 B per field (the plain fields of the pair and the wall
+/// batch, 12 KiB each, fit in L1 with the spheres they read); a batch without JKR or type C rows
 /// touches only the fields before kCbrtR (the extended ones come last, so they cost it nothing).
 struct ContactBatch {
-  static constexpr std::size_t kCapacity = 64;
+  static constexpr std::size_t kCapacity = 32;
   enum Field : int {
     // pairs: dx = x_i - x_j and dist2 in; the normal, overlap and levers are derived.
     // walls: the normal, overlap, levers, R* and m* are given directly.

@@ -112,7 +112,7 @@ TEST(ContactBatch, PlainRowsGiveTheSameBitsInAnExtendedBatch) {
 
 TEST(ContactBatch, JkrNormalForceIsTheScalarLaw) {
   const PairLaw sticky = make_law(0.5, true, RollingModel::none);
-  const std::size_t n = 64;
+  const std::size_t n = ContactBatch::kCapacity;
   std::vector<const PairLaw*> laws(n, &sticky);
   auto b = std::make_unique<ContactBatch>();
   fill(*b, laws.data(), n, 9);
