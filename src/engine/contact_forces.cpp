@@ -190,7 +190,8 @@ void evaluate_contacts(const ForceStage& st) {
     const std::int64_t i0 = blk * kBlock, i1 = std::min(n, i0 + kBlock);
     ContactBatch& bp = scratch[2 * static_cast<std::size_t>(omp_get_thread_num())];
     ContactBatch& bw = scratch[2 * static_cast<std::size_t>(omp_get_thread_num()) + 1];
-    Vec3 f_acc[kBlock], t_acc[kBlock];
+    // The block's sums, zeroed sphere by sphere below (thread-local: no 3 KiB of zeroing per block).
+    static thread_local Vec3 f_acc[kBlock], t_acc[kBlock];
 
     // Evaluates the collected pair rows and adds them, in row order, to their spheres.
     auto flush_pairs = [&] {
@@ -313,7 +314,8 @@ void evaluate_contacts(const ForceStage& st) {
 
     // 2. Wall contacts: the distance depends on the primitive's kind, so it is computed here.
     constexpr int kMaxHits = 64;  // what select_mesh_contacts considers
-    MeshHit hits[kMaxHits];       // scratch for one (sphere, mesh) entry, set up once per block
+    // Scratch for one (sphere, mesh) entry (thread-local: not 4 KiB of zeroing per block).
+    static thread_local MeshHit hits[kMaxHits];
     reset(bw);
     for (std::int64_t i = i0; i < i1; ++i) {
       const SphereHot& hi = hot[i];
