@@ -14,8 +14,12 @@ namespace clod::cli {
 namespace {
 
 std::string bytes(double b) {
-  if (b < 1024.0 * 1024.0) return fmt::format("{:.0f} KiB", b / 1024.0);
-  if (b < 1024.0 * 1024.0 * 1024.0) return fmt::format("{:.1f} MiB", b / (1024.0 * 1024.0));
+  if (b < 1024.0 * 1024.0) {
+    return fmt::format("{:.0f} KiB", b / 1024.0);
+  }
+  if (b < 1024.0 * 1024.0 * 1024.0) {
+    return fmt::format("{:.1f} MiB", b / (1024.0 * 1024.0));
+  }
   return fmt::format("{:.2f} GiB", b / (1024.0 * 1024.0 * 1024.0));
 }
 
@@ -96,12 +100,16 @@ void add_check_command(CLI::App& app, CommandContext& ctx) {
       }
     }
     for (const InteractionSpec& i : sc.interactions) {
-      if (!i.bond) continue;
+      if (!i.bond) {
+        continue;
+      }
       const BondLaw& law = sim.bond_table()(i.material_a, i.material_b);
       // The smallest sphere of either material sets the stiffest pair.
       double r = 0.0, density = 0.0;
       for (const TemplateSpec& t : sc.templates) {
-        if (t.material != i.material_a && t.material != i.material_b) continue;
+        if (t.material != i.material_a && t.material != i.material_b) {
+          continue;
+        }
         for (const SphereSpec& sp : t.spheres) {
           if (r == 0.0 || sp.radius < r) {
             r = sp.radius;
@@ -140,8 +148,12 @@ void add_check_command(CLI::App& app, CommandContext& ctx) {
         sphere_bytes * static_cast<double>(sim.spheres().size()) +
         pair_bytes * static_cast<double>(sim.pairs().size() + sim.wall_pairs().size());
     std::printf("memory          about %s for the stores\n", bytes(total).c_str());
-    for (const auto& w : load.warnings) print_warning(w);
-    for (const auto& w : sim.warnings()) print_warning(w);
+    for (const auto& w : load.warnings) {
+      print_warning(w);
+    }
+    for (const auto& w : sim.warnings()) {
+      print_warning(w);
+    }
     std::printf("ok\n");
     ctx.exit_code = 0;
   });

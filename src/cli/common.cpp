@@ -18,18 +18,28 @@ std::string command_line_of(const std::string& command, const std::string& scena
                             const std::vector<std::string>& overrides, const std::string& out,
                             int threads, bool quiet) {
   std::string s = "clod " + command + " " + scenario;
-  for (const auto& o : overrides) s += " --set " + o;
+  for (const auto& o : overrides) {
+    s += " --set " + o;
+  }
   s += " --out " + out;
-  if (threads > 0) s += fmt::format(" --threads {}", threads);
-  if (quiet) s += " --quiet";
+  if (threads > 0) {
+    s += fmt::format(" --threads {}", threads);
+  }
+  if (quiet) {
+    s += " --quiet";
+  }
   return s;
 }
 
 int run_and_report(const Scenario& scenario, const std::vector<std::string>& warnings,
                    const std::string& out_dir, bool quiet, const std::string& command_line) {
   Simulation sim(scenario);
-  for (const auto& w : warnings) print_warning(w);
-  for (const auto& w : sim.warnings()) print_warning(w);
+  for (const auto& w : warnings) {
+    print_warning(w);
+  }
+  for (const auto& w : sim.warnings()) {
+    print_warning(w);
+  }
   const auto steps = static_cast<long long>(std::llround(scenario.simulation.duration / sim.dt()));
   if (!quiet) {
     std::fprintf(
@@ -48,7 +58,9 @@ int run_and_report(const Scenario& scenario, const std::vector<std::string>& war
   // A factory that could not place all its particles says so, also with --quiet.
   for (const FactoryReport& f : sim.factory_reports()) {
     const std::string why = f.shortfall(sim.time());
-    if (!why.empty()) print_warning(why);
+    if (!why.empty()) {
+      print_warning(why);
+    }
   }
   if (!quiet) {
     std::fprintf(stderr, "clod: done, %lld steps in %.2f s (%.3g body-steps/s); results in %s\n",

@@ -36,7 +36,9 @@ std::string cell(double x, int decimals) {
 }
 
 std::string p_cell(double p) {
-  if (!std::isfinite(p)) return "-";
+  if (!std::isfinite(p)) {
+    return "-";
+  }
   return p < 1e-4 ? fmt::format("{:.1e}", p) : fmt::format("{:.4f}", p);
 }
 
@@ -63,8 +65,12 @@ void run_field(const FieldSettings& s, const CLI::Option* baseline, const CLI::O
                CommandContext& ctx) {
   const auto started = std::chrono::system_clock::now();
   stats::FieldOptions options = s.options;
-  if (baseline->count() > 0) options.baseline = s.baseline;
-  if (target->count() > 0) options.target_depth = s.target_depth;
+  if (baseline->count() > 0) {
+    options.baseline = s.baseline;
+  }
+  if (target->count() > 0) {
+    options.target_depth = s.target_depth;
+  }
   options.fit_weights =
       s.fit_weights == "equal" ? stats::FitWeights::equal : stats::FitWeights::poisson;
 
@@ -81,11 +87,15 @@ void run_field(const FieldSettings& s, const CLI::Option* baseline, const CLI::O
     const auto result = stats::write_field_figure(analysis, dir, path ? path : "");
     figure = result.written;
     info.figure = result.note;
-    if (!result.written) std::fprintf(stderr, "clod field: notice: %s\n", result.note.c_str());
+    if (!result.written) {
+      std::fprintf(stderr, "clod field: notice: %s\n", result.note.c_str());
+    }
   }
   stats::write_text_file(dir / "run.json",
                          stats::field_run_json(analysis, table, info).dump(2) + "\n");
-  if (!s.quiet) print_summary(analysis, s.out, figure);
+  if (!s.quiet) {
+    print_summary(analysis, s.out, figure);
+  }
   ctx.exit_code = 0;
 }
 

@@ -34,30 +34,43 @@ void add_outputs(CLI::App* cmd, Outputs& o) {
 
 /// Checks every output path before anything is written.
 void check_outputs(const Outputs& o) {
-  if (!o.svg.empty()) opener::check_picture_path(o.svg, "--svg");
-  if (!o.png.empty()) opener::check_picture_path(o.png, "--png");
+  if (!o.svg.empty()) {
+    opener::check_picture_path(o.svg, "--svg");
+  }
+  if (!o.png.empty()) {
+    opener::check_picture_path(o.png, "--png");
+  }
   for (const std::string* p : {&o.csv, &o.svg, &o.png}) {
-    if (p->empty()) continue;
+    if (p->empty()) {
+      continue;
+    }
     const auto dir = std::filesystem::path(*p).parent_path();
     if (!dir.empty() && !std::filesystem::is_directory(dir)) {
       throw InputError(SourceLocation{}, *p == o.csv ? "--out" : (*p == o.svg ? "--svg" : "--png"),
                        fmt::format("folder '{}' does not exist", dir.string()));
     }
   }
-  if (!(o.magnification > 0.0))
+  if (!(o.magnification > 0.0)) {
     throw InputError(SourceLocation{}, "--magnification", "must be > 0");
+  }
 }
 
 void write_text(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::trunc);
   out << text;
-  if (!out) throw std::runtime_error("cannot write " + path);
+  if (!out) {
+    throw std::runtime_error("cannot write " + path);
+  }
 }
 
 void write_outputs(const opener::Profile& p, const Outputs& o, std::vector<std::string>& written) {
-  if (!o.csv.empty()) write_text(o.csv, opener::profile_csv(p)), written.push_back(o.csv);
+  if (!o.csv.empty()) {
+    write_text(o.csv, opener::profile_csv(p)), written.push_back(o.csv);
+  }
   for (const std::string* pic : {&o.svg, &o.png}) {
-    if (pic->empty()) continue;
+    if (pic->empty()) {
+      continue;
+    }
     opener::write_picture(opener::profile_drawing(p, o.magnification), *pic);
     written.push_back(*pic);
   }
@@ -68,14 +81,18 @@ void print_profile(const opener::Profile& p, double magnification) {
   fmt::print("  {} points, length {:g} um, height {:g} um, {} segment(s)\n", p.points.size(),
              p.length(), p.height(), std::max<std::size_t>(1, p.segment_ranges().size()));
   for (const auto& [a, b] : p.segment_ranges()) {
-    if (p.segment_ranges().size() > 1) fmt::print("  segment x {:g} .. {:g} um\n", a, b);
+    if (p.segment_ranges().size() > 1) {
+      fmt::print("  segment x {:g} .. {:g} um\n", a, b);
+    }
   }
   fmt::print("  at {:g}x: teeth {:.3f} mm deep, one copy {:.2f} mm long\n", magnification,
              p.height() * magnification * 1e-3, p.length() * magnification * 1e-3);
 }
 
 void print_written(const std::vector<std::string>& written) {
-  if (!written.empty()) fmt::print("wrote {}\n", fmt::join(written, ", "));
+  if (!written.empty()) {
+    fmt::print("wrote {}\n", fmt::join(written, ", "));
+  }
 }
 
 std::vector<std::pair<double, double>> parse_ranges(const std::vector<std::string>& texts) {
@@ -83,11 +100,15 @@ std::vector<std::pair<double, double>> parse_ranges(const std::vector<std::strin
   for (const std::string& t : texts) {
     const auto colon = t.find(':');
     try {
-      if (colon == std::string::npos) throw std::invalid_argument("no colon");
+      if (colon == std::string::npos) {
+        throw std::invalid_argument("no colon");
+      }
       std::size_t used_a = 0, used_b = 0;
       const std::string sa = t.substr(0, colon), sb = t.substr(colon + 1);
       const double a = std::stod(sa, &used_a), b = std::stod(sb, &used_b);
-      if (used_a != sa.size() || used_b != sb.size()) throw std::invalid_argument("trailing");
+      if (used_a != sa.size() || used_b != sb.size()) {
+        throw std::invalid_argument("trailing");
+      }
       out.emplace_back(a, b);
     } catch (const std::exception&) {
       throw InputError(SourceLocation{}, "--segment",
@@ -153,7 +174,9 @@ void add_import(CLI::App* profile, CommandContext& ctx) {
   add_outputs(cmd, s->out);
   cmd->callback([s, &ctx] {
     opener::Profile p = opener::read_profile_csv(s->file);
-    if (!s->name.empty()) p.name = s->name;
+    if (!s->name.empty()) {
+      p.name = s->name;
+    }
     check_outputs(s->out);
     print_profile(p, s->out.magnification);
     fmt::print("  {}\n", opener::is_x_monotone(p)

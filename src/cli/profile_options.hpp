@@ -37,14 +37,30 @@ inline void add_tooth_options(CLI::App* cmd, ToothOptions& t) {
 
 inline opener::ToothRowOverrides overrides_of(const ToothOptions& t) {
   opener::ToothRowOverrides o;
-  if (t.o_teeth->count()) o.teeth = t.teeth;
-  if (t.o_samples->count()) o.samples_per_tooth = t.samples_per_tooth;
-  if (t.o_height->count()) o.height = t.height;
-  if (t.o_pitch->count()) o.pitch = t.pitch;
-  if (t.o_land->count()) o.land = t.land;
-  if (t.o_margin->count()) o.margin = t.margin;
-  if (t.o_crest->count()) o.crest = t.crest;
-  if (t.o_flank->count()) o.flank = opener::parse_flank(t.flank);
+  if (t.o_teeth->count()) {
+    o.teeth = t.teeth;
+  }
+  if (t.o_samples->count()) {
+    o.samples_per_tooth = t.samples_per_tooth;
+  }
+  if (t.o_height->count()) {
+    o.height = t.height;
+  }
+  if (t.o_pitch->count()) {
+    o.pitch = t.pitch;
+  }
+  if (t.o_land->count()) {
+    o.land = t.land;
+  }
+  if (t.o_margin->count()) {
+    o.margin = t.margin;
+  }
+  if (t.o_crest->count()) {
+    o.crest = t.crest;
+  }
+  if (t.o_flank->count()) {
+    o.flank = opener::parse_flank(t.flank);
+  }
   return o;
 }
 

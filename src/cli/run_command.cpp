@@ -37,7 +37,9 @@ void add_run_command(CLI::App& app, CommandContext& ctx) {
       throw InputError(SourceLocation{args->restart, 0, 0}, "--restart",
                        "checkpoints are not implemented yet");
     }
-    if (args->threads > 0) omp_set_num_threads(args->threads);
+    if (args->threads > 0) {
+      omp_set_num_threads(args->threads);
+    }
     const ScenarioLoad load = load_scenario(args->scenario, args->overrides);
     const std::string out =
         args->out.empty()

@@ -164,8 +164,12 @@ template <bool kSmallTwist = false>
 
 /// The breakage criteria (MODELS.md section 4): tension first, then shear.
 inline BondEnd bond_breakage(const BondParams& p, const BondResult& r) {
-  if (r.sigma >= p.critical_normal_stress) return BondEnd::tension;
-  if (r.tau >= p.critical_shear_stress) return BondEnd::shear;
+  if (r.sigma >= p.critical_normal_stress) {
+    return BondEnd::tension;
+  }
+  if (r.tau >= p.critical_shear_stress) {
+    return BondEnd::shear;
+  }
   return BondEnd::intact;
 }
 

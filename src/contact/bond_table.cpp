@@ -9,7 +9,9 @@ BondTable BondTable::build(const Scenario& scenario) {
   table.count_ = static_cast<int>(scenario.materials.size());
   table.laws_.assign(static_cast<std::size_t>(table.count_ * table.count_), BondLaw{});
   for (const InteractionSpec& row : scenario.interactions) {
-    if (!row.bond) continue;
+    if (!row.bond) {
+      continue;
+    }
     const BondSpec& spec = *row.bond;
     BondLaw law;
     law.params.normal_stiffness = spec.normal_stiffness;

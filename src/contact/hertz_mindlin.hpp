@@ -50,7 +50,9 @@ inline ContactForce hertz_mindlin(const HertzMindlinParams& p, const ContactKine
   const double sqrt_sm = std::sqrt(s_n * k.m_eff);
   const double vn = dot(k.velocity, n);
   double fn = fn_elastic - p.damping * sqrt_sm * vn;
-  if (p.clamp_tension && fn < 0.0) fn = 0.0;
+  if (p.clamp_tension && fn < 0.0) {
+    fn = 0.0;
+  }
 
   // Tangential: rotate the spring into the current tangent plane keeping its length, then add
   // this step's tangential displacement.

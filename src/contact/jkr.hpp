@@ -93,7 +93,9 @@ inline double jkr_contact_radius(const JkrParams& p, double r_eff, double delta)
 
 /// The JKR normal force at an overlap (N), zero below the cut-off.
 inline double jkr_force(const JkrParams& p, double r_eff, double delta) {
-  if (delta < jkr_cutoff_overlap(p, r_eff)) return 0.0;
+  if (delta < jkr_cutoff_overlap(p, r_eff)) {
+    return 0.0;
+  }
   return jkr_force_of_radius(p, r_eff, jkr_contact_radius(p, r_eff, delta));
 }
 

@@ -21,7 +21,9 @@ namespace {
 /// size distributions (an untruncated normal or lognormal one counted to its mean + 10 sd).
 double largest_scale(const Scenario& scenario) {
   double m = 1.0;
-  for (const ParticleSpec& p : scenario.particles) m = std::max(m, p.scale);
+  for (const ParticleSpec& p : scenario.particles) {
+    m = std::max(m, p.scale);
+  }
   for (const FactorySpec& f : scenario.factories) {
     const SizeSpec& z = f.size;
     switch (z.distribution) {
@@ -91,13 +93,17 @@ std::vector<CohesionScale> cohesion_scales(const Scenario& scenario) {
   const double g = norm(scenario.simulation.gravity);
   for (std::size_t row = 0; row < scenario.interactions.size(); ++row) {
     const InteractionSpec& spec = scenario.interactions[row];
-    if (spec.cohesion != CohesionModel::jkr) continue;
+    if (spec.cohesion != CohesionModel::jkr) {
+      continue;
+    }
     // The spheres of the pair's materials, and whether both materials make particles.
     bool has_a = false, has_b = false;
     double r_min = 0.0, r_max = 0.0;
     int mat_min = spec.material_a, mat_max = spec.material_a;
     for (const TemplateSpec& t : scenario.templates) {
-      if (t.material != spec.material_a && t.material != spec.material_b) continue;
+      if (t.material != spec.material_a && t.material != spec.material_b) {
+        continue;
+      }
       has_a = has_a || t.material == spec.material_a;
       has_b = has_b || t.material == spec.material_b;
       for (const SphereSpec& s : t.spheres) {
@@ -111,7 +117,9 @@ std::vector<CohesionScale> cohesion_scales(const Scenario& scenario) {
         }
       }
     }
-    if (r_max == 0.0) continue;  // no particle of either material
+    if (r_max == 0.0) {
+      continue;  // no particle of either material
+    }
     bool on_wall = false;
     for (const GeometrySpec& geo : scenario.geometries) {
       on_wall = on_wall || (!geo.is_virtual && ((geo.material == spec.material_a && has_b) ||
@@ -133,7 +141,9 @@ std::vector<CohesionScale> cohesion_scales(const Scenario& scenario) {
       return s;
     };
     for (const bool wall : {false, true}) {
-      if (wall ? !on_wall : !(has_a && has_b)) continue;
+      if (wall ? !on_wall : !(has_a && has_b)) {
+        continue;
+      }
       CohesionScale c;
       c.interaction = static_cast<int>(row);
       c.wall = wall;

@@ -15,7 +15,9 @@ struct Spin {
 
 inline Spin spin_of(const Vec3& w) {
   const double rate = norm(w);
-  if (rate <= 0.0) return {};
+  if (rate <= 0.0) {
+    return {};
+  }
   return {w * (1.0 / rate), rate};
 }
 
@@ -26,9 +28,13 @@ inline Spin spin_of(const Vec3& w) {
 /// 1/(kg m^2)).
 inline Vec3 rolling_standard(double mu_r, double fn_elastic, double lever, const Spin& spin,
                              double inv_inertia = 0.0, double limit_dt = 0.0) {
-  if (spin.rate <= 0.0) return {};
+  if (spin.rate <= 0.0) {
+    return {};
+  }
   double magnitude = mu_r * fn_elastic * lever;
-  if (limit_dt > 0.0) magnitude = std::min(magnitude, spin.rate / (inv_inertia * limit_dt));
+  if (limit_dt > 0.0) {
+    magnitude = std::min(magnitude, spin.rate / (inv_inertia * limit_dt));
+  }
   return spin.direction * (-magnitude);
 }
 

@@ -7,9 +7,13 @@ namespace clod {
 std::string format_input_error(const SourceLocation& where, const std::string& key,
                                const std::string& message) {
   std::string out = where.file.empty() ? std::string("<input>") : where.file;
-  if (where.line > 0) out += fmt::format(":{}", where.line);
+  if (where.line > 0) {
+    out += fmt::format(":{}", where.line);
+  }
   out += ": ";
-  if (!key.empty()) out += fmt::format("{}: ", key);
+  if (!key.empty()) {
+    out += fmt::format("{}: ", key);
+  }
   out += message;
   return out;
 }

@@ -17,11 +17,15 @@ double deterministic_sum(std::size_t n, Term&& term, std::int64_t parallel_min =
   for (std::size_t b = 0; b < blocks; ++b) {
     double s = 0.0;
     const std::size_t end = (b + 1) * kBlock < n ? (b + 1) * kBlock : n;
-    for (std::size_t k = b * kBlock; k < end; ++k) s += term(k);
+    for (std::size_t k = b * kBlock; k < end; ++k) {
+      s += term(k);
+    }
     partial[b] = s;
   }
   double total = 0.0;
-  for (double s : partial) total += s;
+  for (double s : partial) {
+    total += s;
+  }
   return total;
 }
 

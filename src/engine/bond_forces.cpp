@@ -37,25 +37,33 @@ std::int64_t form_bonds(BondStore& bonds, const SphereStore& spheres, const Bond
   Vec3 lo{1e300, 1e300, 1e300};
   for (std::size_t s = 0; s < spheres.size(); ++s) {
     const int m = spheres.material[s];
-    if (m != mat_a && m != mat_b) continue;
+    if (m != mat_a && m != mat_b) {
+      continue;
+    }
     members.push_back(static_cast<std::int32_t>(s));
     r_max = std::max(r_max, contact_radius(law.params, spheres.radius[s]));
     lo = {std::min(lo.x, spheres.position[s].x), std::min(lo.y, spheres.position[s].y),
           std::min(lo.z, spheres.position[s].z)};
   }
-  if (members.empty()) return 0;
+  if (members.empty()) {
+    return 0;
+  }
   // Sort the members by cell of size 2 r_max: overlapping contact spheres are in neighbouring
   // cells. Once per formation, so a sort is simple and fast enough.
   const double h = 2.0 * r_max;
   std::vector<std::pair<std::uint64_t, std::int32_t>> cells;
   cells.reserve(members.size());
-  for (std::int32_t s : members) cells.emplace_back(cell_key(spheres.position[s], lo, h), s);
+  for (std::int32_t s : members) {
+    cells.emplace_back(cell_key(spheres.position[s], lo, h), s);
+  }
   std::sort(cells.begin(), cells.end());
   auto range_of = [&](std::uint64_t key) {
     const auto first = std::lower_bound(cells.begin(), cells.end(),
                                         std::pair<std::uint64_t, std::int32_t>{key, -1});
     auto last = first;
-    while (last != cells.end() && last->first == key) ++last;
+    while (last != cells.end() && last->first == key) {
+      ++last;
+    }
     return std::pair{first, last};
   };
   std::vector<std::tuple<std::uint64_t, std::uint64_t, std::int32_t, std::int32_t>> found;
@@ -65,7 +73,9 @@ std::int64_t form_bonds(BondStore& bonds, const SphereStore& spheres, const Bond
     for (std::int64_t dx = -1; dx <= 1; ++dx) {
       for (std::int64_t dy = -1; dy <= 1; ++dy) {
         for (std::int64_t dz = -1; dz <= 1; ++dz) {
-          if (cx + dx < 0 || cy + dy < 0 || cz + dz < 0) continue;
+          if (cx + dx < 0 || cy + dy < 0 || cz + dz < 0) {
+            continue;
+          }
           const std::uint64_t other = (static_cast<std::uint64_t>(cx + dx) << 42) |
                                       (static_cast<std::uint64_t>(cy + dy) << 21) |
                                       static_cast<std::uint64_t>(cz + dz);
@@ -73,12 +83,17 @@ std::int64_t form_bonds(BondStore& bonds, const SphereStore& spheres, const Bond
           for (auto it = first; it != last; ++it) {
             const std::int32_t t = it->second;
             if (spheres.key[static_cast<std::size_t>(t)] <=
-                spheres.key[static_cast<std::size_t>(s)])
+                spheres.key[static_cast<std::size_t>(s)]) {
               continue;  // each pair once, from its smaller key
+            }
             const auto su = static_cast<std::size_t>(s), tu = static_cast<std::size_t>(t);
-            if (spheres.body[su] == spheres.body[tu]) continue;
+            if (spheres.body[su] == spheres.body[tu]) {
+              continue;
+            }
             const int ms = spheres.material[su], mt = spheres.material[tu];
-            if (!((ms == mat_a && mt == mat_b) || (ms == mat_b && mt == mat_a))) continue;
+            if (!((ms == mat_a && mt == mat_b) || (ms == mat_b && mt == mat_a))) {
+              continue;
+            }
             const double reach = contact_radius(law.params, spheres.radius[su]) +
                                  contact_radius(law.params, spheres.radius[tu]);
             if (norm2(spheres.position[su] - spheres.position[tu]) < reach * reach) {
@@ -114,7 +129,9 @@ namespace {
 template <class T>
 void permute(std::vector<T>& v, const std::vector<std::int32_t>& order) {
   std::vector<T> out(v.size());
-  for (std::size_t k = 0; k < order.size(); ++k) out[k] = v[static_cast<std::size_t>(order[k])];
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    out[k] = v[static_cast<std::size_t>(order[k])];
+  }
   v.swap(out);
 }
 
@@ -127,27 +144,36 @@ void index_bonds(BondStore& bonds, const SphereStore& spheres) {
   // table by id of the body's first sphere does it in linear time (checked per key, which also
   // covers any layout it would not fit); sparse ids fall back to a sorted search.
   std::uint64_t max_id = 0;
-  for (std::size_t s = 0; s < ns; ++s) max_id = std::max(max_id, spheres.key[s] >> 8);
+  for (std::size_t s = 0; s < ns; ++s) {
+    max_id = std::max(max_id, spheres.key[s] >> 8);
+  }
   std::vector<std::int32_t> first;
   std::vector<std::pair<std::uint64_t, std::int32_t>> by_key;
   if (max_id < 4 * static_cast<std::uint64_t>(ns) + 1024) {
     first.assign(static_cast<std::size_t>(max_id) + 1, -1);
-    for (std::size_t s = ns; s-- > 0;) first[spheres.key[s] >> 8] = static_cast<std::int32_t>(s);
+    for (std::size_t s = ns; s-- > 0;) {
+      first[spheres.key[s] >> 8] = static_cast<std::int32_t>(s);
+    }
   } else {
     by_key.resize(ns);
-    for (std::size_t s = 0; s < ns; ++s) by_key[s] = {spheres.key[s], static_cast<std::int32_t>(s)};
+    for (std::size_t s = 0; s < ns; ++s) {
+      by_key[s] = {spheres.key[s], static_cast<std::int32_t>(s)};
+    }
     std::sort(by_key.begin(), by_key.end());
   }
   auto local = [&](std::uint64_t key) -> std::int32_t {
     if (!first.empty() && (key >> 8) < first.size()) {
       const std::int32_t f = first[key >> 8];
       const auto s = static_cast<std::size_t>(f) + (key & 0xFFu);
-      if (f >= 0 && s < ns && spheres.key[s] == key) return static_cast<std::int32_t>(s);
+      if (f >= 0 && s < ns && spheres.key[s] == key) {
+        return static_cast<std::int32_t>(s);
+      }
     }
     if (by_key.empty()) {  // not where the table says: search (built once, on demand)
       by_key.resize(ns);
-      for (std::size_t t = 0; t < ns; ++t)
+      for (std::size_t t = 0; t < ns; ++t) {
         by_key[t] = {spheres.key[t], static_cast<std::int32_t>(t)};
+      }
       std::sort(by_key.begin(), by_key.end());
     }
     const auto it = std::lower_bound(by_key.begin(), by_key.end(),
@@ -168,7 +194,9 @@ void index_bonds(BondStore& bonds, const SphereStore& spheres) {
   std::vector<std::int32_t> count;
   auto pass = [&](std::size_t buckets, auto key_of) {
     count.assign(buckets + 1, 0);
-    for (std::size_t k = 0; k < nb; ++k) ++count[key_of(static_cast<std::size_t>(order[k])) + 1];
+    for (std::size_t k = 0; k < nb; ++k) {
+      ++count[key_of(static_cast<std::size_t>(order[k])) + 1];
+    }
     std::partial_sum(count.begin(), count.end(), count.begin());
     for (std::size_t k = 0; k < nb; ++k) {
       next[static_cast<std::size_t>(count[key_of(static_cast<std::size_t>(order[k]))]++)] =
@@ -199,7 +227,9 @@ void index_bonds(BondStore& bonds, const SphereStore& spheres) {
   permute(bonds.end, order);
   permute(bonds.sigma, order);
   bonds.intact_count = 0;
-  while (bonds.intact_count < nb && bonds.end[bonds.intact_count] == 0) ++bonds.intact_count;
+  while (bonds.intact_count < nb && bonds.end[bonds.intact_count] == 0) {
+    ++bonds.intact_count;
+  }
   // Per-sphere slots of the intact bonds, in increasing bond order.
   bonds.sphere_begin.assign(ns + 1, 0);
   const std::size_t live = bonds.intact_count;
@@ -276,7 +306,9 @@ void evaluate_bonds(BondStore& bonds, SphereStore& spheres, const BondTable& tab
                     std::int64_t parallel_min) {
   using F = BondBatch::Field;
   const auto nb = static_cast<std::int64_t>(bonds.intact_count);
-  if (nb == 0) return;
+  if (nb == 0) {
+    return;
+  }
   const std::vector<BondLaw>& laws = table.laws();
   const SphereHot* hot = spheres.hot.data();
   const SphereSpin* spin = spheres.spin.data();
@@ -292,7 +324,9 @@ void evaluate_bonds(BondStore& bonds, SphereStore& spheres, const BondTable& tab
     B.size = 0;
     const std::int64_t b1 = std::min(nb, (blk + 1) * kRows);
     for (std::int64_t b = blk * kRows; b < b1; ++b) {
-      if (bonds.end[b] != 0) continue;  // broken earlier in this stretch between reindexings
+      if (bonds.end[b] != 0) {
+        continue;  // broken earlier in this stretch between reindexings
+      }
       const SphereHot& si = hot[bonds.i[b]];
       const SphereHot& sj = hot[bonds.j[b]];
       const BondParams& p = laws[static_cast<std::size_t>(bonds.law[b])].params;
@@ -368,7 +402,9 @@ void evaluate_bonds(BondStore& bonds, SphereStore& spheres, const BondTable& tab
   const BondSlot* slots = bonds.slots.data();
 #pragma omp parallel for schedule(static) if (ns >= parallel_min)
   for (std::int64_t s = 0; s < ns; ++s) {
-    if (begin[s] == begin[s + 1]) continue;
+    if (begin[s] == begin[s + 1]) {
+      continue;
+    }
     Vec3 f, t;
     for (std::int32_t k = begin[s]; k < begin[s + 1]; ++k) {
       f += slots[k].force;

@@ -68,7 +68,9 @@ inline void put_wall_row(ContactBatch& b, std::int32_t q, std::int32_t i, const 
   b.f[F::kLimitI][k] = limit;
   b.f[F::kLimitJ][k] = kNoLimit;
   put3(b, F::kXix, k, spring);
-  if (law.cohesive) b.f[F::kCbrtR][k] = std::cbrt(ri);
+  if (law.cohesive) {
+    b.f[F::kCbrtR][k] = std::cbrt(ri);
+  }
   if (law.rolling == RollingModel::epsd) {
     put3(b, F::kMkx, k, rolling_spring);
     b.f[F::kInvMi][k] = wi.inv_mass;
@@ -90,7 +92,9 @@ void match_slots(const std::uint8_t* was_active, const Vec3* old_normal, const M
     slot_of[h] = -1;
     double best = 0.5;
     for (int k = 0; k < kSlots; ++k) {
-      if (!was_active[k] || taken[k]) continue;
+      if (!was_active[k] || taken[k]) {
+        continue;
+      }
       const double c = dot(old_normal[k], hits[h].normal);
       if (c > best) {
         best = c;
@@ -98,14 +102,20 @@ void match_slots(const std::uint8_t* was_active, const Vec3* old_normal, const M
       }
     }
     continues[h] = slot_of[h] >= 0;
-    if (slot_of[h] >= 0) taken[slot_of[h]] = true;
+    if (slot_of[h] >= 0) {
+      taken[slot_of[h]] = true;
+    }
   }
   for (int h = 0; h < count; ++h) {
-    if (slot_of[h] >= 0) continue;
+    if (slot_of[h] >= 0) {
+      continue;
+    }
     for (int pass = 0; pass < 2 && slot_of[h] < 0; ++pass) {
       for (int k = 0; k < kSlots; ++k) {
         // First a slot that was free, then one whose old contact has ended.
-        if (taken[k] || (pass == 0 && was_active[k])) continue;
+        if (taken[k] || (pass == 0 && was_active[k])) {
+          continue;
+        }
         slot_of[h] = k;
         taken[k] = true;
         break;
@@ -190,7 +200,8 @@ void evaluate_contacts(const ForceStage& st) {
     const std::int64_t i0 = blk * kBlock, i1 = std::min(n, i0 + kBlock);
     ContactBatch& bp = scratch[2 * static_cast<std::size_t>(omp_get_thread_num())];
     ContactBatch& bw = scratch[2 * static_cast<std::size_t>(omp_get_thread_num()) + 1];
-    // The block's sums, zeroed sphere by sphere below (thread-local: no 3 KiB of zeroing per block).
+    // The block's sums, zeroed sphere by sphere below (thread-local: no 3 KiB of zeroing per
+    // block).
     static thread_local Vec3 f_acc[kBlock], t_acc[kBlock];
 
     // Evaluates the collected pair rows and adds them, in row order, to their spheres.
@@ -277,7 +288,9 @@ void evaluate_contacts(const ForceStage& st) {
           }
           continue;
         }
-        if (bp.size == ContactBatch::kCapacity) flush_pairs();
+        if (bp.size == ContactBatch::kCapacity) {
+          flush_pairs();
+        }
         const std::size_t k = begin_row(bp, p, static_cast<std::int32_t>(i), &law);
         put3(bp, F::kDx, k, dx);
         bp.f[F::kDist2][k] = dist2;
@@ -292,7 +305,9 @@ void evaluate_contacts(const ForceStage& st) {
         bp.f[F::kLimitI][k] = law.rolling_limiter ? limit_of(hi.body) : kNoLimit;
         bp.f[F::kLimitJ][k] = law.rolling_limiter ? limit_of(hj.body) : kNoLimit;
         put3(bp, F::kXix, k, xi[p]);
-        if (law.cohesive) bp.f[F::kCbrtR][k] = cbrt_r[p];
+        if (law.cohesive) {
+          bp.f[F::kCbrtR][k] = cbrt_r[p];
+        }
         if (law.rolling == RollingModel::epsd) {
           put3(bp, F::kMkx, k, mk[p]);
           bp.f[F::kInvIi][k] = inv_i[hi.body].x;
@@ -306,7 +321,9 @@ void evaluate_contacts(const ForceStage& st) {
     // One sphere-wall row, analytic or mesh: the law of every wall kind is put_wall_row's.
     auto wall_row = [&](std::int32_t q, std::int64_t i, const SphereHot& hi, const PairLaw& law,
                         const Vec3& normal, double gap, const Vec3& wall_velocity) {
-      if (bw.size == ContactBatch::kCapacity) flush_walls();
+      if (bw.size == ContactBatch::kCapacity) {
+        flush_walls();
+      }
       put_wall_row(bw, q, static_cast<std::int32_t>(i), law, hi, spin[i], inv_i[hi.body].x, d[i],
                    single, normal, gap, wall_velocity, wxi[q], wmk[q],
                    law.rolling_limiter ? limit_of(hi.body) : kNoLimit);
@@ -335,7 +352,9 @@ void evaluate_contacts(const ForceStage& st) {
         }
         wall_row(q, i, hi, law, wd.normal, wd.gap, prim_vel[wp[q]]);
       }
-      if (!any_mesh) continue;
+      if (!any_mesh) {
+        continue;
+      }
       // 3. Mesh walls: the touching candidate triangles, reduced to contacts that count each
       // face, edge and vertex once, each kept in its slot.
       for (std::int32_t e = mb[i]; e < mb[i + 1]; ++e) {
@@ -344,9 +363,13 @@ void evaluate_contacts(const ForceStage& st) {
         const double reach = ri + law.range;
         int count = 0;
         for (std::int32_t c = tb[e]; c < tb[e + 1] && count < kMaxHits; ++c) {
-          if (mesh_hit(mesh, cand[c], hi.position, reach, hits[count])) ++count;
+          if (mesh_hit(mesh, cand[c], hi.position, reach, hits[count])) {
+            ++count;
+          }
         }
-        if (count > 0) count = select_mesh_contacts(mesh, hits, count, 1e-9 * ri);
+        if (count > 0) {
+          count = select_mesh_contacts(mesh, hits, count, 1e-9 * ri);
+        }
         // The deepest ones if more than the slots touch at once (not seen in practice).
         constexpr int kSlots = WallPairs::kMeshSlots;
         if (count > kSlots) {
@@ -359,7 +382,9 @@ void evaluate_contacts(const ForceStage& st) {
         bool continues[kSlots];
         match_slots(wactive + row, wnormal + row, hits, count, slot_of, continues);
         bool used[kSlots] = {};
-        for (int h = 0; h < count; ++h) used[slot_of[h]] = true;
+        for (int h = 0; h < count; ++h) {
+          used[slot_of[h]] = true;
+        }
         for (int k = 0; k < kSlots; ++k) {
           if (!used[k] && wactive[row + k]) {
             wactive[row + k] = 0;

@@ -37,16 +37,24 @@ double draw_raw(const SizeSpec& s, CounterRng& rng, double log_shift) {
 }
 
 bool inside(const SizeSpec& s, double x) {
-  if (!(x > 0.0)) return false;
-  if (s.min > 0.0 && x < s.min) return false;
-  if (s.max > 0.0 && x > s.max) return false;
+  if (!(x > 0.0)) {
+    return false;
+  }
+  if (s.min > 0.0 && x < s.min) {
+    return false;
+  }
+  if (s.max > 0.0 && x > s.max) {
+    return false;
+  }
   return true;
 }
 
 }  // namespace
 
 double draw_scale(const SizeSpec& s, CounterRng& rng) {
-  if (s.distribution == SizeDistribution::fixed) return s.value;
+  if (s.distribution == SizeDistribution::fixed) {
+    return s.value;
+  }
   // A mass basis: the number density is the mass density over s^3. A lognormal without a lower
   // cap stays lognormal with mu - 3 sigma^2 (exact); otherwise accept with (min / s)^3.
   const bool exact_shift = s.by_mass && s.distribution == SizeDistribution::lognormal && s.min <= 0;
@@ -54,10 +62,14 @@ double draw_scale(const SizeSpec& s, CounterRng& rng) {
   const bool reject_mass = s.by_mass && !exact_shift;
   for (int k = 0; k < 10000000; ++k) {
     const double x = draw_raw(s, rng, log_shift);
-    if (!inside(s, x)) continue;  // truncation by re-drawing: no spikes at the caps
+    if (!inside(s, x)) {
+      continue;  // truncation by re-drawing: no spikes at the caps
+    }
     if (reject_mass) {
       const double r = s.min / x;
-      if (rng.uniform() >= r * r * r) continue;
+      if (rng.uniform() >= r * r * r) {
+        continue;
+      }
     }
     return x;
   }
@@ -68,9 +80,13 @@ FactoryPlan plan_factory(const Scenario& sc, const std::vector<TemplateMass>& ma
   const FactorySpec& spec = sc.factories[static_cast<std::size_t>(f)];
   FactoryPlan plan;
   double fraction_sum = 0.0;
-  for (double x : spec.fractions) fraction_sum += x;
+  for (double x : spec.fractions) {
+    fraction_sum += x;
+  }
   for (std::int64_t i = 0;; ++i) {
-    if (spec.count > 0 && i >= spec.count) break;
+    if (spec.count > 0 && i >= spec.count) {
+      break;
+    }
     CounterRng rng(sc.simulation.seed, factory_stream(f, i, FactoryDraw::size));
     const double u = rng.uniform() * fraction_sum;
     std::size_t pick = 0;
@@ -78,7 +94,9 @@ FactoryPlan plan_factory(const Scenario& sc, const std::vector<TemplateMass>& ma
     for (std::size_t k = 0; k < spec.fractions.size(); ++k) {
       acc += spec.fractions[k];
       pick = k;
-      if (u < acc && spec.fractions[k] > 0.0) break;
+      if (u < acc && spec.fractions[k] > 0.0) {
+        break;
+      }
     }
     PlannedParticle p;
     p.template_index = spec.templates[pick];
@@ -87,10 +105,14 @@ FactoryPlan plan_factory(const Scenario& sc, const std::vector<TemplateMass>& ma
     const double density = sc.materials[static_cast<std::size_t>(t.material)].density;
     p.mass = density * masses[static_cast<std::size_t>(p.template_index)].volume * p.scale *
              p.scale * p.scale;
-    if (spec.total_mass > 0.0 && plan.mass + 0.5 * p.mass > spec.total_mass) break;
+    if (spec.total_mass > 0.0 && plan.mass + 0.5 * p.mass > spec.total_mass) {
+      break;
+    }
     plan.mass += p.mass;
     plan.particles.push_back(p);
-    if (spec.total_mass <= 0.0 && spec.count <= 0) break;  // unreachable: the parser requires one
+    if (spec.total_mass <= 0.0 && spec.count <= 0) {
+      break;  // unreachable: the parser requires one
+    }
   }
   return plan;
 }
@@ -98,13 +120,17 @@ FactoryPlan plan_factory(const Scenario& sc, const std::vector<TemplateMass>& ma
 bool region_point(const ShapeSpec& region, double reach, const double u[3], Vec3& out) {
   if (const auto* b = std::get_if<BoxSpec>(&region)) {
     const Vec3 lo = b->min + Vec3{reach, reach, reach}, hi = b->max - Vec3{reach, reach, reach};
-    if (hi.x < lo.x || hi.y < lo.y || hi.z < lo.z) return false;
+    if (hi.x < lo.x || hi.y < lo.y || hi.z < lo.z) {
+      return false;
+    }
     out = {lo.x + u[0] * (hi.x - lo.x), lo.y + u[1] * (hi.y - lo.y), lo.z + u[2] * (hi.z - lo.z)};
     return true;
   }
   if (const auto* c = std::get_if<CylinderSpec>(&region)) {
     const double rr = c->radius - reach, hl = 0.5 * c->length - reach;
-    if (rr < 0.0 || hl < 0.0) return false;
+    if (rr < 0.0 || hl < 0.0) {
+      return false;
+    }
     const Vec3 a = normalized(c->axis);
     const Vec3 helper = std::fabs(a.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
     const Vec3 e1 = normalized(cross(a, helper)), e2 = cross(a, e1);
@@ -115,7 +141,9 @@ bool region_point(const ShapeSpec& region, double reach, const double u[3], Vec3
   }
   if (const auto* r = std::get_if<RectangleSpec>(&region)) {
     const double hu = 0.5 * r->size_u - reach, hv = 0.5 * r->size_v - reach;
-    if (hu < 0.0 || hv < 0.0) return false;
+    if (hu < 0.0 || hv < 0.0) {
+      return false;
+    }
     Vec3 eu, ev;
     rectangle_axes(*r, eu, ev);
     out = r->center + (2.0 * u[0] - 1.0) * hu * eu + (2.0 * u[1] - 1.0) * hv * ev;
@@ -129,10 +157,12 @@ double region_capacity(const ShapeSpec& region) {
     const Vec3 d = b->max - b->min;
     return 0.5 * std::min({d.x, d.y, d.z});
   }
-  if (const auto* c = std::get_if<CylinderSpec>(&region))
+  if (const auto* c = std::get_if<CylinderSpec>(&region)) {
     return std::min(c->radius, 0.5 * c->length);
-  if (const auto* r = std::get_if<RectangleSpec>(&region))
+  }
+  if (const auto* r = std::get_if<RectangleSpec>(&region)) {
     return 0.5 * std::min(r->size_u, r->size_v);
+  }
   return 0.0;
 }
 
@@ -178,7 +208,9 @@ void PlacementGrid::reset(const Vec3& lo, const Vec3& hi, double cell) {
   for (;;) {
     const double n = (std::floor(span.x / cell) + 1) * (std::floor(span.y / cell) + 1) *
                      (std::floor(span.z / cell) + 1);
-    if (n <= 2.1e6) break;
+    if (n <= 2.1e6) {
+      break;
+    }
     cell *= 1.25;
   }
   cell_ = cell;
@@ -186,8 +218,12 @@ void PlacementGrid::reset(const Vec3& lo, const Vec3& hi, double cell) {
   ny_ = static_cast<int>(std::floor(span.y / cell)) + 1;
   nz_ = static_cast<int>(std::floor(span.z / cell)) + 1;
   const auto total = static_cast<std::size_t>(nx_) * ny_ * nz_;
-  if (cells_.size() < total) cells_.resize(total);
-  for (std::size_t c = 0; c < total; ++c) cells_[c].clear();
+  if (cells_.size() < total) {
+    cells_.resize(total);
+  }
+  for (std::size_t c = 0; c < total; ++c) {
+    cells_[c].clear();
+  }
 }
 
 void PlacementGrid::insert(const Vec3& x, std::int32_t item) {
@@ -197,7 +233,9 @@ void PlacementGrid::insert(const Vec3& x, std::int32_t item) {
 }
 
 std::string FactoryReport::shortfall(double end_time) const {
-  if (placed >= planned) return "";
+  if (placed >= planned) {
+    return "";
+  }
   const std::int64_t pending = planned - placed - failed;
   std::string why;
   if (failed > 0) {

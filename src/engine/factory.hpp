@@ -65,11 +65,17 @@ class PlacementGrid {
               j1 = clampi((x.y + reach - lo_.y) / cell_, ny_);
     const int k0 = clampi((x.z - reach - lo_.z) / cell_, nz_),
               k1 = clampi((x.z + reach - lo_.z) / cell_, nz_);
-    for (int k = k0; k <= k1; ++k)
-      for (int j = j0; j <= j1; ++j)
-        for (int i = i0; i <= i1; ++i)
-          for (std::int32_t item : cells_[static_cast<std::size_t>((k * ny_ + j) * nx_ + i)])
-            if (f(item)) return true;
+    for (int k = k0; k <= k1; ++k) {
+      for (int j = j0; j <= j1; ++j) {
+        for (int i = i0; i <= i1; ++i) {
+          for (std::int32_t item : cells_[static_cast<std::size_t>((k * ny_ + j) * nx_ + i)]) {
+            if (f(item)) {
+              return true;
+            }
+          }
+        }
+      }
+    }
     return false;
   }
 

@@ -32,18 +32,23 @@ class StageTimer {
 };
 
 double default_skin(const Scenario& sc) {
-  if (sc.simulation.skin > 0.0) return sc.simulation.skin;
+  if (sc.simulation.skin > 0.0) {
+    return sc.simulation.skin;
+  }
   double r_min = 0.0;
   for (const TemplateSpec& t : sc.templates) {
-    for (const SphereSpec& s : t.spheres)
+    for (const SphereSpec& s : t.spheres) {
       r_min = r_min > 0.0 ? std::min(r_min, s.radius) : s.radius;
+    }
   }
   return r_min > 0.0 ? 0.2 * r_min : 1e-3;  // a tenth of the smallest diameter
 }
 
 std::vector<TemplateMass> template_masses_of(const Scenario& sc) {
   std::vector<TemplateMass> out;
-  for (const TemplateSpec& t : sc.templates) out.push_back(template_mass(t.spheres));
+  for (const TemplateSpec& t : sc.templates) {
+    out.push_back(template_mass(t.spheres));
+  }
   return out;
 }
 
@@ -87,7 +92,9 @@ ScaleRange scale_range_of(const Scenario& sc, const std::vector<FactoryPlan>& pl
     }
   }
   for (double& s : r.smallest_scale) {
-    if (!std::isfinite(s)) s = 1.0;  // a template nothing uses counts at scale 1
+    if (!std::isfinite(s)) {
+      s = 1.0;  // a template nothing uses counts at scale 1
+    }
   }
   return r;
 }
@@ -162,10 +169,14 @@ Simulation::Simulation(const Scenario& scenario)
   // Spheres of one saved specimen (a file with its bonds) overlap by design: not counted.
   std::unordered_map<std::int64_t, int> specimen_of;
   for (const ParticleSpec& p : scenario_.particles) {
-    if (p.specimen >= 0) specimen_of[p.id] = p.specimen;
+    if (p.specimen >= 0) {
+      specimen_of[p.id] = p.specimen;
+    }
   }
   auto same_specimen = [&](std::size_t i, std::size_t j) {
-    if (specimen_of.empty()) return false;
+    if (specimen_of.empty()) {
+      return false;
+    }
     const auto a = specimen_of.find(bodies_.id[static_cast<std::size_t>(spheres_.body[i])]);
     const auto b = specimen_of.find(bodies_.id[static_cast<std::size_t>(spheres_.body[j])]);
     return a != specimen_of.end() && b != specimen_of.end() && a->second == b->second;
@@ -175,7 +186,9 @@ Simulation::Simulation(const Scenario& scenario)
   for (std::size_t i = 0; i + 1 < pairs_.begin.size(); ++i) {
     for (std::int32_t p = pairs_.begin[i]; p < pairs_.begin[i + 1]; ++p) {
       const auto j = static_cast<std::size_t>(pairs_.j[static_cast<std::size_t>(p)]);
-      if (same_specimen(i, j)) continue;
+      if (same_specimen(i, j)) {
+        continue;
+      }
       const double gap = norm(spheres_.position[i] - spheres_.position[j]) - spheres_.radius[i] -
                          spheres_.radius[j];
       if (gap < 0.0) {
@@ -189,7 +202,9 @@ Simulation::Simulation(const Scenario& scenario)
   }
   if (count > 0) {
     std::string list;
-    for (const auto& s : overlapping) list += (list.empty() ? "" : ", ") + s;
+    for (const auto& s : overlapping) {
+      list += (list.empty() ? "" : ", ") + s;
+    }
     warnings_.push_back(
         fmt::format("particles: {} pairs of spheres overlap at the start (ids {}{})", count, list,
                     count > overlapping.size() ? ", ..." : ""));
@@ -211,7 +226,9 @@ Simulation::Simulation(const Scenario& scenario)
 
 void Simulation::setup_bodies() {
   bodies_.position.reserve(scenario_.particles.size());
-  for (const ParticleSpec& p : scenario_.particles) next_id_ = std::max(next_id_, p.id + 1);
+  for (const ParticleSpec& p : scenario_.particles) {
+    next_id_ = std::max(next_id_, p.id + 1);
+  }
   bodies_.sphere_begin.assign(1, 0);
   for (const ParticleSpec& p : scenario_.particles) {
     const std::int64_t id = p.id >= 0 ? p.id : next_id_++;
@@ -221,7 +238,9 @@ void Simulation::setup_bodies() {
   single_spheres_ = spheres_.size() == bodies_.size();
   for (std::size_t k = 0; k < scenario_.particles.size(); ++k) {
     const ParticleSpec& p = scenario_.particles[k];
-    if (!p.fixed && p.external_force == Vec3{} && p.external_torque == Vec3{}) continue;
+    if (!p.fixed && p.external_force == Vec3{} && p.external_torque == Vec3{}) {
+      continue;
+    }
     SpecialBody sb;
     sb.id = bodies_.id[k];
     sb.local = static_cast<std::int32_t>(k);
@@ -235,10 +254,13 @@ void Simulation::setup_bodies() {
 }
 
 void Simulation::resolve_special_bodies() {
-  if (special_.empty()) return;
+  if (special_.empty()) {
+    return;
+  }
   std::vector<std::pair<std::int64_t, std::int32_t>> by_id(bodies_.size());
-  for (std::size_t k = 0; k < bodies_.size(); ++k)
+  for (std::size_t k = 0; k < bodies_.size(); ++k) {
     by_id[k] = {bodies_.id[k], static_cast<std::int32_t>(k)};
+  }
   std::sort(by_id.begin(), by_id.end());
   for (SpecialBody& sb : special_) {
     sb.local = std::lower_bound(by_id.begin(), by_id.end(),
@@ -249,7 +271,9 @@ void Simulation::resolve_special_bodies() {
 
 void Simulation::hold_fixed_bodies(bool after_drift) {
   for (SpecialBody& sb : special_) {
-    if (!sb.fixed) continue;
+    if (!sb.fixed) {
+      continue;
+    }
     const auto k = static_cast<std::size_t>(sb.local);
     if (!after_drift) {
       sb.saved_position = bodies_.position[k];
@@ -271,7 +295,9 @@ void Simulation::hold_fixed_bodies(bool after_drift) {
 
 void Simulation::hold_angular_momentum(std::size_t k) {
   // The clump path integrates the angular momentum: keep it consistent with the prescribed spin.
-  if (single_spheres_) return;
+  if (single_spheres_) {
+    return;
+  }
   const Quat& q = bodies_.orientation[k];
   bodies_.angular_momentum[k] =
       rotate(q, cmul(bodies_.inertia[k], rotate_inverse(q, bodies_.angular_velocity[k])));
@@ -288,19 +314,26 @@ void Simulation::add_external_loads() {
 void Simulation::form_due_bonds(double at_time) {
   bool formed = false;
   for (std::size_t k = 0; k < bonds_due_.size(); ++k) {
-    if (!bonds_due_[k] || bond_table_.laws()[k].form_at > at_time) continue;
+    if (!bonds_due_[k] || bond_table_.laws()[k].form_at > at_time) {
+      continue;
+    }
     bonds_due_[k] = 0;
     form_bonds(bonds_, spheres_, bond_table_, static_cast<int>(k));
     formed = true;
   }
-  if (formed) index_bonds(bonds_, spheres_);
+  if (formed) {
+    index_bonds(bonds_, spheres_);
+  }
 }
 
 void Simulation::load_bonds() {
-  if (scenario_.bonds.empty()) return;
+  if (scenario_.bonds.empty()) {
+    return;
+  }
   std::vector<std::pair<std::uint64_t, std::int32_t>> by_key(spheres_.size());
-  for (std::size_t s = 0; s < spheres_.size(); ++s)
+  for (std::size_t s = 0; s < spheres_.size(); ++s) {
     by_key[s] = {spheres_.key[s], static_cast<std::int32_t>(s)};
+  }
   std::sort(by_key.begin(), by_key.end());
   auto local = [&](std::int64_t id, int component, const BondRecord& r) {
     const std::uint64_t key = sphere_key(id, component);
@@ -399,31 +432,43 @@ void Simulation::run_factories(bool advance) {
     const FactorySpec& spec = scenario_.factories[f];
     FactoryState& st = factory_state_[f];
     const auto planned = static_cast<std::int64_t>(plans_[f].particles.size());
-    if (st.next >= planned) continue;
+    if (st.next >= planned) {
+      continue;
+    }
     factories_pending_ = true;
     // Due from the first step that begins at or after `start` (a tolerance for round-off).
-    if (time_ < spec.start - 1e-9 * dt_) continue;
+    if (time_ < spec.start - 1e-9 * dt_) {
+      continue;
+    }
     std::int64_t due = 0;
     if (!spec.dynamic()) {
       due = planned - st.next;
     } else {
-      if (!advance) continue;
+      if (!advance) {
+        continue;
+      }
       // Carry-over: a step's share that is less than the next particle waits for later steps.
       st.budget += (spec.mass_rate > 0.0 ? spec.mass_rate : spec.count_rate) * dt_;
       while (st.next + due < planned) {
         const double cost = spec.mass_rate > 0.0
                                 ? plans_[f].particles[static_cast<std::size_t>(st.next + due)].mass
                                 : 1.0;
-        if (st.budget < cost) break;
+        if (st.budget < cost) {
+          break;
+        }
         st.budget -= cost;
         ++due;
       }
     }
-    if (due == 0) continue;
+    if (due == 0) {
+      continue;
+    }
     place_particles(f, due);
     added = true;
   }
-  if (!added) return;
+  if (!added) {
+    return;
+  }
   single_spheres_ = spheres_.size() == bodies_.size();
   if (was_single && !single_spheres_) {
     // The sphere path does not keep angular momenta: derive them now for the clump path.
@@ -444,11 +489,15 @@ void Simulation::place_particles(std::size_t f, std::int64_t due) {
 
   // The grid holds the spheres near the region, existing and placed in this pass.
   double r_existing = 0.0, r_new = 0.0, bound_new = 0.0;
-  for (double r : spheres_.radius) r_existing = std::max(r_existing, r);
+  for (double r : spheres_.radius) {
+    r_existing = std::max(r_existing, r);
+  }
   for (std::int64_t j = 0; j < due; ++j) {
     const PlannedParticle& p = plan.particles[static_cast<std::size_t>(st.next + j)];
     const TemplateSpec& t = scenario_.templates[static_cast<std::size_t>(p.template_index)];
-    for (const SphereSpec& sp : t.spheres) r_new = std::max(r_new, sp.radius * p.scale);
+    for (const SphereSpec& sp : t.spheres) {
+      r_new = std::max(r_new, sp.radius * p.scale);
+    }
     bound_new = std::max(
         bound_new,
         template_mass_[static_cast<std::size_t>(p.template_index)].bounding_radius * p.scale);
@@ -485,7 +534,9 @@ void Simulation::place_particles(std::size_t f, std::int64_t due) {
       const double u[3] = {rng.uniform(), rng.uniform(), rng.uniform()};
       const double ur[3] = {rng.uniform(), rng.uniform(), rng.uniform()};
       Vec3 x;
-      if (!region_point(region, tm.bounding_radius * p.scale, u, x)) break;
+      if (!region_point(region, tm.bounding_radius * p.scale, u, x)) {
+        break;
+      }
       const Quat q = spec.random_orientation ? random_rotation(ur[0], ur[1], ur[2]) : Quat{};
       bool free = true;
       for (std::size_t k = 0; k < t.spheres.size() && free; ++k) {
@@ -507,7 +558,9 @@ void Simulation::place_particles(std::size_t f, std::int64_t due) {
           }
         }
       }
-      if (!free) continue;
+      if (!free) {
+        continue;
+      }
       const auto first = static_cast<std::int32_t>(spheres_.size());
       add_body(p.template_index, p.scale, next_id_++, x, v, Vec3{}, q);
       for (auto s = first; s < static_cast<std::int32_t>(spheres_.size()); ++s) {
@@ -531,8 +584,12 @@ void Simulation::setup_geometries() {
   mesh_of_.assign(scenario_.geometries.size(), -1);
   for (std::size_t g = 0; g < scenario_.geometries.size(); ++g) {
     const GeometrySpec& spec = scenario_.geometries[g];
-    for (const std::string& note : spec.notes) warnings_.push_back(note);
-    if (spec.is_virtual) continue;
+    for (const std::string& note : spec.notes) {
+      warnings_.push_back(note);
+    }
+    if (spec.is_virtual) {
+      continue;
+    }
     if (const auto* mesh = std::get_if<MeshSpec>(&spec.shape)) {
       mesh_of_[g] = static_cast<int>(meshes_.size());
       meshes_.push_back(
@@ -565,7 +622,9 @@ void Simulation::setup_geometries() {
       };
       const Vec3 ex{1, 0, 0}, ey{0, 1, 0}, ez{0, 0, 1};
       face({c.x, c.y, box->min.z}, ez, ex, h.x, ey, h.y);
-      if (!box->open_top) face({c.x, c.y, box->max.z}, -ez, ey, h.y, ex, h.x);
+      if (!box->open_top) {
+        face({c.x, c.y, box->max.z}, -ez, ey, h.y, ex, h.x);
+      }
       face({box->min.x, c.y, c.z}, ex, ey, h.y, ez, h.z);
       face({box->max.x, c.y, c.z}, -ex, ez, h.z, ey, h.y);
       face({c.x, box->min.y, c.z}, ey, ez, h.z, ex, h.x);
@@ -722,7 +781,9 @@ void Simulation::update_spheres() {
   SphereSpin* spin = spheres_.spin.data();
   if (single_spheres_) {
 #pragma omp parallel for schedule(static) if (n >= light_min_)
-    for (std::int64_t k = 0; k < n; ++k) pack_single_sphere(static_cast<std::size_t>(k));
+    for (std::int64_t k = 0; k < n; ++k) {
+      pack_single_sphere(static_cast<std::size_t>(k));
+    }
     return;
   }
 #pragma omp parallel for schedule(static) if (n >= light_min_)
@@ -744,7 +805,9 @@ void Simulation::rebuild_neighbors() {
                    meshes_);
   build_mesh_time_ = mesh_time_;
   update_spheres();  // the reorder renumbered the spheres: refresh their packed copies
-  if (bonds_.size() > 0) index_bonds(bonds_, spheres_);
+  if (bonds_.size() > 0) {
+    index_bonds(bonds_, spheres_);
+  }
   resolve_special_bodies();
 }
 
@@ -769,12 +832,16 @@ bool Simulation::update_activity(double t) {
 
 void Simulation::move_meshes(double t) {
   mesh_time_ = t;
-  for (MeshWall& m : meshes_) m.move_to(t);
+  for (MeshWall& m : meshes_) {
+    m.move_to(t);
+  }
 }
 
 double Simulation::mesh_travel() const {
   double d = 0.0;
-  for (const MeshWall& m : meshes_) d = std::max(d, m.travel(build_mesh_time_, mesh_time_));
+  for (const MeshWall& m : meshes_) {
+    d = std::max(d, m.travel(build_mesh_time_, mesh_time_));
+  }
   return d;
 }
 
@@ -825,14 +892,20 @@ void Simulation::recompute_contacts() {
 }
 
 void Simulation::accumulate_loads() {
-  for (GeometryLoad& l : loads_) l = GeometryLoad{};
+  for (GeometryLoad& l : loads_) {
+    l = GeometryLoad{};
+  }
   // Serial and in wall-pair order: the sums have the same bits for any thread count.
   std::vector<Vec3>& centre = load_points_;
   centre.resize(loads_.size());
-  for (std::size_t g = 0; g < loads_.size(); ++g) centre[g] = torque_point(static_cast<int>(g));
+  for (std::size_t g = 0; g < loads_.size(); ++g) {
+    centre[g] = torque_point(static_cast<int>(g));
+  }
   const std::size_t n = walls_.size();
   for (std::size_t k = 0; k < n; ++k) {
-    if (!walls_.active[k]) continue;
+    if (!walls_.active[k]) {
+      continue;
+    }
     const auto g = static_cast<std::size_t>(walls_.geometry[k]);
     GeometryLoad& l = loads_[g];
     l.force += walls_.force[k];
@@ -855,25 +928,33 @@ void Simulation::accumulate_loads() {
 void Simulation::step() {
   {
     StageTimer t(stage_seconds_, Stage::integrate);
-    if (factories_pending_) run_factories(true);
+    if (factories_pending_) {
+      run_factories(true);
+    }
     hold_fixed_bodies(false);
     kick_drift();  // one-sphere bodies: also packs their spheres (no second pass)
     hold_fixed_bodies(true);
     if (single_spheres_) {
       for (const SpecialBody& sb : special_) {
-        if (sb.fixed) pack_single_sphere(static_cast<std::size_t>(sb.local));
+        if (sb.fixed) {
+          pack_single_sphere(static_cast<std::size_t>(sb.local));
+        }
       }
     } else {
       update_spheres();
     }
     // The walls where they are at the end of the step, like the spheres.
-    if (!meshes_.empty()) move_meshes(static_cast<double>(step_ + 1) * dt_);
+    if (!meshes_.empty()) {
+      move_meshes(static_cast<double>(step_ + 1) * dt_);
+    }
   }
   {
     StageTimer t(stage_seconds_, Stage::neighbor);
     // A wall that appears or goes (its activity window) changes the candidates: rebuild.
     const bool switched = update_activity(time_ + dt_);
-    if (switched || neighbors_.needs_rebuild(spheres_, mesh_travel())) rebuild_neighbors();
+    if (switched || neighbors_.needs_rebuild(spheres_, mesh_travel())) {
+      rebuild_neighbors();
+    }
   }
   {
     form_due_bonds(time_ + dt_);
@@ -885,7 +966,9 @@ void Simulation::step() {
     add_external_loads();
     kick();
     for (const SpecialBody& sb : special_) {
-      if (!sb.fixed) continue;
+      if (!sb.fixed) {
+        continue;
+      }
       bodies_.velocity[static_cast<std::size_t>(sb.local)] = sb.velocity;
       bodies_.angular_velocity[static_cast<std::size_t>(sb.local)] = sb.angular_velocity;
       hold_angular_momentum(static_cast<std::size_t>(sb.local));
@@ -916,7 +999,9 @@ double Simulation::elastic_energy() const {
       [&](std::size_t i) {
         double e = 0.0;
         for (std::int32_t p = pairs_.begin[i]; p < pairs_.begin[i + 1]; ++p) {
-          if (!pairs_.active[static_cast<std::size_t>(p)]) continue;
+          if (!pairs_.active[static_cast<std::size_t>(p)]) {
+            continue;
+          }
           const auto j = static_cast<std::size_t>(pairs_.j[static_cast<std::size_t>(p)]);
           const double overlap = spheres_.radius[i] + spheres_.radius[j] -
                                  norm(spheres_.position[i] - spheres_.position[j]);
@@ -928,7 +1013,9 @@ double Simulation::elastic_energy() const {
           }
         }
         for (std::int32_t k = walls_.begin[i]; k < walls_.begin[i + 1]; ++k) {
-          if (!walls_.active[static_cast<std::size_t>(k)]) continue;
+          if (!walls_.active[static_cast<std::size_t>(k)]) {
+            continue;
+          }
           const Primitive& prim =
               primitives_[static_cast<std::size_t>(walls_.primitive[static_cast<std::size_t>(k)])];
           const WallDistance wd = wall_distance(prim, spheres_.position[i], spheres_.radius[i]);
@@ -953,8 +1040,12 @@ double Simulation::elastic_energy() const {
 
 std::int64_t Simulation::contact_count() const {
   std::int64_t c = 0;
-  for (std::uint8_t a : pairs_.active) c += a;
-  for (std::uint8_t a : walls_.active) c += a;
+  for (std::uint8_t a : pairs_.active) {
+    c += a;
+  }
+  for (std::uint8_t a : walls_.active) {
+    c += a;
+  }
   return c;
 }
 
@@ -962,17 +1053,23 @@ double Simulation::max_overlap() const {
   double m = 0.0;
   for (std::size_t i = 0; i + 1 < pairs_.begin.size(); ++i) {
     for (std::int32_t p = pairs_.begin[i]; p < pairs_.begin[i + 1]; ++p) {
-      if (!pairs_.active[static_cast<std::size_t>(p)]) continue;
+      if (!pairs_.active[static_cast<std::size_t>(p)]) {
+        continue;
+      }
       const auto j = static_cast<std::size_t>(pairs_.j[static_cast<std::size_t>(p)]);
       m = std::max(m, spheres_.radius[i] + spheres_.radius[j] -
                           norm(spheres_.position[i] - spheres_.position[j]));
     }
     for (std::int32_t k = walls_.begin[i]; k < walls_.begin[i + 1]; ++k) {
-      if (!walls_.active[static_cast<std::size_t>(k)]) continue;
+      if (!walls_.active[static_cast<std::size_t>(k)]) {
+        continue;
+      }
       const Primitive& prim =
           primitives_[static_cast<std::size_t>(walls_.primitive[static_cast<std::size_t>(k)])];
       const WallDistance wd = wall_distance(prim, spheres_.position[i], spheres_.radius[i]);
-      if (wd.found) m = std::max(m, spheres_.radius[i] - wd.gap);
+      if (wd.found) {
+        m = std::max(m, spheres_.radius[i] - wd.gap);
+      }
     }
     for_mesh_rows(i, [&](std::size_t q) { m = std::max(m, walls_.overlap[q]); });
   }
@@ -983,7 +1080,9 @@ double Simulation::max_normal_force() const {
   double m = 0.0;
   for (std::size_t i = 0; i + 1 < pairs_.begin.size(); ++i) {
     for (std::int32_t p = pairs_.begin[i]; p < pairs_.begin[i + 1]; ++p) {
-      if (!pairs_.active[static_cast<std::size_t>(p)]) continue;
+      if (!pairs_.active[static_cast<std::size_t>(p)]) {
+        continue;
+      }
       const auto j = static_cast<std::size_t>(pairs_.j[static_cast<std::size_t>(p)]);
       const Vec3 n = normalized(spheres_.position[i] - spheres_.position[j]);
       m = std::max(
@@ -993,12 +1092,15 @@ double Simulation::max_normal_force() const {
                  n)));
     }
     for (std::int32_t k = walls_.begin[i]; k < walls_.begin[i + 1]; ++k) {
-      if (!walls_.active[static_cast<std::size_t>(k)]) continue;
+      if (!walls_.active[static_cast<std::size_t>(k)]) {
+        continue;
+      }
       const Primitive& prim =
           primitives_[static_cast<std::size_t>(walls_.primitive[static_cast<std::size_t>(k)])];
       const WallDistance wd = wall_distance(prim, spheres_.position[i], spheres_.radius[i]);
-      if (wd.found)
+      if (wd.found) {
         m = std::max(m, std::fabs(dot(walls_.force[static_cast<std::size_t>(k)], wd.normal)));
+      }
     }
     for_mesh_rows(i, [&](std::size_t q) {
       m = std::max(m, std::fabs(dot(walls_.force[q], walls_.normal[q])));

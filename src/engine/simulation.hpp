@@ -49,7 +49,9 @@ class Simulation {
 
   void step();
   void run_steps(std::int64_t steps) {
-    for (std::int64_t k = 0; k < steps; ++k) step();
+    for (std::int64_t k = 0; k < steps; ++k) {
+      step();
+    }
   }
 
   /// Evaluates the contacts again at the current state without advancing any history (for
@@ -138,11 +140,15 @@ class Simulation {
   /// Calls f(row) for every active mesh contact row of sphere i.
   template <typename F>
   void for_mesh_rows(std::size_t i, F&& f) const {
-    if (walls_.mesh_begin.size() <= i + 1) return;
+    if (walls_.mesh_begin.size() <= i + 1) {
+      return;
+    }
     for (std::int32_t e = walls_.mesh_begin[i]; e < walls_.mesh_begin[i + 1]; ++e) {
       const auto row = static_cast<std::size_t>(walls_.slot_row(e));
       for (std::size_t k = 0; k < static_cast<std::size_t>(WallPairs::kMeshSlots); ++k) {
-        if (walls_.active[row + k]) f(row + k);
+        if (walls_.active[row + k]) {
+          f(row + k);
+        }
       }
     }
   }

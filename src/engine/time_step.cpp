@@ -69,9 +69,13 @@ TimeStepReport choose_time_step(const Scenario& sc, const ScaleRange& scales) {
   // Hertz contact time of the stiffest, lightest pair at the largest expected speed.
   double speed = sc.simulation.max_speed;
   if (speed <= 0.0) {
-    for (const ParticleSpec& p : sc.particles) speed = std::max(speed, norm(p.velocity));
+    for (const ParticleSpec& p : sc.particles) {
+      speed = std::max(speed, norm(p.velocity));
+    }
     speed = std::max(speed, scales.speed);
-    if (speed <= 0.0) speed = 1.0;
+    if (speed <= 0.0) {
+      speed = 1.0;
+    }
   }
   rep.speed = speed;
   // Every pair that can meet: sphere-sphere pairs of any two templates whose materials interact,
@@ -86,14 +90,18 @@ TimeStepReport choose_time_step(const Scenario& sc, const ScaleRange& scales) {
     const MaterialSpec& m = sc.materials[static_cast<std::size_t>(t.material)];
     const double f = scale_of(k);
     double mass = 0.0;  // the spheres' sum (overlaps counted twice: T_H slightly long)
-    for (const SphereSpec& s : t.spheres)
+    for (const SphereSpec& s : t.spheres) {
       mass += m.density * 4.0 / 3.0 * M_PI * s.radius * s.radius * s.radius * f * f * f;
-    for (const SphereSpec& s : t.spheres) pieces.push_back({s.radius * f, mass, t.material});
+    }
+    for (const SphereSpec& s : t.spheres) {
+      pieces.push_back({s.radius * f, mass, t.material});
+    }
   }
   auto interacts = [&](int a, int b) {
     for (const InteractionSpec& i : sc.interactions) {
-      if ((i.material_a == a && i.material_b == b) || (i.material_a == b && i.material_b == a))
+      if ((i.material_a == a && i.material_b == b) || (i.material_a == b && i.material_b == a)) {
         return true;
+      }
     }
     return false;
   };
@@ -101,7 +109,9 @@ TimeStepReport choose_time_step(const Scenario& sc, const ScaleRange& scales) {
   for (std::size_t a = 0; a < pieces.size(); ++a) {
     const MaterialSpec& ma = sc.materials[static_cast<std::size_t>(pieces[a].material)];
     for (std::size_t b = a; b < pieces.size(); ++b) {
-      if (!interacts(pieces[a].material, pieces[b].material)) continue;
+      if (!interacts(pieces[a].material, pieces[b].material)) {
+        continue;
+      }
       const MaterialSpec& mb = sc.materials[static_cast<std::size_t>(pieces[b].material)];
       const double m_eff = pieces[a].mass * pieces[b].mass / (pieces[a].mass + pieces[b].mass);
       const double r_eff =
@@ -109,7 +119,9 @@ TimeStepReport choose_time_step(const Scenario& sc, const ScaleRange& scales) {
       t_h = std::min(t_h, hertz_contact_time(m_eff, r_eff, effective_youngs(ma, mb), speed));
     }
     for (const GeometrySpec& g : sc.geometries) {
-      if (g.is_virtual || !interacts(pieces[a].material, g.material)) continue;
+      if (g.is_virtual || !interacts(pieces[a].material, g.material)) {
+        continue;
+      }
       const MaterialSpec& mw = sc.materials[static_cast<std::size_t>(g.material)];
       t_h = std::min(t_h, hertz_contact_time(pieces[a].mass, pieces[a].radius,
                                              effective_youngs(ma, mw), speed));

@@ -8,17 +8,23 @@ namespace clod {
 TriangleHit closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
   const Vec3 ab = b - a, ac = c - a, ap = p - a;
   const double d1 = dot(ab, ap), d2 = dot(ac, ap);
-  if (d1 <= 0.0 && d2 <= 0.0) return {a, TriRegion::vertex0};
+  if (d1 <= 0.0 && d2 <= 0.0) {
+    return {a, TriRegion::vertex0};
+  }
   const Vec3 bp = p - b;
   const double d3 = dot(ab, bp), d4 = dot(ac, bp);
-  if (d3 >= 0.0 && d4 <= d3) return {b, TriRegion::vertex1};
+  if (d3 >= 0.0 && d4 <= d3) {
+    return {b, TriRegion::vertex1};
+  }
   const double vc = d1 * d4 - d3 * d2;
   if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) {
     return {a + (d1 / (d1 - d3)) * ab, TriRegion::edge0};
   }
   const Vec3 cp = p - c;
   const double d5 = dot(ab, cp), d6 = dot(ac, cp);
-  if (d6 >= 0.0 && d5 <= d6) return {c, TriRegion::vertex2};
+  if (d6 >= 0.0 && d5 <= d6) {
+    return {c, TriRegion::vertex2};
+  }
   const double vb = d5 * d2 - d1 * d6;
   if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) {
     return {a + (d2 / (d2 - d6)) * ac, TriRegion::edge2};
@@ -32,15 +38,21 @@ TriangleHit closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, con
 }
 
 void MeshWall::move_to(double t) {
-  if (!motion.moves()) return;
+  if (!motion.moves()) {
+    return;
+  }
   velocity = motion.translation_velocity(t);
   omega = motion.angular_velocity(t);
   center = motion.center(t);
-  for (std::size_t k = 0; k < vertices.size(); ++k) vertices[k] = motion.position(reference[k], t);
+  for (std::size_t k = 0; k < vertices.size(); ++k) {
+    vertices[k] = motion.position(reference[k], t);
+  }
 }
 
 double MeshWall::travel(double t0, double t1) const {
-  if (!motion.moves()) return 0.0;
+  if (!motion.moves()) {
+    return 0.0;
+  }
   double d = norm(motion.displacement(t1) - motion.displacement(t0));
   if (motion.rotation) {
     d += std::fabs(motion.rotation->angle(t1) - motion.rotation->angle(t0)) * arm;
@@ -81,8 +93,12 @@ MeshWall make_mesh_wall(const TriMesh& mesh, std::int32_t geometry, std::int32_t
     }
   }
   std::sort(uses.begin(), uses.end(), [](const Use& x, const Use& y) {
-    if (x.lo != y.lo) return x.lo < y.lo;
-    if (x.hi != y.hi) return x.hi < y.hi;
+    if (x.lo != y.lo) {
+      return x.lo < y.lo;
+    }
+    if (x.hi != y.hi) {
+      return x.hi < y.hi;
+    }
     return x.triangle < y.triangle;
   });
   for (std::size_t k = 0; k < uses.size(); ++k) {
@@ -92,7 +108,9 @@ MeshWall make_mesh_wall(const TriMesh& mesh, std::int32_t geometry, std::int32_t
     }
   }
   const Vec3 c = motion.rotation ? motion.rotation->center : Vec3{};
-  for (const Vec3& p : mesh.vertices) w.arm = std::max(w.arm, norm(p - c));
+  for (const Vec3& p : mesh.vertices) {
+    w.arm = std::max(w.arm, norm(p - c));
+  }
   w.move_to(0.0);
   return w;
 }
@@ -102,7 +120,9 @@ bool mesh_hit(const MeshWall& mesh, std::int32_t t, const Vec3& x, double reach,
   const TriangleHit h = closest_on_triangle(x, a, b, c);
   const Vec3 d = x - h.point;
   const double dist2 = norm2(d);
-  if (dist2 >= reach * reach) return false;
+  if (dist2 >= reach * reach) {
+    return false;
+  }
   const double dist = std::sqrt(dist2);
   hit.point = h.point;
   hit.gap = dist;
@@ -123,10 +143,14 @@ int select_mesh_contacts(const MeshWall& mesh, MeshHit* hits, int count, double 
   const double tol2 = tolerance * tolerance;
   std::uint8_t counted[64];
   const int n = std::min(count, 64);
-  for (int k = 0; k < n; ++k) counted[k] = 0;
+  for (int k = 0; k < n; ++k) {
+    counted[k] = 0;
+  }
   auto duplicate = [&](int k) {
     for (int m = 0; m < n; ++m) {
-      if (counted[m] && norm2(hits[m].point - hits[k].point) <= tol2) return true;
+      if (counted[m] && norm2(hits[m].point - hits[k].point) <= tol2) {
+        return true;
+      }
     }
     return false;
   };
@@ -137,36 +161,56 @@ int select_mesh_contacts(const MeshWall& mesh, MeshHit* hits, int count, double 
   // the surface: no other triangle that has the feature comes closer to the centre.
   auto dominated = [&](int k, std::int32_t a, std::int32_t b) {
     for (int m = 0; m < n; ++m) {
-      if (m == k || hits[m].gap >= hits[k].gap - tolerance) continue;
-      if (triangle_has(tri(m), a) && (b < 0 || triangle_has(tri(m), b))) return true;
+      if (m == k || hits[m].gap >= hits[k].gap - tolerance) {
+        continue;
+      }
+      if (triangle_has(tri(m), a) && (b < 0 || triangle_has(tri(m), b))) {
+        return true;
+      }
     }
     return false;
   };
   // 1. Faces.
   for (int k = 0; k < n; ++k) {
-    if (hits[k].region == TriRegion::face && !duplicate(k)) counted[k] = 1;
+    if (hits[k].region == TriRegion::face && !duplicate(k)) {
+      counted[k] = 1;
+    }
   }
   // 2. Edges, on the owner only.
   for (int k = 0; k < n; ++k) {
     const int r = static_cast<int>(hits[k].region);
-    if (r < 1 || r > 3) continue;
+    if (r < 1 || r > 3) {
+      continue;
+    }
     const int e = r - 1;
-    if (!(mesh.owns[static_cast<std::size_t>(hits[k].triangle)] & (1u << e))) continue;
-    if (dominated(k, tri(k)[e], tri(k)[(e + 1) % 3]) || duplicate(k)) continue;
+    if (!(mesh.owns[static_cast<std::size_t>(hits[k].triangle)] & (1u << e))) {
+      continue;
+    }
+    if (dominated(k, tri(k)[e], tri(k)[(e + 1) % 3]) || duplicate(k)) {
+      continue;
+    }
     counted[k] = 1;
   }
   // 3. Vertices, on the owner only.
   for (int k = 0; k < n; ++k) {
     const int r = static_cast<int>(hits[k].region);
-    if (r < 4) continue;
+    if (r < 4) {
+      continue;
+    }
     const int v = r - 4;
-    if (!(mesh.owns[static_cast<std::size_t>(hits[k].triangle)] & (1u << (3 + v)))) continue;
-    if (dominated(k, tri(k)[v], -1) || duplicate(k)) continue;
+    if (!(mesh.owns[static_cast<std::size_t>(hits[k].triangle)] & (1u << (3 + v)))) {
+      continue;
+    }
+    if (dominated(k, tri(k)[v], -1) || duplicate(k)) {
+      continue;
+    }
     counted[k] = 1;
   }
   int out = 0;
   for (int k = 0; k < n; ++k) {
-    if (counted[k]) hits[out++] = hits[k];
+    if (counted[k]) {
+      hits[out++] = hits[k];
+    }
   }
   return out;
 }

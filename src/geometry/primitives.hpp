@@ -41,7 +41,9 @@ inline WallDistance wall_distance(const Primitive& p, const Vec3& x, double reac
   switch (p.kind) {
     case PrimitiveKind::plane: {
       const double h = dot(x - p.origin, p.normal);
-      if (h < -reach) return out;
+      if (h < -reach) {
+        return out;
+      }
       return {true, p.normal, h};
     }
     case PrimitiveKind::rectangle: {
@@ -50,7 +52,9 @@ inline WallDistance wall_distance(const Primitive& p, const Vec3& x, double reac
       const double t = std::clamp(dot(w, p.v), -p.half_v, p.half_v);
       const Vec3 d = w - s * p.u - t * p.v;
       const double dist = norm(d);
-      if (dist > 1e-14) return {true, d / dist, dist};
+      if (dist > 1e-14) {
+        return {true, d / dist, dist};
+      }
       return {true, p.normal, 0.0};
     }
     case PrimitiveKind::cylinder:
@@ -59,12 +63,16 @@ inline WallDistance wall_distance(const Primitive& p, const Vec3& x, double reac
       // (gap = rho - R); the same geometry with the side's sign.
       const Vec3 w = x - p.origin;
       const double z = dot(w, p.normal);
-      if (p.half_length > 0.0 && std::fabs(z) > p.half_length) return out;
+      if (p.half_length > 0.0 && std::fabs(z) > p.half_length) {
+        return out;
+      }
       const Vec3 radial = w - z * p.normal;
       const double rho = norm(radial);
       const double side = p.kind == PrimitiveKind::rod ? 1.0 : -1.0;
       const double gap = side * (rho - p.radius);
-      if (rho <= 0.0 || gap < -reach) return out;  // on the axis, or far behind the mantle
+      if (rho <= 0.0 || gap < -reach) {
+        return out;  // on the axis, or far behind the mantle
+      }
       return {true, radial * (side / rho), gap};
     }
   }
@@ -80,7 +88,9 @@ inline bool blocks_placement(const Primitive& p, const Vec3& x, double r) {
     case PrimitiveKind::rod: {
       const Vec3 w = x - p.origin;
       const double z = dot(w, p.normal);
-      if (p.half_length > 0.0 && std::fabs(z) > p.half_length + r) return false;
+      if (p.half_length > 0.0 && std::fabs(z) > p.half_length + r) {
+        return false;
+      }
       return norm(w - z * p.normal) - p.radius < r;
     }
     default: {

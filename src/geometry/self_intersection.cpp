@@ -66,7 +66,9 @@ Grid make_grid(const std::vector<Box>& boxes) {
 
 bool usable(const TriMesh& mesh, std::size_t i) {
   const Triangle& t = mesh.triangles[i];
-  if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return false;
+  if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
+    return false;
+  }
   return norm2(triangle_area_vector(mesh, i)) > 0.0;
 }
 
@@ -88,17 +90,25 @@ bool pair_intersects(const TriMesh& mesh, const Triangle& s, const Triangle& t) 
   if (shared == 0) {
     return triangles_touch(P(s[0]), P(s[1]), P(s[2]), P(t[0]), P(t[1]), P(t[2]));
   }
-  if (shared >= 3) return true;  // the same triangle twice
+  if (shared >= 3) {
+    return true;  // the same triangle twice
+  }
   if (shared == 2) {
     int free_s = 0;
-    while (si[free_s] >= 0) ++free_s;
+    while (si[free_s] >= 0) {
+      ++free_s;
+    }
     int free_t = 0;
-    while (free_t == si[0] || free_t == si[1] || free_t == si[2]) ++free_t;
+    while (free_t == si[0] || free_t == si[1] || free_t == si[2]) {
+      ++free_t;
+    }
     const std::int32_t p = s[(free_s + 1) % 3], q = s[(free_s + 2) % 3];
     return triangles_fold_at_edge(P(p), P(q), P(s[free_s]), P(t[free_t]));
   }
   int vs = 0;
-  while (si[vs] < 0) ++vs;
+  while (si[vs] < 0) {
+    ++vs;
+  }
   const int vt = si[vs];
   return triangles_overlap_at_vertex(P(s[vs]), P(s[(vs + 1) % 3]), P(s[(vs + 2) % 3]),
                                      P(t[(vt + 1) % 3]), P(t[(vt + 2) % 3]));
@@ -113,7 +123,9 @@ std::vector<IntersectingPair> self_intersections(const TriMesh& mesh, std::size_
   std::vector<std::size_t> ids;
   ids.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
-    if (!usable(mesh, i)) continue;
+    if (!usable(mesh, i)) {
+      continue;
+    }
     const Triangle& t = mesh.triangles[i];
     const Vec3& a = mesh.vertices[static_cast<std::size_t>(t[0])];
     const Vec3& b = mesh.vertices[static_cast<std::size_t>(t[1])];
@@ -122,10 +134,14 @@ std::vector<IntersectingPair> self_intersections(const TriMesh& mesh, std::size_
                 {std::max({a.x, b.x, c.x}), std::max({a.y, b.y, c.y}), std::max({a.z, b.z, c.z})}};
     ids.push_back(i);
   }
-  if (ids.size() < 2) return found;
+  if (ids.size() < 2) {
+    return found;
+  }
   std::vector<Box> used_boxes;
   used_boxes.reserve(ids.size());
-  for (std::size_t i : ids) used_boxes.push_back(boxes[i]);
+  for (std::size_t i : ids) {
+    used_boxes.push_back(boxes[i]);
+  }
   const Grid grid = make_grid(used_boxes);
 
   // Cells in compressed rows: count, prefix sum, fill.
@@ -135,13 +151,18 @@ std::vector<IntersectingPair> self_intersections(const TriMesh& mesh, std::size_
     const auto lo = grid.index(b.lo), hi = grid.index(b.hi);
     for (std::int64_t z = lo[2]; z <= hi[2]; ++z) {
       for (std::int64_t y = lo[1]; y <= hi[1]; ++y) {
-        for (std::int64_t x = lo[0]; x <= hi[0]; ++x)
+        for (std::int64_t x = lo[0]; x <= hi[0]; ++x) {
           fn(static_cast<std::size_t>(grid.flat({x, y, z})));
+        }
       }
     }
   };
-  for (std::size_t i : ids) for_cells(boxes[i], [&](std::size_t c) { ++start[c + 1]; });
-  for (std::size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
+  for (std::size_t i : ids) {
+    for_cells(boxes[i], [&](std::size_t c) { ++start[c + 1]; });
+  }
+  for (std::size_t c = 0; c < cells; ++c) {
+    start[c + 1] += start[c];
+  }
   std::vector<std::uint32_t> members(start.back());
   std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
   for (std::size_t i : ids) {
@@ -153,15 +174,21 @@ std::vector<IntersectingPair> self_intersections(const TriMesh& mesh, std::size_
       const std::size_t i = members[u];
       for (std::uint32_t w = u + 1; w < start[c + 1]; ++w) {
         const std::size_t j = members[w];
-        if (!boxes_overlap(boxes[i], boxes[j])) continue;
+        if (!boxes_overlap(boxes[i], boxes[j])) {
+          continue;
+        }
         // Test each pair once: in the cell holding the lower corner of the boxes' overlap.
         const Vec3 corner{std::max(boxes[i].lo.x, boxes[j].lo.x),
                           std::max(boxes[i].lo.y, boxes[j].lo.y),
                           std::max(boxes[i].lo.z, boxes[j].lo.z)};
-        if (static_cast<std::size_t>(grid.flat(grid.index(corner))) != c) continue;
+        if (static_cast<std::size_t>(grid.flat(grid.index(corner))) != c) {
+          continue;
+        }
         if (pair_intersects(mesh, mesh.triangles[i], mesh.triangles[j])) {
           found.push_back({std::min(i, j), std::max(i, j)});
-          if (max_pairs > 0 && found.size() >= max_pairs) return found;
+          if (max_pairs > 0 && found.size() >= max_pairs) {
+            return found;
+          }
         }
       }
     }

@@ -53,12 +53,14 @@ TriMesh make_box(const Vec3& lo, const Vec3& hi, bool open_top, int n) {
   const Vec3 d = hi - lo;
   const Vec3 ex{d.x, 0, 0}, ey{0, d.y, 0}, ez{0, 0, d.z};
   // Each face spanned by (a, b) from a corner so that a x b points into the box.
-  add_grid(m, lo, ex, ey, n, n);                      // bottom, +z
-  if (!open_top) add_grid(m, lo + ez, ey, ex, n, n);  // top, -z
-  add_grid(m, lo, ey, ez, n, n);                      // x = min, +x
-  add_grid(m, lo + ex, ez, ey, n, n);                 // x = max, -x
-  add_grid(m, lo, ez, ex, n, n);                      // y = min, +y
-  add_grid(m, lo + ey, ex, ez, n, n);                 // y = max, -y
+  add_grid(m, lo, ex, ey, n, n);  // bottom, +z
+  if (!open_top) {
+    add_grid(m, lo + ez, ey, ex, n, n);  // top, -z
+  }
+  add_grid(m, lo, ey, ez, n, n);       // x = min, +x
+  add_grid(m, lo + ex, ez, ey, n, n);  // x = max, -x
+  add_grid(m, lo, ez, ex, n, n);       // y = min, +y
+  add_grid(m, lo + ey, ex, ez, n, n);  // y = max, -y
   weld_vertices(m, 1e-12 * diagonal(m));
   return m;
 }
@@ -94,7 +96,9 @@ TriMesh make_disk(const Vec3& center, const Vec3& normal, double radius, int seg
     const double phi = 2.0 * std::numbers::pi * k / segments;
     m.vertices.push_back(center + radius * (std::cos(phi) * u + std::sin(phi) * v));
   }
-  for (int k = 0; k < segments; ++k) m.triangles.push_back({0, 1 + k, 1 + (k + 1) % segments});
+  for (int k = 0; k < segments; ++k) {
+    m.triangles.push_back({0, 1 + k, 1 + (k + 1) % segments});
+  }
   return m;
 }
 
@@ -113,8 +117,12 @@ TriMesh make_cone(const Vec3& center, const Vec3& axis, double r0, double r1, do
   auto id = [&](int k, int j) { return j * segments + (k % segments); };
   for (int k = 0; k < segments; ++k) {
     if (r0 > 0.0 || r1 > 0.0) {
-      if (r1 > 0.0) m.triangles.push_back({id(k, 0), id(k, 1), id(k + 1, 1)});
-      if (r0 > 0.0) m.triangles.push_back({id(k, 0), id(k + 1, 1), id(k + 1, 0)});
+      if (r1 > 0.0) {
+        m.triangles.push_back({id(k, 0), id(k, 1), id(k + 1, 1)});
+      }
+      if (r0 > 0.0) {
+        m.triangles.push_back({id(k, 0), id(k + 1, 1), id(k + 1, 0)});
+      }
     }
   }
   weld_vertices(m, 1e-12 * diagonal(m));  // a tip (radius 0) becomes one vertex
@@ -122,7 +130,9 @@ TriMesh make_cone(const Vec3& center, const Vec3& axis, double r0, double r1, do
 }
 
 void transform_mesh(TriMesh& mesh, double scale, const Vec3& rot_deg, const Vec3& translate) {
-  for (Vec3& p : mesh.vertices) p = rotate_fixed_axes(scale * p, rot_deg) + translate;
+  for (Vec3& p : mesh.vertices) {
+    p = rotate_fixed_axes(scale * p, rot_deg) + translate;
+  }
 }
 
 Vec3 rotate_fixed_axes(const Vec3& v, const Vec3& rot_deg) {

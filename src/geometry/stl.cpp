@@ -37,7 +37,9 @@ float read_f32(const char* p) {
 }
 
 void put_u32(std::string& out, std::uint32_t v) {
-  for (int k = 0; k < 4; ++k) out.push_back(static_cast<char>((v >> (8 * k)) & 0xffu));
+  for (int k = 0; k < 4; ++k) {
+    out.push_back(static_cast<char>((v >> (8 * k)) & 0xffu));
+  }
 }
 
 void put_f32(std::string& out, double v) {
@@ -49,8 +51,12 @@ void put_f32(std::string& out, double v) {
 
 bool starts_with_solid(std::string_view bytes) {
   std::size_t i = 0;
-  while (i < bytes.size() && std::isspace(static_cast<unsigned char>(bytes[i]))) ++i;
-  if (bytes.size() - i < 5) return false;
+  while (i < bytes.size() && std::isspace(static_cast<unsigned char>(bytes[i]))) {
+    ++i;
+  }
+  if (bytes.size() - i < 5) {
+    return false;
+  }
   std::string word(bytes.substr(i, 5));
   std::transform(word.begin(), word.end(), word.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -68,7 +74,9 @@ TriMesh parse_binary(std::string_view bytes, const std::string& source) {
   }
   const std::uint32_t n = read_u32(bytes.data() + kHeader);
   const std::size_t need = kCountEnd + kRecord * static_cast<std::size_t>(n);
-  if (n == 0) fail(source, 0, "the STL file has no triangles");
+  if (n == 0) {
+    fail(source, 0, "the STL file has no triangles");
+  }
   if (bytes.size() < need) {
     fail(source, 0,
          fmt::format("truncated binary STL: the header announces {} triangles ({} bytes), the "
@@ -109,20 +117,28 @@ class AsciiReader {
     bool in_solid = false;
     while (next_line()) {
       const std::string_view kw = word(0);
-      if (kw.empty()) continue;
+      if (kw.empty()) {
+        continue;
+      }
       if (kw == "solid") {
         in_solid = true;
       } else if (kw == "endsolid") {
         in_solid = false;
       } else if (kw == "facet") {
-        if (!in_solid) fail(source_, line_, "'facet' outside 'solid ... endsolid'");
+        if (!in_solid) {
+          fail(source_, line_, "'facet' outside 'solid ... endsolid'");
+        }
         read_facet(mesh);
       } else {
         fail(source_, line_, fmt::format("expected 'facet' or 'endsolid', found '{}'", kw));
       }
     }
-    if (in_solid) fail(source_, line_, "truncated ASCII STL: 'endsolid' is missing");
-    if (mesh.triangles.empty()) fail(source_, line_, "the STL file has no triangles");
+    if (in_solid) {
+      fail(source_, line_, "truncated ASCII STL: 'endsolid' is missing");
+    }
+    if (mesh.triangles.empty()) {
+      fail(source_, line_, "the STL file has no triangles");
+    }
     return mesh;
   }
 
@@ -141,7 +157,9 @@ class AsciiReader {
         if (tok.empty() || res.ec != std::errc() || res.ptr != tok.data() + tok.size()) {
           fail(source_, line_, fmt::format("'vertex' needs three numbers, found '{}'", tok));
         }
-        if (!std::isfinite(value)) fail(source_, line_, "non-finite vertex coordinate");
+        if (!std::isfinite(value)) {
+          fail(source_, line_, "non-finite vertex coordinate");
+        }
         *xyz[k] = value;
       }
       mesh.vertices.push_back(p);
@@ -163,19 +181,29 @@ class AsciiReader {
   }
 
   bool next_line() {
-    if (pos_ >= bytes_.size()) return false;
+    if (pos_ >= bytes_.size()) {
+      return false;
+    }
     std::size_t end = bytes_.find('\n', pos_);
-    if (end == std::string_view::npos) end = bytes_.size();
+    if (end == std::string_view::npos) {
+      end = bytes_.size();
+    }
     current_ = bytes_.substr(pos_, end - pos_);
     pos_ = end + 1;
     ++line_;
     words_.clear();
     std::size_t i = 0;
     while (i < current_.size()) {
-      while (i < current_.size() && std::isspace(static_cast<unsigned char>(current_[i]))) ++i;
+      while (i < current_.size() && std::isspace(static_cast<unsigned char>(current_[i]))) {
+        ++i;
+      }
       std::size_t j = i;
-      while (j < current_.size() && !std::isspace(static_cast<unsigned char>(current_[j]))) ++j;
-      if (j > i) words_.push_back(current_.substr(i, j - i));
+      while (j < current_.size() && !std::isspace(static_cast<unsigned char>(current_[j]))) {
+        ++j;
+      }
+      if (j > i) {
+        words_.push_back(current_.substr(i, j - i));
+      }
       i = j;
     }
     return true;
@@ -183,7 +211,9 @@ class AsciiReader {
 
   /// The k-th word of the current line, keywords compared in lower case.
   std::string_view word(std::size_t k) {
-    if (k >= words_.size()) return {};
+    if (k >= words_.size()) {
+      return {};
+    }
     std::string_view w = words_[k];
     if (k == 0) {
       lowered_.assign(w.begin(), w.end());
@@ -206,7 +236,9 @@ class AsciiReader {
 }  // namespace
 
 TriMesh parse_stl(std::string_view bytes, const std::string& source, double weld_tolerance) {
-  if (bytes.empty()) fail(source, 0, "empty file, not an STL mesh");
+  if (bytes.empty()) {
+    fail(source, 0, "empty file, not an STL mesh");
+  }
   TriMesh mesh;
   const bool exact_binary =
       bytes.size() >= kCountEnd &&
@@ -218,13 +250,17 @@ TriMesh parse_stl(std::string_view bytes, const std::string& source, double weld
     mesh = parse_binary(bytes, source);
   }
   weld_vertices(mesh, weld_tolerance);
-  if (mesh.triangles.empty()) fail(source, 0, "every triangle of the STL file is degenerate");
+  if (mesh.triangles.empty()) {
+    fail(source, 0, "every triangle of the STL file is degenerate");
+  }
   return mesh;
 }
 
 TriMesh read_stl(const std::string& path, double weld_tolerance) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, 0, "cannot open the STL file");
+  if (!in) {
+    fail(path, 0, "cannot open the STL file");
+  }
   std::ostringstream buffer;
   buffer << in.rdbuf();
   const std::string bytes = buffer.str();
@@ -270,9 +306,13 @@ void write_stl(const TriMesh& mesh, const std::string& path, StlFormat format,
                const std::string& solid_name) {
   const std::string bytes = stl_bytes(mesh, format, solid_name);
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw std::runtime_error("cannot write " + path);
+  if (!out) {
+    throw std::runtime_error("cannot write " + path);
+  }
   out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  if (!out) throw std::runtime_error("cannot write " + path);
+  if (!out) {
+    throw std::runtime_error("cannot write " + path);
+  }
 }
 
 }  // namespace clod

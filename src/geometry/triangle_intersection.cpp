@@ -30,8 +30,12 @@ struct Projector {
     drop = (ax >= ay && ax >= az) ? 0 : (ay >= az ? 1 : 2);
   }
   P2 operator()(const Vec3& p) const {
-    if (drop == 0) return {p.y, p.z};
-    if (drop == 1) return {p.z, p.x};
+    if (drop == 0) {
+      return {p.y, p.z};
+    }
+    if (drop == 1) {
+      return {p.z, p.x};
+    }
     return {p.x, p.y};
   }
 };
@@ -48,7 +52,9 @@ double length_scale(std::initializer_list<Vec3> pts) {
 bool segments_touch_2d(const P2& p, const P2& q, const P2& a, const P2& b, double eps) {
   const int o1 = sign_with(orient2d(p, q, a), eps), o2 = sign_with(orient2d(p, q, b), eps);
   const int o3 = sign_with(orient2d(a, b, p), eps), o4 = sign_with(orient2d(a, b, q), eps);
-  if (o1 * o2 > 0 || o3 * o4 > 0) return false;
+  if (o1 * o2 > 0 || o3 * o4 > 0) {
+    return false;
+  }
   if (o1 == 0 && o2 == 0) {  // collinear: overlap of the projections on the longer axis
     const bool use_x =
         std::fabs(q.x - p.x) + std::fabs(b.x - a.x) >= std::fabs(q.y - p.y) + std::fabs(b.y - a.y);
@@ -79,10 +85,16 @@ bool coplanar_triangles_touch(const Vec3& a0, const Vec3& a1, const Vec3& a2, co
   const Projector proj(cross(a1 - a0, a2 - a0));
   const std::array<P2, 3> a{proj(a0), proj(a1), proj(a2)}, b{proj(b0), proj(b1), proj(b2)};
   for (int i = 0; i < 3; ++i) {
-    if (point_in_triangle_2d(a[i], b[0], b[1], b[2], eps2)) return true;
-    if (point_in_triangle_2d(b[i], a[0], a[1], a[2], eps2)) return true;
+    if (point_in_triangle_2d(a[i], b[0], b[1], b[2], eps2)) {
+      return true;
+    }
+    if (point_in_triangle_2d(b[i], a[0], a[1], a[2], eps2)) {
+      return true;
+    }
     for (int j = 0; j < 3; ++j) {
-      if (segments_touch_2d(a[i], a[(i + 1) % 3], b[j], b[(j + 1) % 3], eps2)) return true;
+      if (segments_touch_2d(a[i], a[(i + 1) % 3], b[j], b[(j + 1) % 3], eps2)) {
+        return true;
+      }
     }
   }
   return false;
@@ -94,13 +106,17 @@ bool segment_touches_triangle(const Vec3& p, const Vec3& q, const Vec3& a, const
                               const Vec3& c) {
   const Vec3 n = cross(b - a, c - a);
   const double nn = norm(n);
-  if (nn == 0.0) return false;  // a degenerate triangle has no interior to touch
+  if (nn == 0.0) {
+    return false;  // a degenerate triangle has no interior to touch
+  }
   const double L = length_scale({p, q, a, b, c});
   // Signed distances to the plane, decided with a tolerance on the distance itself: volumes
   // (orient3d) of thin, nearly coplanar configurations are tiny even far from contact.
   const double tol = kRel * L;
   const double dp = dot(p - a, n) / nn, dq = dot(q - a, n) / nn;
-  if ((dp > tol && dq > tol) || (dp < -tol && dq < -tol)) return false;
+  if ((dp > tol && dq > tol) || (dp < -tol && dq < -tol)) {
+    return false;
+  }
   const Projector proj(n);
   const double eps2 = kRel * L * L;
   if (std::fabs(dp) <= tol && std::fabs(dq) <= tol) {
@@ -121,15 +137,23 @@ bool triangles_touch(const Vec3& a0, const Vec3& a1, const Vec3& a2, const Vec3&
     const Vec3 n = cross(p1 - p0, p2 - p0);
     const double nn = norm(n);
     coplanar = false;
-    if (nn == 0.0) return true;  // degenerate: nothing to touch
+    if (nn == 0.0) {
+      return true;  // degenerate: nothing to touch
+    }
     const double d0 = dot(q0 - p0, n) / nn, d1 = dot(q1 - p0, n) / nn, d2 = dot(q2 - p0, n) / nn;
     coplanar = std::fabs(d0) <= tol && std::fabs(d1) <= tol && std::fabs(d2) <= tol;
     return (d0 > tol && d1 > tol && d2 > tol) || (d0 < -tol && d1 < -tol && d2 < -tol);
   };
   bool coplanar = false, unused = false;
-  if (separated(a0, a1, a2, b0, b1, b2, coplanar)) return false;
-  if (coplanar) return coplanar_triangles_touch(a0, a1, a2, b0, b1, b2, kRel * L * L);
-  if (separated(b0, b1, b2, a0, a1, a2, unused)) return false;
+  if (separated(a0, a1, a2, b0, b1, b2, coplanar)) {
+    return false;
+  }
+  if (coplanar) {
+    return coplanar_triangles_touch(a0, a1, a2, b0, b1, b2, kRel * L * L);
+  }
+  if (separated(b0, b1, b2, a0, a1, a2, unused)) {
+    return false;
+  }
   // Two non-coplanar triangles meet in a segment whose ends lie on edges of one or the other.
   return segment_touches_triangle(a0, a1, b0, b1, b2) ||
          segment_touches_triangle(a1, a2, b0, b1, b2) ||
@@ -150,7 +174,9 @@ bool triangles_fold_at_edge(const Vec3& p, const Vec3& q, const Vec3& c, const V
   const Vec3 e = q - p;
   const Vec3 n1 = cross(e, c - p), n2 = cross(e, d - p);
   const double l1 = norm(n1), l2 = norm(n2);
-  if (l1 == 0.0 || l2 == 0.0) return true;  // a degenerate neighbour overlaps its edge
+  if (l1 == 0.0 || l2 == 0.0) {
+    return true;  // a degenerate neighbour overlaps its edge
+  }
   // Coplanar within the tolerance when the sine of the dihedral angle is tiny, and folded when
   // both normals of (e, c - p) and (e, d - p) point the same way (c and d on one side of pq).
   const double sin_dihedral = norm(cross(n1, n2)) / (l1 * l2);

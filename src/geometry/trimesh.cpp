@@ -23,7 +23,9 @@ VertexFans vertex_fans(const TriMesh& mesh) {
   VertexFans fans;
   fans.offsets.assign(mesh.vertices.size() + 1, 0);
   for (const Triangle& t : mesh.triangles) {
-    for (std::int32_t v : t) ++fans.offsets[static_cast<std::size_t>(v) + 1];
+    for (std::int32_t v : t) {
+      ++fans.offsets[static_cast<std::size_t>(v) + 1];
+    }
   }
   std::partial_sum(fans.offsets.begin(), fans.offsets.end(), fans.offsets.begin());
   fans.triangles.resize(static_cast<std::size_t>(fans.offsets.back()));
@@ -57,7 +59,9 @@ std::vector<EdgeUse> edge_map(const TriMesh& mesh) {
     const Triangle& t = mesh.triangles[i];
     for (int k = 0; k < 3; ++k) {
       const std::int32_t a = t[k], b = t[(k + 1) % 3];
-      if (a == b) continue;
+      if (a == b) {
+        continue;
+      }
       half.push_back({std::min(a, b), std::max(a, b), static_cast<std::int32_t>(i), a < b});
     }
   }
@@ -87,7 +91,9 @@ Vec3 triangle_area_vector(const TriMesh& mesh, std::size_t triangle) {
 double signed_volume(const TriMesh& mesh) {
   // Sum of a . (b x c) / 6 with coordinates taken relative to the first vertex, which removes
   // the cancellation of large terms when the mesh is far from the origin.
-  if (mesh.vertices.empty()) return 0.0;
+  if (mesh.vertices.empty()) {
+    return 0.0;
+  }
   const Vec3 o = mesh.vertices.front();
   double v6 = 0.0;
   for (const Triangle& t : mesh.triangles) {
@@ -101,7 +107,9 @@ double signed_volume(const TriMesh& mesh) {
 
 double surface_area(const TriMesh& mesh) {
   double a2 = 0.0;
-  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) a2 += norm(triangle_area_vector(mesh, i));
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+    a2 += norm(triangle_area_vector(mesh, i));
+  }
   return 0.5 * a2;
 }
 
@@ -132,7 +140,9 @@ std::vector<std::size_t> degenerate_triangles(const TriMesh& mesh, double area_t
 std::vector<std::pair<std::int32_t, std::int32_t>> open_edges(const TriMesh& mesh) {
   std::vector<std::pair<std::int32_t, std::int32_t>> out;
   for (const EdgeUse& e : edge_map(mesh)) {
-    if (e.count() == 1) out.emplace_back(e.lo, e.hi);
+    if (e.count() == 1) {
+      out.emplace_back(e.lo, e.hi);
+    }
   }
   return out;
 }
@@ -140,7 +150,9 @@ std::vector<std::pair<std::int32_t, std::int32_t>> open_edges(const TriMesh& mes
 std::int64_t euler_characteristic(const TriMesh& mesh) {
   std::vector<char> used(mesh.vertices.size(), 0);
   for (const Triangle& t : mesh.triangles) {
-    for (std::int32_t v : t) used[static_cast<std::size_t>(v)] = 1;
+    for (std::int32_t v : t) {
+      used[static_cast<std::size_t>(v)] = 1;
+    }
   }
   const auto v = static_cast<std::int64_t>(std::count(used.begin(), used.end(), 1));
   return v - static_cast<std::int64_t>(edge_map(mesh).size()) +
@@ -156,12 +168,16 @@ std::size_t count_nonmanifold_vertices(const TriMesh& mesh) {
   for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
     const auto begin = static_cast<std::size_t>(fans.offsets[v]);
     const auto end = static_cast<std::size_t>(fans.offsets[v + 1]);
-    if (begin == end) continue;
+    if (begin == end) {
+      continue;
+    }
     nodes.clear();
     for (std::size_t k = begin; k < end; ++k) {
       const Triangle& t = mesh.triangles[static_cast<std::size_t>(fans.triangles[k])];
       for (std::int32_t w : t) {
-        if (w != static_cast<std::int32_t>(v)) nodes.push_back(w);
+        if (w != static_cast<std::int32_t>(v)) {
+          nodes.push_back(w);
+        }
       }
     }
     std::sort(nodes.begin(), nodes.end());
@@ -184,16 +200,22 @@ std::size_t count_nonmanifold_vertices(const TriMesh& mesh) {
       const Triangle& t = mesh.triangles[static_cast<std::size_t>(fans.triangles[k])];
       std::int32_t ends[2], n = 0;
       for (std::int32_t w : t) {
-        if (w != static_cast<std::int32_t>(v) && n < 2) ends[n++] = w;
+        if (w != static_cast<std::int32_t>(v) && n < 2) {
+          ends[n++] = w;
+        }
       }
-      if (n < 2) continue;
+      if (n < 2) {
+        continue;
+      }
       const std::int32_t a = find(index(ends[0])), b = find(index(ends[1]));
       if (a != b) {
         parent[static_cast<std::size_t>(a)] = b;
         --components;
       }
     }
-    if (components > 1) ++bad;
+    if (components > 1) {
+      ++bad;
+    }
   }
   return bad;
 }
@@ -209,14 +231,22 @@ MeshReport check_mesh(const TriMesh& mesh, double area_tolerance) {
   const std::vector<EdgeUse> edges = edge_map(mesh);
   r.edges = edges.size();
   for (const EdgeUse& e : edges) {
-    if (e.count() == 1) ++r.open_edges;
-    if (e.count() > 2) ++r.nonmanifold_edges;
-    if (e.forward > 1 || e.backward > 1) ++r.misoriented_edges;
+    if (e.count() == 1) {
+      ++r.open_edges;
+    }
+    if (e.count() > 2) {
+      ++r.nonmanifold_edges;
+    }
+    if (e.forward > 1 || e.backward > 1) {
+      ++r.misoriented_edges;
+    }
   }
   r.degenerate_triangles = degenerate_triangles(mesh, area_tolerance).size();
   std::vector<char> used(mesh.vertices.size(), 0);
   for (const Triangle& t : mesh.triangles) {
-    for (std::int32_t v : t) used[static_cast<std::size_t>(v)] = 1;
+    for (std::int32_t v : t) {
+      used[static_cast<std::size_t>(v)] = 1;
+    }
   }
   const auto used_count = static_cast<std::size_t>(std::count(used.begin(), used.end(), 1));
   r.unused_vertices = mesh.vertices.size() - used_count;
@@ -267,7 +297,9 @@ std::size_t weld_vertices(TriMesh& mesh, double tolerance) {
       for (int dy = -reach; dy <= reach && found < 0; ++dy) {
         for (int dz = -reach; dz <= reach && found < 0; ++dz) {
           const auto it = grid.find({key[0] + dx, key[1] + dy, key[2] + dz});
-          if (it == grid.end()) continue;
+          if (it == grid.end()) {
+            continue;
+          }
           for (std::int32_t k : it->second) {
             if (norm2(kept[static_cast<std::size_t>(k)] - p) <= tol2) {
               found = k;
@@ -287,8 +319,12 @@ std::size_t weld_vertices(TriMesh& mesh, double tolerance) {
   std::vector<Triangle> tris;
   tris.reserve(mesh.triangles.size());
   for (Triangle t : mesh.triangles) {
-    for (std::int32_t& v : t) v = remap[static_cast<std::size_t>(v)];
-    if (!has_repeated_index(t)) tris.push_back(t);
+    for (std::int32_t& v : t) {
+      v = remap[static_cast<std::size_t>(v)];
+    }
+    if (!has_repeated_index(t)) {
+      tris.push_back(t);
+    }
   }
   // Drop the representatives that no surviving triangle uses.
   std::vector<std::int32_t> compact(kept.size(), -1);
@@ -310,7 +346,9 @@ std::size_t weld_vertices(TriMesh& mesh, double tolerance) {
 }
 
 void flip_orientation(TriMesh& mesh) {
-  for (Triangle& t : mesh.triangles) std::swap(t[1], t[2]);
+  for (Triangle& t : mesh.triangles) {
+    std::swap(t[1], t[2]);
+  }
 }
 
 double winding_number(const TriMesh& mesh, const Vec3& point) {

@@ -16,43 +16,60 @@ namespace fs = std::filesystem;
 
 Vec3 unit(const YamlValue& parent, const std::string& key, const Vec3& fallback) {
   const Vec3 a = parent.get_vec3(key, fallback);
-  if (norm(a) <= 0.0) parent[key].fail("must not be the zero vector");
+  if (norm(a) <= 0.0) {
+    parent[key].fail("must not be the zero vector");
+  }
   return normalized(a);
 }
 
 double positive(const YamlValue& parent, const std::string& key, const char* unit_name) {
   auto v = parent[key];
   const double x = v.as_double();
-  if (x <= 0.0) v.fail(fmt::format("must be > 0 ({})", unit_name));
+  if (x <= 0.0) {
+    v.fail(fmt::format("must be > 0 ({})", unit_name));
+  }
   return x;
 }
 
 int count_key(const YamlValue& parent, const std::string& key, int fallback, int least) {
   auto v = parent.optional(key);
-  if (!v) return fallback;
+  if (!v) {
+    return fallback;
+  }
   const std::int64_t n = v->as_int();
-  if (n < least || n > 100000)
+  if (n < least || n > 100000) {
     v->fail(fmt::format("must be a whole number in [{}, 100000]", least));
+  }
   return static_cast<int>(n);
 }
 
 std::array<double, 2> size2(const YamlValue& v) {
   const auto items = v.items();
-  if (items.size() != 2) v.fail("expected two numbers [a, b]");
+  if (items.size() != 2) {
+    v.fail("expected two numbers [a, b]");
+  }
   const std::array<double, 2> s{items[0].as_double(), items[1].as_double()};
-  if (s[0] <= 0.0 || s[1] <= 0.0) v.fail("both sizes must be > 0 (m)");
+  if (s[0] <= 0.0 || s[1] <= 0.0) {
+    v.fail("both sizes must be > 0 (m)");
+  }
   return s;
 }
 
 std::array<int, 2> divisions2(const YamlValue& parent) {
   auto v = parent.optional("divisions");
-  if (!v) return {1, 1};
+  if (!v) {
+    return {1, 1};
+  }
   const auto items = v->items();
-  if (items.size() != 2) v->fail("expected two whole numbers [nu, nv]");
+  if (items.size() != 2) {
+    v->fail("expected two whole numbers [nu, nv]");
+  }
   std::array<int, 2> d{};
   for (int k = 0; k < 2; ++k) {
     const std::int64_t n = items[static_cast<std::size_t>(k)].as_int();
-    if (n < 1 || n > 10000) v->fail("each division must be a whole number in [1, 10000]");
+    if (n < 1 || n > 10000) {
+      v->fail("each division must be a whole number in [1, 10000]");
+    }
     d[static_cast<std::size_t>(k)] = static_cast<int>(n);
   }
   return d;
@@ -69,8 +86,12 @@ void check_file_mesh(TriMesh& mesh, double weld, const std::string& name, const 
   for (auto it = bad.rbegin(); it != bad.rend(); ++it) {
     mesh.triangles.erase(mesh.triangles.begin() + static_cast<std::ptrdiff_t>(*it));
   }
-  if (mesh.triangles.empty()) where.fail(fmt::format("{}: every triangle is degenerate", file));
-  if (!bad.empty()) weld_vertices(mesh, 0.0);  // drops the vertices no triangle uses any more
+  if (mesh.triangles.empty()) {
+    where.fail(fmt::format("{}: every triangle is degenerate", file));
+  }
+  if (!bad.empty()) {
+    weld_vertices(mesh, 0.0);  // drops the vertices no triangle uses any more
+  }
   const MeshReport r = check_mesh(mesh);
   if (welded > 0 || !bad.empty() || r.open_edges > 0 || r.nonmanifold_edges > 0) {
     notes.push_back(fmt::format(
@@ -87,10 +108,16 @@ Kinematics parse_motion(const YamlValue& list) {
     m.expect_map({"translate", "rotate", "start", "end"});
     const double start = m.get_double("start", 0.0);
     const double end = m.get_double("end", std::numeric_limits<double>::infinity());
-    if (start < 0.0) m["start"].fail("must be >= 0 (s)");
-    if (m.has("end") && end <= start) m["end"].fail("must be > start (s)");
+    if (start < 0.0) {
+      m["start"].fail("must be >= 0 (s)");
+    }
+    if (m.has("end") && end <= start) {
+      m["end"].fail("must be > start (s)");
+    }
     const bool tr = m.has("translate"), rot = m.has("rotate");
-    if (tr == rot) m.fail("give exactly one of translate or rotate");
+    if (tr == rot) {
+      m.fail("give exactly one of translate or rotate");
+    }
     if (tr) {
       auto t = m["translate"];
       t.expect_map({"velocity", "profile"});
@@ -100,22 +127,30 @@ Kinematics parse_motion(const YamlValue& list) {
       if (t.has("velocity") == t.has("profile")) {
         t.fail("give exactly one of velocity [vx, vy, vz] or profile [[t, vx, vy, vz], ...]");
       }
-      if (auto v = t.optional("velocity")) out.velocity = v->as_vec3();
+      if (auto v = t.optional("velocity")) {
+        out.velocity = v->as_vec3();
+      }
       if (auto p = t.optional("profile")) {
         for (const YamlValue& row : p->items()) {
           const auto x = row.items();
-          if (x.size() != 4) row.fail("expected [t, vx, vy, vz]");
+          if (x.size() != 4) {
+            row.fail("expected [t, vx, vy, vz]");
+          }
           VelocityPoint q{x[0].as_double(), {x[1].as_double(), x[2].as_double(), x[3].as_double()}};
           if (!out.profile.empty() && q.time <= out.profile.back().time) {
             row.fail("profile times must increase");
           }
           out.profile.push_back(q);
         }
-        if (out.profile.empty()) p->fail("a profile needs at least one point");
+        if (out.profile.empty()) {
+          p->fail("a profile needs at least one point");
+        }
       }
       k.translations.push_back(out);
     } else {
-      if (k.rotation) m.fail("one rotation per geometry");
+      if (k.rotation) {
+        m.fail("one rotation per geometry");
+      }
       auto r = m["rotate"];
       r.expect_map({"axis", "center", "rpm", "angular_velocity"});
       Rotation out;
@@ -157,7 +192,9 @@ void parse_geometries(const YamlValue& v, Scenario& sc) {
       spec.shape = s;
       spec.torque_point = s.point;
       if (as_mesh) {
-        if (!p->has("size")) p->fail("a plane as a mesh needs a finite size: [a, b] (m)");
+        if (!p->has("size")) {
+          p->fail("a plane as a mesh needs a finite size: [a, b] (m)");
+        }
         const auto d = divisions2(*p);
         Vec3 u, w;
         rectangle_axes(RectangleSpec{s.point, 1.0, 1.0, s.normal}, u, w);
@@ -194,11 +231,15 @@ void parse_geometries(const YamlValue& v, Scenario& sc) {
       s.axis = unit(*c, "axis", {0, 0, 1});
       s.radius = positive(*c, "radius", "m");
       s.length = c->get_double("length", 0.0);
-      if (s.length < 0.0) (*c)["length"].fail("must be >= 0 (0 = infinite)");
+      if (s.length < 0.0) {
+        (*c)["length"].fail("must be >= 0 (0 = infinite)");
+      }
       spec.shape = s;
       spec.torque_point = s.center;
       if (as_mesh) {
-        if (s.length <= 0.0) c->fail("a cylinder as a mesh needs a finite length > 0 (m)");
+        if (s.length <= 0.0) {
+          c->fail("a cylinder as a mesh needs a finite length > 0 (m)");
+        }
         mesh.mesh =
             make_cylinder(s.center, s.axis, s.radius, s.length, count_key(*c, "segments", 48, 3));
         is_mesh = true;
@@ -207,9 +248,12 @@ void parse_geometries(const YamlValue& v, Scenario& sc) {
       }
       if (auto side = c->optional("side")) {
         const std::string v = side->as_string();
-        if (v != "inside" && v != "outside")
+        if (v != "inside" && v != "outside") {
           side->fail("expected inside or outside, got '" + v + "'");
-        if (as_mesh) side->fail("applies to the analytic cylinder (a mesh is two-sided)");
+        }
+        if (as_mesh) {
+          side->fail("applies to the analytic cylinder (a mesh is two-sided)");
+        }
         s.outside = v == "outside";
         spec.shape = s;
       }
@@ -221,10 +265,14 @@ void parse_geometries(const YamlValue& v, Scenario& sc) {
       s.center = r->get_vec3("center", Vec3{});
       auto size = (*r)["size"];
       const auto sides = size.items();
-      if (sides.size() != 2) size.fail("expected two side lengths [along u, along v] (m)");
+      if (sides.size() != 2) {
+        size.fail("expected two side lengths [along u, along v] (m)");
+      }
       s.size_u = sides[0].as_double();
       s.size_v = sides[1].as_double();
-      if (s.size_u <= 0.0 || s.size_v <= 0.0) size.fail("side lengths must be > 0 (m)");
+      if (s.size_u <= 0.0 || s.size_v <= 0.0) {
+        size.fail("side lengths must be > 0 (m)");
+      }
       s.normal = unit(*r, "normal", {0, 0, 1});
       spec.shape = s;
       spec.torque_point = s.center;
@@ -253,7 +301,9 @@ void parse_geometries(const YamlValue& v, Scenario& sc) {
       const Vec3 center = c->get_vec3("center", Vec3{});
       auto radii = (*c)["radii"];
       const auto r = radii.items();
-      if (r.size() != 2) radii.fail("expected two radii [r_start, r_end] (m)");
+      if (r.size() != 2) {
+        radii.fail("expected two radii [r_start, r_end] (m)");
+      }
       const double r0 = r[0].as_double(), r1 = r[1].as_double();
       if (r0 < 0.0 || r1 < 0.0 || (r0 == 0.0 && r1 == 0.0)) {
         radii.fail("radii must be >= 0 and not both 0 (m)");
@@ -277,14 +327,18 @@ void parse_geometries(const YamlValue& v, Scenario& sc) {
         file.fail(format_input_error(e.where(), e.key(), e.message()));
       }
       const double scale = m->get_double("scale", 1.0);
-      if (scale <= 0.0) (*m)["scale"].fail("must be > 0");
+      if (scale <= 0.0) {
+        (*m)["scale"].fail("must be > 0");
+      }
       transform_mesh(mesh.mesh, scale, m->get_vec3("rotate", Vec3{}),
                      m->get_vec3("translate", Vec3{}));
       const BoundingBox box = bounding_box(mesh.mesh);
       double weld = 1e-9 * norm(box.max - box.min);
       if (auto w = m->optional("weld_tolerance")) {
         weld = w->as_double();
-        if (weld < 0.0) w->fail("must be >= 0 (m)");
+        if (weld < 0.0) {
+          w->fail("must be >= 0 (m)");
+        }
       }
       check_file_mesh(mesh.mesh, weld, name, mesh.file, spec.notes, file);
       spec.torque_point = surface_centroid(mesh.mesh);
@@ -301,9 +355,13 @@ void parse_geometries(const YamlValue& v, Scenario& sc) {
         motion->fail("only mesh geometries move; give the shape as a mesh (as_mesh: true)");
       }
       spec.motion = parse_motion(*motion);
-      if (spec.motion.rotation) spec.torque_point = spec.motion.rotation->center;
+      if (spec.motion.rotation) {
+        spec.torque_point = spec.motion.rotation->center;
+      }
     }
-    if (is_mesh) spec.shape = std::move(mesh);
+    if (is_mesh) {
+      spec.shape = std::move(mesh);
+    }
     if (auto m = g.optional("material")) {
       spec.material = material_index(sc, *m);
     } else if (!spec.is_virtual) {
@@ -312,7 +370,9 @@ void parse_geometries(const YamlValue& v, Scenario& sc) {
     spec.torque_point = g.get_vec3("torque_point", spec.torque_point);
     if (auto a = g.optional("active_from")) {
       spec.active_from = a->as_double();
-      if (spec.active_from < 0.0) a->fail("must be >= 0 (s)");
+      if (spec.active_from < 0.0) {
+        a->fail("must be >= 0 (s)");
+      }
     }
     if (auto a = g.optional("active_until")) {
       spec.active_until = a->as_double();

@@ -25,7 +25,9 @@ std::vector<std::string> split_csv(const std::string& line) {
     const auto b = cell.find_last_not_of(" \t\r");
     out.push_back(a == std::string::npos ? std::string() : cell.substr(a, b - a + 1));
   }
-  if (!line.empty() && line.back() == ',') out.emplace_back();
+  if (!line.empty() && line.back() == ',') {
+    out.emplace_back();
+  }
   return out;
 }
 
@@ -38,7 +40,9 @@ std::vector<std::string> read_header(std::istream& in, int& line_no) {
   std::string line;
   while (std::getline(in, line)) {
     ++line_no;
-    if (!blank_or_comment(line)) return split_csv(line);
+    if (!blank_or_comment(line)) {
+      return split_csv(line);
+    }
   }
   return {};
 }
@@ -64,7 +68,9 @@ void read_particle_csv(const std::string& path, int template_index, const Source
                        const std::string& key, std::vector<ParticleSpec>& out,
                        const std::string* only_template) {
   std::ifstream in(path);
-  if (!in) throw InputError(where, key, fmt::format("cannot open the particle file '{}'", path));
+  if (!in) {
+    throw InputError(where, key, fmt::format("cannot open the particle file '{}'", path));
+  }
   std::string line;
   int line_no = 0;
   const std::vector<std::string> header = read_header(in, line_no);
@@ -75,9 +81,13 @@ void read_particle_csv(const std::string& path, int template_index, const Source
   int template_column = -1;
   for (std::size_t c = 0; c < header.size(); ++c) {
     for (std::size_t k = 0; k < names.size(); ++k) {
-      if (header[c] == names[k]) column[k] = static_cast<int>(c);
+      if (header[c] == names[k]) {
+        column[k] = static_cast<int>(c);
+      }
     }
-    if (header[c] == "template") template_column = static_cast<int>(c);
+    if (header[c] == "template") {
+      template_column = static_cast<int>(c);
+    }
   }
   if (only_template && template_column < 0) {
     throw InputError(SourceLocation{path, line_no > 0 ? line_no : 1, 0}, "template",
@@ -92,15 +102,21 @@ void read_particle_csv(const std::string& path, int template_index, const Source
   }
   while (std::getline(in, line)) {
     ++line_no;
-    if (blank_or_comment(line)) continue;
+    if (blank_or_comment(line)) {
+      continue;
+    }
     const auto cells = split_csv(line);
     if (only_template) {
       const auto c = static_cast<std::size_t>(template_column);
-      if (c >= cells.size() || cells[c] != *only_template) continue;
+      if (c >= cells.size() || cells[c] != *only_template) {
+        continue;
+      }
     }
     std::array<double, 15> v{};
     for (std::size_t k = 0; k < names.size(); ++k) {
-      if (column[k] >= 0) v[k] = csv_number(cells, column[k], path, line_no, names[k]);
+      if (column[k] >= 0) {
+        v[k] = csv_number(cells, column[k], path, line_no, names[k]);
+      }
     }
     ParticleSpec p;
     p.template_index = template_index;
@@ -119,7 +135,9 @@ void read_particle_csv(const std::string& path, int template_index, const Source
     }
     if (has_q) {
       const double len = std::sqrt(v[11] * v[11] + v[12] * v[12] + v[13] * v[13] + v[14] * v[14]);
-      if (!(len > 0.0)) throw InputError(SourceLocation{path, line_no, 0}, "qw", "zero quaternion");
+      if (!(len > 0.0)) {
+        throw InputError(SourceLocation{path, line_no, 0}, "qw", "zero quaternion");
+      }
       p.orientation = {v[11] / len, v[12] / len, v[13] / len, v[14] / len};
     }
     p.where = SourceLocation{path, line_no, 0};
@@ -130,7 +148,9 @@ void read_particle_csv(const std::string& path, int template_index, const Source
 void read_bond_csv(const std::string& path, const SourceLocation& where, const std::string& key,
                    const Scenario& sc, std::size_t first, std::vector<BondRecord>& out) {
   std::ifstream in(path);
-  if (!in) throw InputError(where, key, fmt::format("cannot open the bonds file '{}'", path));
+  if (!in) {
+    throw InputError(where, key, fmt::format("cannot open the bonds file '{}'", path));
+  }
   int line_no = 0;
   const std::vector<std::string> header = read_header(in, line_no);
   // The columns of bonds.csv that are read back (`cause` is only for people).
@@ -155,7 +175,9 @@ void read_bond_csv(const std::string& path, const SourceLocation& where, const s
   column.fill(-1);
   for (std::size_t c = 0; c < header.size(); ++c) {
     for (std::size_t k = 0; k < count; ++k) {
-      if (header[c] == names[k]) column[k] = static_cast<int>(c);
+      if (header[c] == names[k]) {
+        column[k] = static_cast<int>(c);
+      }
     }
   }
   for (std::size_t k = 0; k < count; ++k) {
@@ -166,17 +188,21 @@ void read_bond_csv(const std::string& path, const SourceLocation& where, const s
   }
   // The bodies of this source: id -> template.
   std::unordered_map<std::int64_t, int> template_of;
-  for (std::size_t k = first; k < sc.particles.size(); ++k)
+  for (std::size_t k = first; k < sc.particles.size(); ++k) {
     template_of[sc.particles[k].id] = sc.particles[k].template_index;
+  }
   std::map<std::pair<std::uint64_t, std::uint64_t>, int> seen;  // sphere keys -> line
   std::string line;
   while (std::getline(in, line)) {
     ++line_no;
-    if (blank_or_comment(line)) continue;
+    if (blank_or_comment(line)) {
+      continue;
+    }
     const auto cells = split_csv(line);
     std::array<double, count> v{};
-    for (std::size_t k = 0; k < count; ++k)
+    for (std::size_t k = 0; k < count; ++k) {
       v[k] = csv_number(cells, column[k], path, line_no, names[k]);
+    }
     const SourceLocation at{path, line_no, 0};
     auto whole = [&](std::size_t k) {
       const bool in_range = v[k] >= 0.0 && v[k] <= 9.0e15;  // exact in a double
@@ -187,7 +213,9 @@ void read_bond_csv(const std::string& path, const SourceLocation& where, const s
       return n;
     };
     const std::int64_t state = whole(intact);
-    if (state > 1) throw InputError(at, "intact", "expected 1 (intact) or 0 (broken)");
+    if (state > 1) {
+      throw InputError(at, "intact", "expected 1 (intact) or 0 (broken)");
+    }
     const std::int64_t body_i = whole(id_i), body_j = whole(id_j);
     const std::int64_t comp_i = whole(sphere_i), comp_j = whole(sphere_j);
     // The sphere of a body, checked against this source's bodies and their templates.
@@ -214,7 +242,9 @@ void read_bond_csv(const std::string& path, const SourceLocation& where, const s
           at, "id_j",
           fmt::format("bodies {} and {}: a bond must join two different bodies", body_i, body_j));
     }
-    if (state == 0) continue;  // a broken bond is history
+    if (state == 0) {
+      continue;  // a broken bond is history
+    }
     const auto pair = std::minmax(mat_i, mat_j);
     const bool bonded = std::any_of(
         sc.interactions.begin(), sc.interactions.end(), [&](const InteractionSpec& row) {
@@ -234,7 +264,9 @@ void read_bond_csv(const std::string& path, const SourceLocation& where, const s
     r.sphere_i = static_cast<int>(comp_i);
     r.sphere_j = static_cast<int>(comp_j);
     r.radius = v[radius];
-    if (!(r.radius > 0.0)) throw InputError(at, "radius", "must be > 0 (m)");
+    if (!(r.radius > 0.0)) {
+      throw InputError(at, "radius", "must be > 0 (m)");
+    }
     r.fn = v[fn];
     r.ft = {v[ftx], v[ftx + 1], v[ftx + 2]};
     r.mn = v[mn];

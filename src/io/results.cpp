@@ -30,7 +30,9 @@ std::string utc_now() {
 
 std::size_t peak_memory_bytes() {
   rusage usage{};
-  if (getrusage(RUSAGE_SELF, &usage) != 0) return 0;
+  if (getrusage(RUSAGE_SELF, &usage) != 0) {
+    return 0;
+  }
   return static_cast<std::size_t>(usage.ru_maxrss) * 1024;  // Linux reports kilobytes
 }
 
@@ -39,13 +41,16 @@ ResultsWriter::ResultsWriter(std::string directory, const Simulation& sim, const
   fs::create_directories(dir_);
   write_run_json(sim, info, false);
   timeseries_ = std::fopen((dir_ + "/timeseries.csv").c_str(), "w");
-  if (!timeseries_) throw std::runtime_error(fmt::format("cannot write {}/timeseries.csv", dir_));
+  if (!timeseries_) {
+    throw std::runtime_error(fmt::format("cannot write {}/timeseries.csv", dir_));
+  }
   std::string header =
       "time,bodies,spheres,contacts,kinetic_energy,max_overlap,bonds_formed,bonds_intact,"
       "bonds_broken";
   for (const GeometrySpec& g : sim.scenario().geometries) {
-    for (const char* c : {"fx", "fy", "fz", "f", "tx", "ty", "tz"})
+    for (const char* c : {"fx", "fy", "fz", "f", "tx", "ty", "tz"}) {
       header += fmt::format(",{}.{}", g.name, c);
+    }
   }
   header += ",elastic_energy,max_normal_force\n";
   std::fputs(header.c_str(), timeseries_);
@@ -55,21 +60,29 @@ ResultsWriter::ResultsWriter(std::string directory, const Simulation& sim, const
     if (fs::exists(vtk)) {
       for (const auto& e : fs::directory_iterator(vtk)) {
         const auto ext = e.path().extension();
-        if (ext == ".vtu" || ext == ".pvd") fs::remove(e.path());
+        if (ext == ".vtu" || ext == ".pvd") {
+          fs::remove(e.path());
+        }
       }
     }
     fs::create_directories(vtk);
     particle_series_ = std::make_unique<VtkSeries>(vtk, "particles");
-    if (sim.bond_table().any()) bond_series_ = std::make_unique<VtkSeries>(vtk, "bonds");
+    if (sim.bond_table().any()) {
+      bond_series_ = std::make_unique<VtkSeries>(vtk, "bonds");
+    }
     body_series_ = std::make_unique<VtkSeries>(vtk, "bodies");
     for (const GeometrySpec& g : sim.scenario().geometries) {
-      if (!g.is_virtual) geometry_series_.emplace_back(vtk, g.name);
+      if (!g.is_virtual) {
+        geometry_series_.emplace_back(vtk, g.name);
+      }
     }
   }
 }
 
 ResultsWriter::~ResultsWriter() {
-  if (timeseries_) std::fclose(timeseries_);
+  if (timeseries_) {
+    std::fclose(timeseries_);
+  }
 }
 
 void ResultsWriter::sample(const Simulation& sim) {
@@ -87,7 +100,9 @@ void ResultsWriter::sample(const Simulation& sim) {
 }
 
 void ResultsWriter::vtk_frame(const Simulation& sim) {
-  if (!particle_series_) return;
+  if (!particle_series_) {
+    return;
+  }
   const std::string file = fmt::format("particles_{:06d}.vtu", vtk_index_);
   write_particles_vtu(dir_ + "/vtk/" + file, sim);
   particle_series_->add(sim.time(), file);
@@ -102,7 +117,9 @@ void ResultsWriter::vtk_frame(const Simulation& sim) {
   std::size_t k = 0;
   for (std::size_t g = 0; g < sim.scenario().geometries.size(); ++g) {
     const GeometrySpec& spec = sim.scenario().geometries[g];
-    if (spec.is_virtual) continue;
+    if (spec.is_virtual) {
+      continue;
+    }
     const std::string gfile = fmt::format("{}_{:06d}.vtu", spec.name, vtk_index_);
     write_geometry_vtu(dir_ + "/vtk/" + gfile, sim, static_cast<int>(g));
     geometry_series_[k++].add(sim.time(), gfile);
@@ -115,7 +132,9 @@ namespace {
 /// Appends ",x" for each value, with 17 significant digits (round-trip exact): the numbers of
 /// final.csv and bonds.csv.
 void append_exact(std::string& row, std::initializer_list<double> values) {
-  for (double x : values) fmt::format_to(std::back_inserter(row), ",{:.17g}", x);
+  for (double x : values) {
+    fmt::format_to(std::back_inserter(row), ",{:.17g}", x);
+  }
 }
 
 const char* bond_cause(std::uint8_t end) {
@@ -141,7 +160,9 @@ void write_final_csv(const std::string& path, const Simulation& sim) {
   std::sort(order.begin(), order.end(),
             [&](std::size_t a, std::size_t c) { return b.id[a] < b.id[c]; });
   std::ofstream out(path);
-  if (!out) throw std::runtime_error(fmt::format("cannot write {}", path));
+  if (!out) {
+    throw std::runtime_error(fmt::format("cannot write {}", path));
+  }
   out << "id,template,material,mass,scale,x,y,z,vx,vy,vz,wx,wy,wz,qw,qx,qy,qz\n";
   const Scenario& sc = sim.scenario();
   for (std::size_t k : order) {
@@ -166,7 +187,9 @@ void write_bonds_csv(const std::string& path, const Simulation& sim) {
     return std::pair{bs.key_i[a], bs.key_j[a]} < std::pair{bs.key_i[c], bs.key_j[c]};
   });
   std::ofstream out(path);
-  if (!out) throw std::runtime_error(fmt::format("cannot write {}", path));
+  if (!out) {
+    throw std::runtime_error(fmt::format("cannot write {}", path));
+  }
   out << "id_i,sphere_i,id_j,sphere_j,intact,cause,radius,fn,ftx,fty,ftz,mn,mtx,mty,mtz,nx,ny,nz\n";
   for (std::size_t k : order) {
     const std::uint64_t ki = bs.key_i[k], kj = bs.key_j[k];
@@ -268,7 +291,9 @@ void ResultsWriter::finish(const Simulation& sim, const RunInfo& info) {
                          {"max_attempts", f.max_attempts},
                          {"complete", why.empty()},
                          {"message", why}});
-    if (!why.empty()) warnings.push_back(why);
+    if (!why.empty()) {
+      warnings.push_back(why);
+    }
   }
   s["factories"] = factories;
   s["final_kinetic_energy"] = sim.kinetic_energy();

@@ -15,14 +15,22 @@ namespace {
 
 /// Steps between two events every `interval` seconds of simulated time (0 = never).
 std::int64_t every_steps(double interval, double dt) {
-  if (interval <= 0.0) return 0;
+  if (interval <= 0.0) {
+    return 0;
+  }
   return std::max<std::int64_t>(1, std::llround(interval / dt));
 }
 
 std::string format_duration(double s) {
-  if (!std::isfinite(s)) return "?";
-  if (s < 60) return fmt::format("{:.0f} s", s);
-  if (s < 3600) return fmt::format("{:.0f} min {:02.0f} s", std::floor(s / 60), std::fmod(s, 60));
+  if (!std::isfinite(s)) {
+    return "?";
+  }
+  if (s < 60) {
+    return fmt::format("{:.0f} s", s);
+  }
+  if (s < 3600) {
+    return fmt::format("{:.0f} min {:02.0f} s", std::floor(s / 60), std::fmod(s, 60));
+  }
   return fmt::format("{:.0f} h {:02.0f} min", std::floor(s / 3600), std::fmod(s, 3600) / 60);
 }
 
@@ -32,13 +40,21 @@ class Progress {
   Progress(bool quiet, double after)
       : quiet_(quiet), after_(after), tty_(isatty(fileno(stderr)) != 0) {}
   void update(const Simulation& sim, std::int64_t total_steps, double start, bool last) {
-    if (quiet_) return;
+    if (quiet_) {
+      return;
+    }
     const double now = omp_get_wtime();
     const double elapsed = now - start;
-    if (elapsed < after_ && !shown_) return;
+    if (elapsed < after_ && !shown_) {
+      return;
+    }
     const double interval = tty_ ? 0.5 : 10.0;
-    if (!last && shown_ && now - last_ < interval) return;
-    if (last && !shown_) return;  // a short run: the closing line says it all
+    if (!last && shown_ && now - last_ < interval) {
+      return;
+    }
+    if (last && !shown_) {
+      return;  // a short run: the closing line says it all
+    }
     last_ = now;
     shown_ = true;
     const double frac = static_cast<double>(sim.step_count()) /
@@ -85,7 +101,9 @@ RunReport run_to_end(Simulation& sim, const RunOptions& opt) {
   info.started = utc_now();
   ResultsWriter writer(opt.out_dir, sim, info);
   writer.sample(sim);
-  if (vtk_every > 0) writer.vtk_frame(sim);
+  if (vtk_every > 0) {
+    writer.vtk_frame(sim);
+  }
 
   Progress progress(opt.quiet, opt.progress_after);
   progress.set_first_step(sim.step_count());
@@ -95,9 +113,15 @@ RunReport run_to_end(Simulation& sim, const RunOptions& opt) {
     sim.step();
     const std::int64_t s = sim.step_count();
     const bool last = s == total;
-    if ((sample_every > 0 && s % sample_every == 0) || last) writer.sample(sim);
-    if (vtk_every > 0 && (s % vtk_every == 0 || last)) writer.vtk_frame(sim);
-    if ((s & 63) == 0 || last) progress.update(sim, total, start, last);
+    if ((sample_every > 0 && s % sample_every == 0) || last) {
+      writer.sample(sim);
+    }
+    if (vtk_every > 0 && (s % vtk_every == 0 || last)) {
+      writer.vtk_frame(sim);
+    }
+    if ((s & 63) == 0 || last) {
+      progress.update(sim, total, start, last);
+    }
   }
   RunReport rep;
   rep.wall_seconds = omp_get_wtime() - start;

@@ -22,7 +22,9 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string resolve_path(const std::string& scenario_file, const std::string& path) {
-  if (fs::path(path).is_absolute() || scenario_file.empty()) return path;
+  if (fs::path(path).is_absolute() || scenario_file.empty()) {
+    return path;
+  }
   return (fs::path(scenario_file).parent_path() / path).string();
 }
 
@@ -30,36 +32,50 @@ void parse_simulation(const YamlValue& v, Scenario& sc) {
   v.expect_map({"duration", "time_step", "gravity", "seed", "skin", "max_speed", "parallel_min"});
   auto duration = v["duration"];
   sc.simulation.duration = duration.as_double();
-  if (sc.simulation.duration <= 0.0) duration.fail("must be > 0 (s)");
+  if (sc.simulation.duration <= 0.0) {
+    duration.fail("must be > 0 (s)");
+  }
   if (auto ts = v.optional("time_step")) {
     if (ts->is_map()) {
       ts->expect_map({"rayleigh_fraction"});
       auto f = (*ts)["rayleigh_fraction"];
       sc.simulation.rayleigh_fraction = f.as_double();
       sc.simulation.time_step = 0.0;
-      if (sc.simulation.rayleigh_fraction <= 0.0) f.fail("must be > 0");
+      if (sc.simulation.rayleigh_fraction <= 0.0) {
+        f.fail("must be > 0");
+      }
     } else {
       sc.simulation.time_step = ts->as_double();
-      if (sc.simulation.time_step <= 0.0) ts->fail("must be > 0 (s), or {rayleigh_fraction: f}");
+      if (sc.simulation.time_step <= 0.0) {
+        ts->fail("must be > 0 (s), or {rayleigh_fraction: f}");
+      }
     }
   }
   sc.simulation.gravity = v.get_vec3("gravity", sc.simulation.gravity);
   if (auto seed = v.optional("seed")) {
     const std::int64_t s = seed->as_int();
-    if (s < 0) seed->fail("must be >= 0");
+    if (s < 0) {
+      seed->fail("must be >= 0");
+    }
     sc.simulation.seed = static_cast<std::uint64_t>(s);
   }
   if (auto skin = v.optional("skin")) {
     sc.simulation.skin = skin->as_double();
-    if (sc.simulation.skin <= 0.0) skin->fail("must be > 0 (m)");
+    if (sc.simulation.skin <= 0.0) {
+      skin->fail("must be > 0 (m)");
+    }
   }
   if (auto pm = v.optional("parallel_min")) {
     sc.simulation.parallel_min = pm->as_int();
-    if (sc.simulation.parallel_min < 1) pm->fail("must be >= 1 (spheres)");
+    if (sc.simulation.parallel_min < 1) {
+      pm->fail("must be >= 1 (spheres)");
+    }
   }
   if (auto speed = v.optional("max_speed")) {
     sc.simulation.max_speed = speed->as_double();
-    if (sc.simulation.max_speed <= 0.0) speed->fail("must be > 0 (m/s)");
+    if (sc.simulation.max_speed <= 0.0) {
+      speed->fail("must be > 0 (m/s)");
+    }
   }
 }
 
@@ -71,21 +87,33 @@ void parse_materials(const YamlValue& v, Scenario& sc) {
     spec.where = m.where();
     auto density = m["density"];
     spec.density = density.as_double();
-    if (spec.density <= 0.0) density.fail("must be > 0 (kg/m^3)");
+    if (spec.density <= 0.0) {
+      density.fail("must be > 0 (kg/m^3)");
+    }
     auto poisson = m["poisson"];
     spec.poisson = poisson.as_double();
-    if (!(spec.poisson > -1.0 && spec.poisson < 0.5)) poisson.fail("must lie in (-1, 0.5)");
+    if (!(spec.poisson > -1.0 && spec.poisson < 0.5)) {
+      poisson.fail("must lie in (-1, 0.5)");
+    }
     const auto e = m.optional("youngs_modulus");
     const auto g = m.optional("shear_modulus");
-    if (e && g) g->fail("give youngs_modulus or shear_modulus, not both");
-    if (!e && !g) m.fail("needs youngs_modulus or shear_modulus (Pa)");
+    if (e && g) {
+      g->fail("give youngs_modulus or shear_modulus, not both");
+    }
+    if (!e && !g) {
+      m.fail("needs youngs_modulus or shear_modulus (Pa)");
+    }
     if (e) {
       spec.youngs_modulus = e->as_double();
-      if (spec.youngs_modulus <= 0.0) e->fail("must be > 0 (Pa)");
+      if (spec.youngs_modulus <= 0.0) {
+        e->fail("must be > 0 (Pa)");
+      }
       spec.shear_modulus = spec.youngs_modulus / (2.0 * (1.0 + spec.poisson));
     } else {
       spec.shear_modulus = g->as_double();
-      if (spec.shear_modulus <= 0.0) g->fail("must be > 0 (Pa)");
+      if (spec.shear_modulus <= 0.0) {
+        g->fail("must be > 0 (Pa)");
+      }
       spec.youngs_modulus = 2.0 * spec.shear_modulus * (1.0 + spec.poisson);
     }
     sc.materials.push_back(spec);
@@ -101,7 +129,9 @@ BondSpec parse_bond(const YamlValue& b, const Scenario& sc, std::vector<std::str
   auto positive = [&](const char* key, const char* unit) {
     auto v = b[key];
     const double x = v.as_double();
-    if (!(x > 0.0)) v.fail(fmt::format("must be > 0 ({})", unit));
+    if (!(x > 0.0)) {
+      v.fail(fmt::format("must be > 0 ({})", unit));
+    }
     return x;
   };
   spec.normal_stiffness = positive("normal_stiffness", "N/m^3");
@@ -111,12 +141,20 @@ BondSpec parse_bond(const YamlValue& b, const Scenario& sc, std::vector<std::str
   if (b.has("radius") && b.has("radius_scale")) {
     b["radius_scale"].fail("give either radius (m) or radius_scale, not both");
   }
-  if (b.has("radius")) spec.radius = positive("radius", "m");
-  if (b.has("radius_scale")) spec.radius_scale = positive("radius_scale", "of the smaller sphere");
-  if (b.has("contact_radius")) spec.contact_radius = positive("contact_radius", "m");
+  if (b.has("radius")) {
+    spec.radius = positive("radius", "m");
+  }
+  if (b.has("radius_scale")) {
+    spec.radius_scale = positive("radius_scale", "of the smaller sphere");
+  }
+  if (b.has("contact_radius")) {
+    spec.contact_radius = positive("contact_radius", "m");
+  }
   if (auto f = b.optional("form_at")) {
     spec.form_at = f->as_double();
-    if (spec.form_at < 0.0) f->fail("must be >= 0 (s)");
+    if (spec.form_at < 0.0) {
+      f->fail("must be >= 0 (s)");
+    }
     if (spec.form_at > sc.simulation.duration) {
       warnings.push_back(format_input_error(
           f->where(), f->path(),
@@ -144,7 +182,9 @@ void parse_cohesion(const YamlValue& c, InteractionSpec& spec) {
   }
   if (auto g = c.optional("surface_energy")) {
     spec.surface_energy = g->as_double();
-    if (spec.surface_energy < 0.0) g->fail("must be >= 0 (J/m^2)");
+    if (spec.surface_energy < 0.0) {
+      g->fail("must be >= 0 (J/m^2)");
+    }
   } else if (spec.cohesion == CohesionModel::jkr) {
     c.fail("the jkr model needs surface_energy (J/m^2)");
   }
@@ -159,21 +199,31 @@ void parse_interactions(const YamlValue& v, Scenario& sc, std::vector<std::strin
     spec.where = row.where();
     auto pair = row["pair"];
     const auto names = pair.items();
-    if (names.size() != 2) pair.fail("expected two material names, e.g. [soil, steel]");
+    if (names.size() != 2) {
+      pair.fail("expected two material names, e.g. [soil, steel]");
+    }
     spec.material_a = material_index(sc, names[0]);
     spec.material_b = material_index(sc, names[1]);
     const auto key = std::minmax(spec.material_a, spec.material_b);
-    if (!seen.insert(key).second) pair.fail("this pair is given twice");
+    if (!seen.insert(key).second) {
+      pair.fail("this pair is given twice");
+    }
     auto e = row["restitution"];
     spec.restitution = e.as_double();
-    if (!(spec.restitution > 0.0 && spec.restitution <= 1.0)) e.fail("must lie in (0, 1]");
+    if (!(spec.restitution > 0.0 && spec.restitution <= 1.0)) {
+      e.fail("must lie in (0, 1]");
+    }
     if (auto f = row.optional("friction")) {
       spec.friction = f->as_double();
-      if (spec.friction < 0.0) f->fail("must be >= 0");
+      if (spec.friction < 0.0) {
+        f->fail("must be >= 0");
+      }
     }
     if (auto f = row.optional("rolling_friction")) {
       spec.rolling_friction = f->as_double();
-      if (spec.rolling_friction < 0.0) f->fail("must be >= 0");
+      if (spec.rolling_friction < 0.0) {
+        f->fail("must be >= 0");
+      }
     }
     if (auto m = row.optional("rolling_model")) {
       const std::string s = m->as_string();
@@ -191,12 +241,18 @@ void parse_interactions(const YamlValue& v, Scenario& sc, std::vector<std::strin
     }
     if (auto d = row.optional("rolling_damping")) {
       spec.rolling_damping = d->as_double();
-      if (spec.rolling_damping < 0.0) d->fail("must be >= 0");
+      if (spec.rolling_damping < 0.0) {
+        d->fail("must be >= 0");
+      }
     }
-    if (auto c = row.optional("cohesion")) parse_cohesion(*c, spec);
+    if (auto c = row.optional("cohesion")) {
+      parse_cohesion(*c, spec);
+    }
     spec.clamp_tension = row.get_bool("clamp_tension", false);
     spec.rolling_limiter = row.get_bool("rolling_limiter", false);
-    if (auto b = row.optional("bond")) spec.bond = parse_bond(*b, sc, warnings);
+    if (auto b = row.optional("bond")) {
+      spec.bond = parse_bond(*b, sc, warnings);
+    }
     sc.interactions.push_back(spec);
   }
 }
@@ -210,14 +266,18 @@ void parse_templates(const YamlValue& v, Scenario& sc) {
     spec.material = material_index(sc, t["material"]);
     auto spheres = t["spheres"];
     const auto list = spheres.items();
-    if (list.empty()) spheres.fail("a template needs at least one sphere");
+    if (list.empty()) {
+      spheres.fail("a template needs at least one sphere");
+    }
     for (const YamlValue& s : list) {
       s.expect_map({"center", "radius"});
       SphereSpec sp;
       sp.center = s.get_vec3("center", Vec3{});
       auto r = s["radius"];
       sp.radius = r.as_double();
-      if (sp.radius <= 0.0) r.fail("must be > 0 (m)");
+      if (sp.radius <= 0.0) {
+        r.fail("must be > 0 (m)");
+      }
       spec.spheres.push_back(sp);
     }
     sc.templates.push_back(spec);
@@ -228,7 +288,9 @@ int template_index(const Scenario& sc, const YamlValue& v) {
   const std::string name = v.as_string();
   std::vector<std::string> names;
   for (std::size_t k = 0; k < sc.templates.size(); ++k) {
-    if (sc.templates[k].name == name) return static_cast<int>(k);
+    if (sc.templates[k].name == name) {
+      return static_cast<int>(k);
+    }
     names.push_back(sc.templates[k].name);
   }
   const std::string near = nearest_key(name, names);
@@ -241,7 +303,9 @@ void check_new_ids(Scenario& sc, std::size_t first, std::unordered_set<std::int6
                    const std::string& explicit_key) {
   for (std::size_t k = first; k < sc.particles.size(); ++k) {
     const ParticleSpec& p = sc.particles[k];
-    if (p.id < 0 || seen.insert(p.id).second) continue;
+    if (p.id < 0 || seen.insert(p.id).second) {
+      continue;
+    }
     throw InputError(p.where, explicit_key.empty() ? "id" : explicit_key,
                      fmt::format("particle id {} is used twice; ids must be unique", p.id));
   }
@@ -287,7 +351,9 @@ void parse_particle_source(const YamlValue& p, Scenario& sc,
         s.position = turn(s.position) + shift;
         s.velocity = turn(s.velocity);
         s.angular_velocity = turn(s.angular_velocity);
-        if (rot != Vec3{}) s.orientation = normalized(q * s.orientation);
+        if (rot != Vec3{}) {
+          s.orientation = normalized(q * s.orientation);
+        }
       }
       for (std::size_t k = first_bond; k < sc.bonds.size(); ++k) {
         BondRecord& r = sc.bonds[k];
@@ -311,15 +377,21 @@ void parse_particle_source(const YamlValue& p, Scenario& sc,
   spec.external_torque = p.get_vec3("external_torque", Vec3{});
   if (auto q = p.optional("orientation")) {
     const auto c = q->items();
-    if (c.size() != 4) q->fail("expected a quaternion [w, x, y, z] (principal frame -> world)");
+    if (c.size() != 4) {
+      q->fail("expected a quaternion [w, x, y, z] (principal frame -> world)");
+    }
     const Quat o{c[0].as_double(), c[1].as_double(), c[2].as_double(), c[3].as_double()};
     const double len = std::sqrt(o.w * o.w + o.x * o.x + o.y * o.y + o.z * o.z);
-    if (!(len > 0.0)) q->fail("must not be zero");
+    if (!(len > 0.0)) {
+      q->fail("must not be zero");
+    }
     spec.orientation = normalized(o);
   }
   if (auto id = p.optional("id")) {
     spec.id = id->as_int();
-    if (spec.id < 0) id->fail("must be >= 0");
+    if (spec.id < 0) {
+      id->fail("must be >= 0");
+    }
     spec.where = id->where();
   }
   sc.particles.push_back(spec);
@@ -335,7 +407,9 @@ void parse_size(const YamlValue& v, SizeSpec& size) {
     return x.as_double();
   };
   auto positive = [&](const char* key, double value) {
-    if (!(value > 0.0)) v[key].fail("must be > 0");
+    if (!(value > 0.0)) {
+      v[key].fail("must be > 0");
+    }
   };
   if (d == "fixed") {
     v.expect_map({"distribution", "value", "basis"});
@@ -353,7 +427,9 @@ void parse_size(const YamlValue& v, SizeSpec& size) {
     size.mean = need("mean");
     size.std = need("std");
     positive("mean", size.mean);
-    if (size.std < 0.0) v["std"].fail("must be >= 0");
+    if (size.std < 0.0) {
+      v["std"].fail("must be >= 0");
+    }
     if (size.distribution == SizeDistribution::normal) {
       // Re-drawing needs a positive lower cap and a window that holds probability.
       size.min = need("min");
@@ -362,8 +438,12 @@ void parse_size(const YamlValue& v, SizeSpec& size) {
     } else {
       size.min = v.get_double("min", 0.0);
       size.max = v.get_double("max", 0.0);
-      if (size.min < 0.0) v["min"].fail("must be >= 0 (0 = no lower cap)");
-      if (size.max < 0.0) v["max"].fail("must be >= 0 (0 = no upper cap)");
+      if (size.min < 0.0) {
+        v["min"].fail("must be >= 0 (0 = no lower cap)");
+      }
+      if (size.max < 0.0) {
+        v["max"].fail("must be >= 0 (0 = no upper cap)");
+      }
     }
   } else {
     const std::string near = nearest_key(d, {"fixed", "uniform", "normal", "lognormal"});
@@ -377,7 +457,9 @@ void parse_size(const YamlValue& v, SizeSpec& size) {
     // A window many standard deviations from the mean would make re-drawing endless.
     const double lo = (size.min - size.mean) / size.std, hi = (size.max - size.mean) / size.std;
     const double p = 0.5 * (std::erfc(-hi / std::sqrt(2.0)) - std::erfc(-lo / std::sqrt(2.0)));
-    if (p < 1e-3) v["min"].fail("the window [min, max] holds less than 0.1 % of the normal");
+    if (p < 1e-3) {
+      v["min"].fail("the window [min, max] holds less than 0.1 % of the normal");
+    }
   }
   if (auto b = v.optional("basis")) {
     const std::string basis = b->as_string();
@@ -400,12 +482,16 @@ void parse_factories(const YamlValue& v, Scenario& sc) {
     FactorySpec spec;
     spec.where = f.where();
     spec.name = f.get_string("name", fmt::format("factory{}", sc.factories.size()));
-    if (!names.insert(spec.name).second) f["name"].fail("two factories have this name");
+    if (!names.insert(spec.name).second) {
+      f["name"].fail("two factories have this name");
+    }
     auto region = f["region"];
     const std::string rname = region.as_string();
     std::vector<std::string> gnames;
     for (std::size_t g = 0; g < sc.geometries.size(); ++g) {
-      if (sc.geometries[g].name == rname) spec.region = static_cast<int>(g);
+      if (sc.geometries[g].name == rname) {
+        spec.region = static_cast<int>(g);
+      }
       gnames.push_back(sc.geometries[g].name);
     }
     if (spec.region < 0) {
@@ -434,7 +520,9 @@ void parse_factories(const YamlValue& v, Scenario& sc) {
       int t = -1;
       std::vector<std::string> tnames;
       for (std::size_t k = 0; k < sc.templates.size(); ++k) {
-        if (sc.templates[k].name == name) t = static_cast<int>(k);
+        if (sc.templates[k].name == name) {
+          t = static_cast<int>(k);
+        }
         tnames.push_back(sc.templates[k].name);
       }
       if (t < 0) {
@@ -445,35 +533,53 @@ void parse_factories(const YamlValue& v, Scenario& sc) {
       }
       spec.templates.push_back(t);
       const double x = frac.as_double();
-      if (x < 0.0) frac.fail("a number fraction must be >= 0");
+      if (x < 0.0) {
+        frac.fail("a number fraction must be >= 0");
+      }
       spec.fractions.push_back(x);
       sum += x;
     }
-    if (spec.templates.empty()) templates.fail("give at least one template: {name: fraction}");
+    if (spec.templates.empty()) {
+      templates.fail("give at least one template: {name: fraction}");
+    }
     if (std::fabs(sum - 1.0) > 1e-6) {
       templates.fail(fmt::format("the number fractions sum to {:.9g}, not 1", sum));
     }
     if (auto m = f.optional("total_mass")) {
       spec.total_mass = m->as_double();
-      if (spec.total_mass <= 0.0) m->fail("must be > 0 (kg)");
+      if (spec.total_mass <= 0.0) {
+        m->fail("must be > 0 (kg)");
+      }
     }
     if (auto c = f.optional("count")) {
       spec.count = c->as_int();
-      if (spec.count <= 0) c->fail("must be >= 1");
+      if (spec.count <= 0) {
+        c->fail("must be >= 1");
+      }
     }
-    if (spec.total_mass <= 0.0 && spec.count <= 0) f.fail("give total_mass (kg) or count");
+    if (spec.total_mass <= 0.0 && spec.count <= 0) {
+      f.fail("give total_mass (kg) or count");
+    }
     if (auto r = f.optional("rate")) {
       spec.mass_rate = r->as_double();
-      if (spec.mass_rate <= 0.0) r->fail("must be > 0 (kg/s)");
+      if (spec.mass_rate <= 0.0) {
+        r->fail("must be > 0 (kg/s)");
+      }
     }
     if (auto r = f.optional("count_rate")) {
-      if (spec.mass_rate > 0.0) r->fail("give rate (kg/s) or count_rate (1/s), not both");
+      if (spec.mass_rate > 0.0) {
+        r->fail("give rate (kg/s) or count_rate (1/s), not both");
+      }
       spec.count_rate = r->as_double();
-      if (spec.count_rate <= 0.0) r->fail("must be > 0 (1/s)");
+      if (spec.count_rate <= 0.0) {
+        r->fail("must be > 0 (1/s)");
+      }
     }
     if (auto st = f.optional("start")) {
       spec.start = st->as_double();
-      if (spec.start < 0.0) st->fail("must be >= 0 (s)");
+      if (spec.start < 0.0) {
+        st->fail("must be >= 0 (s)");
+      }
     }
     spec.velocity = f.get_vec3("velocity", Vec3{});
     spec.velocity_spread = f.get_vec3("velocity_spread", Vec3{});
@@ -488,10 +594,14 @@ void parse_factories(const YamlValue& v, Scenario& sc) {
         o->fail(fmt::format("unknown orientation '{}' (known: random, fixed)", s));
       }
     }
-    if (auto size = f.optional("size")) parse_size(*size, spec.size);
+    if (auto size = f.optional("size")) {
+      parse_size(*size, spec.size);
+    }
     if (auto a = f.optional("max_attempts")) {
       const std::int64_t n = a->as_int();
-      if (n < 1 || n > 1000000) a->fail("must lie in [1, 1000000]");
+      if (n < 1 || n > 1000000) {
+        a->fail("must lie in [1, 1000000]");
+      }
       spec.max_attempts = static_cast<int>(n);
     }
     sc.factories.push_back(spec);
@@ -512,7 +622,9 @@ void parse_specimens(const YamlValue& v, Scenario& sc) {
     auto length = [&](const char* key) {
       auto x = tube[key];
       const double d = x.as_double();
-      if (!(d > 0.0)) x.fail("must be > 0 (m)");
+      if (!(d > 0.0)) {
+        x.fail("must be > 0 (m)");
+      }
       return d;
     };
     spec.outer_diameter = length("outer_diameter");
@@ -521,9 +633,10 @@ void parse_specimens(const YamlValue& v, Scenario& sc) {
     auto tmpl = s["template"];
     spec.template_index = template_index(sc, tmpl);
     const TemplateSpec& t = sc.templates[static_cast<std::size_t>(spec.template_index)];
-    if (t.spheres.size() != 1)
+    if (t.spheres.size() != 1) {
       tmpl.fail("a tube is made of one-sphere particles; this template has " +
                 std::to_string(t.spheres.size()) + " spheres");
+    }
     const double r = t.spheres.front().radius;
     if (spec.inner_diameter >= spec.outer_diameter) {
       tube["inner_diameter"].fail(
@@ -547,11 +660,15 @@ void parse_specimens(const YamlValue& v, Scenario& sc) {
     }
     if (auto p = s.optional("press_speed")) {
       spec.press_speed = p->as_double();
-      if (!(spec.press_speed > 0.0)) p->fail("must be > 0 (m/s)");
+      if (!(spec.press_speed > 0.0)) {
+        p->fail("must be > 0 (m/s)");
+      }
     }
     if (auto a = s.optional("max_attempts")) {
       const std::int64_t n = a->as_int();
-      if (n < 1 || n > 1000000) a->fail("must be in 1 .. 1000000");
+      if (n < 1 || n > 1000000) {
+        a->fail("must be in 1 .. 1000000");
+      }
       spec.max_attempts = static_cast<int>(n);
     }
     if (norm(sc.simulation.gravity) == 0.0) {
@@ -584,11 +701,15 @@ void parse_specimens(const YamlValue& v, Scenario& sc) {
     for (const char* suffix : {"floor", "mould", "core", "press", "fill"}) {
       const std::string g = spec.name + "_" + suffix;
       for (const GeometrySpec& other : sc.geometries) {
-        if (other.name == g) s.fail(fmt::format("its geometry '{}' is already defined", g));
+        if (other.name == g) {
+          s.fail(fmt::format("its geometry '{}' is already defined", g));
+        }
       }
     }
     for (const FactorySpec& f : sc.factories) {
-      if (f.name == spec.name) s.fail(fmt::format("a factory is already named '{}'", spec.name));
+      if (f.name == spec.name) {
+        s.fail(fmt::format("a factory is already named '{}'", spec.name));
+      }
     }
     expand_tube(spec, sc);
   }
@@ -599,7 +720,9 @@ void parse_output(const YamlValue& v, Scenario& sc) {
   auto nonneg = [&](const char* key, double& out, const char* zero) {
     if (auto x = v.optional(key)) {
       out = x->as_double();
-      if (out < 0.0) x->fail(fmt::format("must be >= 0 (s; 0 = {})", zero));
+      if (out < 0.0) {
+        x->fail(fmt::format("must be >= 0 (s; 0 = {})", zero));
+      }
     }
   };
   nonneg("timeseries_every", sc.output.timeseries_every, "a hundredth of the duration");
@@ -614,15 +737,22 @@ void parse_output(const YamlValue& v, Scenario& sc) {
 /// material of a geometry they can touch: the table must say how (no mixing rules).
 void check_pairs(const YamlValue& root, const Scenario& sc) {
   std::set<int> particle_materials, wall_materials;
-  for (const TemplateSpec& t : sc.templates) particle_materials.insert(t.material);
+  for (const TemplateSpec& t : sc.templates) {
+    particle_materials.insert(t.material);
+  }
   for (const GeometrySpec& g : sc.geometries) {
-    if (!g.is_virtual) wall_materials.insert(g.material);
+    if (!g.is_virtual) {
+      wall_materials.insert(g.material);
+    }
   }
   std::set<std::pair<int, int>> given;
-  for (const InteractionSpec& i : sc.interactions)
+  for (const InteractionSpec& i : sc.interactions) {
     given.insert(std::minmax(i.material_a, i.material_b));
+  }
   auto require = [&](int a, int b, const std::string& why) {
-    if (given.count(std::minmax(a, b))) return;
+    if (given.count(std::minmax(a, b))) {
+      return;
+    }
     const SourceLocation where = root.has("interactions") ? root["interactions"].where()
                                                           : SourceLocation{sc.source_file, 0, 0};
     throw InputError(where, "interactions",
@@ -635,9 +765,13 @@ void check_pairs(const YamlValue& root, const Scenario& sc) {
   };
   for (int a : particle_materials) {
     for (int b : particle_materials) {
-      if (a <= b) require(a, b, "particles of both materials exist");
+      if (a <= b) {
+        require(a, b, "particles of both materials exist");
+      }
     }
-    for (int w : wall_materials) require(a, w, "particles can touch a geometry of the second");
+    for (int w : wall_materials) {
+      require(a, w, "particles can touch a geometry of the second");
+    }
   }
 }
 
@@ -648,7 +782,9 @@ int material_index(const Scenario& sc, const YamlValue& v) {
   const int k = sc.find_material(name);
   if (k < 0) {
     std::vector<std::string> names;
-    for (const auto& m : sc.materials) names.push_back(m.name);
+    for (const auto& m : sc.materials) {
+      names.push_back(m.name);
+    }
     const std::string near = nearest_key(name, names);
     v.fail(fmt::format("unknown material '{}'{}", name,
                        near.empty() ? std::string() : fmt::format("; did you mean '{}'?", near)));
@@ -659,7 +795,9 @@ int material_index(const Scenario& sc, const YamlValue& v) {
 ScenarioLoad load_scenario_text(const std::string& text, const std::string& name,
                                 const std::vector<std::string>& overrides) {
   YamlDocument doc = YamlDocument::load_string(text, name);
-  for (const std::string& o : overrides) doc.apply_override(o);
+  for (const std::string& o : overrides) {
+    doc.apply_override(o);
+  }
   ScenarioLoad out;
   Scenario& sc = out.scenario;
   sc.source_file = name;
@@ -669,20 +807,34 @@ ScenarioLoad load_scenario_text(const std::string& text, const std::string& name
                    "geometries", "factories", "specimens", "output"});
   parse_simulation(root["simulation"], sc);
   parse_materials(root["materials"], sc);
-  if (auto v = root.optional("interactions")) parse_interactions(*v, sc, out.warnings);
-  if (auto v = root.optional("templates")) parse_templates(*v, sc);
+  if (auto v = root.optional("interactions")) {
+    parse_interactions(*v, sc, out.warnings);
+  }
+  if (auto v = root.optional("templates")) {
+    parse_templates(*v, sc);
+  }
   if (auto v = root.optional("particles")) {
     std::unordered_set<std::int64_t> seen;
     if (v->is_sequence()) {
-      for (const YamlValue& p : v->items()) parse_particle_source(p, sc, seen);
+      for (const YamlValue& p : v->items()) {
+        parse_particle_source(p, sc, seen);
+      }
     } else {
       parse_particle_source(*v, sc, seen);
     }
   }
-  if (auto v = root.optional("geometries")) parse_geometries(*v, sc);
-  if (auto v = root.optional("factories")) parse_factories(*v, sc);
-  if (auto v = root.optional("specimens")) parse_specimens(*v, sc);
-  if (auto v = root.optional("output")) parse_output(*v, sc);
+  if (auto v = root.optional("geometries")) {
+    parse_geometries(*v, sc);
+  }
+  if (auto v = root.optional("factories")) {
+    parse_factories(*v, sc);
+  }
+  if (auto v = root.optional("specimens")) {
+    parse_specimens(*v, sc);
+  }
+  if (auto v = root.optional("output")) {
+    parse_output(*v, sc);
+  }
   check_pairs(root, sc);
   sc.locations = doc.locations();
   return out;
@@ -690,7 +842,9 @@ ScenarioLoad load_scenario_text(const std::string& text, const std::string& name
 
 ScenarioLoad load_scenario(const std::string& file, const std::vector<std::string>& overrides) {
   std::ifstream in(file);
-  if (!in) throw InputError(SourceLocation{file, 0, 0}, "", "cannot open the scenario file");
+  if (!in) {
+    throw InputError(SourceLocation{file, 0, 0}, "", "cannot open the scenario file");
+  }
   std::stringstream text;
   text << in.rdbuf();
   return load_scenario_text(text.str(), file, overrides);

@@ -30,7 +30,9 @@ class VtuWriter {
              const std::vector<std::string>& point_data, const std::vector<std::string>& cell_data,
              const std::string& field_xml) const {
     std::ofstream out(path, std::ios::binary);
-    if (!out) throw std::runtime_error(fmt::format("cannot write {}", path));
+    if (!out) {
+      throw std::runtime_error(fmt::format("cannot write {}", path));
+    }
     std::uint64_t offset = 0;
     std::vector<std::uint64_t> offsets;
     for (const auto& a : arrays_) {
@@ -46,7 +48,9 @@ class VtuWriter {
     };
     auto find = [&](const std::string& name) {
       for (std::size_t k = 0; k < arrays_.size(); ++k) {
-        if (arrays_[k].name == name) return k;
+        if (arrays_[k].name == name) {
+          return k;
+        }
       }
       throw std::logic_error("vtu array missing: " + name);
     };
@@ -56,9 +60,13 @@ class VtuWriter {
         << field_xml
         << fmt::format("<Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n", points, cells);
     out << "<PointData>\n";
-    for (const auto& n : point_data) out << tag(find(n));
+    for (const auto& n : point_data) {
+      out << tag(find(n));
+    }
     out << "</PointData>\n<CellData>\n";
-    for (const auto& n : cell_data) out << tag(find(n));
+    for (const auto& n : cell_data) {
+      out << tag(find(n));
+    }
     out << "</CellData>\n<Points>\n"
         << tag(find("Points")) << "</Points>\n<Cells>\n"
         << tag(find("connectivity")) << tag(find("offsets")) << tag(find("types"))
@@ -69,7 +77,9 @@ class VtuWriter {
       out.write(a.bytes.data(), static_cast<std::streamsize>(a.bytes.size()));
     }
     out << "\n</AppendedData>\n</VTKFile>\n";
-    if (!out) throw std::runtime_error(fmt::format("error writing {}", path));
+    if (!out) {
+      throw std::runtime_error(fmt::format("error writing {}", path));
+    }
   }
 
  private:
@@ -81,7 +91,9 @@ class VtuWriter {
   template <typename T>
   static std::vector<char> to_bytes(const std::vector<T>& v) {
     std::vector<char> b(v.size() * sizeof(T));
-    if (!v.empty()) std::memcpy(b.data(), v.data(), b.size());
+    if (!v.empty()) {
+      std::memcpy(b.data(), v.data(), b.size());
+    }
     return b;
   }
   std::vector<Array> arrays_;
@@ -119,7 +131,9 @@ void VtkSeries::add(double time, const std::string& file) {
   frames_.emplace_back(time, file);
   const std::string path = dir_ + "/" + name_ + ".pvd";
   std::ofstream out(path);
-  if (!out) throw std::runtime_error(fmt::format("cannot write {}", path));
+  if (!out) {
+    throw std::runtime_error(fmt::format("cannot write {}", path));
+  }
   out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
   for (const auto& [t, f] : frames_) {
     out << fmt::format("<DataSet timestep=\"{:.9g}\" part=\"0\" file=\"{}\"/>\n", t, f);
@@ -169,7 +183,9 @@ void write_bodies_vtu(const std::string& path, const Simulation& sim) {
     push(velocity, b.velocity[k]);
     push(omega, b.angular_velocity[k]);
     const Quat& q = b.orientation[k];
-    for (double c : {q.w, q.x, q.y, q.z}) quat.push_back(c);
+    for (double c : {q.w, q.x, q.y, q.z}) {
+      quat.push_back(c);
+    }
     push(a1, rotate(q, Vec3{1, 0, 0}));
     push(a2, rotate(q, Vec3{0, 1, 0}));
     push(a3, rotate(q, Vec3{0, 0, 1}));
@@ -204,7 +220,9 @@ void write_bonds_vtu(const std::string& path, const Simulation& sim) {
   std::vector<std::int64_t> conn, offsets, end;
   std::vector<std::uint8_t> types(nb, 3), intact;  // VTK_LINE
   points.reserve(3 * n);
-  for (std::size_t k = 0; k < n; ++k) push(points, s.position[k]);
+  for (std::size_t k = 0; k < n; ++k) {
+    push(points, s.position[k]);
+  }
   for (std::size_t b = 0; b < nb; ++b) {
     conn.push_back(bonds.i[b]);
     conn.push_back(bonds.j[b]);
@@ -249,17 +267,23 @@ void write_mesh_vtu(const std::string& path, const Simulation& sim, int geometry
   std::vector<double> force_n(nt, 0.0);
   const WallPairs& w = sim.wall_pairs();
   for (std::size_t q = static_cast<std::size_t>(w.mesh_row0); q < w.size(); ++q) {
-    if (!w.active[q] || w.geometry[q] != geometry || w.triangle[q] < 0) continue;
+    if (!w.active[q] || w.geometry[q] != geometry || w.triangle[q] < 0) {
+      continue;
+    }
     force_n[static_cast<std::size_t>(w.triangle[q])] += std::fabs(dot(w.force[q], w.normal[q]));
   }
   std::vector<double> points, pressure(nt);
   std::vector<std::int64_t> conn, offsets;
   std::vector<std::uint8_t> types(nt, 5);  // VTK_TRIANGLE
   if (mesh.active) {
-    for (const Vec3& p : mesh.vertices) push(points, p);
+    for (const Vec3& p : mesh.vertices) {
+      push(points, p);
+    }
   }
   for (std::size_t t = 0; t < nt; ++t) {
-    for (std::int32_t v : mesh.triangles[t]) conn.push_back(v);
+    for (std::int32_t v : mesh.triangles[t]) {
+      conn.push_back(v);
+    }
     offsets.push_back(static_cast<std::int64_t>(conn.size()));
     const double area = 0.5 * norm(cross(mesh.vertex(static_cast<std::int32_t>(t), 1) -
                                              mesh.vertex(static_cast<std::int32_t>(t), 0),
@@ -289,16 +313,24 @@ void write_geometry_vtu(const std::string& path, const Simulation& sim, int geom
   std::vector<std::uint8_t> types;
   auto quad = [&](const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
     const auto base = static_cast<std::int64_t>(points.size() / 3);
-    for (const Vec3* p : {&a, &b, &c, &d}) push(points, *p);
-    for (std::int64_t k = 0; k < 4; ++k) conn.push_back(base + k);
+    for (const Vec3* p : {&a, &b, &c, &d}) {
+      push(points, *p);
+    }
+    for (std::int64_t k = 0; k < 4; ++k) {
+      conn.push_back(base + k);
+    }
     offsets.push_back(static_cast<std::int64_t>(conn.size()));
     types.push_back(9);  // VTK_QUAD
   };
   // A plane is drawn as a square around its point, as large as the particle cloud.
   double extent = 0.0;
-  for (const Vec3& x : sim.spheres().position) extent = std::fmax(extent, norm(x));
+  for (const Vec3& x : sim.spheres().position) {
+    extent = std::fmax(extent, norm(x));
+  }
   for (const Primitive& p : sim.primitives()) {
-    if (p.geometry != geometry || !p.active) continue;  // removed: no cells
+    if (p.geometry != geometry || !p.active) {
+      continue;  // removed: no cells
+    }
     if (p.kind == PrimitiveKind::rectangle || p.kind == PrimitiveKind::plane) {
       Vec3 u = p.u, v = p.v;
       double hu = p.half_u, hv = p.half_v;

@@ -13,7 +13,9 @@ namespace clod {
 
 std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t j = 0; j <= b.size(); ++j) {
+    prev[j] = j;
+  }
   for (std::size_t i = 1; i <= a.size(); ++i) {
     cur[0] = i;
     for (std::size_t j = 1; j <= b.size(); ++j) {
@@ -47,9 +49,15 @@ std::string join_path(const std::string& base, const std::string& key) {
 }
 
 std::string describe(const YAML::Node& n) {
-  if (!n || n.IsNull()) return "nothing";
-  if (n.IsScalar()) return fmt::format("'{}'", n.Scalar());
-  if (n.IsSequence()) return "a list";
+  if (!n || n.IsNull()) {
+    return "nothing";
+  }
+  if (n.IsScalar()) {
+    return fmt::format("'{}'", n.Scalar());
+  }
+  if (n.IsSequence()) {
+    return "a list";
+  }
   return "a map";
 }
 
@@ -57,10 +65,13 @@ std::string describe(const YAML::Node& n) {
 
 SourceLocation YamlDocument::location_of(const YAML::Node& node, const std::string& path) const {
   for (const std::string& o : overridden_) {
-    if (path == o || path.rfind(o + ".", 0) == 0) return SourceLocation{"--set " + o, 0, 0};
+    if (path == o || path.rfind(o + ".", 0) == 0) {
+      return SourceLocation{"--set " + o, 0, 0};
+    }
   }
-  if (const auto c = created_.find(path); c != created_.end())
+  if (const auto c = created_.find(path); c != created_.end()) {
     return SourceLocation{"--set " + c->second, 0, 0};
+  }
   SourceLocation loc{file_, 0, 0};
   if (node) {
     const YAML::Mark m = node.Mark();
@@ -80,15 +91,21 @@ void YamlValue::fail(const std::string& message) const {
 
 void YamlValue::expect_map(std::initializer_list<const char*> allowed) const {
   std::vector<std::string> keys;
-  for (const char* k : allowed) keys.emplace_back(k);
+  for (const char* k : allowed) {
+    keys.emplace_back(k);
+  }
   expect_map(keys);
 }
 
 void YamlValue::expect_map(const std::vector<std::string>& allowed) const {
-  if (!node_.IsMap()) fail(fmt::format("expected a map, got {}", describe(node_)));
+  if (!node_.IsMap()) {
+    fail(fmt::format("expected a map, got {}", describe(node_)));
+  }
   for (const auto& kv : node_) {
     const std::string key = kv.first.as<std::string>();
-    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) {
+      continue;
+    }
     const std::string near = nearest_key(key, allowed);
     const std::string path = join_path(path_, key);
     std::string msg = "unknown key";
@@ -96,7 +113,9 @@ void YamlValue::expect_map(const std::vector<std::string>& allowed) const {
       msg += fmt::format("; did you mean '{}'?", near);
     } else {
       std::string list;
-      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      for (const auto& a : allowed) {
+        list += (list.empty() ? "" : ", ") + a;
+      }
       msg += fmt::format(" (valid here: {})", list);
     }
     throw InputError(doc_->location_of(kv.first, path), path, msg);
@@ -105,21 +124,29 @@ void YamlValue::expect_map(const std::vector<std::string>& allowed) const {
 
 YamlValue YamlValue::operator[](const std::string& key) const {
   auto v = optional(key);
-  if (!v) fail(fmt::format("missing required key '{}'", key));
+  if (!v) {
+    fail(fmt::format("missing required key '{}'", key));
+  }
   return *v;
 }
 
 std::optional<YamlValue> YamlValue::optional(const std::string& key) const {
-  if (!node_.IsMap()) fail(fmt::format("expected a map, got {}", describe(node_)));
+  if (!node_.IsMap()) {
+    fail(fmt::format("expected a map, got {}", describe(node_)));
+  }
   YAML::Node child = node_[key];
-  if (!child) return std::nullopt;
+  if (!child) {
+    return std::nullopt;
+  }
   YamlValue v(*doc_, child, join_path(path_, key));
   doc_->locations()[v.path()] = v.where();
   return v;
 }
 
 std::vector<YamlValue> YamlValue::items() const {
-  if (!node_.IsSequence()) fail(fmt::format("expected a list, got {}", describe(node_)));
+  if (!node_.IsSequence()) {
+    fail(fmt::format("expected a list, got {}", describe(node_)));
+  }
   std::vector<YamlValue> out;
   std::size_t k = 0;
   for (const auto& child : node_) {
@@ -130,7 +157,9 @@ std::vector<YamlValue> YamlValue::items() const {
 }
 
 std::vector<std::pair<std::string, YamlValue>> YamlValue::entries() const {
-  if (!node_.IsMap()) fail(fmt::format("expected a map, got {}", describe(node_)));
+  if (!node_.IsMap()) {
+    fail(fmt::format("expected a map, got {}", describe(node_)));
+  }
   std::vector<std::pair<std::string, YamlValue>> out;
   for (const auto& kv : node_) {
     const std::string key = kv.first.as<std::string>();
@@ -142,7 +171,9 @@ std::vector<std::pair<std::string, YamlValue>> YamlValue::entries() const {
 }
 
 double YamlValue::as_double() const {
-  if (!node_.IsScalar()) fail(fmt::format("expected a number, got {}", describe(node_)));
+  if (!node_.IsScalar()) {
+    fail(fmt::format("expected a number, got {}", describe(node_)));
+  }
   const std::string& s = node_.Scalar();
   double value = 0.0;
   if (!parse_finite(s, value)) {
@@ -153,22 +184,29 @@ double YamlValue::as_double() const {
 
 std::int64_t YamlValue::as_int() const {
   const double v = as_double();
-  if (v != std::floor(v) || std::fabs(v) > 9.0e15)
+  if (v != std::floor(v) || std::fabs(v) > 9.0e15) {
     fail(fmt::format("expected a whole number, got '{}'", node_.Scalar()));
+  }
   return static_cast<std::int64_t>(v);
 }
 
 bool YamlValue::as_bool() const {
   if (node_.IsScalar()) {
     const std::string& s = node_.Scalar();
-    if (s == "true" || s == "True" || s == "yes" || s == "on") return true;
-    if (s == "false" || s == "False" || s == "no" || s == "off") return false;
+    if (s == "true" || s == "True" || s == "yes" || s == "on") {
+      return true;
+    }
+    if (s == "false" || s == "False" || s == "no" || s == "off") {
+      return false;
+    }
   }
   fail(fmt::format("expected true or false, got {}", describe(node_)));
 }
 
 std::string YamlValue::as_string() const {
-  if (!node_.IsScalar()) fail(fmt::format("expected a name, got {}", describe(node_)));
+  if (!node_.IsScalar()) {
+    fail(fmt::format("expected a name, got {}", describe(node_)));
+  }
   return node_.Scalar();
 }
 
@@ -199,7 +237,9 @@ Vec3 YamlValue::get_vec3(const std::string& key, const Vec3& fallback) const {
 
 YamlDocument YamlDocument::load_file(const std::string& file) {
   std::ifstream in(file);
-  if (!in) throw InputError(SourceLocation{file, 0, 0}, "", "cannot open the scenario file");
+  if (!in) {
+    throw InputError(SourceLocation{file, 0, 0}, "", "cannot open the scenario file");
+  }
   std::stringstream text;
   text << in.rdbuf();
   return load_string(text.str(), file);
@@ -214,7 +254,9 @@ YamlDocument YamlDocument::load_string(const std::string& text, const std::strin
     throw InputError(SourceLocation{name, e.mark.line + 1, e.mark.column + 1}, "",
                      fmt::format("YAML syntax error: {}", e.msg));
   }
-  if (!doc.root_ || doc.root_.IsNull()) doc.root_ = YAML::Node(YAML::NodeType::Map);
+  if (!doc.root_ || doc.root_.IsNull()) {
+    doc.root_ = YAML::Node(YAML::NodeType::Map);
+  }
   return doc;
 }
 
@@ -233,8 +275,12 @@ void YamlDocument::apply_override(const std::string& assignment) {
   }
   std::vector<std::string> parts;
   std::stringstream ss(key);
-  for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);
-  if (!root_.IsMap()) throw InputError(here, key, "the scenario is not a map");
+  for (std::string part; std::getline(ss, part, '.');) {
+    parts.push_back(part);
+  }
+  if (!root_.IsMap()) {
+    throw InputError(here, key, "the scenario is not a map");
+  }
   // Walk with the node handles' reference semantics; yaml-cpp's operator[] on a map creates keys.
   std::vector<YAML::Node> chain{root_};
   for (std::size_t k = 0; k + 1 < parts.size(); ++k) {
@@ -246,8 +292,9 @@ void YamlDocument::apply_override(const std::string& assignment) {
       } catch (const std::exception&) {
         throw InputError(here, key, fmt::format("'{}' indexes a list: use a number", parts[k]));
       }
-      if (idx >= cur.size())
+      if (idx >= cur.size()) {
         throw InputError(here, key, fmt::format("index {} is past the end of the list", idx));
+      }
       chain.push_back(cur[idx]);
     } else if (cur.IsScalar()) {
       throw InputError(here, key,
@@ -256,7 +303,9 @@ void YamlDocument::apply_override(const std::string& assignment) {
       if (!cur[parts[k]]) {
         cur[parts[k]] = YAML::Node(YAML::NodeType::Map);
         std::string created;
-        for (std::size_t p = 0; p <= k; ++p) created += (p ? "." : "") + parts[p];
+        for (std::size_t p = 0; p <= k; ++p) {
+          created += (p ? "." : "") + parts[p];
+        }
         created_.emplace(created, key);
       }
       chain.push_back(cur[parts[k]]);
@@ -275,7 +324,9 @@ void YamlDocument::apply_override(const std::string& assignment) {
     } catch (const std::exception&) {
       throw InputError(here, key, "this key indexes a list: use a number");
     }
-    if (idx >= last.size()) throw InputError(here, key, "index past the end of the list");
+    if (idx >= last.size()) {
+      throw InputError(here, key, "index past the end of the list");
+    }
     last[idx] = value;
   } else {
     last[parts.back()] = value;

@@ -10,10 +10,14 @@ namespace clod {
 
 UnionMoments union_moments(const std::vector<SphereSpec>& spheres, int n) {
   UnionMoments out;
-  if (spheres.empty() || n < 2) return out;
+  if (spheres.empty() || n < 2) {
+    return out;
+  }
   // Moments are taken about the mean of the centres (less cancellation), then moved.
   Vec3 p0;
-  for (const SphereSpec& s : spheres) p0 += s.center;
+  for (const SphereSpec& s : spheres) {
+    p0 += s.center;
+  }
   p0 = p0 / static_cast<double>(spheres.size());
   double y_lo = 1e300, y_hi = -1e300, z_lo = 1e300, z_hi = -1e300;
   for (const SphereSpec& s : spheres) {
@@ -36,11 +40,15 @@ UnionMoments union_moments(const std::vector<SphereSpec>& spheres, int n) {
       for (const SphereSpec& s : spheres) {
         const double dy = y - (s.center.y - p0.y), dz = z - (s.center.z - p0.z);
         const double h2 = s.radius * s.radius - dy * dy - dz * dz;
-        if (h2 <= 0.0) continue;
+        if (h2 <= 0.0) {
+          continue;
+        }
         const double h = std::sqrt(h2), cx = s.center.x - p0.x;
         iv.emplace_back(cx - h, cx + h);
       }
-      if (iv.empty()) continue;
+      if (iv.empty()) {
+        continue;
+      }
       std::sort(iv.begin(), iv.end());
       double m0 = 0.0, m1 = 0.0, m2 = 0.0;
       double lo = iv[0].first, hi = iv[0].second;
@@ -70,10 +78,14 @@ UnionMoments union_moments(const std::vector<SphereSpec>& spheres, int n) {
       row[8] += z * m1;
       row[9] += y * z * m0;
     }
-    for (int k = 0; k < 10; ++k) total[k] += row[k];
+    for (int k = 0; k < 10; ++k) {
+      total[k] += row[k];
+    }
   }
   const double w = hy * hz;
-  for (double& t : total) t *= w;
+  for (double& t : total) {
+    t *= w;
+  }
   const double v = total[0];
   out.volume = v;
   const Vec3 c{total[1] / v, total[2] / v, total[3] / v};
@@ -94,10 +106,14 @@ SymmetricEigen symmetric_eigen(const std::array<double, 6>& m) {
   for (int sweep = 0; sweep < 50; ++sweep) {
     const double off = std::fabs(a[0][1]) + std::fabs(a[0][2]) + std::fabs(a[1][2]);
     const double diag = std::fabs(a[0][0]) + std::fabs(a[1][1]) + std::fabs(a[2][2]);
-    if (off <= 1e-300 || off <= 1e-17 * diag) break;
+    if (off <= 1e-300 || off <= 1e-17 * diag) {
+      break;
+    }
     for (int p = 0; p < 2; ++p) {
       for (int q = p + 1; q < 3; ++q) {
-        if (a[p][q] == 0.0) continue;
+        if (a[p][q] == 0.0) {
+          continue;
+        }
         // Rotation that zeroes a[p][q] (Golub & Van Loan, "Matrix Computations", 8.5.2).
         const double theta = (a[q][q] - a[p][p]) / (2.0 * a[p][q]);
         const double t =
@@ -133,7 +149,9 @@ SymmetricEigen symmetric_eigen(const std::array<double, 6>& m) {
     const double big = std::fabs(col.x) >= std::fabs(col.y) && std::fabs(col.x) >= std::fabs(col.z)
                            ? col.x
                            : (std::fabs(col.y) >= std::fabs(col.z) ? col.y : col.z);
-    if (big < 0) col = -col;
+    if (big < 0) {
+      col = -col;
+    }
     e.vectors[static_cast<std::size_t>(k)] = normalized(col);
   }
   e.vectors[2] = cross(e.vectors[0], e.vectors[1]);  // right-handed
@@ -161,13 +179,17 @@ Quat quat_from_columns(const Vec3& c0, const Vec3& c1, const Vec3& c2) {
     const double s = 2.0 * std::sqrt(1.0 + r22 - r00 - r11);
     q = {(r10 - r01) / s, (r02 + r20) / s, (r12 + r21) / s, 0.25 * s};
   }
-  if (q.w < 0) q = {-q.w, -q.x, -q.y, -q.z};
+  if (q.w < 0) {
+    q = {-q.w, -q.x, -q.y, -q.z};
+  }
   return normalized(q);
 }
 
 TemplateMass template_mass(const std::vector<SphereSpec>& spheres, int n) {
   TemplateMass t;
-  if (spheres.empty()) return t;
+  if (spheres.empty()) {
+    return t;
+  }
   if (spheres.size() == 1) {
     // One sphere: exact.
     const double r = spheres[0].radius;
@@ -193,7 +215,9 @@ TemplateMass template_mass(const std::vector<SphereSpec>& spheres, int n) {
   } else {
     const SymmetricEigen e = symmetric_eigen(m);
     t.principal = e.values;
-    for (int k = 0; k < 3; ++k) axes[k] = e.vectors[static_cast<std::size_t>(k)];
+    for (int k = 0; k < 3; ++k) {
+      axes[k] = e.vectors[static_cast<std::size_t>(k)];
+    }
     t.rotation = quat_from_columns(axes[0], axes[1], axes[2]);
   }
   const SymmetricEigen ec = symmetric_eigen(coarse.inertia);
@@ -201,7 +225,9 @@ TemplateMass template_mass(const std::vector<SphereSpec>& spheres, int n) {
   double err = std::fabs(fine.volume - coarse.volume) / fine.volume;
   const double vc[3] = {ec.values.x, ec.values.y, ec.values.z};
   const double vf[3] = {ef.values.x, ef.values.y, ef.values.z};
-  for (int k = 0; k < 3; ++k) err = std::max(err, std::fabs(vf[k] - vc[k]) / std::fabs(vf[k]));
+  for (int k = 0; k < 3; ++k) {
+    err = std::max(err, std::fabs(vf[k] - vc[k]) / std::fabs(vf[k]));
+  }
   t.relative_error = 10.0 * err;  // a safety factor over the change from n/2 to n
   for (const SphereSpec& s : spheres) {
     const Vec3 d = s.center - t.shift;

@@ -6,7 +6,9 @@ namespace clod {
 
 SourceLocation Scenario::where(const std::string& key) const {
   const auto it = locations.find(key);
-  if (it != locations.end()) return it->second;
+  if (it != locations.end()) {
+    return it->second;
+  }
   return SourceLocation{source_file, 0, 0};
 }
 
@@ -21,7 +23,9 @@ void rectangle_axes(const RectangleSpec& r, Vec3& u, Vec3& v) {
 
 int Scenario::find_material(const std::string& name) const {
   for (std::size_t k = 0; k < materials.size(); ++k) {
-    if (materials[k].name == name) return static_cast<int>(k);
+    if (materials[k].name == name) {
+      return static_cast<int>(k);
+    }
   }
   return -1;
 }

@@ -11,7 +11,9 @@ namespace clod {
 
 const BondSpec* self_bond(const Scenario& sc, int material) {
   for (const InteractionSpec& i : sc.interactions) {
-    if (i.material_a == material && i.material_b == material && i.bond) return &*i.bond;
+    if (i.material_a == material && i.material_b == material && i.bond) {
+      return &*i.bond;
+    }
   }
   return nullptr;
 }

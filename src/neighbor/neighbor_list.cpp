@@ -42,7 +42,9 @@ struct OldWall {
 
 double RangeTable::max() const {
   double m = 0.0;
-  for (double r : range) m = std::max(m, r);
+  for (double r : range) {
+    m = std::max(m, r);
+  }
   return m;
 }
 
@@ -59,9 +61,13 @@ std::int32_t NeighborList::Grid::index(const Vec3& x) const {
 
 bool NeighborList::needs_rebuild(const SphereStore& spheres, double wall_travel) const {
   const std::size_t n = spheres.size();
-  if (reference_.size() != n) return true;
+  if (reference_.size() != n) {
+    return true;
+  }
   const double limit = 0.5 * skin_ - wall_travel;
-  if (limit <= 0.0) return true;
+  if (limit <= 0.0) {
+    return true;
+  }
   const double limit2 = limit * limit;
   const Vec3* x = spheres.position.data();
   const Vec3* x0 = reference_.data();
@@ -84,7 +90,9 @@ NeighborList::Grid NeighborList::make_grid(const SphereStore& spheres, double ce
     lo = {std::min(lo.x, x.x), std::min(lo.y, x.y), std::min(lo.z, x.z)};
     hi = {std::max(hi.x, x.x), std::max(hi.y, x.y), std::max(hi.z, x.z)};
   }
-  if (spheres.size() == 0) lo = hi = Vec3{};
+  if (spheres.size() == 0) {
+    lo = hi = Vec3{};
+  }
   // Cap the cell count at a few per sphere so that a stray particle far away cannot make the
   // grid huge; the cells then grow, which is correct, only slower.
   const double max_cells = std::max(64.0, 4.0 * static_cast<double>(spheres.size()));
@@ -141,7 +149,9 @@ void NeighborList::sort_bodies(BodyStore& bodies, SphereStore& spheres, const Gr
     order[b] = keyed[b].second;
     identity = identity && order[b] == static_cast<std::int32_t>(b);
   }
-  if (!identity) reorder_bodies(bodies, spheres, order);
+  if (!identity) {
+    reorder_bodies(bodies, spheres, order);
+  }
 }
 
 void NeighborList::build_pairs(const SphereStore& spheres, SpherePairs& pairs, const Grid& grid,
@@ -154,7 +164,9 @@ void NeighborList::build_pairs(const SphereStore& spheres, SpherePairs& pairs, c
     cell_of_[s] = grid.index(spheres.position[s]);
     ++cell_start_[static_cast<std::size_t>(cell_of_[s]) + 1];
   }
-  for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
+  for (std::size_t c = 0; c < cells; ++c) {
+    cell_start_[c + 1] += cell_start_[c];
+  }
   cell_items_.resize(n);
   {
     std::vector<std::int32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
@@ -173,9 +185,10 @@ void NeighborList::build_pairs(const SphereStore& spheres, SpherePairs& pairs, c
   const std::int32_t* mat = spheres.material.data();
   const std::int32_t* body = spheres.body.data();
   std::vector<std::size_t> chunk(static_cast<std::size_t>(threads) + 1);
-  for (int t = 0; t <= threads; ++t)
+  for (int t = 0; t <= threads; ++t) {
     chunk[static_cast<std::size_t>(t)] =
         n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads);
+  }
 
 #pragma omp parallel num_threads(threads)
   {
@@ -191,19 +204,29 @@ void NeighborList::build_pairs(const SphereStore& spheres, SpherePairs& pairs, c
       const std::size_t before = js.size();
       for (std::int32_t dz = -1; dz <= 1; ++dz) {
         const std::int32_t z = cz + dz;
-        if (z < 0 || z >= grid.nz) continue;
+        if (z < 0 || z >= grid.nz) {
+          continue;
+        }
         for (std::int32_t dy = -1; dy <= 1; ++dy) {
           const std::int32_t y = cy + dy;
-          if (y < 0 || y >= grid.ny) continue;
+          if (y < 0 || y >= grid.ny) {
+            continue;
+          }
           for (std::int32_t dx = -1; dx <= 1; ++dx) {
             const std::int32_t xx = cx + dx;
-            if (xx < 0 || xx >= grid.nx) continue;
+            if (xx < 0 || xx >= grid.nx) {
+              continue;
+            }
             const auto c = static_cast<std::size_t>((z * grid.ny + y) * grid.nx + xx);
             for (std::int32_t q = cell_start_[c]; q < cell_start_[c + 1]; ++q) {
               const std::int32_t j = cell_items_[static_cast<std::size_t>(q)];
-              if (j <= static_cast<std::int32_t>(i) || body[j] == body[i]) continue;
+              if (j <= static_cast<std::int32_t>(i) || body[j] == body[i]) {
+                continue;
+              }
               const double cut = r[i] + r[j] + ranges(mat[i], mat[j]) + skin;
-              if (norm2(x[i] - x[j]) < cut * cut) js.push_back(j);
+              if (norm2(x[i] - x[j]) < cut * cut) {
+                js.push_back(j);
+              }
             }
           }
         }
@@ -253,8 +276,12 @@ void NeighborList::build_pairs(const SphereStore& spheres, SpherePairs& pairs, c
 
   // j-side index, pairs in increasing order for every j.
   pairs.j_begin.assign(n + 1, 0);
-  for (std::size_t p = 0; p < total; ++p) ++pairs.j_begin[static_cast<std::size_t>(pairs.j[p]) + 1];
-  for (std::size_t s = 0; s < n; ++s) pairs.j_begin[s + 1] += pairs.j_begin[s];
+  for (std::size_t p = 0; p < total; ++p) {
+    ++pairs.j_begin[static_cast<std::size_t>(pairs.j[p]) + 1];
+  }
+  for (std::size_t s = 0; s < n; ++s) {
+    pairs.j_begin[s + 1] += pairs.j_begin[s];
+  }
   pairs.j_pairs.resize(total);
   pairs.j_slot.resize(total);
   std::vector<std::int32_t> fill(pairs.j_begin.begin(), pairs.j_begin.end() - 1);
@@ -275,10 +302,14 @@ void NeighborList::build_walls(const SphereStore& spheres, WallPairs& walls,
     walls.begin[s] = static_cast<std::int32_t>(walls.primitive.size());
     for (std::size_t w = 0; w < primitives.size(); ++w) {
       const Primitive& p = primitives[w];
-      if (!p.active) continue;  // outside its activity window: no candidates
+      if (!p.active) {
+        continue;  // outside its activity window: no candidates
+      }
       const double reach = spheres.radius[s] + ranges(spheres.material[s], p.material) + skin_;
       const WallDistance d = wall_distance(p, spheres.position[s], reach);
-      if (d.found && d.gap < reach) walls.primitive.push_back(static_cast<std::int32_t>(w));
+      if (d.found && d.gap < reach) {
+        walls.primitive.push_back(static_cast<std::int32_t>(w));
+      }
     }
   }
   walls.begin[n] = static_cast<std::int32_t>(walls.primitive.size());
@@ -310,7 +341,9 @@ void NeighborList::build_mesh_walls(const SphereStore& spheres, WallPairs& walls
     // Bin every triangle into the cells its box, widened by the largest reach, overlaps: a
     // sphere's cell then lists every triangle it can touch before the next build.
     double r_max = 0.0;
-    for (double r : spheres.radius) r_max = std::max(r_max, r);
+    for (double r : spheres.radius) {
+      r_max = std::max(r_max, r);
+    }
     const Vec3 hi_grid =
         grid.lo + grid.cell * Vec3{static_cast<double>(grid.nx), static_cast<double>(grid.ny),
                                    static_cast<double>(grid.nz)};
@@ -324,15 +357,21 @@ void NeighborList::build_mesh_walls(const SphereStore& spheres, WallPairs& walls
     for (int pass = 0; pass < 2; ++pass) {
       std::vector<std::int32_t> fill;
       if (pass == 1) {
-        for (std::size_t c = 0; c < cells; ++c) tri_cell_start_[c + 1] += tri_cell_start_[c];
+        for (std::size_t c = 0; c < cells; ++c) {
+          tri_cell_start_[c + 1] += tri_cell_start_[c];
+        }
         tri_items_.resize(static_cast<std::size_t>(tri_cell_start_[cells]));
         fill.assign(tri_cell_start_.begin(), tri_cell_start_.end() - 1);
       }
       for (std::size_t m = 0; m < meshes.size(); ++m) {
         const MeshWall& mesh = meshes[m];
-        if (!mesh.active) continue;  // outside its activity window: no candidates
+        if (!mesh.active) {
+          continue;  // outside its activity window: no candidates
+        }
         double range = 0.0;
-        for (int a = 0; a < ranges.count; ++a) range = std::max(range, ranges(a, mesh.material));
+        for (int a = 0; a < ranges.count; ++a) {
+          range = std::max(range, ranges(a, mesh.material));
+        }
         const double pad = r_max + range + skin_;
         for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
           const auto ti = static_cast<std::int32_t>(t);
@@ -373,23 +412,30 @@ void NeighborList::build_mesh_walls(const SphereStore& spheres, WallPairs& walls
   MeshHit hit;
   for (std::size_t s = 0; s < n; ++s) {
     walls.mesh_begin[s] = static_cast<std::int32_t>(walls.mesh_index.size());
-    if (tri_items_.empty()) continue;
+    if (tri_items_.empty()) {
+      continue;
+    }
     const auto c = static_cast<std::size_t>(grid.index(spheres.position[s]));
     std::int32_t current = -1;
     for (std::int32_t q = tri_cell_start_[c]; q < tri_cell_start_[c + 1]; ++q) {
       const auto [m, t] = tri_items_[static_cast<std::size_t>(q)];
       const MeshWall& mesh = meshes[static_cast<std::size_t>(m)];
       const double reach = spheres.radius[s] + ranges(spheres.material[s], mesh.material) + skin_;
-      if (!mesh_hit(mesh, t, spheres.position[s], reach, hit)) continue;
+      if (!mesh_hit(mesh, t, spheres.position[s], reach, hit)) {
+        continue;
+      }
       if (m != current) {
-        if (current >= 0)
+        if (current >= 0) {
           walls.tri_begin.push_back(static_cast<std::int32_t>(walls.candidates.size()));
+        }
         walls.mesh_index.push_back(m);
         current = m;
       }
       walls.candidates.push_back(t);
     }
-    if (current >= 0) walls.tri_begin.push_back(static_cast<std::int32_t>(walls.candidates.size()));
+    if (current >= 0) {
+      walls.tri_begin.push_back(static_cast<std::int32_t>(walls.candidates.size()));
+    }
   }
   walls.mesh_begin[n] = static_cast<std::int32_t>(walls.mesh_index.size());
   const std::size_t rows =
@@ -426,7 +472,9 @@ void NeighborList::build(BodyStore& bodies, SphereStore& spheres, SpherePairs& p
   std::vector<OldPair> old_pairs;
   for (std::size_t i = 0; i + 1 < pairs.begin.size(); ++i) {
     for (std::int32_t p = pairs.begin[i]; p < pairs.begin[i + 1]; ++p) {
-      if (!pairs.active[static_cast<std::size_t>(p)]) continue;
+      if (!pairs.active[static_cast<std::size_t>(p)]) {
+        continue;
+      }
       const std::uint64_t ki = spheres.key[i];
       const std::uint64_t kj =
           spheres.key[static_cast<std::size_t>(pairs.j[static_cast<std::size_t>(p)])];
@@ -440,7 +488,9 @@ void NeighborList::build(BodyStore& bodies, SphereStore& spheres, SpherePairs& p
   std::vector<OldWall> old_walls;
   for (std::size_t s = 0; s + 1 < walls.begin.size(); ++s) {
     for (std::int32_t w = walls.begin[s]; w < walls.begin[s + 1]; ++w) {
-      if (!walls.active[static_cast<std::size_t>(w)]) continue;
+      if (!walls.active[static_cast<std::size_t>(w)]) {
+        continue;
+      }
       old_walls.push_back({spheres.key[s], walls.primitive[static_cast<std::size_t>(w)],
                            walls.tangential[static_cast<std::size_t>(w)],
                            walls.rolling[static_cast<std::size_t>(w)]});
@@ -460,17 +510,23 @@ void NeighborList::build(BodyStore& bodies, SphereStore& spheres, SpherePairs& p
         m.normal[k] = walls.normal[row + k];
         any = any || m.active[k];
       }
-      if (any) old_meshes.push_back(m);
+      if (any) {
+        old_meshes.push_back(m);
+      }
     }
   }
   std::sort(old_meshes.begin(), old_meshes.end());
 
   // 2. Grid, locality sort, lists.
   double r_max = 0.0;
-  for (double r : spheres.radius) r_max = std::max(r_max, r);
+  for (double r : spheres.radius) {
+    r_max = std::max(r_max, r);
+  }
   const double cell = 2.0 * r_max + ranges.max() + skin_;
   const Grid grid = make_grid(spheres, cell > 0.0 ? cell : 1.0);
-  if (reorder) sort_bodies(bodies, spheres, grid);
+  if (reorder) {
+    sort_bodies(bodies, spheres, grid);
+  }
   build_pairs(spheres, pairs, grid, ranges);
   build_walls(spheres, walls, primitives, ranges);
   build_mesh_walls(spheres, walls, meshes, ranges, grid);
@@ -513,7 +569,9 @@ void NeighborList::build(BodyStore& bodies, SphereStore& spheres, SpherePairs& p
         const OldMesh probe{
             spheres.key[s], walls.mesh_index[static_cast<std::size_t>(e)], {}, {}, {}, {}};
         const auto it = std::lower_bound(old_meshes.begin(), old_meshes.end(), probe);
-        if (it == old_meshes.end() || it->key != probe.key || it->mesh != probe.mesh) continue;
+        if (it == old_meshes.end() || it->key != probe.key || it->mesh != probe.mesh) {
+          continue;
+        }
         const auto row = static_cast<std::size_t>(walls.slot_row(e));
         for (int k = 0; k < WallPairs::kMeshSlots; ++k) {
           walls.active[row + k] = it->active[k];

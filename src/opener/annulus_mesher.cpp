@@ -39,10 +39,16 @@ class Mesher {
     check_input();
     choose_levels();
     insert_crossings();
-    for (std::size_t k = 0; k + 1 <= levels_.size(); ++k) mesh_band(k);
+    for (std::size_t k = 0; k + 1 <= levels_.size(); ++k) {
+      mesh_band(k);
+    }
     Level& hub = levels_.front();
-    for (int m = 0; m < hub.n; ++m) out_.hub_loop.push_back(station(hub, m));
-    for (const Level& l : levels_) out_.levels.push_back(l.c);
+    for (int m = 0; m < hub.n; ++m) {
+      out_.hub_loop.push_back(station(hub, m));
+    }
+    for (const Level& l : levels_) {
+      out_.levels.push_back(l.c);
+    }
     return std::move(out_);
   }
 
@@ -55,7 +61,9 @@ class Mesher {
 
   void check_input() {
     const auto& rim = in_.rim;
-    if (rim.size() < 3) throw std::invalid_argument("mesh_annulus: the rim needs 3 vertices");
+    if (rim.size() < 3) {
+      throw std::invalid_argument("mesh_annulus: the rim needs 3 vertices");
+    }
     if (!(in_.rim_size > 0.0 && in_.face_size >= in_.rim_size && in_.grading >= 0.0)) {
       throw std::invalid_argument("mesh_annulus: sizes must satisfy 0 < rim_size <= face_size");
     }
@@ -89,9 +97,13 @@ class Mesher {
 
   void choose_levels() {
     std::vector<double> required;
-    if (r_max_ - r_min_ > snap_) required.push_back(r_min_);
+    if (r_max_ - r_min_ > snap_) {
+      required.push_back(r_min_);
+    }
     for (double c : in_.required_levels) {
-      if (c > in_.hub_radius + snap_ && c < r_max_ - snap_) required.push_back(c);
+      if (c > in_.hub_radius + snap_ && c < r_max_ - snap_) {
+        required.push_back(c);
+      }
     }
     std::sort(required.begin(), required.end());
     required.erase(std::unique(required.begin(), required.end(),
@@ -104,7 +116,9 @@ class Mesher {
       const bool near_required = std::any_of(required.begin(), required.end(), [&](double q) {
         return std::fabs(q - c) < 0.4 * size_at(c);
       });
-      if (!near_required) radii.push_back(c);
+      if (!near_required) {
+        radii.push_back(c);
+      }
     }
     std::sort(radii.begin(), radii.end());
     levels_.push_back(make_level(in_.hub_radius, 0, true));
@@ -117,7 +131,9 @@ class Mesher {
     Level l;
     l.c = c;
     l.n = std::max(8, static_cast<int>(std::ceil(kTwoPi * c / size_at(c))));
-    if (k == 0) l.n = std::max(l.n, in_.min_hub_stations);
+    if (k == 0) {
+      l.n = std::max(l.n, in_.min_hub_stations);
+    }
     l.offset = (k % 2) ? 0.5 * kTwoPi / l.n : 0.0;  // stagger neighbours for better triangles
     l.full = full;
     l.station.assign(static_cast<std::size_t>(l.n), -1);
@@ -154,12 +170,15 @@ class Mesher {
       std::vector<double> cs;
       for (std::size_t k = 1; k < levels_.size(); ++k) {
         const double c = levels_[k].c;
-        if (c > std::min(ra, rb) + tiny_ && c < std::max(ra, rb) - snap_) cs.push_back(c);
+        if (c > std::min(ra, rb) + tiny_ && c < std::max(ra, rb) - snap_) {
+          cs.push_back(c);
+        }
       }
-      if (rb < ra)
+      if (rb < ra) {
         std::reverse(cs.begin(), cs.end());  // in order along the edge
-      else
+      } else {
         std::sort(cs.begin(), cs.end());
+      }
       const double du = ub - ua, dv = vb - va;
       const double a = du * du + dv * dv, b = ua * du + va * dv;
       for (double c : cs) {
@@ -212,8 +231,12 @@ class Mesher {
     chain.push(static_cast<std::int32_t>(i0 % n), rim_theta(i0));
     std::size_t last = i0;
     for (std::size_t j = i0 + 1; j <= i1; ++j) {
-      if (k < levels_.size() && !on_or_below(j, levels_[k])) continue;
-      if (j > last + 1) stations_between(levels_[k], rim_theta(last), rim_theta(j), chain);
+      if (k < levels_.size() && !on_or_below(j, levels_[k])) {
+        continue;
+      }
+      if (j > last + 1) {
+        stations_between(levels_[k], rim_theta(last), rim_theta(j), chain);
+      }
       chain.push(static_cast<std::int32_t>(j % n), rim_theta(j));
       last = j;
     }
@@ -222,7 +245,9 @@ class Mesher {
 
   Chain full_circle(Level& l) {
     Chain chain;
-    for (int m = 0; m < l.n; ++m) chain.push(station(l, m), l.offset + kTwoPi * m / l.n);
+    for (int m = 0; m < l.n; ++m) {
+      chain.push(station(l, m), l.offset + kTwoPi * m / l.n);
+    }
     return chain;
   }
 
@@ -247,7 +272,9 @@ class Mesher {
         up = full_circle(levels_[k + 1]);
       } else {
         std::size_t start = 0;
-        while (!upper_is_rim && !on_or_below(start, levels_[k + 1])) ++start;
+        while (!upper_is_rim && !on_or_below(start, levels_[k + 1])) {
+          ++start;
+        }
         up = level_chain(k + 1, start, start + n);
         up.ids.pop_back(), up.theta.pop_back();  // the closing vertex repeats the first
       }
@@ -256,12 +283,16 @@ class Mesher {
     }
     std::vector<std::size_t> shared;
     for (std::size_t j = 0; j < n; ++j) {
-      if (on_or_below(j, lower)) shared.push_back(j);
+      if (on_or_below(j, lower)) {
+        shared.push_back(j);
+      }
     }
     for (std::size_t s = 0; s < shared.size(); ++s) {
       const std::size_t p = shared[s];
       const std::size_t q = (s + 1 < shared.size()) ? shared[s + 1] : shared.front() + n;
-      if (q == p + 1) continue;  // a rim edge both levels run along: the boundary, no band
+      if (q == p + 1) {
+        continue;  // a rim edge both levels run along: the boundary, no band
+      }
       Chain low;
       low.push(static_cast<std::int32_t>(p), rim_theta(p));
       stations_between(lower, rim_theta(p), rim_theta(q), low);
@@ -297,7 +328,9 @@ class Mesher {
       }
       const auto& t = upper ? by_up : by_low;
       upper ? ++j : ++i;
-      if (!degenerate(t)) tris.push_back(t);
+      if (!degenerate(t)) {
+        tris.push_back(t);
+      }
     }
     return tris;
   }
@@ -312,10 +345,16 @@ class Mesher {
       // The counter-clockwise pocket: the upper chain forwards, the lower one back.
       const std::size_t li = low.ids.size() - 1;
       std::vector<std::int32_t> ids(up.ids.begin(), up.ids.end());
-      if (ids.back() == ids.front()) ids.pop_back();
-      for (std::size_t m = li - 1; m >= 1 && m < li; --m) ids.push_back(low.ids[m]);
+      if (ids.back() == ids.front()) {
+        ids.pop_back();
+      }
+      for (std::size_t m = li - 1; m >= 1 && m < li; --m) {
+        ids.push_back(low.ids[m]);
+      }
       std::vector<Point2> pts;
-      for (std::int32_t id : ids) pts.push_back(point(id));
+      for (std::int32_t id : ids) {
+        pts.push_back(point(id));
+      }
       tris = ear_clip(pts, ids);
       ++out_.ear_clipped_pockets;
     }
@@ -331,7 +370,9 @@ class Mesher {
     double best = 1e300;
     for (std::size_t j = 0; j < m; ++j) {
       const double d = std::fabs(std::remainder(up.theta[j] - phi0, kTwoPi));
-      if (d < best) best = d, j0 = j;
+      if (d < best) {
+        best = d, j0 = j;
+      }
     }
     const double shift = phi0 + std::remainder(up.theta[j0] - phi0, kTwoPi) - up.theta[j0];
     Chain lo = low, hi;

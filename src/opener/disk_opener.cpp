@@ -24,7 +24,9 @@ bool positive(double v) { return std::isfinite(v) && v > 0.0; }
 
 std::pair<double, double> y_range(const Profile& p) {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (const ProfilePoint& q : p.points) lo = std::min(lo, q.y), hi = std::max(hi, q.y);
+  for (const ProfilePoint& q : p.points) {
+    lo = std::min(lo, q.y), hi = std::max(hi, q.y);
+  }
   return {lo, hi};
 }
 
@@ -36,7 +38,9 @@ double plain_disk_volume(const DiskParams& p) {
   const double R = 0.5 * p.diameter, rh = 0.5 * p.hub_diameter, t = p.thickness;
   const double w = p.bevel_width, rc = R - w, te = p.edge_thickness;
   const double annulus = std::numbers::pi * (R * R - rh * rh) * t;
-  if (w <= 0.0) return annulus;
+  if (w <= 0.0) {
+    return annulus;
+  }
   return annulus - kTwoPi * (t - te) * w * (0.5 * rc + w / 3.0);
 }
 
@@ -47,8 +51,12 @@ double max_magnification(const Profile& profile, const DiskParams& p) {
 }
 
 void validate_disk(const Profile& profile, const DiskParams& p) {
-  if (!positive(p.diameter)) option_error("--diameter", "must be > 0 mm");
-  if (!positive(p.thickness)) option_error("--thickness", "must be > 0 mm");
+  if (!positive(p.diameter)) {
+    option_error("--diameter", "must be > 0 mm");
+  }
+  if (!positive(p.thickness)) {
+    option_error("--thickness", "must be > 0 mm");
+  }
   if (!positive(p.hub_diameter) || p.hub_diameter >= p.diameter) {
     option_error("--hub-diameter",
                  fmt::format("must be > 0 and below the diameter ({} mm)", mm(p.diameter)));
@@ -72,13 +80,19 @@ void validate_disk(const Profile& profile, const DiskParams& p) {
   if (!positive(p.face_size) || p.face_size < p.resolution) {
     option_error("--face-size", "must be at least the resolution");
   }
-  if (p.repeats < 0 || p.repeats > 100000) option_error("--repeats", "must be 0 (auto) to 100000");
-  if (!positive(p.magnification)) option_error("--magnification", "must be > 0");
+  if (p.repeats < 0 || p.repeats > 100000) {
+    option_error("--repeats", "must be 0 (auto) to 100000");
+  }
+  if (!positive(p.magnification)) {
+    option_error("--magnification", "must be > 0");
+  }
 
   validate_profile(profile, profile.name);
   if (!is_x_monotone(profile)) {
     std::size_t i = 1;
-    while (i < profile.points.size() && profile.points[i].x >= profile.points[i - 1].x) ++i;
+    while (i < profile.points.size() && profile.points[i].x >= profile.points[i - 1].x) {
+      ++i;
+    }
     option_error("--profile",
                  fmt::format("profile '{}' must run forwards in x (x may stay, for a vertical "
                              "flank, but never decrease: the rim is a function of the angle); it "
@@ -91,7 +105,9 @@ void validate_disk(const Profile& profile, const DiskParams& p) {
   std::vector<ProfilePoint> two = profile.points;
   for (const ProfilePoint& q : profile.points) {
     const ProfilePoint shifted{q.x + profile.length(), q.y};
-    if (shifted.x != two.back().x || shifted.y != two.back().y) two.push_back(shifted);
+    if (shifted.x != two.back().x || shifted.y != two.back().y) {
+      two.push_back(shifted);
+    }
   }
   if (find_self_crossing(two)) {
     option_error("--profile",
@@ -168,7 +184,9 @@ DiskOpener build_disk_opener(const Profile& input, const DiskParams& p) {
     for (std::size_t i = 0; i + 1 < local.size(); ++i) {
       out.rim.push_back({(rep + local[i][0]) * delta, local[i][1]});
     }
-    if (r_last != r_first) out.rim.push_back({std::min((rep + 1.0) * delta, kTwoPi), r_last});
+    if (r_last != r_first) {
+      out.rim.push_back({std::min((rep + 1.0) * delta, kTwoPi), r_last});
+    }
   }
 
   AnnulusInput in;
@@ -176,7 +194,9 @@ DiskOpener build_disk_opener(const Profile& input, const DiskParams& p) {
   in.hub_radius = rh;
   const bool bevel = p.bevel_width > 0.0 && p.edge_thickness < t;
   out.crease_radius = bevel ? R - p.bevel_width : R;
-  if (bevel) in.required_levels.push_back(out.crease_radius);
+  if (bevel) {
+    in.required_levels.push_back(out.crease_radius);
+  }
   in.rim_size = p.resolution;
   in.face_size = p.face_size;
   const AnnulusMesh face = mesh_annulus(in);
@@ -189,19 +209,28 @@ DiskOpener build_disk_opener(const Profile& input, const DiskParams& p) {
   // crease is a mesh line.
   const double rc = out.crease_radius;
   auto top_height = [&](double r) {
-    if (!bevel || r <= rc) return 0.5 * t;
+    if (!bevel || r <= rc) {
+      return 0.5 * t;
+    }
     return 0.5 * t - (r - rc) / p.bevel_width * (t - p.edge_thickness);
   };
   const auto n = static_cast<std::int32_t>(face.vertices.size());
   TriMesh& mesh = out.mesh;
   mesh.vertices.reserve(2 * face.vertices.size());
-  for (const AnnulusVertex& v : face.vertices) mesh.vertices.push_back({v.v, top_height(v.r), v.u});
-  for (const AnnulusVertex& v : face.vertices) mesh.vertices.push_back({v.v, -0.5 * t, v.u});
+  for (const AnnulusVertex& v : face.vertices) {
+    mesh.vertices.push_back({v.v, top_height(v.r), v.u});
+  }
+  for (const AnnulusVertex& v : face.vertices) {
+    mesh.vertices.push_back({v.v, -0.5 * t, v.u});
+  }
   mesh.triangles.reserve(2 * face.triangles.size() +
                          2 * (face.rim_loop.size() + face.hub_loop.size()));
-  for (const auto& tri : face.triangles) mesh.triangles.push_back({tri[0], tri[1], tri[2]});
-  for (const auto& tri : face.triangles)
+  for (const auto& tri : face.triangles) {
+    mesh.triangles.push_back({tri[0], tri[1], tri[2]});
+  }
+  for (const auto& tri : face.triangles) {
     mesh.triangles.push_back({tri[0] + n, tri[2] + n, tri[1] + n});
+  }
   // Walls: the rim faces outwards, the hub hole towards the axis.
   for (std::size_t i = 0; i < face.rim_loop.size(); ++i) {
     const std::int32_t a = face.rim_loop[i], b = face.rim_loop[(i + 1) % face.rim_loop.size()];

@@ -17,7 +17,9 @@ namespace {
 
 std::string lower_extension(const std::string& path) {
   const auto dot = path.find_last_of('.');
-  if (dot == std::string::npos || path.find('/', dot) != std::string::npos) return "";
+  if (dot == std::string::npos || path.find('/', dot) != std::string::npos) {
+    return "";
+  }
   std::string ext = path.substr(dot + 1);
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -29,14 +31,15 @@ std::string hex(const Rgb& c) { return fmt::format("#{:02x}{:02x}{:02x}", c.r, c
 std::string escape(const std::string& s) {
   std::string out;
   for (char c : s) {
-    if (c == '&')
+    if (c == '&') {
       out += "&amp;";
-    else if (c == '<')
+    } else if (c == '<') {
       out += "&lt;";
-    else if (c == '>')
+    } else if (c == '>') {
       out += "&gt;";
-    else
+    } else {
       out.push_back(c);
+    }
   }
   return out;
 }
@@ -53,7 +56,9 @@ cv::Point fixed(const Point2& p) {
 std::vector<std::vector<Point2>> dashes(const std::vector<Point2>& pts, bool closed) {
   std::vector<std::vector<Point2>> out;
   std::vector<Point2> path = pts;
-  if (closed && !pts.empty()) path.push_back(pts.front());
+  if (closed && !pts.empty()) {
+    path.push_back(pts.front());
+  }
   const double on = 8.0, period = 13.0;
   double phase = 0.0;
   std::vector<Point2> cur;
@@ -67,16 +72,24 @@ std::vector<std::vector<Point2>> dashes(const std::vector<Point2>& pts, bool clo
       const Point2 p{a.u + (b.u - a.u) * s / len, a.v + (b.v - a.v) * s / len};
       const Point2 q{a.u + (b.u - a.u) * (s + step) / len, a.v + (b.v - a.v) * (s + step) / len};
       if (drawing) {
-        if (cur.empty()) cur.push_back(p);
+        if (cur.empty()) {
+          cur.push_back(p);
+        }
         cur.push_back(q);
       }
       s += step;
       phase += step;
-      if (phase >= period - 1e-12) phase = 0.0;
-      if (drawing && phase >= on && !cur.empty()) out.push_back(std::move(cur)), cur.clear();
+      if (phase >= period - 1e-12) {
+        phase = 0.0;
+      }
+      if (drawing && phase >= on && !cur.empty()) {
+        out.push_back(std::move(cur)), cur.clear();
+      }
     }
   }
-  if (cur.size() > 1) out.push_back(std::move(cur));
+  if (cur.size() > 1) {
+    out.push_back(std::move(cur));
+  }
   return out;
 }
 
@@ -85,7 +98,9 @@ void draw_png(const Drawing& d, const std::string& path) {
   for (const auto& shape : d.shapes) {
     if (const auto* p = std::get_if<PathShape>(&shape)) {
       std::vector<cv::Point> pts;
-      for (const Point2& q : p->points) pts.push_back(fixed(q));
+      for (const Point2& q : p->points) {
+        pts.push_back(fixed(q));
+      }
       if (p->fill && pts.size() >= 3) {
         const std::vector<std::vector<cv::Point>> polys{pts};
         cv::fillPoly(img, polys, bgr(*p->fill), cv::LINE_AA, kShift);
@@ -96,7 +111,9 @@ void draw_png(const Drawing& d, const std::string& path) {
         if (p->stroke->dashed) {
           for (const auto& dash : dashes(p->points, p->closed)) {
             lines.emplace_back();
-            for (const Point2& q : dash) lines.back().push_back(fixed(q));
+            for (const Point2& q : dash) {
+              lines.back().push_back(fixed(q));
+            }
           }
         } else {
           lines.push_back(pts);
@@ -114,7 +131,9 @@ void draw_png(const Drawing& d, const std::string& path) {
                   cv::FONT_HERSHEY_SIMPLEX, scale, bgr(t.color), 1, cv::LINE_AA);
     }
   }
-  if (!cv::imwrite(path, img)) throw std::runtime_error("cannot write " + path);
+  if (!cv::imwrite(path, img)) {
+    throw std::runtime_error("cannot write " + path);
+  }
 }
 
 /// Maps world coordinates into a pixel box (y up in the world, down on screen).
@@ -142,7 +161,9 @@ Frame fit(double x0, double x1, double y0, double y1, double left, double top, d
 double nice_step(double span, int n) {
   const double raw = span / n, p = std::pow(10.0, std::floor(std::log10(raw)));
   for (double m : {1.0, 2.0, 5.0}) {
-    if (m * p >= raw) return m * p;
+    if (m * p >= raw) {
+      return m * p;
+    }
   }
   return 10.0 * p;
 }
@@ -168,17 +189,23 @@ std::string to_svg(const Drawing& d) {
       d.width, d.height);
   for (const auto& shape : d.shapes) {
     if (const auto* p = std::get_if<PathShape>(&shape)) {
-      if (p->points.empty()) continue;
+      if (p->points.empty()) {
+        continue;
+      }
       std::string data;
       for (std::size_t i = 0; i < p->points.size(); ++i) {
         data += fmt::format("{}{:.2f} {:.2f}", i == 0 ? "M" : " L", p->points[i].u, p->points[i].v);
       }
-      if (p->closed) data += " Z";
+      if (p->closed) {
+        data += " Z";
+      }
       std::string style = p->fill ? fmt::format("fill=\"{}\"", hex(*p->fill)) : "fill=\"none\"";
       if (p->stroke) {
         style += fmt::format(" stroke=\"{}\" stroke-width=\"{:.2f}\" stroke-linejoin=\"round\"",
                              hex(p->stroke->color), p->stroke->width);
-        if (p->stroke->dashed) style += " stroke-dasharray=\"8 5\"";
+        if (p->stroke->dashed) {
+          style += " stroke-dasharray=\"8 5\"";
+        }
       }
       out += fmt::format("<path d=\"{}\" {}/>\n", data, style);
     } else {
@@ -208,15 +235,21 @@ void write_picture(const Drawing& drawing, const std::string& path) {
     return;
   }
   std::ofstream out(path, std::ios::trunc);
-  if (!out) throw std::runtime_error("cannot write " + path);
+  if (!out) {
+    throw std::runtime_error("cannot write " + path);
+  }
   out << to_svg(drawing);
-  if (!out) throw std::runtime_error("cannot write " + path);
+  if (!out) {
+    throw std::runtime_error("cannot write " + path);
+  }
 }
 
 Drawing profile_drawing(const Profile& prof, std::optional<double> magnification) {
   Drawing d;
   d.width = 960, d.height = 420;
-  if (prof.points.size() < 2) return d;
+  if (prof.points.size() < 2) {
+    return d;
+  }
   double x0 = prof.points.front().x, x1 = x0, y0 = prof.points.front().y, y1 = y0;
   for (const ProfilePoint& p : prof.points) {
     x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
@@ -226,14 +259,18 @@ Drawing profile_drawing(const Profile& prof, std::optional<double> magnification
   const Frame f = fit(x0, x1, base, y1 + pad, 70, 100, d.width - 110, d.height - 180);
   // The jaw as a filled strip under the polyline.
   PathShape jaw;
-  for (const ProfilePoint& p : prof.points) jaw.points.push_back(f(p.x, p.y));
+  for (const ProfilePoint& p : prof.points) {
+    jaw.points.push_back(f(p.x, p.y));
+  }
   jaw.points.push_back(f(prof.points.back().x, base));
   jaw.points.push_back(f(prof.points.front().x, base));
   jaw.closed = true;
   jaw.fill = kSteel;
   d.shapes.push_back(jaw);
   std::vector<Point2> edge;
-  for (const ProfilePoint& p : prof.points) edge.push_back(f(p.x, p.y));
+  for (const ProfilePoint& p : prof.points) {
+    edge.push_back(f(p.x, p.y));
+  }
   d.shapes.push_back(line(edge, {kBlue, 2.0, false}));
   for (double m : prof.marks) {
     d.shapes.push_back(line({f(m, base), f(m, y1 + pad)}, {kRed, 1.5, true}));
@@ -274,19 +311,24 @@ Drawing opener_drawing(const DiskOpener& op, const DiskParams& p) {
   };
   auto circle = [&](double r) {
     std::vector<Point2> c;
-    for (int i = 0; i < 720; ++i) c.push_back(at(i * 2.0 * std::numbers::pi / 720, r));
+    for (int i = 0; i < 720; ++i) {
+      c.push_back(at(i * 2.0 * std::numbers::pi / 720, r));
+    }
     return c;
   };
   PathShape disk;
-  for (const auto& q : op.rim) disk.points.push_back(at(q[0], q[1]));
+  for (const auto& q : op.rim) {
+    disk.points.push_back(at(q[0], q[1]));
+  }
   disk.closed = true;
   disk.fill = kSteel;
   disk.stroke = Stroke{kInk, 1.0, false};
   d.shapes.push_back(disk);
   d.shapes.push_back(PathShape{circle(rh), true, kWhite, Stroke{kInk, 1.0, false}});
   d.shapes.push_back(line(circle(R), {kRed, 1.0, true}, true));
-  if (op.crease_radius < R)
+  if (op.crease_radius < R) {
     d.shapes.push_back(line(circle(op.crease_radius), {kGrey, 1.0, true}, true));
+  }
 
   // Right: one copy unrolled, arc length on the nominal circle (mm) against r - R (mm).
   const double copy = op.copy_length * 1e3, depth = std::max(op.tooth_depth, 1e-3) * 1e3;
@@ -296,7 +338,9 @@ Drawing opener_drawing(const DiskOpener& op, const DiskParams& p) {
   const double span_x = 1.5 * copy, span_y = 0.25 * depth - bottom;
   double exaggerate = 1.0;
   for (double k : {2.0, 5.0, 10.0, 20.0, 50.0}) {
-    if (span_y * exaggerate * 550.0 / span_x < 0.5 * 420.0) exaggerate = k;
+    if (span_y * exaggerate * 550.0 / span_x < 0.5 * 420.0) {
+      exaggerate = k;
+    }
   }
   const Frame g =
       fit(-0.25 * copy, 1.25 * copy, bottom, 0.25 * depth, 610, 90, 550, 420, exaggerate);
@@ -307,7 +351,9 @@ Drawing opener_drawing(const DiskOpener& op, const DiskParams& p) {
     for (const auto& q : op.rim) {
       const double s = (q[0] + turn * 2.0 * std::numbers::pi) * R * 1e3;
       const bool keep = turn < 0 ? (s >= -0.25 * copy && s < 0.0) : (s >= 0.0 && s <= 1.25 * copy);
-      if (keep) edge.push_back(g(s, (q[1] - R) * 1e3));
+      if (keep) {
+        edge.push_back(g(s, (q[1] - R) * 1e3));
+      }
     }
   }
   rim.points = edge;

@@ -39,7 +39,9 @@ std::vector<std::array<std::int32_t, 3>> ear_clip(const std::vector<Point2>& pts
                                                   const std::vector<std::int32_t>& ids) {
   std::vector<std::array<std::int32_t, 3>> out;
   const std::size_t n = pts.size();
-  if (n < 3) return out;
+  if (n < 3) {
+    return out;
+  }
   std::vector<std::size_t> prev(n), next(n);
   for (std::size_t i = 0; i < n; ++i) {
     prev[i] = (i + n - 1) % n;
@@ -52,21 +54,31 @@ std::vector<std::array<std::int32_t, 3>> ear_clip(const std::vector<Point2>& pts
     const std::size_t p = prev[i], q = next[i];
     const Point2 &a = pts[p], &b = pts[i], &c = pts[q];
     quality[i] = -1.0;
-    if (!well_oriented(a, b, c, 1e-12)) return;  // reflex or flat corner
+    if (!well_oriented(a, b, c, 1e-12)) {
+      return;  // reflex or flat corner
+    }
     for (std::size_t k = next[q]; k != p; k = next[k]) {
       const Point2& x = pts[k];
-      if (same_point(x, a) || same_point(x, b) || same_point(x, c)) continue;
-      if (in_closed_triangle(x, a, b, c)) return;  // another vertex in the way
+      if (same_point(x, a) || same_point(x, b) || same_point(x, c)) {
+        continue;
+      }
+      if (in_closed_triangle(x, a, b, c)) {
+        return;  // another vertex in the way
+      }
     }
     quality[i] = shape_quality(a, b, c);
   };
-  for (std::size_t i = 0; i < n; ++i) evaluate(i);
+  for (std::size_t i = 0; i < n; ++i) {
+    evaluate(i);
+  }
 
   std::size_t remaining = n;
   while (remaining > 3) {
     std::size_t best = n;
     for (std::size_t i = 0; i < n; ++i) {
-      if (alive[i] && quality[i] >= 0.0 && (best == n || quality[i] > quality[best])) best = i;
+      if (alive[i] && quality[i] >= 0.0 && (best == n || quality[i] > quality[best])) {
+        best = i;
+      }
     }
     if (best == n) {
       throw std::logic_error("ear_clip: no ear among " + std::to_string(remaining) +
@@ -82,7 +94,9 @@ std::vector<std::array<std::int32_t, 3>> ear_clip(const std::vector<Point2>& pts
     evaluate(q);
   }
   std::size_t i = 0;
-  while (!alive[i]) ++i;
+  while (!alive[i]) {
+    ++i;
+  }
   if (!well_oriented(pts[prev[i]], pts[i], pts[next[i]], 1e-12)) {
     throw std::logic_error("ear_clip: the last triangle is flat");
   }

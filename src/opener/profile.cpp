@@ -32,7 +32,9 @@ bool segments_meet(const ProfilePoint& a, const ProfilePoint& b, const ProfilePo
                    const ProfilePoint& d, double eps) {
   const int o1 = sign_with(orient2d(a, b, c), eps), o2 = sign_with(orient2d(a, b, d), eps);
   const int o3 = sign_with(orient2d(c, d, a), eps), o4 = sign_with(orient2d(c, d, b), eps);
-  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
+  if (o1 * o2 < 0 && o3 * o4 < 0) {
+    return true;
+  }
   return (o1 == 0 && on_segment(c, a, b)) || (o2 == 0 && on_segment(d, a, b)) ||
          (o3 == 0 && on_segment(a, c, d)) || (o4 == 0 && on_segment(b, c, d));
 }
@@ -52,7 +54,9 @@ double Profile::length() const {
 }
 
 double Profile::height() const {
-  if (points.empty()) return 0.0;
+  if (points.empty()) {
+    return 0.0;
+  }
   const auto [lo, hi] =
       std::minmax_element(points.begin(), points.end(),
                           [](const ProfilePoint& a, const ProfilePoint& b) { return a.y < b.y; });
@@ -61,28 +65,50 @@ double Profile::height() const {
 
 std::vector<std::pair<double, double>> Profile::segment_ranges() const {
   std::vector<std::pair<double, double>> out;
-  if (points.size() < 2) return out;
+  if (points.size() < 2) {
+    return out;
+  }
   std::vector<double> cuts{points.front().x};
   for (double m : marks) {
-    if (m > points.front().x && m < points.back().x) cuts.push_back(m);
+    if (m > points.front().x && m < points.back().x) {
+      cuts.push_back(m);
+    }
   }
   cuts.push_back(points.back().x);
   std::sort(cuts.begin() + 1, cuts.end() - 1);
   for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
-    if (cuts[i + 1] > cuts[i]) out.emplace_back(cuts[i], cuts[i + 1]);
+    if (cuts[i + 1] > cuts[i]) {
+      out.emplace_back(cuts[i], cuts[i + 1]);
+    }
   }
   return out;
 }
 
 void ToothRowOverrides::apply(ToothRowParams& p) const {
-  if (teeth) p.teeth = *teeth;
-  if (height) p.height = *height;
-  if (pitch) p.pitch = *pitch;
-  if (land) p.land = *land;
-  if (margin) p.margin = *margin;
-  if (crest) p.crest = *crest;
-  if (flank) p.flank = *flank;
-  if (samples_per_tooth) p.samples_per_tooth = *samples_per_tooth;
+  if (teeth) {
+    p.teeth = *teeth;
+  }
+  if (height) {
+    p.height = *height;
+  }
+  if (pitch) {
+    p.pitch = *pitch;
+  }
+  if (land) {
+    p.land = *land;
+  }
+  if (margin) {
+    p.margin = *margin;
+  }
+  if (crest) {
+    p.crest = *crest;
+  }
+  if (flank) {
+    p.flank = *flank;
+  }
+  if (samples_per_tooth) {
+    p.samples_per_tooth = *samples_per_tooth;
+  }
 }
 
 std::vector<std::string> builtin_profile_names() { return {"original", "no1", "no2", "no3"}; }
@@ -113,34 +139,53 @@ ToothRowParams builtin_params(const std::string& name) {
 }
 
 std::string builtin_description(const std::string& name) {
-  if (name == "original") return "plain rim, no teeth (the control)";
-  if (name == "no1") return "anterior segment: three raised teeth";
-  if (name == "no2") return "middle segment: two raised teeth";
-  if (name == "no3") return "caudal segment: wavy line";
+  if (name == "original") {
+    return "plain rim, no teeth (the control)";
+  }
+  if (name == "no1") {
+    return "anterior segment: three raised teeth";
+  }
+  if (name == "no2") {
+    return "middle segment: two raised teeth";
+  }
+  if (name == "no3") {
+    return "caudal segment: wavy line";
+  }
   return "";
 }
 
 Profile make_tooth_row(const std::string& name, const std::string& description,
                        const ToothRowParams& p) {
   auto finite_nonneg = [](double v) { return std::isfinite(v) && v >= 0.0; };
-  if (p.teeth < 0 || p.teeth > 10000) option_error("--teeth", "must be between 0 and 10000");
-  if (!finite_nonneg(p.margin)) option_error("--margin", "must be >= 0 um");
+  if (p.teeth < 0 || p.teeth > 10000) {
+    option_error("--teeth", "must be between 0 and 10000");
+  }
+  if (!finite_nonneg(p.margin)) {
+    option_error("--margin", "must be >= 0 um");
+  }
   if (p.teeth > 0) {
-    if (!(std::isfinite(p.height) && p.height > 0.0))
+    if (!(std::isfinite(p.height) && p.height > 0.0)) {
       option_error("--tooth-height", "must be > 0 um");
-    if (!finite_nonneg(p.land)) option_error("--land", "must be >= 0 um");
+    }
+    if (!finite_nonneg(p.land)) {
+      option_error("--land", "must be >= 0 um");
+    }
     if (!(std::isfinite(p.pitch) && p.pitch > p.land)) {
       option_error("--pitch", fmt::format("must exceed the land ({} um): a tooth is pitch - land "
                                           "wide",
                                           p.land));
     }
-    if (!(p.crest > 0.0 && p.crest < 1.0)) option_error("--crest", "must lie strictly in (0, 1)");
+    if (!(p.crest > 0.0 && p.crest < 1.0)) {
+      option_error("--crest", "must lie strictly in (0, 1)");
+    }
     if (p.samples_per_tooth < 2 || p.samples_per_tooth > 100000) {
       option_error("--samples-per-tooth", "must be between 2 and 100000");
     }
   }
   const double length = p.teeth > 0 ? 2.0 * p.margin + p.teeth * p.pitch - p.land : 2.0 * p.margin;
-  if (!(length > 0.0)) option_error("--margin", "a profile without teeth needs a margin > 0 um");
+  if (!(length > 0.0)) {
+    option_error("--margin", "a profile without teeth needs a margin > 0 um");
+  }
 
   Profile prof;
   prof.name = name;
@@ -181,10 +226,14 @@ Profile builtin_profile(const std::string& name, const ToothRowOverrides& overri
 
 std::optional<std::pair<std::size_t, std::size_t>> find_self_crossing(
     const std::vector<ProfilePoint>& pts) {
-  if (pts.size() < 3) return std::nullopt;
+  if (pts.size() < 3) {
+    return std::nullopt;
+  }
   const std::size_t n = pts.size() - 1;  // segments
   double scale = 0.0;
-  for (const ProfilePoint& p : pts) scale = std::max({scale, std::fabs(p.x), std::fabs(p.y)});
+  for (const ProfilePoint& p : pts) {
+    scale = std::max({scale, std::fabs(p.x), std::fabs(p.y)});
+  }
   const double eps = 1e-12 * std::max(scale * scale, 1e-300);
   // Sweep over x: segments sorted by their left end, each compared with those that start before
   // it ends.
@@ -204,10 +253,14 @@ std::optional<std::pair<std::size_t, std::size_t>> find_self_crossing(
         // Neighbours share b == c; they are wrong only if they fold back onto each other.
         const bool collinear = sign_with(orient2d(a, b, d), eps) == 0;
         const double along = (b.x - a.x) * (d.x - b.x) + (b.y - a.y) * (d.y - b.y);
-        if (collinear && along < 0.0) return std::make_pair(lo, hi);
+        if (collinear && along < 0.0) {
+          return std::make_pair(lo, hi);
+        }
         continue;
       }
-      if (segments_meet(a, b, c, d, eps)) return std::make_pair(lo, hi);
+      if (segments_meet(a, b, c, d, eps)) {
+        return std::make_pair(lo, hi);
+      }
     }
   }
   return std::nullopt;
@@ -218,7 +271,9 @@ void validate_profile(const Profile& profile, const std::string& source) {
   auto line_of = [&](std::size_t i) {
     return i < profile.source_lines.size() ? profile.source_lines[i] : 0;
   };
-  if (pts.empty()) throw InputError(SourceLocation{source, 0, 0}, "", "the profile has no points");
+  if (pts.empty()) {
+    throw InputError(SourceLocation{source, 0, 0}, "", "the profile has no points");
+  }
   if (pts.size() < 2) {
     throw InputError(SourceLocation{source, line_of(0), 0}, "",
                      "the profile has a single point; a polyline needs at least two");
@@ -245,9 +300,13 @@ void validate_profile(const Profile& profile, const std::string& source) {
 
 bool is_x_monotone(const Profile& profile) {
   const auto& pts = profile.points;
-  if (pts.size() < 2 || !(pts.back().x > pts.front().x)) return false;
+  if (pts.size() < 2 || !(pts.back().x > pts.front().x)) {
+    return false;
+  }
   for (std::size_t i = 1; i < pts.size(); ++i) {
-    if (pts[i].x < pts[i - 1].x) return false;
+    if (pts[i].x < pts[i - 1].x) {
+      return false;
+    }
   }
   return true;
 }
@@ -262,8 +321,9 @@ std::vector<Profile> cut_profile(const Profile& profile,
   auto point_at = [&](double x) {
     for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
       const ProfilePoint &p = pts[i], &q = pts[i + 1];
-      if (q.x > p.x && p.x <= x && x <= q.x)
+      if (q.x > p.x && p.x <= x && x <= q.x) {
         return ProfilePoint{x, p.y + (x - p.x) / (q.x - p.x) * (q.y - p.y)};
+      }
     }
     return x <= pts.front().x ? pts.front() : pts.back();
   };
@@ -280,7 +340,9 @@ std::vector<Profile> cut_profile(const Profile& profile,
     seg.description = fmt::format("{}, x from {} to {} um", profile.name, a, b);
     seg.points.push_back(point_at(a));
     for (const ProfilePoint& p : pts) {
-      if (p.x > a && p.x < b) seg.points.push_back(p);
+      if (p.x > a && p.x < b) {
+        seg.points.push_back(p);
+      }
     }
     seg.points.push_back(point_at(b));
     seg.source_lines.assign(seg.points.size(), 0);
@@ -291,12 +353,18 @@ std::vector<Profile> cut_profile(const Profile& profile,
 
 Profile mirrored(const Profile& profile) {
   Profile m = profile;
-  if (profile.points.empty()) return m;
+  if (profile.points.empty()) {
+    return m;
+  }
   const double s = profile.points.front().x + profile.points.back().x;
   std::reverse(m.points.begin(), m.points.end());
   std::reverse(m.source_lines.begin(), m.source_lines.end());
-  for (ProfilePoint& p : m.points) p.x = s - p.x;
-  for (double& x : m.marks) x = s - x;
+  for (ProfilePoint& p : m.points) {
+    p.x = s - p.x;
+  }
+  for (double& x : m.marks) {
+    x = s - x;
+  }
   std::sort(m.marks.begin(), m.marks.end());
   return m;
 }
@@ -304,8 +372,12 @@ Profile mirrored(const Profile& profile) {
 std::string flank_name(FlankShape f) { return f == FlankShape::cosine ? "cosine" : "triangle"; }
 
 FlankShape parse_flank(const std::string& text) {
-  if (text == "cosine") return FlankShape::cosine;
-  if (text == "triangle") return FlankShape::triangle;
+  if (text == "cosine") {
+    return FlankShape::cosine;
+  }
+  if (text == "triangle") {
+    return FlankShape::triangle;
+  }
   option_error("--flank", fmt::format("'{}' is not a flank shape (cosine, triangle)", text));
 }
 

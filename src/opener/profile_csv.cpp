@@ -18,8 +18,12 @@ namespace {
 
 std::string trim(std::string_view s) {
   std::size_t a = 0, b = s.size();
-  while (a < b && std::isspace(static_cast<unsigned char>(s[a]))) ++a;
-  while (b > a && std::isspace(static_cast<unsigned char>(s[b - 1]))) --b;
+  while (a < b && std::isspace(static_cast<unsigned char>(s[a]))) {
+    ++a;
+  }
+  while (b > a && std::isspace(static_cast<unsigned char>(s[b - 1]))) {
+    --b;
+  }
   return std::string(s.substr(a, b - a));
 }
 
@@ -37,36 +41,52 @@ std::vector<std::string> split_fields(const std::string& line) {
     const bool sep = delimited ? (c == ',' || c == ';' || c == '\t')
                                : std::isspace(static_cast<unsigned char>(c)) != 0;
     if (sep) {
-      if (delimited || !cur.empty()) out.push_back(trim(cur));
+      if (delimited || !cur.empty()) {
+        out.push_back(trim(cur));
+      }
       cur.clear();
     } else {
       cur.push_back(c);
     }
   }
-  if (delimited || !cur.empty()) out.push_back(trim(cur));
+  if (delimited || !cur.empty()) {
+    out.push_back(trim(cur));
+  }
   return out;
 }
 
 std::optional<double> to_number(const std::string& s) {
   std::string_view v = s;
-  if (!v.empty() && v.front() == '+') v.remove_prefix(1);
+  if (!v.empty() && v.front() == '+') {
+    v.remove_prefix(1);
+  }
   double value = 0.0;
   const auto res = std::from_chars(v.data(), v.data() + v.size(), value);
-  if (v.empty() || res.ec != std::errc() || res.ptr != v.data() + v.size()) return std::nullopt;
+  if (v.empty() || res.ec != std::errc() || res.ptr != v.data() + v.size()) {
+    return std::nullopt;
+  }
   return value;
 }
 
 /// Micrometres per unit, or nullopt for an unknown unit.
 std::optional<double> um_per_unit(std::string u) {
   u = lower(trim(u));
-  if (u == "nm") return 1e-3;
+  if (u == "nm") {
+    return 1e-3;
+  }
   if (u == "um" || u == "\xc2\xb5m" || u == "\xce\xbcm" || u == "micron" || u == "microns" ||
       u == "micrometre" || u == "micrometer" || u == "micrometres" || u == "micrometers") {
     return 1.0;
   }
-  if (u == "mm") return 1e3;
-  if (u == "cm") return 1e4;
-  if (u == "m") return 1e6;
+  if (u == "mm") {
+    return 1e3;
+  }
+  if (u == "cm") {
+    return 1e4;
+  }
+  if (u == "m") {
+    return 1e6;
+  }
   return std::nullopt;
 }
 
@@ -132,11 +152,15 @@ Profile parse_profile_csv(const std::string& text, const std::string& source) {
     ++line;
     const auto hash = raw.find('#');
     const std::string content = trim(hash == std::string::npos ? raw : raw.substr(0, hash));
-    if (content.empty()) continue;
+    if (content.empty()) {
+      continue;
+    }
     const std::vector<std::string> fields = split_fields(content);
     if (!header_seen && prof.points.empty() && !to_number(fields.front())) {
       header_seen = true;
-      for (const std::string& f : fields) columns.push_back(parse_column(f, source, line));
+      for (const std::string& f : fields) {
+        columns.push_back(parse_column(f, source, line));
+      }
       auto count = [&](Column c) {
         return std::count_if(columns.begin(), columns.end(),
                              [c](const ColumnSpec& s) { return s.role == c; });
@@ -157,7 +181,9 @@ Profile parse_profile_csv(const std::string& text, const std::string& source) {
     }
     if (columns.empty()) {  // no header: x, y and optionally a unit
       columns = {{Column::x, {}}, {Column::y, {}}};
-      if (fields.size() >= 3) columns.push_back({Column::unit, {}});
+      if (fields.size() >= 3) {
+        columns.push_back({Column::unit, {}});
+      }
     }
     if (fields.size() != columns.size()) {
       throw InputError(SourceLocation{source, line, 0}, "",
@@ -198,10 +224,14 @@ Profile parse_profile_csv(const std::string& text, const std::string& source) {
       (spec.role == Column::x ? x : y) = *v;
       (spec.role == Column::x ? sx : sy) = spec.scale.value_or(1.0);
     }
-    if (has_row_unit) sx = sy = row_scale;
+    if (has_row_unit) {
+      sx = sy = row_scale;
+    }
     prof.points.push_back({x * sx, y * sy});
     prof.source_lines.push_back(line);
-    if (mark) prof.marks.push_back(x * sx);
+    if (mark) {
+      prof.marks.push_back(x * sx);
+    }
   }
   std::sort(prof.marks.begin(), prof.marks.end());
   validate_profile(prof, source);
@@ -210,7 +240,9 @@ Profile parse_profile_csv(const std::string& text, const std::string& source) {
 
 Profile read_profile_csv(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(SourceLocation{path, 0, 0}, "", "cannot open the profile CSV");
+  if (!in) {
+    throw InputError(SourceLocation{path, 0, 0}, "", "cannot open the profile CSV");
+  }
   std::ostringstream buffer;
   buffer << in.rdbuf();
   Profile prof = parse_profile_csv(buffer.str(), path);
@@ -226,7 +258,9 @@ std::string profile_csv(const Profile& profile) {
     for (double m : profile.marks) {
       const auto it = std::lower_bound(pts.begin(), pts.end(), m,
                                        [](const ProfilePoint& p, double x) { return p.x < x; });
-      if (it == pts.begin() || it == pts.end() || it->x == m) continue;
+      if (it == pts.begin() || it == pts.end() || it->x == m) {
+        continue;
+      }
       const ProfilePoint &p = *(it - 1), &q = *it;
       pts.insert(it, {m, p.y + (m - p.x) / (q.x - p.x) * (q.y - p.y)});
     }

@@ -25,7 +25,9 @@ void check_options(const ExtractOptions& o) {
   if (!(std::isfinite(o.um_per_pixel) && o.um_per_pixel > 0.0)) {
     option_error("--um-per-px", "must be > 0");
   }
-  if (o.threshold < -1 || o.threshold > 255) option_error("--threshold", "must be 0 to 255");
+  if (o.threshold < -1 || o.threshold > 255) {
+    option_error("--threshold", "must be 0 to 255");
+  }
   if (!(std::isfinite(o.smoothing) && o.smoothing >= 0.0 && o.smoothing <= 1000.0)) {
     option_error("--smooth", "must be 0 to 1000 px");
   }
@@ -38,7 +40,9 @@ void check_options(const ExtractOptions& o) {
 /// point reflection through the end value (h[-k] = 2 h[0] - h[k]), which keeps a straight sloped
 /// edge straight up to its ends; a truncated kernel would bend it by about sigma times the slope.
 std::vector<double> smooth(const std::vector<double>& h, double sigma) {
-  if (sigma <= 0.0 || h.size() < 2) return h;
+  if (sigma <= 0.0 || h.size() < 2) {
+    return h;
+  }
   const int n = static_cast<int>(h.size());
   const int radius = std::min(static_cast<int>(std::ceil(3.0 * sigma)), n - 1);
   std::vector<double> w(static_cast<std::size_t>(radius) + 1);
@@ -48,15 +52,20 @@ std::vector<double> smooth(const std::vector<double>& h, double sigma) {
     norm += (k == 0 ? 1.0 : 2.0) * w[static_cast<std::size_t>(k)];
   }
   auto at = [&](int j) {
-    if (j < 0) return 2.0 * h.front() - h[static_cast<std::size_t>(-j)];
-    if (j >= n) return 2.0 * h.back() - h[static_cast<std::size_t>(2 * (n - 1) - j)];
+    if (j < 0) {
+      return 2.0 * h.front() - h[static_cast<std::size_t>(-j)];
+    }
+    if (j >= n) {
+      return 2.0 * h.back() - h[static_cast<std::size_t>(2 * (n - 1) - j)];
+    }
     return h[static_cast<std::size_t>(j)];
   };
   std::vector<double> out(h.size());
   for (int i = 0; i < n; ++i) {
     double sum = 0.0;
-    for (int k = -radius; k <= radius; ++k)
+    for (int k = -radius; k <= radius; ++k) {
       sum += w[static_cast<std::size_t>(std::abs(k))] * at(i + k);
+    }
     out[static_cast<std::size_t>(i)] = sum / norm;
   }
   return out;
@@ -66,7 +75,9 @@ std::vector<double> smooth(const std::vector<double>& h, double sigma) {
 
 Extraction extract_profile(const std::string& path, const ExtractOptions& opt) {
   check_options(opt);
-  if (!std::filesystem::is_regular_file(path)) image_error(path, "no such image file");
+  if (!std::filesystem::is_regular_file(path)) {
+    image_error(path, "no such image file");
+  }
   const cv::Mat grey = cv::imread(path, cv::IMREAD_GRAYSCALE);
   if (grey.empty()) {
     image_error(path, "OpenCV cannot read this file as an image (PNG, JPEG, TIFF, BMP, ...)");
@@ -76,7 +87,9 @@ Extraction extract_profile(const std::string& path, const ExtractOptions& opt) {
   ex.image_height = grey.rows;
   double lo = 0.0, hi = 0.0;
   cv::minMaxLoc(grey, &lo, &hi);
-  if (hi - lo < 1.0) image_error(path, "the image has a single grey level: nothing to outline");
+  if (hi - lo < 1.0) {
+    image_error(path, "the image has a single grey level: nothing to outline");
+  }
 
   cv::Mat binary;
   const int type = (opt.invert ? cv::THRESH_BINARY_INV : cv::THRESH_BINARY) |
@@ -89,7 +102,9 @@ Extraction extract_profile(const std::string& path, const ExtractOptions& opt) {
   std::size_t best = contours.size();
   for (std::size_t i = 0; i < contours.size(); ++i) {
     const double a = cv::contourArea(contours[i]);
-    if (best == contours.size() || a > ex.outline_area) best = i, ex.outline_area = a;
+    if (best == contours.size() || a > ex.outline_area) {
+      best = i, ex.outline_area = a;
+    }
   }
   if (best == contours.size() || ex.outline_area < 4.0) {
     image_error(path, fmt::format("no outline found at grey level {} (try --invert or "
@@ -117,19 +132,25 @@ Extraction extract_profile(const std::string& path, const ExtractOptions& opt) {
                              : (opt.edge == ImageEdge::top ? grey.rows - 1 - row : row);
     height.push_back(h);
   }
-  if (height.size() < 2) image_error(path, "the outline is a single column wide");
+  if (height.size() < 2) {
+    image_error(path, "the outline is a single column wide");
+  }
   const std::vector<double> hs = smooth(height, opt.smoothing);
 
   // Resample at even spacing (linear interpolation), always keeping both ends and the segment
   // boundaries.
   std::vector<double> xs;
   const double first = box.x, last = box.x + box.width - 1;
-  for (double c = first; c < last - 1e-9; c += opt.spacing) xs.push_back(c);
+  for (double c = first; c < last - 1e-9; c += opt.spacing) {
+    xs.push_back(c);
+  }
   xs.push_back(last);
   for (const auto& [a, b] : opt.segments) {
     for (double v : {a, b}) {
       const double c = v / opt.um_per_pixel;
-      if (c > first && c < last) xs.push_back(c);
+      if (c > first && c < last) {
+        xs.push_back(c);
+      }
       ex.outline.marks.push_back(v);
     }
   }

@@ -6,8 +6,9 @@ namespace {
 template <typename T>
 void permute(std::vector<T>& values, const std::vector<std::int32_t>& order) {
   std::vector<T> out(values.size());
-  for (std::size_t k = 0; k < order.size(); ++k)
+  for (std::size_t k = 0; k < order.size(); ++k) {
     out[k] = values[static_cast<std::size_t>(order[k])];
+  }
   values.swap(out);
 }
 

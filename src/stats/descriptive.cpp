@@ -34,7 +34,9 @@ void require_level(double level, const char* what) {
 double sorted_quantile(const std::vector<double>& sorted, double p) {
   const double h = static_cast<double>(sorted.size() - 1) * p;
   const auto lo = static_cast<std::size_t>(std::floor(h));
-  if (lo + 1 >= sorted.size()) return sorted.back();
+  if (lo + 1 >= sorted.size()) {
+    return sorted.back();
+  }
   return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[lo + 1] - sorted[lo]);
 }
 
@@ -50,7 +52,9 @@ Descriptive describe(std::span<const double> values) {
   d.n = values.size();
   const double n = static_cast<double>(d.n);
   double sum = 0.0;
-  for (double x : values) sum += x;
+  for (double x : values) {
+    sum += x;
+  }
   const double first_mean = sum / n;
   // Second pass with the compensation term of Chan, Golub & LeVeque (1983), eq. 1.7: it removes the
   // rounding error of the first-pass mean from the sum of squares.
@@ -73,8 +77,12 @@ Descriptive describe(std::span<const double> values) {
 }
 
 double quantile(std::span<const double> values, double p) {
-  if (values.empty()) throw std::invalid_argument("quantile: empty sample");
-  if (!(p >= 0.0 && p <= 1.0)) throw std::invalid_argument("quantile: p must be in [0, 1]");
+  if (values.empty()) {
+    throw std::invalid_argument("quantile: empty sample");
+  }
+  if (!(p >= 0.0 && p <= 1.0)) {
+    throw std::invalid_argument("quantile: p must be in [0, 1]");
+  }
   std::vector<double> sorted(values.begin(), values.end());
   std::sort(sorted.begin(), sorted.end());
   return sorted_quantile(sorted, p);
@@ -84,7 +92,9 @@ double median(std::span<const double> values) { return quantile(values, 0.5); }
 
 Interval mean_confidence_interval(const Descriptive& d, double level) {
   require_level(level, "mean_confidence_interval");
-  if (d.n < 2) throw std::invalid_argument("mean_confidence_interval: n < 2");
+  if (d.n < 2) {
+    throw std::invalid_argument("mean_confidence_interval: n < 2");
+  }
   const double dof = static_cast<double>(d.n - 1);
   const double t = student_t_quantile(0.5 + 0.5 * level, dof);
   const double half = t * d.sd / std::sqrt(static_cast<double>(d.n));
@@ -93,7 +103,9 @@ Interval mean_confidence_interval(const Descriptive& d, double level) {
 
 Interval sd_confidence_interval(const Descriptive& d, double level) {
   require_level(level, "sd_confidence_interval");
-  if (d.n < 2) throw std::invalid_argument("sd_confidence_interval: n < 2");
+  if (d.n < 2) {
+    throw std::invalid_argument("sd_confidence_interval: n < 2");
+  }
   const double dof = static_cast<double>(d.n - 1);
   const double alpha = 1.0 - level;
   const double chi_upper = chi_squared_quantile(1.0 - 0.5 * alpha, dof);
@@ -102,7 +114,9 @@ Interval sd_confidence_interval(const Descriptive& d, double level) {
 }
 
 double share_within(std::span<const double> values, double lower, double upper) {
-  if (values.empty()) return kNaN;
+  if (values.empty()) {
+    return kNaN;
+  }
   const auto inside = std::count_if(values.begin(), values.end(),
                                     [&](double x) { return x >= lower && x <= upper; });
   return static_cast<double>(inside) / static_cast<double>(values.size());
@@ -113,7 +127,9 @@ double r_squared(std::span<const double> observed, std::span<const double> predi
     throw std::invalid_argument("r_squared: observed and predicted must be non-empty, same size");
   }
   double mean = 0.0;
-  for (double y : observed) mean += y;
+  for (double y : observed) {
+    mean += y;
+  }
   mean /= static_cast<double>(observed.size());
   double ss_res = 0.0, ss_tot = 0.0;
   for (std::size_t i = 0; i < observed.size(); ++i) {

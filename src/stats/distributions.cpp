@@ -55,9 +55,15 @@ double f_quantile(double p, double dof1, double dof2) {
 double f_upper_tail(double f, double dof1, double dof2) {
   require_dof(dof1, "f_upper_tail");
   require_dof(dof2, "f_upper_tail");
-  if (std::isnan(f)) return f;
-  if (f <= 0.0) return 1.0;
-  if (std::isinf(f)) return 0.0;
+  if (std::isnan(f)) {
+    return f;
+  }
+  if (f <= 0.0) {
+    return 1.0;
+  }
+  if (std::isinf(f)) {
+    return 0.0;
+  }
   // The complement keeps full relative accuracy for tiny p-values (no 1 - cdf cancellation).
   return boost::math::cdf(
       boost::math::complement(boost::math::fisher_f_distribution<double>(dof1, dof2), f));
@@ -65,8 +71,12 @@ double f_upper_tail(double f, double dof1, double dof2) {
 
 double student_t_two_sided(double t, double dof) {
   require_dof(dof, "student_t_two_sided");
-  if (std::isnan(t)) return t;
-  if (std::isinf(t)) return 0.0;
+  if (std::isnan(t)) {
+    return t;
+  }
+  if (std::isinf(t)) {
+    return 0.0;
+  }
   return 2.0 * boost::math::cdf(boost::math::complement(
                    boost::math::students_t_distribution<double>(dof), std::fabs(t)));
 }

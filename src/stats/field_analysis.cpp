@@ -19,7 +19,9 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string_view trim(std::string_view s) {
   const auto first = s.find_first_not_of(" \t\r");
-  if (first == std::string_view::npos) return {};
+  if (first == std::string_view::npos) {
+    return {};
+  }
   const auto last = s.find_last_not_of(" \t\r");
   return s.substr(first, last - first + 1);
 }
@@ -31,7 +33,9 @@ std::vector<std::string> split_fields(std::string_view line, char delimiter,
   std::vector<std::string> fields;
   std::size_t i = 0;
   while (true) {
-    while (i < line.size() && (line[i] == ' ' || line[i] == '\t') && line[i] != delimiter) ++i;
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t') && line[i] != delimiter) {
+      ++i;
+    }
     std::string field;
     if (i < line.size() && line[i] == '"') {
       ++i;
@@ -49,7 +53,9 @@ std::vector<std::string> split_fields(std::string_view line, char delimiter,
         }
         field += line[i++];
       }
-      if (!closed) throw InputError({file, line_number, 0}, "", "unterminated quoted field");
+      if (!closed) {
+        throw InputError({file, line_number, 0}, "", "unterminated quoted field");
+      }
       const auto next = line.find(delimiter, i);
       if (!trim(line.substr(i, next == std::string_view::npos ? next : next - i)).empty()) {
         throw InputError({file, line_number, 0}, "", "text after a closing quote");
@@ -61,7 +67,9 @@ std::vector<std::string> split_fields(std::string_view line, char delimiter,
       i = next;
     }
     fields.push_back(std::move(field));
-    if (i == std::string_view::npos) break;
+    if (i == std::string_view::npos) {
+      break;
+    }
     ++i;  // past the delimiter
   }
   return fields;
@@ -69,7 +77,9 @@ std::vector<std::string> split_fields(std::string_view line, char delimiter,
 
 std::string join_names(const std::vector<std::string>& names) {
   std::string out;
-  for (const auto& n : names) out += (out.empty() ? "" : ", ") + ("'" + n + "'");
+  for (const auto& n : names) {
+    out += (out.empty() ? "" : ", ") + ("'" + n + "'");
+  }
   return out;
 }
 
@@ -86,10 +96,14 @@ std::uint64_t fnv1a64(std::string_view bytes) {
 double parse_depth(const std::string& field, const std::string& file, int line,
                    const std::string& key) {
   std::string_view s = field;
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  if (!s.empty() && s.front() == '+') {
+    s.remove_prefix(1);
+  }
   double value = 0.0;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
-  if (field.empty()) throw InputError({file, line, 0}, key, "empty depth value (mm)");
+  if (field.empty()) {
+    throw InputError({file, line, 0}, key, "empty depth value (mm)");
+  }
   if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(value)) {
     throw InputError({file, line, 0}, key, fmt::format("'{}' is not a number (mm)", field));
   }
@@ -144,7 +158,9 @@ DepthTable parse_depth_csv(std::string_view text, const std::string& source,
   table.source = source;
   table.bytes = text.size();
   table.fnv1a64 = fnv1a64(text);
-  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 byte-order mark
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") {
+    text.remove_prefix(3);  // UTF-8 byte-order mark
+  }
 
   int line_number = 0;
   int header_line = 0;
@@ -157,20 +173,25 @@ DepthTable parse_depth_csv(std::string_view text, const std::string& source,
     pos = eol == std::string_view::npos ? text.size() + 1 : eol + 1;
     ++line_number;
     const auto line = trim(raw);
-    if (line.empty() || line.front() == '#') continue;
+    if (line.empty() || line.front() == '#') {
+      continue;
+    }
 
     if (header_line == 0) {
       header_line = line_number;
       if (line.find(',') == std::string_view::npos) {
-        if (line.find(';') != std::string_view::npos)
+        if (line.find(';') != std::string_view::npos) {
           delimiter = ';';
-        else if (line.find('\t') != std::string_view::npos)
+        } else if (line.find('\t') != std::string_view::npos) {
           delimiter = '\t';
+        }
       }
       const auto names = split_fields(line, delimiter, source, line_number);
       const auto find = [&](const std::string& wanted) {
         for (std::size_t c = 0; c < names.size(); ++c) {
-          if (names[c] == wanted) return c;
+          if (names[c] == wanted) {
+            return c;
+          }
         }
         throw InputError(
             {source, line_number, 0}, wanted,
@@ -206,10 +227,14 @@ DepthTable parse_depth_csv(std::string_view text, const std::string& source,
       }
     }
     const std::string& name = fields[structure_col];
-    if (name.empty()) throw InputError({source, line_number, 0}, columns.structure, "empty name");
+    if (name.empty()) {
+      throw InputError({source, line_number, 0}, columns.structure, "empty name");
+    }
     const double depth = parse_depth(fields[depth_col], source, line_number, columns.depth);
     std::size_t s = 0;
-    while (s < table.structures.size() && table.structures[s] != name) ++s;
+    while (s < table.structures.size() && table.structures[s] != name) {
+      ++s;
+    }
     if (s == table.structures.size()) {
       table.structures.push_back(name);
       table.depths.emplace_back();
@@ -218,9 +243,12 @@ DepthTable parse_depth_csv(std::string_view text, const std::string& source,
     table.depths[s].push_back(depth);
     ++table.rows;
   }
-  if (header_line == 0) throw InputError({source, 0, 0}, "", "no header line (the file is empty)");
-  if (table.rows == 0)
+  if (header_line == 0) {
+    throw InputError({source, 0, 0}, "", "no header line (the file is empty)");
+  }
+  if (table.rows == 0) {
     throw InputError({source, header_line, 0}, "", "no data rows after the header");
+  }
   for (std::size_t s = 0; s < table.structures.size(); ++s) {
     if (table.depths[s].size() < kMinDepthsPerStructure) {
       throw InputError(
@@ -234,15 +262,21 @@ DepthTable parse_depth_csv(std::string_view text, const std::string& source,
 
 DepthTable read_depth_csv(const std::string& path, const DepthColumns& columns) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path, 0, 0}, "", "cannot open the file for reading");
+  if (!in) {
+    throw InputError({path, 0, 0}, "", "cannot open the file for reading");
+  }
   std::ostringstream buffer;
   buffer << in.rdbuf();
-  if (in.bad()) throw InputError({path, 0, 0}, "", "read error");
+  if (in.bad()) {
+    throw InputError({path, 0, 0}, "", "read error");
+  }
   return parse_depth_csv(buffer.str(), path, columns);
 }
 
 double percent_change(double x, double base) {
-  if (std::isnan(x) || std::isnan(base) || base == 0.0) return kNaN;
+  if (std::isnan(x) || std::isnan(base) || base == 0.0) {
+    return kNaN;
+  }
   return (x - base) / std::fabs(base) * 100.0;
 }
 
@@ -252,10 +286,14 @@ FieldAnalysis analyse_field(const DepthTable& table, const FieldOptions& options
   a.source = table.source;
   a.options = options;
   const auto& names = table.structures;
-  if (names.empty()) throw InputError({table.source, 0, 0}, "", "no structures");
+  if (names.empty()) {
+    throw InputError({table.source, 0, 0}, "", "no structures");
+  }
   if (options.baseline) {
     std::size_t b = 0;
-    while (b < names.size() && names[b] != *options.baseline) ++b;
+    while (b < names.size() && names[b] != *options.baseline) {
+      ++b;
+    }
     if (b == names.size()) {
       throw InputError({table.source, 0, 0}, "--baseline",
                        fmt::format("no structure '{}' in the file (structures: {})",
@@ -265,7 +303,9 @@ FieldAnalysis analyse_field(const DepthTable& table, const FieldOptions& options
   } else {
     a.baseline = 0;
     for (std::size_t s = 0; s < names.size(); ++s) {
-      if (names[s] == "original") a.baseline = s;
+      if (names[s] == "original") {
+        a.baseline = s;
+      }
     }
   }
 
@@ -301,7 +341,9 @@ FieldAnalysis analyse_field(const DepthTable& table, const FieldOptions& options
 
   const StructureResult& base = a.structures[a.baseline];
   for (std::size_t s = 0; s < a.structures.size(); ++s) {
-    if (s == a.baseline) continue;
+    if (s == a.baseline) {
+      continue;
+    }
     const StructureResult& r = a.structures[s];
     Comparison c;
     c.structure = s;
@@ -318,18 +360,21 @@ FieldAnalysis analyse_field(const DepthTable& table, const FieldOptions& options
     // The verdict uses the median-centred test: it keeps its level when the depths are skewed
     // or carry outliers (Brown & Forsythe 1974; Conover, Johnson & Johnson 1981).
     const double p = c.brown_forsythe.p_value;
-    if (std::isnan(p))
+    if (std::isnan(p)) {
       c.spread = SpreadVerdict::undetermined;
-    else if (p >= options.alpha)
+    } else if (p >= options.alpha) {
       c.spread = SpreadVerdict::not_significant;
-    else
+    } else {
       c.spread = r.summary.sd < base.summary.sd ? SpreadVerdict::smaller : SpreadVerdict::larger;
+    }
     a.comparisons.push_back(c);
   }
 
   if (a.structures.size() >= 2) {
     std::vector<std::span<const double>> groups;
-    for (const auto& r : a.structures) groups.emplace_back(r.depths);
+    for (const auto& r : a.structures) {
+      groups.emplace_back(r.depths);
+    }
     a.levene_all = levene_test(groups, LeveneCentre::mean);
     a.brown_forsythe_all = levene_test(groups, LeveneCentre::median);
     a.anova_all = one_way_anova(groups);

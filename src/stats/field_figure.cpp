@@ -22,7 +22,9 @@ namespace {
 std::string quoted(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
+    if (c == '"' || c == '\\') {
+      out += '\\';
+    }
     out += c;
   }
   return out + "\"";
@@ -31,7 +33,9 @@ std::string quoted(const std::string& s) {
 // A gnuplot single-quoted string (no escapes inside; a quote is doubled).
 std::string single_quoted(const std::string& s) {
   std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
+  for (char c : s) {
+    out += c == '\'' ? std::string("''") : std::string(1, c);
+  }
   return out + "'";
 }
 
@@ -147,7 +151,9 @@ FigureResult write_field_figure(const FieldAnalysis& a, const std::filesystem::p
   const std::string script_name = "histograms.gp";
   std::vector<std::string> args = {gnuplot->string(), "-e", cd, script_name};
   std::vector<char*> argv;
-  for (auto& s : args) argv.push_back(s.data());
+  for (auto& s : args) {
+    argv.push_back(s.data());
+  }
   argv.push_back(nullptr);
   // posix_spawn rather than system(): no shell, so no quoting of user-chosen paths.
   pid_t pid = 0;

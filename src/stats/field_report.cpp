@@ -29,7 +29,9 @@ std::string signed_fixed(double x, int decimals) {
 }
 
 std::string p_value_text(double p) {
-  if (!std::isfinite(p)) return "–";
+  if (!std::isfinite(p)) {
+    return "–";
+  }
   return p < 1e-4 ? fmt::format("{:.2e}", p) : fmt::format("{:.4f}", p);
 }
 
@@ -37,15 +39,21 @@ std::string p_value_text(double p) {
 std::string csv_number(double x) { return std::isfinite(x) ? fmt::format("{}", x) : std::string(); }
 
 std::string csv_text(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  if (s.find_first_of(",\"\n\r") == std::string::npos) {
+    return s;
+  }
   std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  for (char c : s) {
+    out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  }
   return out + "\"";
 }
 
 std::string markdown_text(const std::string& s) {
   std::string out;
-  for (char c : s) out += c == '|' ? std::string("\\|") : std::string(1, c);
+  for (char c : s) {
+    out += c == '|' ? std::string("\\|") : std::string(1, c);
+  }
   return out;
 }
 
@@ -84,7 +92,9 @@ double level_percent(const FieldAnalysis& a) { return a.options.confidence * 100
 
 const Comparison* comparison_of(const FieldAnalysis& a, std::size_t structure) {
   for (const auto& c : a.comparisons) {
-    if (c.structure == structure) return &c;
+    if (c.structure == structure) {
+      return &c;
+    }
   }
   return nullptr;
 }
@@ -93,7 +103,9 @@ std::string field_table_markdown(const FieldAnalysis& a) {
   const FieldOptions& o = a.options;
   const std::string& base = a.structures[a.baseline].name;
   std::size_t total = 0;
-  for (const auto& r : a.structures) total += r.summary.n;
+  for (const auto& r : a.structures) {
+    total += r.summary.n;
+  }
   const std::string level = fmt::format("{:g} %", level_percent(a));
   std::string md = "# Sowing depth: field-trial analysis\n\n";
   md += fmt::format("Input `{}`: {} depths in {} structures. Baseline: **{}**. ", a.source, total,
@@ -130,8 +142,9 @@ std::string field_table_markdown(const FieldAnalysis& a) {
           ? "Poisson weights 1 / max(expected count, 1), iterated: Poisson maximum likelihood"
           : "equal weights: ordinary least squares");
   for (const auto& r : a.structures) {
-    if (!r.fit.converged)
+    if (!r.fit.converged) {
       md += fmt::format("No fit for {}: {}.\n", markdown_text(r.name), r.fit.message);
+    }
   }
 
   if (!a.comparisons.empty()) {
@@ -297,21 +310,29 @@ void write_text_file(const std::filesystem::path& path, const std::string& text)
   const std::filesystem::path partial = path.string() + ".partial";
   {
     std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + partial.string());
+    if (!out) {
+      throw std::runtime_error("cannot write " + partial.string());
+    }
     out << text;
     out.close();
-    if (!out) throw std::runtime_error("error while writing " + partial.string());
+    if (!out) {
+      throw std::runtime_error("error while writing " + partial.string());
+    }
   }
   std::error_code ec;
   std::filesystem::rename(partial, path, ec);
-  if (ec) throw std::runtime_error("cannot rename " + partial.string() + ": " + ec.message());
+  if (ec) {
+    throw std::runtime_error("cannot rename " + partial.string() + ": " + ec.message());
+  }
 }
 
 std::vector<std::filesystem::path> write_field_tables(const FieldAnalysis& a,
                                                       const std::filesystem::path& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (ec) throw std::runtime_error("cannot create " + dir.string() + ": " + ec.message());
+  if (ec) {
+    throw std::runtime_error("cannot create " + dir.string() + ": " + ec.message());
+  }
   const std::vector<std::filesystem::path> paths = {dir / "table.md", dir / "table.csv",
                                                     dir / "summary.json"};
   write_text_file(paths[0], field_table_markdown(a));

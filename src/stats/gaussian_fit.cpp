@@ -117,7 +117,9 @@ GaussianFit fit_gaussian(std::span<const double> x, std::span<const double> y, F
   }
   const double centre0 = sum_yx / sum_y;
   double sum_yd2 = 0.0;
-  for (std::size_t i = 0; i < x.size(); ++i) sum_yd2 += y[i] * (x[i] - centre0) * (x[i] - centre0);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sum_yd2 += y[i] * (x[i] - centre0) * (x[i] - centre0);
+  }
   const double width0 = std::sqrt(sum_yd2 / sum_y);
   fit.curve = {*std::max_element(y.begin(), y.end()), centre0, width0};
   if (!(width0 > 0.0)) {
@@ -147,10 +149,16 @@ GaussianFit fit_gaussian(std::span<const double> x, std::span<const double> y, F
     fit.message = status_message(status);
     fit.converged = converged_status(status) && p.allFinite() && p[2] != 0.0;
     fit.reweightings = round;
-    if (!fit.converged || weights == FitWeights::equal) break;
+    if (!fit.converged || weights == FitWeights::equal) {
+      break;
+    }
     // Settled when no parameter moves by more than the minimiser's own tolerance (about 1.5e-8).
-    if (round > 0 && ((p - before).array().abs() <= 1e-7 * before.array().abs()).all()) break;
-    if (round == kMaxReweightings) fit.message += "; reweighting stopped after 20 rounds";
+    if (round > 0 && ((p - before).array().abs() <= 1e-7 * before.array().abs()).all()) {
+      break;
+    }
+    if (round == kMaxReweightings) {
+      fit.message += "; reweighting stopped after 20 rounds";
+    }
   }
   if (!p.allFinite() || p[2] == 0.0) {
     fit.converged = false;
@@ -172,7 +180,9 @@ GaussianFit fit_gaussian(std::span<const double> x, std::span<const double> y, F
         fit.curve.centre, fit.curve.width, fit.curve.amplitude, *x_lo, *x_hi);
   }
   std::vector<double> predicted(x.size());
-  for (std::size_t i = 0; i < x.size(); ++i) predicted[i] = evaluate(fit.curve, x[i]);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    predicted[i] = evaluate(fit.curve, x[i]);
+  }
   fit.r_squared = r_squared(y, predicted);
   return fit;
 }

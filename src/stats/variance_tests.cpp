@@ -32,7 +32,9 @@ void require_groups(std::span<const std::span<const double>> groups, const char*
 
 double group_mean(std::span<const double> x) {
   double sum = 0.0;
-  for (double v : x) sum += v;
+  for (double v : x) {
+    sum += v;
+  }
   return sum / static_cast<double>(x.size());
 }
 
@@ -43,7 +45,9 @@ FTestResult one_way_anova(std::span<const std::span<const double>> groups) {
   const auto k = static_cast<double>(groups.size());
   double total = 0.0, count = 0.0;
   for (auto g : groups) {
-    for (double v : g) total += v;
+    for (double v : g) {
+      total += v;
+    }
     count += static_cast<double>(g.size());
   }
   const double grand = total / count;
@@ -51,7 +55,9 @@ FTestResult one_way_anova(std::span<const std::span<const double>> groups) {
   for (auto g : groups) {
     const double m = group_mean(g);
     between += static_cast<double>(g.size()) * (m - grand) * (m - grand);
-    for (double v : g) within += (v - m) * (v - m);
+    for (double v : g) {
+      within += (v - m) * (v - m);
+    }
   }
   FTestResult r;
   r.dof_between = k - 1.0;
@@ -73,7 +79,9 @@ FTestResult levene_test(std::span<const std::span<const double>> groups, LeveneC
   for (std::size_t g = 0; g < groups.size(); ++g) {
     const double c = centre == LeveneCentre::mean ? group_mean(groups[g]) : median(groups[g]);
     deviations[g].reserve(groups[g].size());
-    for (double v : groups[g]) deviations[g].push_back(std::fabs(v - c));
+    for (double v : groups[g]) {
+      deviations[g].push_back(std::fabs(v - c));
+    }
   }
   std::vector<std::span<const double>> views(deviations.begin(), deviations.end());
   return one_way_anova(views);
