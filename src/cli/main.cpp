@@ -6,6 +6,7 @@
 #include "clod/version.hpp"
 #include "core/error.hpp"
 
+// NOLINTNEXTLINE(bugprone-exception-escape): every clod error is caught below
 int main(int argc, char** argv) {
   CLI::App app{"clod: an open discrete element method engine for soil-tool interaction"};
   app.set_version_flag("--version",

@@ -7,7 +7,8 @@ namespace clod {
 BondTable BondTable::build(const Scenario& scenario) {
   BondTable table;
   table.count_ = static_cast<int>(scenario.materials.size());
-  table.laws_.assign(static_cast<std::size_t>(table.count_ * table.count_), BondLaw{});
+  table.laws_.assign(
+      static_cast<std::size_t>(table.count_) * static_cast<std::size_t>(table.count_), BondLaw{});
   for (const InteractionSpec& row : scenario.interactions) {
     if (!row.bond) {
       continue;
@@ -24,8 +25,10 @@ BondTable BondTable::build(const Scenario& scenario) {
     law.params.break_on_separation = spec.break_on_separation;
     law.form_at = spec.form_at;
     law.defined = true;
-    table.laws_[static_cast<std::size_t>(row.material_a * table.count_ + row.material_b)] = law;
-    table.laws_[static_cast<std::size_t>(row.material_b * table.count_ + row.material_a)] = law;
+    table.laws_[static_cast<std::size_t>(row.material_a) * static_cast<std::size_t>(table.count_) +
+                static_cast<std::size_t>(row.material_b)] = law;
+    table.laws_[static_cast<std::size_t>(row.material_b) * static_cast<std::size_t>(table.count_) +
+                static_cast<std::size_t>(row.material_a)] = law;
     table.any_ = true;
   }
   return table;

@@ -21,7 +21,8 @@ class BondTable {
 
   /// The law of a material pair (defined == false when the pair does not bond).
   const BondLaw& operator()(int a, int b) const {
-    return laws_[static_cast<std::size_t>(a * count_ + b)];
+    return laws_[static_cast<std::size_t>(a) * static_cast<std::size_t>(count_) +
+                 static_cast<std::size_t>(b)];
   }
   /// Index of a pair's law in `laws()`, for the bond store.
   int index(int a, int b) const { return a * count_ + b; }

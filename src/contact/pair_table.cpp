@@ -56,7 +56,8 @@ PairTable PairTable::build(const Scenario& scenario) {
   }
   PairTable table;
   table.count_ = static_cast<int>(scenario.materials.size());
-  table.laws_.assign(static_cast<std::size_t>(table.count_ * table.count_), PairLaw{});
+  table.laws_.assign(
+      static_cast<std::size_t>(table.count_) * static_cast<std::size_t>(table.count_), PairLaw{});
   for (const InteractionSpec& row : scenario.interactions) {
     const MaterialSpec& a = scenario.materials[static_cast<std::size_t>(row.material_a)];
     const MaterialSpec& b = scenario.materials[static_cast<std::size_t>(row.material_b)];
@@ -81,8 +82,10 @@ PairTable PairTable::build(const Scenario& scenario) {
     }
     law.extended = law.cohesive || law.rolling == RollingModel::epsd;
     law.defined = true;
-    table.laws_[static_cast<std::size_t>(row.material_a * table.count_ + row.material_b)] = law;
-    table.laws_[static_cast<std::size_t>(row.material_b * table.count_ + row.material_a)] = law;
+    table.laws_[static_cast<std::size_t>(row.material_a) * static_cast<std::size_t>(table.count_) +
+                static_cast<std::size_t>(row.material_b)] = law;
+    table.laws_[static_cast<std::size_t>(row.material_b) * static_cast<std::size_t>(table.count_) +
+                static_cast<std::size_t>(row.material_a)] = law;
     table.max_range_ = std::max(table.max_range_, law.range);
   }
   return table;

@@ -12,7 +12,9 @@ namespace clod {
 void fill_laws(ContactBatch& b) {
   using F = ContactBatch::Field;
   constexpr double kNoLimit = std::numeric_limits<double>::infinity();
-  if (!b.mixed) return;
+  if (!b.mixed) {
+    return;
+  }
   for (std::size_t k = 0; k < b.size; ++k) {
     const PairLaw& law = *b.law[k];
     b.f[F::kEStar][k] = law.hertz.e_star;
@@ -23,7 +25,9 @@ void fill_laws(ContactBatch& b) {
     b.f[F::kClamp][k] = law.hertz.clamp_tension ? 0.0 : -kNoLimit;
     b.f[F::kMuRoll][k] = law.rolling == RollingModel::standard ? law.rolling_friction : 0.0;
   }
-  if (!b.extended) return;
+  if (!b.extended) {
+    return;
+  }
   for (std::size_t k = 0; k < b.size; ++k) {
     const PairLaw& law = *b.law[k];
     b.f[F::kJkrC][k] = law.cohesive ? law.jkr.c : 0.0;
@@ -215,7 +219,9 @@ template <bool kMixed, bool kLimiter, bool kJkr, bool kEpsd>
       f[ContactBatch::kXix][k] = xix;
       f[ContactBatch::kXiy][k] = xiy;
       f[ContactBatch::kXiz][k] = xiz;
-      if constexpr (kEpsd) f[ContactBatch::kActive][k] = 1.0;
+      if constexpr (kEpsd) {
+        f[ContactBatch::kActive][k] = 1.0;
+      }
     }
     f[ContactBatch::kFx][k] = Fx;
     f[ContactBatch::kFy][k] = Fy;
@@ -309,7 +315,9 @@ template <bool kMixed, bool kLimiter, bool kJkr, bool kEpsd>
 /// so that the masked lanes read defined data (JKR rows bring R*^{1/3} in kCbrtR).
 void prepare_extended(ContactBatch& b) {
   for (std::size_t k = 0; k < b.size; ++k) {
-    if (b.cohesive && !b.law[k]->cohesive) b.f[ContactBatch::kCbrtR][k] = 0.0;
+    if (b.cohesive && !b.law[k]->cohesive) {
+      b.f[ContactBatch::kCbrtR][k] = 0.0;
+    }
     if (b.law[k]->rolling != RollingModel::epsd) {
       b.f[ContactBatch::kMkx][k] = b.f[ContactBatch::kMky][k] = b.f[ContactBatch::kMkz][k] = 0.0;
       b.f[ContactBatch::kInvIi][k] = b.f[ContactBatch::kInvIj][k] = 0.0;
@@ -350,7 +358,9 @@ template <bool kMixed>
 /// The instantiation for the batch's flags: only the arithmetic some row needs is done.
 template <bool kMixed>
 [[gnu::always_inline]] inline void dispatch(ContactBatch& b, double hdt, const LawView& lv) {
-  if (b.cohesive) jkr_radius_passes<kMixed>(b, lv);
+  if (b.cohesive) {
+    jkr_radius_passes<kMixed>(b, lv);
+  }
   const int which = (b.limiter ? 4 : 0) | (b.cohesive ? 2 : 0) | (b.epsd ? 1 : 0);
   switch (which) {
     case 0:
@@ -383,8 +393,12 @@ template <bool kMixed>
 }  // namespace
 
 CLOD_MULTIVERSION void batch_hertz_mindlin(ContactBatch& b, double history_dt) {
-  if (b.size == 0) return;
-  if (b.extended) prepare_extended(b);
+  if (b.size == 0) {
+    return;
+  }
+  if (b.extended) {
+    prepare_extended(b);
+  }
   if (b.mixed) {
     const LawView lv{
         b.f[ContactBatch::kEStar],    b.f[ContactBatch::kGStar],    b.f[ContactBatch::kDamping],

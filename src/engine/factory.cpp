@@ -229,7 +229,11 @@ void PlacementGrid::reset(const Vec3& lo, const Vec3& hi, double cell) {
 void PlacementGrid::insert(const Vec3& x, std::int32_t item) {
   const int i = clampi((x.x - lo_.x) / cell_, nx_), j = clampi((x.y - lo_.y) / cell_, ny_),
             k = clampi((x.z - lo_.z) / cell_, nz_);
-  cells_[static_cast<std::size_t>((k * ny_ + j) * nx_ + i)].push_back(item);
+  cells_[(static_cast<std::size_t>(k) * static_cast<std::size_t>(ny_) +
+          static_cast<std::size_t>(j)) *
+             static_cast<std::size_t>(nx_) +
+         static_cast<std::size_t>(i)]
+      .push_back(item);
 }
 
 std::string FactoryReport::shortfall(double end_time) const {

@@ -68,7 +68,11 @@ class PlacementGrid {
     for (int k = k0; k <= k1; ++k) {
       for (int j = j0; j <= j1; ++j) {
         for (int i = i0; i <= i1; ++i) {
-          for (std::int32_t item : cells_[static_cast<std::size_t>((k * ny_ + j) * nx_ + i)]) {
+          for (std::int32_t item :
+               cells_[(static_cast<std::size_t>(k) * static_cast<std::size_t>(ny_) +
+                       static_cast<std::size_t>(j)) *
+                          static_cast<std::size_t>(nx_) +
+                      static_cast<std::size_t>(i)]) {
             if (f(item)) {
               return true;
             }

@@ -133,10 +133,12 @@ Simulation::Simulation(const Scenario& scenario)
       light_min_(scenario.simulation.parallel_min * kLightLoopFactor) {
   warnings_ = time_report_.warnings;
   ranges_.count = laws_.material_count();
-  ranges_.range.resize(static_cast<std::size_t>(ranges_.count * ranges_.count));
+  ranges_.range.resize(static_cast<std::size_t>(ranges_.count) *
+                       static_cast<std::size_t>(ranges_.count));
   for (int a = 0; a < ranges_.count; ++a) {
     for (int b = 0; b < ranges_.count; ++b) {
-      ranges_.range[static_cast<std::size_t>(a * ranges_.count + b)] = laws_(a, b).range;
+      ranges_.range[static_cast<std::size_t>(a) * static_cast<std::size_t>(ranges_.count) +
+                    static_cast<std::size_t>(b)] = laws_(a, b).range;
       ranges_.cohesive = ranges_.cohesive || laws_(a, b).cohesive;
     }
   }

@@ -14,13 +14,13 @@ namespace {
 /// Collects data arrays for the appended section and writes the XML that points into it.
 class VtuWriter {
  public:
-  void add_float64(const std::string& name, int components, std::vector<double> data) {
+  void add_float64(const std::string& name, int components, const std::vector<double>& data) {
     arrays_.push_back({name, "Float64", components, to_bytes(data)});
   }
-  void add_int64(const std::string& name, int components, std::vector<std::int64_t> data) {
+  void add_int64(const std::string& name, int components, const std::vector<std::int64_t>& data) {
     arrays_.push_back({name, "Int64", components, to_bytes(data)});
   }
-  void add_uint8(const std::string& name, std::vector<std::uint8_t> data) {
+  void add_uint8(const std::string& name, const std::vector<std::uint8_t>& data) {
     arrays_.push_back({name, "UInt8", 1, to_bytes(data)});
   }
 
@@ -114,8 +114,8 @@ void add_vertex_cells(VtuWriter& w, std::size_t n) {
     conn[k] = static_cast<std::int64_t>(k);
     offsets[k] = static_cast<std::int64_t>(k + 1);
   }
-  w.add_int64("connectivity", 1, std::move(conn));
-  w.add_int64("offsets", 1, std::move(offsets));
+  w.add_int64("connectivity", 1, conn);
+  w.add_int64("offsets", 1, offsets);
   w.add_uint8("types", std::vector<std::uint8_t>(n, 1));
 }
 
@@ -160,12 +160,12 @@ void write_particles_vtu(const std::string& path, const Simulation& sim) {
     component.push_back(static_cast<std::int64_t>(k) - b.sphere_begin[body]);
   }
   VtuWriter w;
-  w.add_float64("Points", 3, std::move(points));
-  w.add_float64("radius", 1, std::move(radius));
-  w.add_float64("velocity", 3, std::move(velocity));
-  w.add_float64("angular_velocity", 3, std::move(omega));
-  w.add_int64("id", 1, std::move(id));
-  w.add_int64("component", 1, std::move(component));
+  w.add_float64("Points", 3, points);
+  w.add_float64("radius", 1, radius);
+  w.add_float64("velocity", 3, velocity);
+  w.add_float64("angular_velocity", 3, omega);
+  w.add_int64("id", 1, id);
+  w.add_int64("component", 1, component);
   add_vertex_cells(w, n);
   const std::string field = time_field(sim.time());
   w.write(path, n, n, {"radius", "velocity", "angular_velocity", "id", "component"}, {}, field);
@@ -193,17 +193,17 @@ void write_bodies_vtu(const std::string& path, const Simulation& sim) {
     tmpl.push_back(b.template_index[k]);
   }
   VtuWriter w;
-  w.add_float64("Points", 3, std::move(points));
-  w.add_int64("id", 1, std::move(id));
-  w.add_int64("template", 1, std::move(tmpl));
-  w.add_float64("scale", 1, std::move(scale));
-  w.add_float64("mass", 1, std::move(mass));
-  w.add_float64("velocity", 3, std::move(velocity));
-  w.add_float64("angular_velocity", 3, std::move(omega));
-  w.add_float64("orientation", 4, std::move(quat));
-  w.add_float64("axis_1", 3, std::move(a1));
-  w.add_float64("axis_2", 3, std::move(a2));
-  w.add_float64("axis_3", 3, std::move(a3));
+  w.add_float64("Points", 3, points);
+  w.add_int64("id", 1, id);
+  w.add_int64("template", 1, tmpl);
+  w.add_float64("scale", 1, scale);
+  w.add_float64("mass", 1, mass);
+  w.add_float64("velocity", 3, velocity);
+  w.add_float64("angular_velocity", 3, omega);
+  w.add_float64("orientation", 4, quat);
+  w.add_float64("axis_1", 3, a1);
+  w.add_float64("axis_2", 3, a2);
+  w.add_float64("axis_3", 3, a3);
   add_vertex_cells(w, n);
   const std::string field = time_field(sim.time());
   w.write(path, n, n,
@@ -232,13 +232,13 @@ void write_bonds_vtu(const std::string& path, const Simulation& sim) {
     stress.push_back(bonds.end[b] == 0 ? bonds.sigma[b] : 0.0);
   }
   VtuWriter w;
-  w.add_float64("Points", 3, std::move(points));
-  w.add_uint8("intact", std::move(intact));
-  w.add_int64("end", 1, std::move(end));
-  w.add_float64("normal_stress", 1, std::move(stress));
-  w.add_int64("connectivity", 1, std::move(conn));
-  w.add_int64("offsets", 1, std::move(offsets));
-  w.add_uint8("types", std::move(types));
+  w.add_float64("Points", 3, points);
+  w.add_uint8("intact", intact);
+  w.add_int64("end", 1, end);
+  w.add_float64("normal_stress", 1, stress);
+  w.add_int64("connectivity", 1, conn);
+  w.add_int64("offsets", 1, offsets);
+  w.add_uint8("types", types);
   const std::string field = time_field(sim.time());
   w.write(path, n, nb, {}, {"intact", "end", "normal_stress"}, field);
 }
@@ -293,11 +293,11 @@ void write_mesh_vtu(const std::string& path, const Simulation& sim, int geometry
   }
   const std::size_t npts = points.size() / 3;
   VtuWriter wr;
-  wr.add_float64("Points", 3, std::move(points));
-  wr.add_float64("pressure", 1, std::move(pressure));
-  wr.add_int64("connectivity", 1, std::move(conn));
-  wr.add_int64("offsets", 1, std::move(offsets));
-  wr.add_uint8("types", std::move(types));
+  wr.add_float64("Points", 3, points);
+  wr.add_float64("pressure", 1, pressure);
+  wr.add_int64("connectivity", 1, conn);
+  wr.add_int64("offsets", 1, offsets);
+  wr.add_uint8("types", types);
   wr.write(path, npts, nt, {}, {"pressure"}, field);
 }
 
@@ -359,10 +359,10 @@ void write_geometry_vtu(const std::string& path, const Simulation& sim, int geom
   }
   const std::size_t cells = types.size(), npts = points.size() / 3;
   VtuWriter w;
-  w.add_float64("Points", 3, std::move(points));
-  w.add_int64("connectivity", 1, std::move(conn));
-  w.add_int64("offsets", 1, std::move(offsets));
-  w.add_uint8("types", std::move(types));
+  w.add_float64("Points", 3, points);
+  w.add_int64("connectivity", 1, conn);
+  w.add_int64("offsets", 1, offsets);
+  w.add_uint8("types", types);
   w.write(path, npts, cells, {}, {}, geometry_field_data(sim, geometry));
 }
 

@@ -26,8 +26,8 @@ class YamlDocument;
 /// A node with its dotted path (e.g. "interactions.0.friction").
 class YamlValue {
  public:
-  YamlValue(const YamlDocument& doc, YAML::Node node, std::string path)
-      : doc_(&doc), node_(std::move(node)), path_(std::move(path)) {}
+  YamlValue(const YamlDocument& doc, const YAML::Node& node, std::string path)
+      : doc_(&doc), node_(node), path_(std::move(path)) {}
 
   const std::string& path() const { return path_; }
   const YAML::Node& node() const { return node_; }

@@ -217,7 +217,10 @@ void NeighborList::build_pairs(const SphereStore& spheres, SpherePairs& pairs, c
             if (xx < 0 || xx >= grid.nx) {
               continue;
             }
-            const auto c = static_cast<std::size_t>((z * grid.ny + y) * grid.nx + xx);
+            const auto c = (static_cast<std::size_t>(z) * static_cast<std::size_t>(grid.ny) +
+                            static_cast<std::size_t>(y)) *
+                               static_cast<std::size_t>(grid.nx) +
+                           static_cast<std::size_t>(xx);
             for (std::int32_t q = cell_start_[c]; q < cell_start_[c + 1]; ++q) {
               const std::int32_t j = cell_items_[static_cast<std::size_t>(q)];
               if (j <= static_cast<std::int32_t>(i) || body[j] == body[i]) {
@@ -393,7 +396,10 @@ void NeighborList::build_mesh_walls(const SphereStore& spheres, WallPairs& walls
           for (std::int32_t z = z0; z <= z1; ++z) {
             for (std::int32_t y = y0; y <= y1; ++y) {
               for (std::int32_t x = x0; x <= x1; ++x) {
-                const auto c = static_cast<std::size_t>((z * grid.ny + y) * grid.nx + x);
+                const auto c = (static_cast<std::size_t>(z) * static_cast<std::size_t>(grid.ny) +
+                                static_cast<std::size_t>(y)) *
+                                   static_cast<std::size_t>(grid.nx) +
+                               static_cast<std::size_t>(x);
                 if (pass == 0) {
                   ++tri_cell_start_[c + 1];
                 } else {

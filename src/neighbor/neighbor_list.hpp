@@ -18,7 +18,10 @@ struct RangeTable {
   std::vector<double> range;
   /// Some pair is cohesive (JKR): the lists then carry R*^{1/3} of every pair (SpherePairs).
   bool cohesive = false;
-  double operator()(int a, int b) const { return range[static_cast<std::size_t>(a * count + b)]; }
+  double operator()(int a, int b) const {
+    return range[static_cast<std::size_t>(a) * static_cast<std::size_t>(count) +
+                 static_cast<std::size_t>(b)];
+  }
   double max() const;
 };
 

@@ -208,7 +208,8 @@ class Mesher {
   /// Angle of rim index j, unwrapped: indices past the end are the next turn.
   double rim_theta(std::size_t j) const {
     const std::size_t n = rim_count();
-    return rim_theta_[j % n] + kTwoPi * static_cast<double>(j / n);
+    const std::size_t turn = j / n;  // whole turns (integer division)
+    return rim_theta_[j % n] + kTwoPi * static_cast<double>(turn);
   }
   bool on_or_below(std::size_t j, const Level& l) const {
     return rim_r_[j % rim_count()] <= l.c + snap_;
@@ -352,6 +353,7 @@ class Mesher {
         ids.push_back(low.ids[m]);
       }
       std::vector<Point2> pts;
+      pts.reserve(ids.size());
       for (std::int32_t id : ids) {
         pts.push_back(point(id));
       }
@@ -379,7 +381,8 @@ class Mesher {
     lo.push(low.ids.front(), low.theta.front() + kTwoPi);
     for (std::size_t k = 0; k <= m; ++k) {
       const std::size_t idx = j0 + k;
-      hi.push(up.ids[idx % m], up.theta[idx % m] + kTwoPi * static_cast<double>(idx / m) + shift);
+      const std::size_t turn = idx / m;  // whole turns (integer division)
+      hi.push(up.ids[idx % m], up.theta[idx % m] + kTwoPi * static_cast<double>(turn) + shift);
     }
     const std::vector<std::array<std::int32_t, 3>> tris = zip(lo, hi);
     if (!all_well_oriented(tris)) {

@@ -311,6 +311,7 @@ Drawing opener_drawing(const DiskOpener& op, const DiskParams& p) {
   };
   auto circle = [&](double r) {
     std::vector<Point2> c;
+    c.reserve(720);
     for (int i = 0; i < 720; ++i) {
       c.push_back(at(i * 2.0 * std::numbers::pi / 720, r));
     }

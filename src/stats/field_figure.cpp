@@ -12,7 +12,8 @@
 #include "clod/version.hpp"
 #include "stats/field_report.hpp"
 
-extern char** environ;
+extern char** environ;  // NOLINT(readability-redundant-declaration): unistd.h declares it only with
+                        // _GNU_SOURCE
 
 namespace clod::stats {
 
@@ -151,6 +152,7 @@ FigureResult write_field_figure(const FieldAnalysis& a, const std::filesystem::p
   const std::string script_name = "histograms.gp";
   std::vector<std::string> args = {gnuplot->string(), "-e", cd, script_name};
   std::vector<char*> argv;
+  argv.reserve(args.size() + 1);
   for (auto& s : args) {
     argv.push_back(s.data());
   }

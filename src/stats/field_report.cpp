@@ -333,8 +333,8 @@ std::vector<std::filesystem::path> write_field_tables(const FieldAnalysis& a,
   if (ec) {
     throw std::runtime_error("cannot create " + dir.string() + ": " + ec.message());
   }
-  const std::vector<std::filesystem::path> paths = {dir / "table.md", dir / "table.csv",
-                                                    dir / "summary.json"};
+  std::vector<std::filesystem::path> paths = {dir / "table.md", dir / "table.csv",
+                                              dir / "summary.json"};
   write_text_file(paths[0], field_table_markdown(a));
   write_text_file(paths[1], field_table_csv(a));
   write_text_file(paths[2], field_summary_json(a).dump(2) + "\n");

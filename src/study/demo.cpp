@@ -55,9 +55,9 @@ Scenario demo_scenario(const DemoOptions& o) {
     ParticleSpec p;
     p.template_index = 0;
     p.id = k + 1;
-    p.position = {pitch * (1.5 + in_layer % nx) + 0.2 * r * (rng.uniform() - 0.5),
-                  pitch * (1.5 + in_layer / nx) + 0.2 * r * (rng.uniform() - 0.5),
-                  0.01 + pitch * layer};
+    const int column = in_layer % nx, row = in_layer / nx;  // integer division: the grid row
+    p.position = {pitch * (1.5 + column) + 0.2 * r * (rng.uniform() - 0.5),
+                  pitch * (1.5 + row) + 0.2 * r * (rng.uniform() - 0.5), 0.01 + pitch * layer};
     p.velocity = {0.0, 0.0, -0.5 * rng.uniform()};
     sc.particles.push_back(p);
   }
