@@ -149,7 +149,7 @@ void evaluate_contacts(const ForceStage& st) {
   const auto n = static_cast<std::int64_t>(spheres.size());
   const Vec3* x = spheres.position.data();
   const Vec3* d = spheres.offset.data();
-  const double* spin_rate = bodies.spin_rate.data();
+  const Vec3* body_w = bodies.angular_velocity.data();
   const Vec3* inv_i = bodies.inv_inertia.data();
   Vec3* f_out = spheres.force.data();
   Vec3* t_out = spheres.torque.data();
@@ -186,7 +186,7 @@ void evaluate_contacts(const ForceStage& st) {
   const bool single = st.single_spheres;
   // The rolling limiter's cap |w| / (dt / I) for body b.
   auto limit_of = [&](std::int32_t bb) {
-    return dt > 0.0 ? spin_rate[bb] / (inv_i[bb].x * dt) : kNoLimit;
+    return dt > 0.0 ? norm(body_w[bb]) / (inv_i[bb].x * dt) : kNoLimit;
   };
 
   const std::int64_t blocks = (n + kBlock - 1) / kBlock;

@@ -289,9 +289,6 @@ void Simulation::hold_fixed_bodies(bool after_drift) {
     bodies_.velocity[k] = sb.velocity;
     bodies_.angular_velocity[k] = sb.angular_velocity;
     hold_angular_momentum(k);
-    const Spin spin = spin_of(sb.angular_velocity);
-    bodies_.spin_direction[k] = spin.direction;
-    bodies_.spin_rate[k] = spin.rate;
   }
 }
 
@@ -398,9 +395,6 @@ void Simulation::add_body(int t_index, double s, std::int64_t id, const Vec3& x,
   b.force.emplace_back();
   b.torque.emplace_back();
   b.orientation.push_back(q);
-  const Spin spin = spin_of(w);
-  b.spin_direction.push_back(spin.direction);
-  b.spin_rate.push_back(spin.rate);
   b.mass.push_back(mass);
   b.inv_mass.push_back(1.0 / mass);
   b.inertia.push_back(inertia);
@@ -413,7 +407,6 @@ void Simulation::add_body(int t_index, double s, std::int64_t id, const Vec3& x,
     const Vec3 local = s * tm.centers[k];
     const Vec3 offset = rotate(q, local);
     spheres_.position.push_back(x + offset);
-    spheres_.velocity.push_back(v + cross(w, offset));
     spheres_.offset.push_back(offset);
     spheres_.local_offset.push_back(local);
     spheres_.radius.push_back(t.spheres[k].radius * s);
@@ -668,7 +661,6 @@ void Simulation::kick_drift() {
   Vec3* __restrict v = b.velocity.data();
   Vec3* __restrict w = b.angular_velocity.data();
   Quat* __restrict q = b.orientation.data();
-  double* __restrict spin_rate = b.spin_rate.data();
   const Vec3* __restrict f = b.force.data();
   const Vec3* __restrict t = b.torque.data();
   const double* __restrict inv_m = b.inv_mass.data();
@@ -684,7 +676,6 @@ void Simulation::kick_drift() {
     w[k] = wk;
     const Quat qk = from_rotation_vector(wk * dt) * q[k];
     q[k] = renormalise ? normalized(qk) : qk;
-    spin_rate[k] = norm(wk);  // |w| (spin_of's rate), for the rolling limiter
     pack_single_sphere(static_cast<std::size_t>(k));  // while the body is in cache
   }
 }
@@ -707,8 +698,6 @@ void Simulation::kick_drift_clumps() {
   Vec3* __restrict w = b.angular_velocity.data();
   Vec3* __restrict am = b.angular_momentum.data();
   Quat* __restrict q = b.orientation.data();
-  Vec3* __restrict spin_dir = b.spin_direction.data();
-  double* __restrict spin_rate = b.spin_rate.data();
   const Vec3* __restrict f = b.force.data();
   const Vec3* __restrict t = b.torque.data();
   const double* __restrict inv_m = b.inv_mass.data();
@@ -729,9 +718,6 @@ void Simulation::kick_drift_clumps() {
     q[k] = q1;
     const Vec3 wk = rotate(q1, cmul(inv_i[k], rotate_inverse(q1, L)));
     w[k] = wk;
-    const Spin s = spin_of(wk);
-    spin_dir[k] = s.direction;
-    spin_rate[k] = s.rate;
   }
 }
 
@@ -794,9 +780,9 @@ void Simulation::update_spheres() {
       const Vec3 offset = rotate(bodies_.orientation[k], spheres_.local_offset[s]);
       spheres_.offset[s] = offset;
       spheres_.position[s] = bodies_.position[k] + offset;
-      spheres_.velocity[s] = bodies_.velocity[k] + cross(bodies_.angular_velocity[k], offset);
-      hot[s] = {spheres_.position[s], spheres_.radius[s], spheres_.velocity[s],
-                spheres_.material[s], static_cast<std::int32_t>(k)};
+      const Vec3 velocity = bodies_.velocity[k] + cross(bodies_.angular_velocity[k], offset);
+      hot[s] = {spheres_.position[s], spheres_.radius[s], velocity, spheres_.material[s],
+                static_cast<std::int32_t>(k)};
       spin[s] = {bodies_.angular_velocity[k], bodies_.inv_mass[k]};
     }
   }

@@ -118,8 +118,6 @@ class Simulation {
   void kick();
   void update_spheres();
   /// One-sphere body k: its sphere's position and packed SphereHot / SphereSpin from the body.
-  /// For one-sphere bodies spheres_.velocity and bodies_.spin_direction are not kept (nothing
-  /// reads them).
   void pack_single_sphere(std::size_t k);
   void rebuild_neighbors();
   /// Contact forces (springs advanced by `history_dt`) and bond forces (loads advanced by

@@ -37,8 +37,6 @@ void reorder_bodies(BodyStore& bodies, SphereStore& spheres,
   permute(bodies.force, order);
   permute(bodies.torque, order);
   permute(bodies.orientation, order);
-  permute(bodies.spin_direction, order);
-  permute(bodies.spin_rate, order);
   permute(bodies.inv_mass, order);
   permute(bodies.inv_inertia, order);
   permute(bodies.mass, order);
@@ -49,7 +47,6 @@ void reorder_bodies(BodyStore& bodies, SphereStore& spheres,
   bodies.sphere_begin.swap(begin);
 
   permute(spheres.position, sphere_order);
-  permute(spheres.velocity, sphere_order);
   permute(spheres.offset, sphere_order);
   permute(spheres.local_offset, sphere_order);
   permute(spheres.radius, sphere_order);

@@ -18,8 +18,6 @@ struct BodyStore {
   std::vector<Vec3> force;             ///< N, total contact force this step
   std::vector<Vec3> torque;            ///< N m, about the centre of mass, world frame
   std::vector<Quat> orientation;       ///< body -> world
-  std::vector<Vec3> spin_direction;    ///< w / |w| (0 when w = 0), each drift; clumps only
-  std::vector<double> spin_rate;       ///< |w|, rad/s
   std::vector<double> inv_mass;        ///< 1/kg
   std::vector<Vec3> inv_inertia;       ///< 1/(kg m^2), principal, body frame
   std::vector<double> mass;            ///< kg
@@ -55,7 +53,6 @@ static_assert(sizeof(SphereSpin) == 32, "SphereSpin is meant to fill half a cach
 /// The spheres that make up the bodies, ordered by body.
 struct SphereStore {
   std::vector<Vec3> position;      ///< m, world
-  std::vector<Vec3> velocity;      ///< m/s, of the sphere's centre (v + w x d); clumps only
   std::vector<Vec3> offset;        ///< m, d = centre - body centre of mass, world frame
   std::vector<Vec3> local_offset;  ///< m, the same in the body frame
   std::vector<double> radius;      ///< m

@@ -33,8 +33,6 @@ class World {
     bodies.force.emplace_back();
     bodies.torque.emplace_back();
     bodies.orientation.emplace_back();
-    bodies.spin_direction.emplace_back();
-    bodies.spin_rate.push_back(0.0);
     bodies.inv_mass.push_back(1.0);
     bodies.inv_inertia.push_back({1, 1, 1});
     bodies.mass.push_back(1.0);
@@ -44,7 +42,6 @@ class World {
     bodies.id.push_back(id);
     for (std::size_t k = 0; k < centres.size(); ++k) {
       spheres.position.push_back(centres[k]);
-      spheres.velocity.emplace_back();
       spheres.offset.push_back(centres[k] - com);
       spheres.local_offset.push_back(centres[k] - com);
       spheres.radius.push_back(radii[k]);
