@@ -141,8 +141,8 @@ void index_bonds(BondStore& bonds, const SphereStore& spheres) {
   const std::size_t ns = spheres.size();
   const std::size_t nb = bonds.size();
   // Stable key -> local index. Keys are id << 8 | component; the ids are usually dense, so a
-  // table by id of the body's first sphere does it in linear time (checked per key, which also
-  // covers any layout it would not fit); sparse ids fall back to a sorted search.
+  // table by id of the body's first sphere does it in linear time (checked per key); sparse ids,
+  // and any key the table misses, fall back to a sorted search.
   std::uint64_t max_id = 0;
   for (std::size_t s = 0; s < ns; ++s) {
     max_id = std::max(max_id, spheres.key[s] >> 8);
@@ -154,12 +154,6 @@ void index_bonds(BondStore& bonds, const SphereStore& spheres) {
     for (std::size_t s = ns; s-- > 0;) {
       first[spheres.key[s] >> 8] = static_cast<std::int32_t>(s);
     }
-  } else {
-    by_key.resize(ns);
-    for (std::size_t s = 0; s < ns; ++s) {
-      by_key[s] = {spheres.key[s], static_cast<std::int32_t>(s)};
-    }
-    std::sort(by_key.begin(), by_key.end());
   }
   auto local = [&](std::uint64_t key) -> std::int32_t {
     if (!first.empty() && (key >> 8) < first.size()) {
@@ -169,7 +163,7 @@ void index_bonds(BondStore& bonds, const SphereStore& spheres) {
         return static_cast<std::int32_t>(s);
       }
     }
-    if (by_key.empty()) {  // not where the table says: search (built once, on demand)
+    if (by_key.empty()) {  // sparse ids, or not where the table says: a sorted search (built once)
       by_key.resize(ns);
       for (std::size_t t = 0; t < ns; ++t) {
         by_key[t] = {spheres.key[t], static_cast<std::int32_t>(t)};
@@ -251,6 +245,34 @@ void index_bonds(BondStore& bonds, const SphereStore& spheres) {
 
 namespace {
 
+/// Ends bond b by `end`: it no longer acts (its slots hold zeros until the next reindexing).
+void end_bond(BondStore& bonds, std::size_t b, BondEnd end) {
+  bonds.end[b] = static_cast<std::uint8_t>(end);
+  bonds.slots[static_cast<std::size_t>(bonds.slot_i[b])] = BondSlot{};
+  bonds.slots[static_cast<std::size_t>(bonds.slot_j[b])] = BondSlot{};
+}
+
+/// Stores bond b's evaluation: its stress, and when the step advances (dt > 0) its new loads and
+/// the breakage test; an intact bond puts its force and torques in its two spheres' slots.
+void store_bond(BondStore& bonds, std::size_t b, const BondParams& p, double dt,
+                const BondLoads& loads, const BondResult& r) {
+  bonds.sigma[b] = r.sigma;
+  if (dt > 0.0) {
+    bonds.fn[b] = loads.fn;
+    bonds.ft[b] = loads.ft;
+    bonds.mn[b] = loads.mn;
+    bonds.mt[b] = loads.mt;
+    bonds.normal[b] = loads.normal;
+    const BondEnd end = bond_breakage(p, r);
+    if (end != BondEnd::intact) {
+      end_bond(bonds, b, end);
+      return;
+    }
+  }
+  bonds.slots[static_cast<std::size_t>(bonds.slot_i[b])] = BondSlot{r.force, r.torque_i};
+  bonds.slots[static_cast<std::size_t>(bonds.slot_j[b])] = BondSlot{-r.force, r.torque_j};
+}
+
 /// One bond with the scalar law (the reference the batch reproduces bit for bit; used for the
 /// rows whose twist is too large for the batch's small-twist rotation).
 void update_bond_scalar(BondStore& bonds, const SphereHot* hot, const SphereSpin* spin,
@@ -263,9 +285,7 @@ void update_bond_scalar(BondStore& bonds, const SphereHot* hot, const SphereSpin
   if (p.break_on_separation && dt > 0.0) {
     const double reach = contact_radius(p, si.radius) + contact_radius(p, sj.radius);
     if (dist >= reach) {
-      bonds.end[b] = static_cast<std::uint8_t>(BondEnd::separation);
-      bonds.slots[static_cast<std::size_t>(bonds.slot_i[b])] = BondSlot{};
-      bonds.slots[static_cast<std::size_t>(bonds.slot_j[b])] = BondSlot{};
+      end_bond(bonds, b, BondEnd::separation);
       return;
     }
   }
@@ -281,23 +301,7 @@ void update_bond_scalar(BondStore& bonds, const SphereHot* hot, const SphereSpin
   k.wj = spin[bonds.j[b]].angular_velocity;
   BondLoads loads{bonds.fn[b], bonds.ft[b], bonds.mn[b], bonds.mt[b], bonds.normal[b]};
   const BondResult r = bond_update(p, section, k, dt, loads);
-  bonds.sigma[b] = r.sigma;
-  if (dt > 0.0) {
-    bonds.fn[b] = loads.fn;
-    bonds.ft[b] = loads.ft;
-    bonds.mn[b] = loads.mn;
-    bonds.mt[b] = loads.mt;
-    bonds.normal[b] = loads.normal;
-    const BondEnd end = bond_breakage(p, r);
-    if (end != BondEnd::intact) {
-      bonds.end[b] = static_cast<std::uint8_t>(end);
-      bonds.slots[static_cast<std::size_t>(bonds.slot_i[b])] = BondSlot{};
-      bonds.slots[static_cast<std::size_t>(bonds.slot_j[b])] = BondSlot{};
-      return;
-    }
-  }
-  bonds.slots[static_cast<std::size_t>(bonds.slot_i[b])] = BondSlot{r.force, r.torque_i};
-  bonds.slots[static_cast<std::size_t>(bonds.slot_j[b])] = BondSlot{-r.force, r.torque_j};
+  store_bond(bonds, b, p, dt, loads, r);
 }
 
 }  // namespace
@@ -364,35 +368,19 @@ void evaluate_bonds(BondStore& bonds, SphereStore& spheres, const BondTable& tab
         update_bond_scalar(bonds, hot, spin, laws, b, dt);  // the store still holds the old loads
         continue;
       }
-      const auto si = static_cast<std::size_t>(bonds.slot_i[b]);
-      const auto sj = static_cast<std::size_t>(bonds.slot_j[b]);
       if (f[F::kApart][k] != 0.0) {
-        bonds.end[b] = static_cast<std::uint8_t>(BondEnd::separation);
-        bonds.slots[si] = BondSlot{};
-        bonds.slots[sj] = BondSlot{};
+        end_bond(bonds, b, BondEnd::separation);
         continue;
       }
-      bonds.sigma[b] = f[F::kSigma][k];
-      const Vec3 force = get(F::kForceX, k);
-      if (dt > 0.0) {
-        bonds.fn[b] = f[F::kFn][k];
-        bonds.ft[b] = get(F::kFtx, k);
-        bonds.mn[b] = f[F::kMn][k];
-        bonds.mt[b] = get(F::kMtx, k);
-        bonds.normal[b] = get(F::kNx, k);
-        BondResult r;
-        r.sigma = f[F::kSigma][k];
-        r.tau = f[F::kTau][k];
-        const BondEnd end = bond_breakage(laws[static_cast<std::size_t>(bonds.law[b])].params, r);
-        if (end != BondEnd::intact) {
-          bonds.end[b] = static_cast<std::uint8_t>(end);
-          bonds.slots[si] = BondSlot{};
-          bonds.slots[sj] = BondSlot{};
-          continue;
-        }
-      }
-      bonds.slots[si] = BondSlot{force, get(F::kTix, k)};
-      bonds.slots[sj] = BondSlot{-force, get(F::kTjx, k)};
+      const BondLoads loads{f[F::kFn][k], get(F::kFtx, k), f[F::kMn][k], get(F::kMtx, k),
+                            get(F::kNx, k)};
+      BondResult r;
+      r.force = get(F::kForceX, k);
+      r.torque_i = get(F::kTix, k);
+      r.torque_j = get(F::kTjx, k);
+      r.sigma = f[F::kSigma][k];
+      r.tau = f[F::kTau][k];
+      store_bond(bonds, b, laws[static_cast<std::size_t>(bonds.law[b])].params, dt, loads, r);
     }
   }
   // Sum per sphere over its slots, in bond order. A bond broken this step left zeros in its slots
