@@ -152,8 +152,8 @@ void write_particles_vtu(const std::string& path, const Simulation& sim) {
     const auto body = static_cast<std::size_t>(s.body[k]);
     push(points, s.position[k]);
     radius.push_back(s.radius[k]);
-    // From the body: the sphere store's velocity is that of the step's first half kick (for the
-    // contact forces), half a step behind the body's velocity at the end of the step.
+    // From the body, at the end of the step (the packed copy the contact forces read is that of
+    // the step's first half kick, half a step behind).
     push(velocity, b.velocity[body] + cross(b.angular_velocity[body], s.offset[k]));
     push(omega, b.angular_velocity[body]);
     id.push_back(b.id[body]);
