@@ -11,7 +11,6 @@
 namespace clod {
 namespace {
 
-constexpr std::int64_t kBlock = 64;  ///< spheres per work item
 constexpr double kNoLimit = std::numeric_limits<double>::infinity();
 using F = ContactBatch::Field;
 
@@ -160,8 +159,8 @@ void evaluate_contacts(const ForceStage& st) {
   Vec3* xi = pairs.tangential.data();
   Vec3* mk = pairs.rolling.data();
   const double* cbrt_r = pairs.cbrt_r_eff.data();
-  PairLoad* load_j = pairs.load_j.data();
-  const std::int32_t* jslot = pairs.j_slot.data();
+  double* fn_out = pairs.normal_force.data();
+  const std::int32_t* range_begin = pairs.range_begin.data();
   const SphereHot* hot = spheres.hot.data();
   const SphereSpin* spin = spheres.spin.data();
 
@@ -189,20 +188,23 @@ void evaluate_contacts(const ForceStage& st) {
     return dt > 0.0 ? norm(body_w[bb]) / (inv_i[bb].x * dt) : kNoLimit;
   };
 
-  const std::int64_t blocks = (n + kBlock - 1) / kBlock;
+  const auto ranges = static_cast<std::int64_t>(pairs.range_begin.size()) - 1;
   const int threads = omp_get_max_threads();
   if (scratch.size() < 2 * static_cast<std::size_t>(threads)) {
     scratch.resize(2 * static_cast<std::size_t>(threads));
   }
 
-#pragma omp parallel for schedule(dynamic, 4) if (n >= st.parallel_min)
-  for (std::int64_t blk = 0; blk < blocks; ++blk) {
-    const std::int64_t i0 = blk * kBlock, i1 = std::min(n, i0 + kBlock);
+  // One range: its pairs in pair order, then its walls. An even range (the first phase) first
+  // zeroes its spheres and the next range's, which nothing has written this step yet.
+  auto run_range = [&](std::int64_t r) {
+    const std::int64_t i0 = range_begin[r], i1 = range_begin[r + 1];
     ContactBatch& bp = scratch[2 * static_cast<std::size_t>(omp_get_thread_num())];
     ContactBatch& bw = scratch[2 * static_cast<std::size_t>(omp_get_thread_num()) + 1];
-    // The block's sums, zeroed sphere by sphere below (thread-local: no 3 KiB of zeroing per
-    // block).
-    static thread_local Vec3 f_acc[kBlock], t_acc[kBlock];
+    if (r % 2 == 0) {
+      const std::int64_t z1 = r + 2 <= ranges ? range_begin[r + 2] : i1;
+      std::fill(f_out + i0, f_out + z1, Vec3{});
+      std::fill(t_out + i0, t_out + z1, Vec3{});
+    }
 
     // Evaluates the collected pair rows and adds them, in row order, to their spheres.
     auto flush_pairs = [&] {
@@ -221,12 +223,14 @@ void evaluate_contacts(const ForceStage& st) {
       batch_hertz_mindlin(bp, hdt);
       for (std::size_t k = 0; k < bp.size; ++k) {
         const std::int32_t p = bp.index[k];
-        const auto local = static_cast<std::size_t>(bp.owner[k] - i0);
+        const std::int32_t i = bp.owner[k], j = pj[p];
         const Vec3 force = get3(bp, F::kFx, k);
-        f_acc[local] += force;
-        t_acc[local] += get3(bp, F::kTix, k);
+        f_out[i] += force;
+        t_out[i] += get3(bp, F::kTix, k);
+        f_out[j] -= force;
+        t_out[j] += get3(bp, F::kTjx, k);
         xi[p] = get3(bp, F::kXix, k);
-        load_j[jslot[p]] = {-force, get3(bp, F::kTjx, k)};
+        fn_out[p] = std::fabs(dot(force, get3(bp, F::kNx, k)));
         active[p] = 1;
       }
       if (bp.extended) {
@@ -246,10 +250,9 @@ void evaluate_contacts(const ForceStage& st) {
       for (std::size_t k = 0; k < bw.size; ++k) {
         const std::int32_t q = bw.index[k];
         const std::int32_t i = bw.owner[k];
-        const auto local = static_cast<std::size_t>(i - i0);
         const Vec3 force = get3(bw, F::kFx, k);
-        f_acc[local] += force;
-        t_acc[local] += get3(bw, F::kTix, k);
+        f_out[i] += force;
+        t_out[i] += get3(bw, F::kTix, k);
         wxi[q] = get3(bw, F::kXix, k);
         wforce[q] = -force;
         wpoint[q] = x[i] - bw.f[F::kLeverI][k] * get3(bw, F::kNx, k);
@@ -268,8 +271,6 @@ void evaluate_contacts(const ForceStage& st) {
     // 1. Sphere pairs: collect the touching ones in pair order, evaluate in batches.
     reset(bp);
     for (std::int64_t i = i0; i < i1; ++i) {
-      f_acc[i - i0] = Vec3{};
-      t_acc[i - i0] = Vec3{};
       const SphereHot hi = hot[i];
       const SphereSpin wi = spin[i];
       for (std::int32_t p = pb[i]; p < pb[i + 1]; ++p) {
@@ -284,7 +285,6 @@ void evaluate_contacts(const ForceStage& st) {
             active[p] = 0;
             xi[p] = Vec3{};
             mk[p] = Vec3{};
-            load_j[jslot[p]] = PairLoad{};
           }
           continue;
         }
@@ -407,24 +407,17 @@ void evaluate_contacts(const ForceStage& st) {
       }
     }
     flush_walls();
-    for (std::int64_t i = i0; i < i1; ++i) {
-      f_out[i] = f_acc[i - i0];
-      t_out[i] = t_acc[i - i0];
-    }
-  }
+  };
 
-  // The j side, in increasing pair order for every sphere (loads are zero where not in contact).
-  const std::int32_t* jb = pairs.j_begin.data();
-#pragma omp parallel for schedule(static) if (n >= st.parallel_min)
-  for (std::int64_t s = 0; s < n; ++s) {
-    Vec3 f_sum = f_out[s], t_sum = t_out[s];
-    for (std::int32_t k = jb[s]; k < jb[s + 1]; ++k) {
-      const PairLoad& l = load_j[k];
-      f_sum += l.force;
-      t_sum += l.torque;
+  // Even ranges, then odd ones: range r writes only ranges r and r + 1, so the ranges of one
+  // phase are independent, and each sphere's loads come in the same order on any thread count.
+#pragma omp parallel if (n >= st.parallel_min)
+  for (std::int64_t phase = 0; phase < 2; ++phase) {
+    const std::int64_t count = (ranges - phase + 1) / 2;
+#pragma omp for schedule(dynamic, 1)
+    for (std::int64_t h = 0; h < count; ++h) {
+      run_range(2 * h + phase);
     }
-    f_out[s] = f_sum;
-    t_out[s] = t_sum;
   }
 }
 

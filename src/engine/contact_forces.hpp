@@ -1,8 +1,10 @@
 #pragma once
 // The force stage: every candidate pair and wall pair evaluated with its material pair's law.
-// Pairs are grouped by their first sphere, so each thread owns whole spheres: forces on i are
-// summed in pair order in registers, those on j are stored per pair and gathered by j in pair
-// order afterwards. No atomics, no allocation, and the same bits for any thread count.
+// Pairs are grouped by their first sphere and the spheres into ranges whose pairs reach only the
+// next range (SpherePairs::range_begin): the even ranges run at once, then the odd ones, and each
+// adds its pairs' loads on i and on j directly to the spheres, in pair order. Every sphere gets its
+// loads from at most two ranges, always in the same order: no atomics, no allocation, and the same
+// bits for any thread count.
 #include <vector>
 
 #include "contact/pair_table.hpp"

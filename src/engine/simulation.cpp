@@ -1071,13 +1071,7 @@ double Simulation::max_normal_force() const {
       if (!pairs_.active[static_cast<std::size_t>(p)]) {
         continue;
       }
-      const auto j = static_cast<std::size_t>(pairs_.j[static_cast<std::size_t>(p)]);
-      const Vec3 n = normalized(spheres_.position[i] - spheres_.position[j]);
-      m = std::max(
-          m, std::fabs(dot(
-                 pairs_.load_j[static_cast<std::size_t>(pairs_.j_slot[static_cast<std::size_t>(p)])]
-                     .force,
-                 n)));
+      m = std::max(m, pairs_.normal_force[static_cast<std::size_t>(p)]);
     }
     for (std::int32_t k = walls_.begin[i]; k < walls_.begin[i + 1]; ++k) {
       if (!walls_.active[static_cast<std::size_t>(k)]) {

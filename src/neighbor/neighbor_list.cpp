@@ -115,31 +115,35 @@ NeighborList::Grid NeighborList::make_grid(const SphereStore& spheres, double ce
 
 namespace {
 
-/// Spreads the low 21 bits of v so that two zero bits separate each (for 3-D Morton codes).
+/// Spreads the low 21 bits of v so that one zero bit separates each (for 2-D Morton codes).
 std::uint64_t spread_bits(std::uint64_t v) {
   v &= 0x1fffff;
-  v = (v | v << 32) & 0x1f00000000ffffULL;
-  v = (v | v << 16) & 0x1f0000ff0000ffULL;
-  v = (v | v << 8) & 0x100f00f00f00f00fULL;
-  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
-  v = (v | v << 2) & 0x1249249249249249ULL;
+  v = (v | v << 16) & 0x0000ffff0000ffffULL;
+  v = (v | v << 8) & 0x00ff00ff00ff00ffULL;
+  v = (v | v << 4) & 0x0f0f0f0f0f0f0f0fULL;
+  v = (v | v << 2) & 0x3333333333333333ULL;
+  v = (v | v << 1) & 0x5555555555555555ULL;
   return v;
 }
 
 }  // namespace
 
 void NeighborList::sort_bodies(BodyStore& bodies, SphereStore& spheres, const Grid& grid) {
-  // Bodies in Morton (Z-order) order of their cells: neighbours in all three directions end up
-  // near each other in memory, which keeps the force stage's reads of a pair's second sphere in
-  // cache (a plain x-fastest cell order puts the neighbours above a sphere a whole layer away).
+  // Bodies in layers of cells across the grid's longest axis, and in Morton (Z-order) order of
+  // their cells within a layer. A sphere's neighbours are then in its own layer or the next one,
+  // a few hundred spheres away in memory, which keeps the force stage's reads of a pair's second
+  // sphere in cache; and the layers make the force stage's ranges (SpherePairs::range_begin),
+  // whose pairs reach only the next range, so that the loads on j are added directly.
   const std::size_t n = bodies.size();
   std::vector<std::pair<std::uint64_t, std::int32_t>> keyed(n);
+  const int axis = grid.nx >= grid.ny && grid.nx >= grid.nz ? 0 : (grid.ny >= grid.nz ? 1 : 2);
   for (std::size_t b = 0; b < n; ++b) {
     const std::int32_t c = grid.index(bodies.position[b]);
-    const auto cx = static_cast<std::uint64_t>(c % grid.nx);
-    const auto cy = static_cast<std::uint64_t>((c / grid.nx) % grid.ny);
-    const auto cz = static_cast<std::uint64_t>(c / (grid.nx * grid.ny));
-    const std::uint64_t key = spread_bits(cx) | spread_bits(cy) << 1 | spread_bits(cz) << 2;
+    const std::int32_t cell[3] = {c % grid.nx, (c / grid.nx) % grid.ny, c / (grid.nx * grid.ny)};
+    const auto layer = static_cast<std::uint64_t>(cell[axis]);
+    const auto u = static_cast<std::uint64_t>(cell[(axis + 1) % 3]);
+    const auto v = static_cast<std::uint64_t>(cell[(axis + 2) % 3]);
+    const std::uint64_t key = layer << 42 | spread_bits(u) | spread_bits(v) << 1;
     keyed[b] = {key, static_cast<std::int32_t>(b)};
   }
   std::sort(keyed.begin(), keyed.end());  // (key, index) pairs are unique: a deterministic order
@@ -265,7 +269,7 @@ void NeighborList::build_pairs(const SphereStore& spheres, SpherePairs& pairs, c
   pairs.active.assign(total, 0);
   pairs.tangential.assign(total, Vec3{});
   pairs.rolling.assign(total, Vec3{});
-  pairs.load_j.assign(total, PairLoad{});
+  pairs.normal_force.assign(total, 0.0);
   pairs.cbrt_r_eff.clear();
   if (ranges.cohesive) {
     pairs.cbrt_r_eff.resize(total);
@@ -277,21 +281,34 @@ void NeighborList::build_pairs(const SphereStore& spheres, SpherePairs& pairs, c
     }
   }
 
-  // j-side index, pairs in increasing order for every j.
-  pairs.j_begin.assign(n + 1, 0);
-  for (std::size_t p = 0; p < total; ++p) {
-    ++pairs.j_begin[static_cast<std::size_t>(pairs.j[p]) + 1];
-  }
-  for (std::size_t s = 0; s < n; ++s) {
-    pairs.j_begin[s + 1] += pairs.j_begin[s];
-  }
-  pairs.j_pairs.resize(total);
-  pairs.j_slot.resize(total);
-  std::vector<std::int32_t> fill(pairs.j_begin.begin(), pairs.j_begin.end() - 1);
-  for (std::size_t p = 0; p < total; ++p) {
-    const std::int32_t slot = fill[static_cast<std::size_t>(pairs.j[p])]++;
-    pairs.j_pairs[static_cast<std::size_t>(slot)] = static_cast<std::int32_t>(p);
-    pairs.j_slot[p] = slot;
+  make_ranges(pairs);
+}
+
+void make_ranges(SpherePairs& pairs) {
+  // Greedy: a range ends where the pairs of the range before it stop reaching, and holds at least
+  // kMinRange spheres. Range k's pairs then have j < range_begin[k + 2], whatever the order of
+  // the spheres (the layer order above makes the ranges about one layer each).
+  constexpr std::size_t kMinRange = 128;
+  const std::size_t n = pairs.begin.empty() ? 0 : pairs.begin.size() - 1;
+  auto reach = [&](std::size_t lo, std::size_t hi) {  // one past the farthest j of [lo, hi)
+    std::size_t end = hi;
+    for (std::size_t i = lo; i < hi; ++i) {
+      if (pairs.begin[i + 1] > pairs.begin[i]) {  // j increases within a sphere's pairs
+        end = std::max(end, static_cast<std::size_t>(
+                                pairs.j[static_cast<std::size_t>(pairs.begin[i + 1] - 1)]) +
+                                1);
+      }
+    }
+    return end;
+  };
+  pairs.range_begin.assign(1, 0);
+  std::size_t lo = 0, hi = std::min(n, kMinRange);
+  pairs.range_begin.push_back(static_cast<std::int32_t>(hi));
+  while (hi < n) {
+    const std::size_t next = std::min(n, std::max(hi + kMinRange, reach(lo, hi)));
+    pairs.range_begin.push_back(static_cast<std::int32_t>(next));
+    lo = hi;
+    hi = next;
   }
 }
 

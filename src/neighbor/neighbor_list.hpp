@@ -35,6 +35,11 @@ struct NeighborStats {
   std::size_t cells = 0;
 };
 
+/// Sets `pairs.range_begin` from `begin` and `j` (the pairs of a sphere in increasing j):
+/// consecutive ranges of at least a few spheres, each ending where the pairs of the range two
+/// before it stop reaching, so that range k's pairs have j in range k or k + 1.
+void make_ranges(SpherePairs& pairs);
+
 class NeighborList {
  public:
   /// `parallel_min`: the fewest spheres for which builds and checks use the OpenMP team.

@@ -1,8 +1,9 @@
 #pragma once
 // Candidate contacts from the neighbour list, with their history, struct of arrays.
-// Sphere-sphere pairs are grouped by their first sphere i (CSR), j > i; the forces on i are summed
-// while the pairs of i are evaluated, those on j are stored per pair and gathered afterwards
-// through the j-side index, in a fixed order: the same bits for any thread count.
+// Sphere-sphere pairs are grouped by their first sphere i (CSR), j > i. The force stage adds each
+// pair's loads on i and on j directly to the spheres, range by range (`range_begin`): a range's
+// pairs reach only into the next range, so the even ranges run at once, then the odd ones, and
+// every sphere gets its loads in one fixed order: the same bits for any thread count.
 #include <cstdint>
 #include <vector>
 
@@ -10,28 +11,20 @@
 
 namespace clod {
 
-/// What a pair leaves for its second sphere: zero while the pair is not in contact.
-struct PairLoad {
-  Vec3 force;   ///< N, on j
-  Vec3 torque;  ///< N m, on j about its centre
-};
-
 struct SpherePairs {
   std::vector<std::int32_t> begin;   ///< CSR over spheres i: pairs [begin[i], begin[i+1])
   std::vector<std::int32_t> j;       ///< second sphere
   std::vector<std::uint8_t> active;  ///< in contact at the last evaluation
   std::vector<Vec3> tangential;      ///< m, Hertz-Mindlin tangential spring xi (history)
   std::vector<Vec3> rolling;         ///< N m, type C rolling spring M_k on i (history)
-  /// Force and torque on j (zero where not active), stored in j-side order: the loads on sphere
-  /// j are load_j[j_begin[j] .. j_begin[j+1]), so their sum streams through memory.
-  std::vector<PairLoad> load_j;
+  std::vector<double> normal_force;  ///< N, |F.n| at the last evaluation (where active)
   /// m^{1/3}: R*^{1/3} of each pair, set at the list build when some pair is cohesive (JKR's
   /// cut-off and Newton start need it; a cube root per contact and step would cost more than the
   /// rest of the law).
   std::vector<double> cbrt_r_eff;
-  std::vector<std::int32_t> j_begin;  ///< CSR over spheres j: j_pairs[j_begin[j] .. j_begin[j+1])
-  std::vector<std::int32_t> j_pairs;  ///< pair indices with this sphere second, increasing
-  std::vector<std::int32_t> j_slot;   ///< per pair: its position in j_pairs (and in load_j)
+  /// Ranges of spheres i, [range_begin[k], range_begin[k+1]): every pair of range k has its j in
+  /// range k or k+1 (neighbor/make_ranges). Ranges of one parity write disjoint spheres.
+  std::vector<std::int32_t> range_begin;
 
   std::size_t size() const { return j.size(); }
 };

@@ -4,8 +4,10 @@
 1. The bed of test_settled_bed.py (500 spheres, R = 4 mm, on a steel floor inside frictionless
    side walls) settles twice: with the analytic plane and box, and with both as triangle meshes
    (`as_mesh: true`; the floor an 8 cm square of 2 triangles, the box 10 triangles). At rest the
-   floor force equals the weight sum(m) g within 0.5 % in both runs (last row and the mean of the
-   last tenth), and the two floor forces agree within 0.5 %.
+   floor force equals the weight sum(m) g within 0.5 % in both runs (the median and the mean of the
+   last tenth, not the last row alone: a settled pack can still slip locally for a few ms, as it
+   does at 1.97 s in one run, with a kinetic energy of 8e-6 J and a floor force 0.7 % off for one
+   row), and the two floor forces agree within 0.5 %.
 2. From the mesh run's final state, a plate (a 7 cm square mesh, steel) comes down at 2 cm/s
    from 2 mm above the highest sphere down to the 92nd percentile of the spheres' tops (into
    the top layer), then stays there. Once the bed is at rest again (rms speed below 1 mm/s), the floor
@@ -36,7 +38,8 @@ for name, res in (("analytic", ana), ("mesh", mesh)):
     t.check(ke < 1e-4 * ke_peak, "%s: settled (final kinetic energy %.3g J, peak %.3g J)" % (name, ke, ke_peak))
     fz = -ts["floor.fz"]
     last = ts["time"] >= 0.9 * ts["time"][-1]
-    t.close_to("%s: floor force at the end vs the weight (N)" % name, fz[-1], weight, rel_tol=0.005)
+    t.close_to("%s: floor force, median of the last tenth (N)" % name, np.median(fz[last]), weight,
+               rel_tol=0.005)
     t.close_to("%s: floor force, mean of the last tenth (N)" % name, fz[last].mean(), weight, rel_tol=0.005)
     force[name] = fz[last].mean()
 t.close_to("mesh vs analytic floor force (N)", force["mesh"], force["analytic"], rel_tol=0.005)

@@ -211,23 +211,25 @@ TEST_F(NeighborListTest, ListsAreSortedAndTheJSideIndexIsComplete) {
         }
       }
     }
-    // j side: every pair exactly once, under its own j, in increasing pair order.
-    ASSERT_EQ(p.j_begin.size(), n + 1);
-    ASSERT_EQ(p.j_pairs.size(), p.size());
-    std::vector<int> seen(p.size(), 0);
-    for (std::size_t j = 0; j < n; ++j) {
-      for (std::int32_t k = p.j_begin[j]; k < p.j_begin[j + 1]; ++k) {
-        const auto pair = static_cast<std::size_t>(p.j_pairs[static_cast<std::size_t>(k)]);
-        ASSERT_LT(pair, p.size());
-        ASSERT_EQ(static_cast<std::size_t>(p.j[pair]), j);
-        if (k > p.j_begin[j]) {
-          ASSERT_LT(p.j_pairs[static_cast<std::size_t>(k - 1)],
-                    p.j_pairs[static_cast<std::size_t>(k)]);
+    // Force-stage ranges: consecutive, covering every sphere, and every pair of range k has its j
+    // in range k or k + 1 (so that ranges of one parity write disjoint spheres).
+    const std::vector<std::int32_t>& rb = p.range_begin;
+    ASSERT_GE(rb.size(), 2U);
+    ASSERT_EQ(rb.front(), 0);
+    ASSERT_EQ(static_cast<std::size_t>(rb.back()), n);
+    for (std::size_t k = 0; k + 1 < rb.size(); ++k) {
+      ASSERT_LT(rb[k], rb[k + 1]);
+      const std::int32_t limit = k + 2 < rb.size() ? rb[k + 2] : rb[k + 1];
+      for (std::int32_t i = rb[k]; i < rb[k + 1]; ++i) {
+        for (std::int32_t q = p.begin[static_cast<std::size_t>(i)];
+             q < p.begin[static_cast<std::size_t>(i) + 1]; ++q) {
+          ASSERT_LT(p.j[static_cast<std::size_t>(q)], limit) << "range " << k << ", sphere " << i;
         }
-        ++seen[pair];
       }
     }
-    EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int c) { return c == 1; }));
+    if (!outliers) {
+      EXPECT_GT(rb.size(), 4U) << "the layer order should give several ranges";
+    }
     // New pairs start without history.
     EXPECT_TRUE(
         std::all_of(p.active.begin(), p.active.end(), [](std::uint8_t a) { return a == 0; }));
@@ -545,13 +547,60 @@ TEST_F(NeighborListTest, SameListsForAnyThreadCount) {
     EXPECT_EQ(many.spheres.position, one.spheres.position);
     EXPECT_EQ(many.pairs.begin, one.pairs.begin);
     EXPECT_EQ(many.pairs.j, one.pairs.j);
-    EXPECT_EQ(many.pairs.j_begin, one.pairs.j_begin);
-    EXPECT_EQ(many.pairs.j_pairs, one.pairs.j_pairs);
+    EXPECT_EQ(many.pairs.range_begin, one.pairs.range_begin);
     EXPECT_EQ(many.pairs.active, one.pairs.active);
     EXPECT_EQ(many.pairs.tangential, one.pairs.tangential);
     EXPECT_EQ(many.walls.begin, one.walls.begin);
     EXPECT_EQ(many.walls.primitive, one.walls.primitive);
   }
+}
+
+TEST(MakeRanges, EveryPairReachesAtMostTheNextRange) {
+  // A chain i -> i + 1 (short reach), plus long pairs that force a range to grow.
+  for (int variant = 0; variant < 3; ++variant) {
+    SCOPED_TRACE(variant);
+    const std::size_t n = 1000;
+    SpherePairs p;
+    p.begin.assign(n + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      std::vector<std::int32_t> js;
+      if (i + 1 < n) {
+        js.push_back(static_cast<std::int32_t>(i + 1));
+      }
+      if (variant == 1 && i == 5) {
+        js.push_back(static_cast<std::int32_t>(n - 1));  // the first range reaches the end
+      }
+      if (variant == 2 && i == 300) {
+        js.push_back(700);
+      }
+      p.begin[i + 1] = p.begin[i] + static_cast<std::int32_t>(js.size());
+      p.j.insert(p.j.end(), js.begin(), js.end());
+    }
+    make_ranges(p);
+    const std::vector<std::int32_t>& rb = p.range_begin;
+    ASSERT_EQ(rb.front(), 0);
+    ASSERT_EQ(static_cast<std::size_t>(rb.back()), n);
+    for (std::size_t k = 0; k + 1 < rb.size(); ++k) {
+      ASSERT_LT(rb[k], rb[k + 1]);
+      const std::int32_t limit = k + 2 < rb.size() ? rb[k + 2] : rb[k + 1];
+      for (std::int32_t i = rb[k]; i < rb[k + 1]; ++i) {
+        for (std::int32_t q = p.begin[static_cast<std::size_t>(i)];
+             q < p.begin[static_cast<std::size_t>(i) + 1]; ++q) {
+          ASSERT_LT(p.j[static_cast<std::size_t>(q)], limit);
+        }
+      }
+    }
+    if (variant == 0) {
+      EXPECT_EQ(rb.size(), 9U);  // ranges of the minimum, 128 spheres (the last one shorter)
+    }
+    if (variant == 1) {
+      EXPECT_EQ(rb, (std::vector<std::int32_t>{0, 128, 1000}));
+    }
+  }
+  SpherePairs empty;
+  empty.begin.assign(1, 0);
+  make_ranges(empty);
+  EXPECT_EQ(empty.range_begin, (std::vector<std::int32_t>{0, 0}));
 }
 
 }  // namespace
