@@ -34,6 +34,8 @@ class PairTable {
 
   const PairLaw& operator()(int a, int b) const { return laws_[a * count_ + b]; }
   int material_count() const { return count_; }
+  /// The laws row-major, count x count: (a, b) is data()[a * material_count() + b].
+  const PairLaw* data() const { return laws_.data(); }
   /// Largest `range` of any defined pair (m).
   double max_range() const { return max_range_; }
 

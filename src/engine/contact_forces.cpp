@@ -221,17 +221,30 @@ void evaluate_contacts(const ForceStage& st) {
       }
       batch_spin_directions(bp);
       batch_hertz_mindlin(bp, hdt);
-      for (std::size_t k = 0; k < bp.size; ++k) {
-        const std::int32_t p = bp.index[k];
-        const std::int32_t i = bp.owner[k], j = pj[p];
-        const Vec3 force = get3(bp, F::kFx, k);
-        f_out[i] += force;
-        t_out[i] += get3(bp, F::kTix, k);
-        f_out[j] -= force;
-        t_out[j] += get3(bp, F::kTjx, k);
-        xi[p] = get3(bp, F::kXix, k);
-        fn_out[p] = std::fabs(dot(force, get3(bp, F::kNx, k)));
-        active[p] = 1;
+      {
+        // Local copies of the pointers: the closure's would be reloaded after every store.
+        const ContactBatch& b = bp;
+        const std::size_t rows = b.size;
+        const std::int32_t* const js = pj;
+        Vec3* const fo = f_out;
+        Vec3* const to = t_out;
+        Vec3* const springs = xi;
+        double* const fn = fn_out;
+        for (std::size_t k = 0; k < rows; ++k) {
+          const std::int32_t p = b.index[k];
+          const std::int32_t i = b.owner[k], j = js[p];
+          const Vec3 force = get3(b, F::kFx, k);
+          fo[i] += force;
+          to[i] += get3(b, F::kTix, k);
+          fo[j] -= force;
+          to[j] += get3(b, F::kTjx, k);
+          springs[p] = get3(b, F::kXix, k);
+          fn[p] = std::fabs(dot(force, get3(b, F::kNx, k)));
+        }
+        std::uint8_t* const on = active;  // byte stores may alias anything: a loop of their own
+        for (std::size_t k = 0; k < rows; ++k) {
+          on[b.index[k]] = 1;
+        }
       }
       if (bp.extended) {
         // Beyond the JKR cut-off a row is no contact (its outputs are zero); type C springs.
@@ -268,53 +281,61 @@ void evaluate_contacts(const ForceStage& st) {
       reset(bw);
     };
 
-    // 1. Sphere pairs: collect the touching ones in pair order, evaluate in batches.
-    reset(bp);
-    for (std::int64_t i = i0; i < i1; ++i) {
-      const SphereHot hi = hot[i];
-      const SphereSpin wi = spin[i];
-      for (std::int32_t p = pb[i]; p < pb[i + 1]; ++p) {
-        const SphereHot& hj = hot[pj[p]];
-        const Vec3 dx = hi.position - hj.position;
-        const double dist2 = norm2(dx);
-        const PairLaw& law = laws(hi.material, hj.material);
-        const double reach = hi.radius + hj.radius + law.range;
-        if (dist2 >= reach * reach) {
-          if (active[p]) {
-            // Leaves contact: the spring and the load on j go back to zero.
-            active[p] = 0;
-            xi[p] = Vec3{};
-            mk[p] = Vec3{};
+    // 1. Sphere pairs: collect the touching ones in pair order, evaluate in batches. The arrays
+    // come in as parameters: the closure's pointers would be reloaded after every store of a row.
+    auto collect_pairs = [&](ContactBatch& b, const std::int32_t* first, const std::int32_t* js,
+                             const SphereHot* hs, const SphereSpin* ss, std::uint8_t* on,
+                             Vec3* springs, Vec3* rsprings, const PairLaw* table, int materials) {
+      for (std::int64_t i = i0; i < i1; ++i) {
+        const SphereHot hi = hs[i];
+        const SphereSpin wi = ss[i];
+        const PairLaw* row_laws = table + static_cast<std::ptrdiff_t>(hi.material) * materials;
+        for (std::int32_t p = first[i]; p < first[i + 1]; ++p) {
+          const std::int32_t j = js[p];
+          const SphereHot& hj = hs[j];
+          const Vec3 dx = hi.position - hj.position;
+          const double dist2 = norm2(dx);
+          const PairLaw& law = row_laws[hj.material];
+          const double reach = hi.radius + hj.radius + law.range;
+          if (dist2 >= reach * reach) {
+            if (on[p]) {
+              // Leaves contact: the springs go back to zero.
+              on[p] = 0;
+              springs[p] = Vec3{};
+              rsprings[p] = Vec3{};
+            }
+            continue;
           }
-          continue;
-        }
-        if (bp.size == ContactBatch::kCapacity) {
-          flush_pairs();
-        }
-        const std::size_t k = begin_row(bp, p, static_cast<std::int32_t>(i), &law);
-        put3(bp, F::kDx, k, dx);
-        bp.f[F::kDist2][k] = dist2;
-        bp.f[F::kRi][k] = hi.radius;
-        bp.f[F::kRj][k] = hj.radius;
-        const SphereSpin& wj = spin[pj[p]];
-        bp.f[F::kInvMi][k] = wi.inv_mass;
-        bp.f[F::kInvMj][k] = wj.inv_mass;
-        put3(bp, F::kDvx, k, hi.velocity - hj.velocity);
-        put3(bp, F::kWix, k, wi.angular_velocity);
-        put3(bp, F::kWjx, k, wj.angular_velocity);
-        bp.f[F::kLimitI][k] = law.rolling_limiter ? limit_of(hi.body) : kNoLimit;
-        bp.f[F::kLimitJ][k] = law.rolling_limiter ? limit_of(hj.body) : kNoLimit;
-        put3(bp, F::kXix, k, xi[p]);
-        if (law.cohesive) {
-          bp.f[F::kCbrtR][k] = cbrt_r[p];
-        }
-        if (law.rolling == RollingModel::epsd) {
-          put3(bp, F::kMkx, k, mk[p]);
-          bp.f[F::kInvIi][k] = inv_i[hi.body].x;
-          bp.f[F::kInvIj][k] = inv_i[hj.body].x;
+          if (b.size == ContactBatch::kCapacity) {
+            flush_pairs();
+          }
+          const std::size_t k = begin_row(b, p, static_cast<std::int32_t>(i), &law);
+          put3(b, F::kDx, k, dx);
+          b.f[F::kDist2][k] = dist2;
+          b.f[F::kRi][k] = hi.radius;
+          b.f[F::kRj][k] = hj.radius;
+          const SphereSpin& wj = ss[j];
+          b.f[F::kInvMi][k] = wi.inv_mass;
+          b.f[F::kInvMj][k] = wj.inv_mass;
+          put3(b, F::kDvx, k, hi.velocity - hj.velocity);
+          put3(b, F::kWix, k, wi.angular_velocity);
+          put3(b, F::kWjx, k, wj.angular_velocity);
+          b.f[F::kLimitI][k] = law.rolling_limiter ? limit_of(hi.body) : kNoLimit;
+          b.f[F::kLimitJ][k] = law.rolling_limiter ? limit_of(hj.body) : kNoLimit;
+          put3(b, F::kXix, k, springs[p]);
+          if (law.cohesive) {
+            b.f[F::kCbrtR][k] = cbrt_r[p];
+          }
+          if (law.rolling == RollingModel::epsd) {
+            put3(b, F::kMkx, k, rsprings[p]);
+            b.f[F::kInvIi][k] = inv_i[hi.body].x;
+            b.f[F::kInvIj][k] = inv_i[hj.body].x;
+          }
         }
       }
-    }
+    };
+    reset(bp);
+    collect_pairs(bp, pb, pj, hot, spin, active, xi, mk, laws.data(), laws.material_count());
     flush_pairs();
 
     // One sphere-wall contact row: the same law for analytic walls and mesh triangles.
