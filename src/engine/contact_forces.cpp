@@ -24,19 +24,34 @@ inline Vec3 get3(const ContactBatch& b, F field, std::size_t k) {
   return {b.f[field][k], b.f[field + 1][k], b.f[field + 2][k]};
 }
 
-/// Starts a row with its law; keeps the batch's mixed/limiter flags.
+/// Starts a row with its law (the batch's flags are set from its rows at the flush, set_flags).
 inline std::size_t begin_row(ContactBatch& b, std::int32_t index, std::int32_t owner,
                              const PairLaw* law) {
   const std::size_t k = b.size++;
   b.index[k] = index;
   b.owner[k] = owner;
   b.law[k] = law;
-  b.mixed = b.mixed || law != b.law[0];
-  b.limiter = b.limiter || law->rolling_limiter;
-  b.extended = b.extended || law->extended;
-  b.cohesive = b.cohesive || law->cohesive;
-  b.epsd = b.epsd || law->rolling == RollingModel::epsd;
   return k;
+}
+
+/// The batch's flags from the laws of its rows: they differ (mixed), or some row has the rolling
+/// limiter, JKR cohesion or type C rolling.
+inline void set_flags(ContactBatch& b) {
+  bool mixed = false, limiter = false, extended = false, cohesive = false, epsd = false;
+  const PairLaw* first = b.law[0];
+  for (std::size_t k = 0; k < b.size; ++k) {
+    const PairLaw* law = b.law[k];
+    mixed = mixed || law != first;
+    limiter = limiter || law->rolling_limiter;
+    extended = extended || law->extended;
+    cohesive = cohesive || law->cohesive;
+    epsd = epsd || law->rolling == RollingModel::epsd;
+  }
+  b.mixed = mixed;
+  b.limiter = limiter;
+  b.extended = extended;
+  b.cohesive = cohesive;
+  b.epsd = epsd;
 }
 
 /// One sphere-wall contact as a batch row: the law of every kind of wall (analytic primitives,
@@ -208,6 +223,7 @@ void evaluate_contacts(const ForceStage& st) {
 
     // Evaluates the collected pair rows and adds them, in row order, to their spheres.
     auto flush_pairs = [&] {
+      set_flags(bp);
       fill_laws(bp);
       batch_pair_geometry(bp);
       if (!single) {
@@ -257,6 +273,7 @@ void evaluate_contacts(const ForceStage& st) {
       reset(bp);
     };
     auto flush_walls = [&] {
+      set_flags(bw);
       fill_laws(bw);
       batch_spin_directions(bw);
       batch_hertz_mindlin(bw, hdt);
