@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "engine/contact_batch.hpp"
 
@@ -204,6 +205,9 @@ void evaluate_contacts(const ForceStage& st) {
   };
 
   const auto ranges = static_cast<std::int64_t>(pairs.range_begin.size()) - 1;
+  if (ranges < 1 || range_begin[ranges] != n) {
+    throw std::logic_error("evaluate_contacts: the pair list was not built for these spheres");
+  }
   const int threads = omp_get_max_threads();
   if (scratch.size() < 2 * static_cast<std::size_t>(threads)) {
     scratch.resize(2 * static_cast<std::size_t>(threads));
@@ -449,12 +453,25 @@ void evaluate_contacts(const ForceStage& st) {
 
   // Even ranges, then odd ones: range r writes only ranges r and r + 1, so the ranges of one
   // phase are independent, and each sphere's loads come in the same order on any thread count.
+  // A thread takes the ranges that start in its share of the spheres, the share that the static
+  // loops of the integration give it: the spheres' lines then stay in its core's cache (with
+  // ranges handed out dynamically, half of them moved between the cores twice a step, and two
+  // threads ran the integration slower than one).
 #pragma omp parallel if (n >= st.parallel_min)
-  for (std::int64_t phase = 0; phase < 2; ++phase) {
-    const std::int64_t count = (ranges - phase + 1) / 2;
-#pragma omp for schedule(dynamic, 1)
-    for (std::int64_t h = 0; h < count; ++h) {
-      run_range(2 * h + phase);
+  {
+    const auto team = static_cast<std::int64_t>(omp_get_num_threads());
+    const auto t = static_cast<std::int64_t>(omp_get_thread_num());
+    auto first_range_from = [&](std::int64_t sphere) {
+      return static_cast<std::int64_t>(std::lower_bound(range_begin, range_begin + ranges, sphere) -
+                                       range_begin);
+    };
+    const std::int64_t r0 = first_range_from(n * t / team);
+    const std::int64_t r1 = t + 1 == team ? ranges : first_range_from(n * (t + 1) / team);
+    for (std::int64_t phase = 0; phase < 2; ++phase) {
+      for (std::int64_t r = r0 + ((r0 % 2) != phase ? 1 : 0); r < r1; r += 2) {
+        run_range(r);
+      }
+#pragma omp barrier
     }
   }
 }
