@@ -9,7 +9,7 @@ bonds, the grains do not touch) vibrates freely from random grain velocities (0.
   bonds.csv must match A's (the same 44 intact bonds; loads and normals within 1e-12 of the largest
   of each quantity) and so must the bodies (positions within 1e-12 L, velocities and spins 1e-12). It is not bit-exact: the restart evaluates the forces at
   T again from the saved state (the stored shear force and bending moment are projected on the
-  tangent plane once more) and the bodies start in id order, not in A's Morton order, so sums run in
+  tangent plane once more) and the bodies start in id order, not in A's cell order, so sums run in
   another order (round-off, here nothing else: the grains never touch, so no Hertz-Mindlin tangential
   history, which is not saved, is lost).
 - First step: C for one step equals B for T + one step (1e-12): C starts with B's stored loads.
