@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <numbers>
@@ -409,6 +411,81 @@ Snapshot run_box(int threads, int steps) {
 template <typename T>
 bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+TEST(Simulation, ContactForcesDoNotDependOnTheSphereOrder) {
+  // A dense pack of 2,400 overlapping spheres (spacing 0.9 diameters, random velocities and spins)
+  // in a box: the force stage cuts it into many ranges. The same particles listed in reverse order
+  // end up in another memory order (ties within a cell go by list position), so the ranges, the
+  // pairs' orientation and every summation order differ; and 1 and 2 threads take the ranges in
+  // other ways. After a few steps, which cross the ranges' zeroing and direct loads on j every
+  // step, each body must agree with its twin to round-off: a lost, doubled or stale load would not.
+  auto pack = [](bool reversed) {
+    Scenario sc = one_material(0.5, 0.3, 0.1);
+    const double r = 0.005;
+    const int ball = add_ball(sc, r);
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> jitter(-2e-4, 2e-4), speed(-0.2, 0.2), spin(-20, 20);
+    std::vector<ParticleSpec> list;
+    std::int64_t id = 1;
+    for (int i = 0; i < 30; ++i) {
+      for (int j = 0; j < 8; ++j) {
+        for (int k = 0; k < 10; ++k) {
+          const Vec3 x{0.006 + 0.009 * i + jitter(rng), 0.006 + 0.009 * j + jitter(rng),
+                       0.006 + 0.009 * k + jitter(rng)};
+          add_particle(sc, ball, x, {speed(rng), speed(rng), speed(rng)},
+                       {spin(rng), spin(rng), spin(rng)}, id++);
+        }
+      }
+    }
+    if (reversed) {
+      std::reverse(sc.particles.begin(), sc.particles.end());
+    }
+    BoxSpec box;
+    box.min = {0, 0, 0};
+    box.max = {0.28, 0.08, 0.1};
+    add_geometry(sc, "box", box);
+    sc.simulation.parallel_min = 1;
+    return sc;
+  };
+  auto by_id = [](const Simulation& sim) {
+    std::vector<std::pair<std::int64_t, std::array<Vec3, 3>>> out;
+    const BodyStore& b = sim.bodies();
+    for (std::size_t k = 0; k < b.size(); ++k) {
+      out.push_back({b.id[k], {b.position[k], b.velocity[k], b.angular_velocity[k]}});
+    }
+    std::sort(out.begin(), out.end(),
+              [](const auto& a, const auto& c) { return a.first < c.first; });
+    return out;
+  };
+  std::vector<std::pair<std::int64_t, std::array<Vec3, 3>>> ref;
+  for (const auto& [reversed, threads] :
+       std::vector<std::pair<bool, int>>{{false, 1}, {true, 1}, {true, 2}, {false, 2}}) {
+    SCOPED_TRACE(testing::Message()
+                 << (reversed ? "reversed" : "in order") << ", " << threads << " threads");
+    ThreadCount t(threads);
+    Simulation sim(pack(reversed));
+    ASSERT_GT(sim.pairs().range_begin.size(), 6U) << "the pack should make several ranges";
+    ASSERT_GT(sim.contact_count(), 5000);
+    sim.run_steps(5);
+    const auto now = by_id(sim);
+    if (ref.empty()) {
+      ref = now;
+      continue;
+    }
+    ASSERT_EQ(now.size(), ref.size());
+    // Relative to the largest speed and spin (the overlaps push the spheres apart at m/s).
+    double worst_v = 0.0, worst_w = 0.0, vmax = 0.0, wmax = 0.0;
+    for (std::size_t k = 0; k < now.size(); ++k) {
+      ASSERT_EQ(now[k].first, ref[k].first);
+      worst_v = std::max(worst_v, norm(now[k].second[1] - ref[k].second[1]));
+      worst_w = std::max(worst_w, norm(now[k].second[2] - ref[k].second[2]));
+      vmax = std::max(vmax, norm(ref[k].second[1]));
+      wmax = std::max(wmax, norm(ref[k].second[2]));
+    }
+    EXPECT_LT(worst_v, 1e-11 * vmax) << "largest speed " << vmax;
+    EXPECT_LT(worst_w, 1e-11 * wmax) << "largest spin " << wmax;
+  }
 }
 
 TEST(Simulation, SameBitsOnOneAndTwoThreads) {
