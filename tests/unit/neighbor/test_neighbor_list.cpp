@@ -93,6 +93,26 @@ RangeTable ranges(int materials, double cross_range) {
 /// A few thousand polydisperse spheres in a 5 cm box, some two-sphere bodies, two materials and,
 /// with `outliers`, a handful of far outliers (which stretch the grid: its cells then grow far
 /// beyond the cut-off; without them the cells are as small as the cut-off allows).
+/// The force stage's ranges of `p` (n spheres): consecutive and non-empty, covering every sphere,
+/// and every pair of range k has its j in range k or k + 1 (so that ranges of one parity write
+/// disjoint spheres).
+void expect_valid_ranges(const SpherePairs& p, std::size_t n) {
+  const std::vector<std::int32_t>& rb = p.range_begin;
+  ASSERT_GE(rb.size(), 2U);
+  ASSERT_EQ(rb.front(), 0);
+  ASSERT_EQ(static_cast<std::size_t>(rb.back()), n);
+  for (std::size_t k = 0; k + 1 < rb.size(); ++k) {
+    ASSERT_LT(rb[k], rb[k + 1]);
+    const std::int32_t limit = k + 2 < rb.size() ? rb[k + 2] : rb[k + 1];
+    for (std::int32_t i = rb[k]; i < rb[k + 1]; ++i) {
+      for (std::int32_t q = p.begin[static_cast<std::size_t>(i)];
+           q < p.begin[static_cast<std::size_t>(i) + 1]; ++q) {
+        ASSERT_LT(p.j[static_cast<std::size_t>(q)], limit) << "range " << k << ", sphere " << i;
+      }
+    }
+  }
+}
+
 World random_world(std::uint32_t seed, bool outliers = true) {
   World w;
   std::mt19937_64 rng(seed);
@@ -213,20 +233,8 @@ TEST_F(NeighborListTest, ListsAreSortedAndTheJSideIndexIsComplete) {
     }
     // Force-stage ranges: consecutive, covering every sphere, and every pair of range k has its j
     // in range k or k + 1 (so that ranges of one parity write disjoint spheres).
+    expect_valid_ranges(p, n);
     const std::vector<std::int32_t>& rb = p.range_begin;
-    ASSERT_GE(rb.size(), 2U);
-    ASSERT_EQ(rb.front(), 0);
-    ASSERT_EQ(static_cast<std::size_t>(rb.back()), n);
-    for (std::size_t k = 0; k + 1 < rb.size(); ++k) {
-      ASSERT_LT(rb[k], rb[k + 1]);
-      const std::int32_t limit = k + 2 < rb.size() ? rb[k + 2] : rb[k + 1];
-      for (std::int32_t i = rb[k]; i < rb[k + 1]; ++i) {
-        for (std::int32_t q = p.begin[static_cast<std::size_t>(i)];
-             q < p.begin[static_cast<std::size_t>(i) + 1]; ++q) {
-          ASSERT_LT(p.j[static_cast<std::size_t>(q)], limit) << "range " << k << ", sphere " << i;
-        }
-      }
-    }
     if (!outliers) {
       EXPECT_GT(rb.size(), 4U) << "the layer order should give several ranges";
     }
@@ -577,19 +585,8 @@ TEST(MakeRanges, EveryPairReachesAtMostTheNextRange) {
       p.j.insert(p.j.end(), js.begin(), js.end());
     }
     make_ranges(p);
+    expect_valid_ranges(p, n);
     const std::vector<std::int32_t>& rb = p.range_begin;
-    ASSERT_EQ(rb.front(), 0);
-    ASSERT_EQ(static_cast<std::size_t>(rb.back()), n);
-    for (std::size_t k = 0; k + 1 < rb.size(); ++k) {
-      ASSERT_LT(rb[k], rb[k + 1]);
-      const std::int32_t limit = k + 2 < rb.size() ? rb[k + 2] : rb[k + 1];
-      for (std::int32_t i = rb[k]; i < rb[k + 1]; ++i) {
-        for (std::int32_t q = p.begin[static_cast<std::size_t>(i)];
-             q < p.begin[static_cast<std::size_t>(i) + 1]; ++q) {
-          ASSERT_LT(p.j[static_cast<std::size_t>(q)], limit);
-        }
-      }
-    }
     if (variant == 0) {
       EXPECT_EQ(rb.size(), 9U);  // ranges of the minimum, 128 spheres (the last one shorter)
     }
