@@ -139,14 +139,8 @@ void match_slots(const std::uint8_t* was_active, const Vec3* old_normal, const M
   }
 }
 
-inline void reset(ContactBatch& b) {
-  b.size = 0;
-  b.mixed = false;
-  b.limiter = false;
-  b.extended = false;
-  b.cohesive = false;
-  b.epsd = false;
-}
+/// Empties the batch (its flags are set again from its rows at the next flush, set_flags).
+inline void reset(ContactBatch& b) { b.size = 0; }
 
 }  // namespace
 
@@ -175,7 +169,6 @@ void evaluate_contacts(const ForceStage& st) {
   Vec3* xi = pairs.tangential.data();
   Vec3* mk = pairs.rolling.data();
   const double* cbrt_r = pairs.cbrt_r_eff.data();
-  double* fn_out = pairs.normal_force.data();
   const std::int32_t* range_begin = pairs.range_begin.data();
   const SphereHot* hot = spheres.hot.data();
   const SphereSpin* spin = spheres.spin.data();
@@ -213,9 +206,10 @@ void evaluate_contacts(const ForceStage& st) {
     scratch.resize(2 * static_cast<std::size_t>(threads));
   }
 
-  // One range: its pairs in pair order, then its walls. An even range (the first phase) first
-  // zeroes its spheres and the next range's, which nothing has written this step yet.
-  auto run_range = [&](std::int64_t r) {
+  // One range: its pairs in pair order, then its walls; the pairs' largest |F.n| goes to max_out.
+  // An even range (the first phase) first zeroes its spheres and the next range's, which nothing
+  // has written this step yet.
+  auto run_range = [&](std::int64_t r, double& max_out) {
     const std::int64_t i0 = range_begin[r], i1 = range_begin[r + 1];
     ContactBatch& bp = scratch[2 * static_cast<std::size_t>(omp_get_thread_num())];
     ContactBatch& bw = scratch[2 * static_cast<std::size_t>(omp_get_thread_num()) + 1];
@@ -249,7 +243,7 @@ void evaluate_contacts(const ForceStage& st) {
         Vec3* const fo = f_out;
         Vec3* const to = t_out;
         Vec3* const springs = xi;
-        double* const fn = fn_out;
+        double fn_max = max_out;
         for (std::size_t k = 0; k < rows; ++k) {
           const std::int32_t p = b.index[k];
           const std::int32_t i = b.owner[k], j = js[p];
@@ -259,8 +253,9 @@ void evaluate_contacts(const ForceStage& st) {
           fo[j] -= force;
           to[j] += get3(b, F::kTjx, k);
           springs[p] = get3(b, F::kXix, k);
-          fn[p] = std::fabs(dot(force, get3(b, F::kNx, k)));
+          fn_max = std::max(fn_max, std::fabs(dot(force, get3(b, F::kNx, k))));
         }
+        max_out = fn_max;
         std::uint8_t* const on = active;  // byte stores may alias anything: a loop of their own
         for (std::size_t k = 0; k < rows; ++k) {
           on[b.index[k]] = 1;
@@ -457,7 +452,9 @@ void evaluate_contacts(const ForceStage& st) {
   // loops of the integration give it: the spheres' lines then stay in its core's cache (with
   // ranges handed out dynamically, half of them moved between the cores twice a step, and two
   // threads ran the integration slower than one).
-#pragma omp parallel if (n >= st.parallel_min)
+  // The largest |F.n| of the sphere pairs: a maximum, the same for any order and thread count.
+  double max_fn = 0.0;
+#pragma omp parallel if (n >= st.parallel_min) reduction(max : max_fn)
   {
     const auto team = static_cast<std::int64_t>(omp_get_num_threads());
     const auto t = static_cast<std::int64_t>(omp_get_thread_num());
@@ -469,11 +466,12 @@ void evaluate_contacts(const ForceStage& st) {
     const std::int64_t r1 = t + 1 == team ? ranges : first_range_from(n * (t + 1) / team);
     for (std::int64_t phase = 0; phase < 2; ++phase) {
       for (std::int64_t r = r0 + ((r0 % 2) != phase ? 1 : 0); r < r1; r += 2) {
-        run_range(r);
+        run_range(r, max_fn);
       }
 #pragma omp barrier
     }
   }
+  pairs.max_normal_force = max_fn;
 }
 
 void reduce_to_bodies(SphereStore& spheres, BodyStore& bodies, bool single_spheres,

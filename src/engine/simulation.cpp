@@ -1065,14 +1065,8 @@ double Simulation::max_overlap() const {
 }
 
 double Simulation::max_normal_force() const {
-  double m = 0.0;
+  double m = pairs_.max_normal_force;  // the force stage's, over the sphere pairs
   for (std::size_t i = 0; i + 1 < pairs_.begin.size(); ++i) {
-    for (std::int32_t p = pairs_.begin[i]; p < pairs_.begin[i + 1]; ++p) {
-      if (!pairs_.active[static_cast<std::size_t>(p)]) {
-        continue;
-      }
-      m = std::max(m, pairs_.normal_force[static_cast<std::size_t>(p)]);
-    }
     for (std::int32_t k = walls_.begin[i]; k < walls_.begin[i + 1]; ++k) {
       if (!walls_.active[static_cast<std::size_t>(k)]) {
         continue;

@@ -269,7 +269,6 @@ void NeighborList::build_pairs(const SphereStore& spheres, SpherePairs& pairs, c
   pairs.active.assign(total, 0);
   pairs.tangential.assign(total, Vec3{});
   pairs.rolling.assign(total, Vec3{});
-  pairs.normal_force.assign(total, 0.0);
   pairs.cbrt_r_eff.clear();
   if (ranges.cohesive) {
     pairs.cbrt_r_eff.resize(total);

@@ -17,7 +17,6 @@ struct SpherePairs {
   std::vector<std::uint8_t> active;  ///< in contact at the last evaluation
   std::vector<Vec3> tangential;      ///< m, Hertz-Mindlin tangential spring xi (history)
   std::vector<Vec3> rolling;         ///< N m, type C rolling spring M_k on i (history)
-  std::vector<double> normal_force;  ///< N, |F.n| at the last evaluation (where active)
   /// m^{1/3}: R*^{1/3} of each pair, set at the list build when some pair is cohesive (JKR's
   /// cut-off and Newton start need it; a cube root per contact and step would cost more than the
   /// rest of the law).
@@ -25,6 +24,8 @@ struct SpherePairs {
   /// Ranges of spheres i, [range_begin[k], range_begin[k+1]): every pair of range k has its j in
   /// range k or k+1 (neighbor/make_ranges). Ranges of one parity write disjoint spheres.
   std::vector<std::int32_t> range_begin;
+  /// N: the largest |F.n| of any pair at the last evaluation (0 when none touches).
+  double max_normal_force = 0.0;
 
   std::size_t size() const { return j.size(); }
 };
