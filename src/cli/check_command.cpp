@@ -142,7 +142,7 @@ void add_check_command(CLI::App& app, CommandContext& ctx) {
     // Memory: the stores' element sizes times counts, pairs at the current count.
     const double body_bytes = 6 * 24 + 32 + 8 + 24 + 8 + 24 + 8 + 4 + 8 + 4;
     const double sphere_bytes = 4 * 24 + 8 + 4 + 4 + 8 + 2 * 24 + 24;
-    const double pair_bytes = 4 + 1 + 2 * 24;
+    const double pair_bytes = 2 * 4 + 1 + 2 * 24;  // j, owner, active, springs
     const double total =
         body_bytes * static_cast<double>(sim.bodies().size()) +
         sphere_bytes * static_cast<double>(sim.spheres().size()) +

@@ -164,6 +164,7 @@ void evaluate_contacts(const ForceStage& st) {
   Vec3* t_out = spheres.torque.data();
 
   const std::int32_t* pb = pairs.begin.data();
+  const std::int32_t* pi = pairs.owner.data();
   const std::int32_t* pj = pairs.j.data();
   std::uint8_t* active = pairs.active.data();
   Vec3* xi = pairs.tangential.data();
@@ -198,7 +199,7 @@ void evaluate_contacts(const ForceStage& st) {
   };
 
   const auto ranges = static_cast<std::int64_t>(pairs.range_begin.size()) - 1;
-  if (ranges < 1 || range_begin[ranges] != n) {
+  if (ranges < 1 || range_begin[ranges] != n || pairs.owner.size() != pairs.j.size()) {
     throw std::logic_error("evaluate_contacts: the pair list was not built for these spheres");
   }
   const int threads = omp_get_max_threads();
@@ -297,39 +298,37 @@ void evaluate_contacts(const ForceStage& st) {
       reset(bw);
     };
 
-    // 1. Sphere pairs: collect the touching ones in pair order, evaluate in batches. The arrays
-    // come in as parameters: the closure's pointers would be reloaded after every store of a row.
-    auto collect_pairs = [&](ContactBatch& b, const std::int32_t* first, const std::int32_t* js,
-                             const SphereHot* hs, const SphereSpin* ss, std::uint8_t* on,
-                             Vec3* springs, Vec3* rsprings, const PairLaw* table, int materials) {
-      for (std::int64_t i = i0; i < i1; ++i) {
-        const SphereHot hi = hs[i];
-        const SphereSpin wi = ss[i];
-        const PairLaw* row_laws = table + static_cast<std::ptrdiff_t>(hi.material) * materials;
-        for (std::int32_t p = first[i]; p < first[i + 1]; ++p) {
-          const std::int32_t j = js[p];
+    // 1. Sphere pairs: the touching ones in pair order, evaluated in batches. Two passes over
+    // the range's pairs, one flat loop (no loop per sphere, whose exit would be mispredicted for
+    // about every sphere): the distance test alone, branch-free, lists the touching pairs (a
+    // branch on it would be mispredicted for about every third pair); then every kList of them
+    // fill their rows. The arrays come in as parameters: the closure's pointers would be
+    // reloaded after every store of a row.
+    auto collect_pairs = [&](ContactBatch& b, const std::int32_t* first, const std::int32_t* is,
+                             const std::int32_t* js, const SphereHot* hs, const SphereSpin* ss,
+                             std::uint8_t* on, Vec3* springs, Vec3* rsprings, const PairLaw* table,
+                             int materials) {
+      constexpr int kList = 256;
+      std::int32_t listed_pairs[kList];
+      int listed = 0;
+      auto fill_rows = [&] {
+        for (int m = 0; m < listed; ++m) {
+          const std::int32_t p = listed_pairs[m];
+          const std::int32_t i = is[p], j = js[p];
+          const SphereHot& hi = hs[i];
           const SphereHot& hj = hs[j];
-          const Vec3 dx = hi.position - hj.position;
-          const double dist2 = norm2(dx);
-          const PairLaw& law = row_laws[hj.material];
-          const double reach = hi.radius + hj.radius + law.range;
-          if (dist2 >= reach * reach) {
-            if (on[p]) {
-              // Leaves contact: the springs go back to zero.
-              on[p] = 0;
-              springs[p] = Vec3{};
-              rsprings[p] = Vec3{};
-            }
-            continue;
-          }
+          const PairLaw& law =
+              table[static_cast<std::ptrdiff_t>(hi.material) * materials + hj.material];
           if (b.size == ContactBatch::kCapacity) {
             flush_pairs();
           }
-          const std::size_t k = begin_row(b, p, static_cast<std::int32_t>(i), &law);
+          const std::size_t k = begin_row(b, p, i, &law);
+          const Vec3 dx = hi.position - hj.position;
           put3(b, F::kDx, k, dx);
-          b.f[F::kDist2][k] = dist2;
+          b.f[F::kDist2][k] = norm2(dx);
           b.f[F::kRi][k] = hi.radius;
           b.f[F::kRj][k] = hj.radius;
+          const SphereSpin& wi = ss[i];
           const SphereSpin& wj = ss[j];
           b.f[F::kInvMi][k] = wi.inv_mass;
           b.f[F::kInvMj][k] = wj.inv_mass;
@@ -348,10 +347,32 @@ void evaluate_contacts(const ForceStage& st) {
             b.f[F::kInvIj][k] = inv_i[hj.body].x;
           }
         }
+        listed = 0;
+      };
+      for (std::int32_t p = first[i0]; p < first[i1]; ++p) {
+        const SphereHot& hi = hs[is[p]];
+        const SphereHot& hj = hs[js[p]];
+        const double dist2 = norm2(hi.position - hj.position);
+        const double reach =
+            hi.radius + hj.radius +
+            table[static_cast<std::ptrdiff_t>(hi.material) * materials + hj.material].range;
+        const bool touching = !(dist2 >= reach * reach);
+        listed_pairs[listed] = p;  // kept only when touching
+        listed += touching ? 1 : 0;
+        if (on[p] > static_cast<std::uint8_t>(touching)) {
+          // Leaves contact: the springs go back to zero.
+          on[p] = 0;
+          springs[p] = Vec3{};
+          rsprings[p] = Vec3{};
+        }
+        if (listed == kList) {
+          fill_rows();
+        }
       }
+      fill_rows();
     };
     reset(bp);
-    collect_pairs(bp, pb, pj, hot, spin, active, xi, mk, laws.data(), laws.material_count());
+    collect_pairs(bp, pb, pi, pj, hot, spin, active, xi, mk, laws.data(), laws.material_count());
     flush_pairs();
 
     // One sphere-wall contact row: the same law for analytic walls and mesh triangles.

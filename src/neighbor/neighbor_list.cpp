@@ -266,6 +266,11 @@ void NeighborList::build_pairs(const SphereStore& spheres, SpherePairs& pairs, c
             : total;
     std::copy(js.begin(), js.end(), pairs.j.begin() + static_cast<std::ptrdiff_t>(start));
   }
+  pairs.owner.resize(total);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::fill(pairs.owner.begin() + pairs.begin[i], pairs.owner.begin() + pairs.begin[i + 1],
+              static_cast<std::int32_t>(i));
+  }
   pairs.active.assign(total, 0);
   pairs.tangential.assign(total, Vec3{});
   pairs.rolling.assign(total, Vec3{});

@@ -14,6 +14,7 @@ namespace clod {
 struct SpherePairs {
   std::vector<std::int32_t> begin;   ///< CSR over spheres i: pairs [begin[i], begin[i+1])
   std::vector<std::int32_t> j;       ///< second sphere
+  std::vector<std::int32_t> owner;   ///< first sphere i of each pair (flat loops over pairs)
   std::vector<std::uint8_t> active;  ///< in contact at the last evaluation
   std::vector<Vec3> tangential;      ///< m, Hertz-Mindlin tangential spring xi (history)
   std::vector<Vec3> rolling;         ///< N m, type C rolling spring M_k on i (history)

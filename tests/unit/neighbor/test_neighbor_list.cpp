@@ -222,9 +222,11 @@ TEST_F(NeighborListTest, ListsAreSortedAndTheJSideIndexIsComplete) {
     ASSERT_EQ(p.begin.size(), n + 1);
     ASSERT_EQ(p.begin.front(), 0);
     ASSERT_EQ(static_cast<std::size_t>(p.begin.back()), p.size());
+    ASSERT_EQ(p.owner.size(), p.size());
     for (std::size_t i = 0; i < n; ++i) {
       ASSERT_LE(p.begin[i], p.begin[i + 1]);
       for (std::int32_t k = p.begin[i]; k < p.begin[i + 1]; ++k) {
+        ASSERT_EQ(p.owner[static_cast<std::size_t>(k)], static_cast<std::int32_t>(i));
         ASSERT_GT(p.j[static_cast<std::size_t>(k)], static_cast<std::int32_t>(i));
         if (k > p.begin[i]) {
           ASSERT_LT(p.j[static_cast<std::size_t>(k - 1)], p.j[static_cast<std::size_t>(k)]);
