@@ -9,6 +9,7 @@
 #include <unordered_map>
 
 #include "contact/rolling.hpp"
+#include "core/multiversion.hpp"
 #include "core/parallel.hpp"
 #include "core/reduce.hpp"
 #include "engine/bond_forces.hpp"
@@ -97,6 +98,52 @@ ScaleRange scale_range_of(const Scenario& sc, const std::vector<FactoryPlan>& pl
     }
   }
   return r;
+}
+
+/// One-sphere body k's sphere, packed for the force stage from the body's state.
+[[gnu::always_inline]] inline void pack_sphere(SphereHot& hot, SphereSpin& spin, const Vec3& x,
+                                               double radius, const Vec3& v, std::int32_t material,
+                                               std::int64_t k, const Vec3& w, double inv_mass) {
+  hot = {x, radius, v, material, static_cast<std::int32_t>(k)};
+  spin = {w, inv_mass};
+}
+
+/// The arrays of one-sphere bodies that kick_drift_spheres reads and writes.
+struct SphereKickDrift {
+  Vec3* x;
+  Vec3* v;
+  Vec3* w;
+  Quat* q;
+  const Vec3* f;
+  const Vec3* t;
+  const double* inv_m;
+  const Vec3* inv_i;
+  const double* radius;
+  const std::int32_t* material;
+  Vec3* sphere_x;
+  SphereHot* hot;
+  SphereSpin* spin;
+};
+
+/// Bodies [k0, k1) of one sphere each: the first half kick and the drift (velocity Verlet;
+/// dw/dt = T / I for an isotropic body, the orientation following w over the step), then their
+/// spheres packed while the bodies are in cache. A function of its own so that it gets an AVX2
+/// version (MULTIVERSION_AVX2: not the AVX-512 one, see there).
+CLOD_MULTIVERSION_AVX2 void kick_drift_spheres(const SphereKickDrift& a, std::int64_t k0,
+                                               std::int64_t k1, double h, double dt, const Vec3 g,
+                                               bool renormalise) {
+  for (std::int64_t k = k0; k < k1; ++k) {
+    const Vec3 vk = a.v[k] + (a.f[k] * a.inv_m[k] + g) * h;
+    a.v[k] = vk;
+    const Vec3 xk = a.x[k] + vk * dt;
+    a.x[k] = xk;
+    const Vec3 wk = a.w[k] + cmul(a.t[k], a.inv_i[k]) * h;
+    a.w[k] = wk;
+    const Quat qk = from_rotation_vector(wk * dt) * a.q[k];
+    a.q[k] = renormalise ? normalized(qk) : qk;
+    a.sphere_x[k] = xk;
+    pack_sphere(a.hot[k], a.spin[k], xk, a.radius[k], vk, a.material[k], k, wk, a.inv_m[k]);
+  }
 }
 
 }  // namespace
@@ -657,26 +704,20 @@ void Simulation::kick_drift() {
   const auto n = static_cast<std::int64_t>(b.size());
   spheres_.hot.resize(spheres_.size());  // a factory may have added bodies this step
   spheres_.spin.resize(spheres_.size());
-  Vec3* __restrict x = b.position.data();
-  Vec3* __restrict v = b.velocity.data();
-  Vec3* __restrict w = b.angular_velocity.data();
-  Quat* __restrict q = b.orientation.data();
-  const Vec3* __restrict f = b.force.data();
-  const Vec3* __restrict t = b.torque.data();
-  const double* __restrict inv_m = b.inv_mass.data();
-  const Vec3* __restrict inv_i = b.inv_inertia.data();
+  const SphereKickDrift a{
+      b.position.data(),        b.velocity.data(),        b.angular_velocity.data(),
+      b.orientation.data(),     b.force.data(),           b.torque.data(),
+      b.inv_mass.data(),        b.inv_inertia.data(),     spheres_.radius.data(),
+      spheres_.material.data(), spheres_.position.data(), spheres_.hot.data(),
+      spheres_.spin.data()};
   // The exponential map keeps |q| = 1 to round-off; renormalising every 64 steps bounds the drift.
   const bool renormalise = (step_ & 63) == 0;
-#pragma omp parallel for schedule(static) if (n >= light_min_)
-  for (std::int64_t k = 0; k < n; ++k) {
-    v[k] += (f[k] * inv_m[k] + g) * h;
-    x[k] += v[k] * dt;
-    // Spheres (isotropic bodies): dw/dt = T / I; the orientation follows w over the step.
-    const Vec3 wk = w[k] + cmul(t[k], inv_i[k]) * h;
-    w[k] = wk;
-    const Quat qk = from_rotation_vector(wk * dt) * q[k];
-    q[k] = renormalise ? normalized(qk) : qk;
-    pack_single_sphere(static_cast<std::size_t>(k));  // while the body is in cache
+  // Each thread its static share of the bodies, the share of the force stage's ranges.
+#pragma omp parallel if (n >= light_min_)
+  {
+    const auto team = static_cast<std::int64_t>(omp_get_num_threads());
+    const auto th = static_cast<std::int64_t>(omp_get_thread_num());
+    kick_drift_spheres(a, n * th / team, n * (th + 1) / team, h, dt, g, renormalise);
   }
 }
 
@@ -756,9 +797,9 @@ void Simulation::kick() {
   // One-sphere bodies: the sphere's position is the body's (the neighbour list reads it); its
   // velocity lives only in the packed copy.
   spheres_.position[k] = bodies_.position[k];
-  spheres_.hot[k] = {bodies_.position[k], spheres_.radius[k], bodies_.velocity[k],
-                     spheres_.material[k], static_cast<std::int32_t>(k)};
-  spheres_.spin[k] = {bodies_.angular_velocity[k], bodies_.inv_mass[k]};
+  pack_sphere(spheres_.hot[k], spheres_.spin[k], bodies_.position[k], spheres_.radius[k],
+              bodies_.velocity[k], spheres_.material[k], static_cast<std::int64_t>(k),
+              bodies_.angular_velocity[k], bodies_.inv_mass[k]);
 }
 
 void Simulation::update_spheres() {
@@ -781,9 +822,8 @@ void Simulation::update_spheres() {
       spheres_.offset[s] = offset;
       spheres_.position[s] = bodies_.position[k] + offset;
       const Vec3 velocity = bodies_.velocity[k] + cross(bodies_.angular_velocity[k], offset);
-      hot[s] = {spheres_.position[s], spheres_.radius[s], velocity, spheres_.material[s],
-                static_cast<std::int32_t>(k)};
-      spin[s] = {bodies_.angular_velocity[k], bodies_.inv_mass[k]};
+      pack_sphere(hot[s], spin[s], spheres_.position[s], spheres_.radius[s], velocity,
+                  spheres_.material[s], k, bodies_.angular_velocity[k], bodies_.inv_mass[k]);
     }
   }
 }
