@@ -24,6 +24,10 @@ void fill_laws(ContactBatch& b) {
     b.f[F::kFriction][k] = law.hertz.friction;
     b.f[F::kClamp][k] = law.hertz.clamp_tension ? 0.0 : -kNoLimit;
     b.f[F::kMuRoll][k] = law.rolling == RollingModel::standard ? law.rolling_friction : 0.0;
+    if (b.limiter && !law.rolling_limiter) {
+      b.f[F::kLimitI][k] = kNoLimit;
+      b.f[F::kLimitJ][k] = kNoLimit;
+    }
   }
   if (!b.extended) {
     return;
@@ -44,11 +48,13 @@ CLOD_MULTIVERSION void batch_pair_geometry(ContactBatch& b) {
   const std::size_t n = b.size;
 #pragma GCC ivdep
   for (std::size_t k = 0; k < n; ++k) {
-    const double dist = std::sqrt(f[ContactBatch::kDist2][k]);
+    const double dx = f[ContactBatch::kDx][k], dy = f[ContactBatch::kDy][k],
+                 dz = f[ContactBatch::kDz][k];
+    const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
     const double inv = 1.0 / dist;
-    f[ContactBatch::kNx][k] = f[ContactBatch::kDx][k] * inv;
-    f[ContactBatch::kNy][k] = f[ContactBatch::kDy][k] * inv;
-    f[ContactBatch::kNz][k] = f[ContactBatch::kDz][k] * inv;
+    f[ContactBatch::kNx][k] = dx * inv;
+    f[ContactBatch::kNy][k] = dy * inv;
+    f[ContactBatch::kNz][k] = dz * inv;
     const double ri = f[ContactBatch::kRi][k], rj = f[ContactBatch::kRj][k];
     const double rsum = ri + rj;
     const double ov = rsum - dist;

@@ -18,12 +18,11 @@ namespace clod {
 struct ContactBatch {
   static constexpr std::size_t kCapacity = 32;
   enum Field : int {
-    // pairs: dx = x_i - x_j and dist2 in; the normal, overlap and levers are derived.
+    // pairs: dx = x_i - x_j in; the normal, overlap and levers are derived.
     // walls: the normal, overlap, levers, R* and m* are given directly.
     kDx,
     kDy,
     kDz,
-    kDist2,
     kRi,
     kRj,
     kInvMi,
@@ -53,8 +52,8 @@ struct ContactBatch {
     kSjx,
     kSjy,
     kSjz,
-    kLimitI,
-    kLimitJ,
+    kLimitI,  ///< the rolling limiter's cap on body i (N m), filled only for limiter rows
+    kLimitJ,  ///< the same on body j; fill_laws sets no cap on the other rows of a limiter batch
     kXix,
     kXiy,
     kXiz,  // tangential spring, in and out
@@ -110,9 +109,11 @@ struct ContactBatch {
 };
 
 /// Pairs only: normal, overlap, levers r - delta/2 (also set as the rolling levers, right for
-/// bodies of one sphere), R* and m* from dx, dist2, radii and inverse masses.
+/// bodies of one sphere), R* and m* from dx, radii and inverse masses.
 /// Copies each row's law parameters into the per-row fields, needed only when the rows' laws
-/// differ (`mixed`; the JKR and type C fields also when `extended`).
+/// differ (`mixed`; the JKR and type C fields also when `extended`); in a mixed batch with some
+/// limiter rows, the other rows get no cap (kLimitI/J = inf: the force stage fills them only for
+/// rows with the limiter).
 void fill_laws(ContactBatch& b);
 void batch_pair_geometry(ContactBatch& b);
 /// The spin directions w/|w| (kSix.., kSjx..; zero where w = 0) from the angular velocities, to

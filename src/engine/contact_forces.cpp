@@ -257,10 +257,6 @@ void evaluate_contacts(const ForceStage& st) {
           fn_max = std::max(fn_max, std::fabs(dot(force, get3(b, F::kNx, k))));
         }
         max_out = fn_max;
-        std::uint8_t* const on = active;  // byte stores may alias anything: a loop of their own
-        for (std::size_t k = 0; k < rows; ++k) {
-          on[b.index[k]] = 1;
-        }
       }
       if (bp.extended) {
         // Beyond the JKR cut-off a row is no contact (its outputs are zero); type C springs.
@@ -323,9 +319,7 @@ void evaluate_contacts(const ForceStage& st) {
             flush_pairs();
           }
           const std::size_t k = begin_row(b, p, i, &law);
-          const Vec3 dx = hi.position - hj.position;
-          put3(b, F::kDx, k, dx);
-          b.f[F::kDist2][k] = norm2(dx);
+          put3(b, F::kDx, k, hi.position - hj.position);
           b.f[F::kRi][k] = hi.radius;
           b.f[F::kRj][k] = hj.radius;
           const SphereSpin& wi = ss[i];
@@ -335,8 +329,10 @@ void evaluate_contacts(const ForceStage& st) {
           put3(b, F::kDvx, k, hi.velocity - hj.velocity);
           put3(b, F::kWix, k, wi.angular_velocity);
           put3(b, F::kWjx, k, wj.angular_velocity);
-          b.f[F::kLimitI][k] = law.rolling_limiter ? limit_of(hi.body) : kNoLimit;
-          b.f[F::kLimitJ][k] = law.rolling_limiter ? limit_of(hj.body) : kNoLimit;
+          if (law.rolling_limiter) {  // the other rows of a limiter batch: fill_laws
+            b.f[F::kLimitI][k] = limit_of(hi.body);
+            b.f[F::kLimitJ][k] = limit_of(hj.body);
+          }
           put3(b, F::kXix, k, springs[p]);
           if (law.cohesive) {
             b.f[F::kCbrtR][k] = cbrt_r[p];
@@ -359,9 +355,10 @@ void evaluate_contacts(const ForceStage& st) {
         const bool touching = !(dist2 >= reach * reach);
         listed_pairs[listed] = p;  // kept only when touching
         listed += touching ? 1 : 0;
-        if (on[p] > static_cast<std::uint8_t>(touching)) {
+        const std::uint8_t was = on[p];
+        on[p] = touching ? 1 : 0;  // a JKR row beyond the cut-off is cleared at its flush
+        if (was > on[p]) {
           // Leaves contact: the springs go back to zero.
-          on[p] = 0;
           springs[p] = Vec3{};
           rsprings[p] = Vec3{};
         }

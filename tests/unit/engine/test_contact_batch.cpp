@@ -56,7 +56,6 @@ void fill(ContactBatch& b, const PairLaw* const* laws, std::size_t n, unsigned s
     b.f[ContactBatch::kDx][k] = nx;
     b.f[ContactBatch::kDy][k] = ny;
     b.f[ContactBatch::kDz][k] = nz;
-    b.f[ContactBatch::kDist2][k] = nx * nx + ny * ny + nz * nz;
     b.f[ContactBatch::kRi][k] = ri;
     b.f[ContactBatch::kRj][k] = rj;
     b.f[ContactBatch::kInvMi][k] = 1.0 / 1e-4;
@@ -144,6 +143,48 @@ TEST(ContactBatch, JkrNormalForceIsTheScalarLaw) {
       EXPECT_EQ(fn, 0.0);
     }
   }
+}
+
+TEST(ContactBatch, LimiterRowsInAMixedBatch) {
+  // The force stage fills the rolling limiter's caps only for rows with the limiter; in a mixed
+  // batch fill_laws gives the other rows no cap. Every row must give the bits it gives in a
+  // batch of its own law alone, whatever a previous batch left in the cap fields.
+  const PairLaw plain = make_law(0.0, false, RollingModel::standard);
+  PairLaw capped = plain;
+  capped.rolling_limiter = true;
+  const std::size_t n = ContactBatch::kCapacity;
+  std::vector<const PairLaw*> only_plain(n, &plain), only_capped(n, &capped), mixed(n, &plain);
+  for (std::size_t k = 0; k < n; k += 2) mixed[k] = &capped;
+  auto a = std::make_unique<ContactBatch>(), c = std::make_unique<ContactBatch>(),
+       m = std::make_unique<ContactBatch>();
+  fill(*a, only_plain.data(), n, 3);
+  fill(*c, only_capped.data(), n, 3);
+  fill(*m, mixed.data(), n, 3);
+  constexpr double kCap = 1e-9;  // N m, well below the rolling torques (~4e-6 N m)
+  for (std::size_t k = 0; k < n; ++k) {
+    c->f[ContactBatch::kLimitI][k] = c->f[ContactBatch::kLimitJ][k] = kCap;
+    const bool has = mixed[k] == &capped;
+    // A cap of 0 on a plain row would zero its rolling torque: fill_laws must replace it.
+    m->f[ContactBatch::kLimitI][k] = m->f[ContactBatch::kLimitJ][k] = has ? kCap : 0.0;
+  }
+  c->limiter = m->limiter = true;
+  fill_laws(*m);
+  batch_hertz_mindlin(*a, 1e-5);
+  batch_hertz_mindlin(*c, 1e-5);
+  batch_hertz_mindlin(*m, 1e-5);
+  int capped_differ = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const ContactBatch& alone = mixed[k] == &capped ? *c : *a;
+    for (int field :
+         {ContactBatch::kFx, ContactBatch::kFy, ContactBatch::kFz, ContactBatch::kTix,
+          ContactBatch::kTiy, ContactBatch::kTiz, ContactBatch::kTjx, ContactBatch::kTjy,
+          ContactBatch::kTjz, ContactBatch::kXix, ContactBatch::kXiy, ContactBatch::kXiz}) {
+      EXPECT_TRUE(same_bits(alone.f[field][k], m->f[field][k]))
+          << "row " << k << " field " << field;
+    }
+    capped_differ += c->f[ContactBatch::kTix][k] != a->f[ContactBatch::kTix][k] ? 1 : 0;
+  }
+  EXPECT_EQ(capped_differ, static_cast<int>(n)) << "the cap should bind on every capped row";
 }
 
 }  // namespace
