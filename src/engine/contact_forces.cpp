@@ -193,6 +193,7 @@ void evaluate_contacts(const ForceStage& st) {
   const double hdt = st.history_dt;
   const double dt = st.dt;
   const bool single = st.single_spheres;
+  const bool any_range = laws.max_range() != 0.0;
   // The rolling limiter's cap |w| / (dt / I) for body b.
   auto limit_of = [&](std::int32_t bb) {
     return dt > 0.0 ? norm(body_w[bb]) / (inv_i[bb].x * dt) : kNoLimit;
@@ -345,26 +346,37 @@ void evaluate_contacts(const ForceStage& st) {
         }
         listed = 0;
       };
-      for (std::int32_t p = first[i0]; p < first[i1]; ++p) {
-        const SphereHot& hi = hs[is[p]];
-        const SphereHot& hj = hs[js[p]];
-        const double dist2 = norm2(hi.position - hj.position);
-        const double reach =
-            hi.radius + hj.radius +
-            table[static_cast<std::ptrdiff_t>(hi.material) * materials + hj.material].range;
-        const bool touching = !(dist2 >= reach * reach);
-        listed_pairs[listed] = p;  // kept only when touching
-        listed += touching ? 1 : 0;
-        const std::uint8_t was = on[p];
-        on[p] = touching ? 1 : 0;  // a JKR row beyond the cut-off is cleared at its flush
-        if (was > on[p]) {
-          // Leaves contact: the springs go back to zero.
-          springs[p] = Vec3{};
-          rsprings[p] = Vec3{};
+      // kRange: some pair interacts beyond touching (JKR's negative overlaps); without, the
+      // test needs no law (the range is 0: r_i + r_j + 0 is r_i + r_j to the bit).
+      auto test_pairs = [&]<bool kRange>() {
+        for (std::int32_t p = first[i0]; p < first[i1]; ++p) {
+          const SphereHot& hi = hs[is[p]];
+          const SphereHot& hj = hs[js[p]];
+          const double dist2 = norm2(hi.position - hj.position);
+          double reach = hi.radius + hj.radius;
+          if constexpr (kRange) {
+            reach +=
+                table[static_cast<std::ptrdiff_t>(hi.material) * materials + hj.material].range;
+          }
+          const bool touching = !(dist2 >= reach * reach);
+          listed_pairs[listed] = p;  // kept only when touching
+          listed += touching ? 1 : 0;
+          const std::uint8_t was = on[p];
+          on[p] = touching ? 1 : 0;  // a JKR row beyond the cut-off is cleared at its flush
+          if (was > on[p]) {
+            // Leaves contact: the springs go back to zero.
+            springs[p] = Vec3{};
+            rsprings[p] = Vec3{};
+          }
+          if (listed == kList) {
+            fill_rows();
+          }
         }
-        if (listed == kList) {
-          fill_rows();
-        }
+      };
+      if (any_range) {
+        test_pairs.template operator()<true>();
+      } else {
+        test_pairs.template operator()<false>();
       }
       fill_rows();
     };
