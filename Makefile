@@ -10,10 +10,12 @@ all: build
 deps:
 	@if [ "$$(id -u)" -eq 0 ]; then scripts/install-deps; else scripts/install-deps || true; fi
 
-$(BUILD)/CMakeCache.txt:
+# The stamp is the generated Makefile, not CMakeCache.txt: a configure that failed (say, before the
+# packages were installed) leaves a cache but no Makefile, and is then simply run again.
+$(BUILD)/Makefile:
 	cmake -S . -B $(BUILD) $(CMAKE_FLAGS)
 
-configure: $(BUILD)/CMakeCache.txt
+configure: $(BUILD)/Makefile
 
 build: deps configure
 	cmake --build $(BUILD) -j $(JOBS)
