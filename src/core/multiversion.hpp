@@ -7,7 +7,7 @@
 #define CLOD_MULTIVERSION __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
 // Without the x86-64-v4 (AVX-512, FMA) version: GCC 12 vectorises a quaternion product there into
 // vfmaddsub, a fused multiply-add, although the build asks for no contraction; that would give
-// other bits than the other versions (the test no_fma_in_clod finds any FMA in the binary).
+// other bits than the other versions (validation.test_no_fma finds any FMA in the binary).
 #define CLOD_MULTIVERSION_AVX2 __attribute__((target_clones("avx2", "default")))
 #else
 #define CLOD_MULTIVERSION

@@ -17,4 +17,11 @@ inline constexpr std::int64_t kDefaultParallelMin = 4096;
 /// the team; a factor of 4 kept them serial up to 16,384 spheres).
 inline constexpr std::int64_t kLightLoopFactor = 1;
 
+/// Thread t of `team` takes items [share_begin(n, t, team), share_begin(n, t + 1, team)): the
+/// force stage's ranges and the one-sphere integration split the spheres alike, so that a
+/// sphere's cache lines stay on one core from one stage to the next.
+constexpr std::int64_t share_begin(std::int64_t n, std::int64_t t, std::int64_t team) {
+  return n * t / team;
+}
+
 }  // namespace clod

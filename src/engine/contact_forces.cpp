@@ -7,6 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/parallel.hpp"
 #include "engine/contact_batch.hpp"
 
 namespace clod {
@@ -478,8 +479,8 @@ void evaluate_contacts(const ForceStage& st) {
 
   // Even ranges, then odd ones: range r writes only ranges r and r + 1, so the ranges of one
   // phase are independent, and each sphere's loads come in the same order on any thread count.
-  // A thread takes the ranges that start in its share of the spheres, the share that the static
-  // loops of the integration give it: the spheres' lines then stay in its core's cache (with
+  // A thread takes the ranges that start in its share of the spheres (share_begin), the share the
+  // one-sphere integration gives it: the spheres' lines then stay in its core's cache (with
   // ranges handed out dynamically, half of them moved between the cores twice a step, and two
   // threads ran the integration slower than one).
   // The largest |F.n| of the sphere pairs: a maximum, the same for any order and thread count.
@@ -492,8 +493,8 @@ void evaluate_contacts(const ForceStage& st) {
       return static_cast<std::int64_t>(std::lower_bound(range_begin, range_begin + ranges, sphere) -
                                        range_begin);
     };
-    const std::int64_t r0 = first_range_from(n * t / team);
-    const std::int64_t r1 = t + 1 == team ? ranges : first_range_from(n * (t + 1) / team);
+    const std::int64_t r0 = first_range_from(share_begin(n, t, team));
+    const std::int64_t r1 = t + 1 == team ? ranges : first_range_from(share_begin(n, t + 1, team));
     for (std::int64_t phase = 0; phase < 2; ++phase) {
       for (std::int64_t r = r0 + ((r0 % 2) != phase ? 1 : 0); r < r1; r += 2) {
         run_range(r, max_fn);

@@ -100,7 +100,7 @@ ScaleRange scale_range_of(const Scenario& sc, const std::vector<FactoryPlan>& pl
   return r;
 }
 
-/// One-sphere body k's sphere, packed for the force stage from the body's state.
+/// A sphere of body k, packed for the force stage: its position and velocity, the body's spin.
 [[gnu::always_inline]] inline void pack_sphere(SphereHot& hot, SphereSpin& spin, const Vec3& x,
                                                double radius, const Vec3& v, std::int32_t material,
                                                std::int64_t k, const Vec3& w, double inv_mass) {
@@ -128,7 +128,7 @@ struct SphereKickDrift {
 /// Bodies [k0, k1) of one sphere each: the first half kick and the drift (velocity Verlet;
 /// dw/dt = T / I for an isotropic body, the orientation following w over the step), then their
 /// spheres packed while the bodies are in cache. A function of its own so that it gets an AVX2
-/// version (MULTIVERSION_AVX2: not the AVX-512 one, see there).
+/// version (CLOD_MULTIVERSION_AVX2: not the AVX-512 one, see there).
 CLOD_MULTIVERSION_AVX2 void kick_drift_spheres(const SphereKickDrift& a, std::int64_t k0,
                                                std::int64_t k1, double h, double dt, const Vec3 g,
                                                bool renormalise) {
@@ -712,12 +712,13 @@ void Simulation::kick_drift() {
       spheres_.spin.data()};
   // The exponential map keeps |q| = 1 to round-off; renormalising every 64 steps bounds the drift.
   const bool renormalise = (step_ & 63) == 0;
-  // Each thread its static share of the bodies, the share of the force stage's ranges.
+  // Each thread its share of the bodies, the share of its ranges in the force stage.
 #pragma omp parallel if (n >= light_min_)
   {
     const auto team = static_cast<std::int64_t>(omp_get_num_threads());
     const auto th = static_cast<std::int64_t>(omp_get_thread_num());
-    kick_drift_spheres(a, n * th / team, n * (th + 1) / team, h, dt, g, renormalise);
+    kick_drift_spheres(a, share_begin(n, th, team), share_begin(n, th + 1, team), h, dt, g,
+                       renormalise);
   }
 }
 

@@ -23,7 +23,7 @@ t.check(objdump is not None, "objdump (binutils) is installed")
 if objdump:
     text = subprocess.run([objdump, "-d", "--no-show-raw-insn", t.clod], check=True,
                           capture_output=True, text=True).stdout
-    fma = re.compile(r"\bvf(n?m(add|sub)|maddsub|msubadd)\w*\b")
+    fma = re.compile(r"\bvfn?m(add|sub)\w*")  # vfmadd.., vfmsub.., vfnm.., vfmaddsub..
     function = None
     hits = []
     for line in text.splitlines():
@@ -35,7 +35,7 @@ if objdump:
     print(f"{len(text.splitlines())} lines of disassembly, {len(hits)} FMA instructions")
     for f, line in hits[:10]:
         print(f"  {f}: {line}")
-    clones = {re.sub(r"\.(avx2|arch_x86_64_v4|default)$", "", f): 1
+    clones = {re.sub(r"\.(avx2|arch_x86_64_v4)$", "", f)
               for f in re.findall(r"^[0-9a-f]+ <(.+\.(?:avx2|arch_x86_64_v4))>:$", text, re.M)}
     print(f"{len(clones)} functions with AVX2 or AVX-512 versions")
     t.check(len(clones) >= 3, "the multiversioned kernels are in the binary (at least 3)")
