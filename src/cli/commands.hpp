@@ -16,5 +16,6 @@ void add_demo_command(CLI::App& app, CommandContext& ctx);
 void add_field_command(CLI::App& app, CommandContext& ctx);
 void add_profile_command(CLI::App& app, CommandContext& ctx);
 void add_opener_command(CLI::App& app, CommandContext& ctx);
+void add_experiment_command(CLI::App& app, CommandContext& ctx);
 
 }  // namespace clod::cli

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   clod::cli::add_field_command(app, ctx);
   clod::cli::add_profile_command(app, ctx);
   clod::cli::add_opener_command(app, ctx);
+  clod::cli::add_experiment_command(app, ctx);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -946,6 +946,7 @@ void Simulation::accumulate_loads() {
     if (f > s.peak) {
       s.peak = f;
       s.peak_time = time_;
+      s.peak_load = loads_[g];
     }
     if (f > 0.0) {
       s.sum += f;

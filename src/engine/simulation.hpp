@@ -34,6 +34,7 @@ struct GeometryLoad {
 struct LoadStats {
   double peak = 0.0;       ///< N
   double peak_time = 0.0;  ///< s
+  GeometryLoad peak_load;  ///< force and torque at the peak step
   double sum = 0.0;        ///< N, sum of |F| over the steps with |F| > 0
   std::int64_t active_steps = 0;
   double mean() const { return active_steps > 0 ? sum / static_cast<double>(active_steps) : 0.0; }

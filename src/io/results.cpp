@@ -261,8 +261,12 @@ void ResultsWriter::finish(const Simulation& sim, const RunInfo& info) {
   json geos = json::object();
   for (std::size_t g = 0; g < sim.scenario().geometries.size(); ++g) {
     const LoadStats& l = sim.load_stats()[g];
+    const Vec3& f = l.peak_load.force;
+    const Vec3& t = l.peak_load.torque;
     geos[sim.scenario().geometries[g].name] = {{"peak_force", l.peak},
                                                {"peak_time", l.peak_time},
+                                               {"peak_force_vector", {f.x, f.y, f.z}},
+                                               {"peak_torque_vector", {t.x, t.y, t.z}},
                                                {"mean_force", l.mean()},
                                                {"active_steps", l.active_steps}};
   }

@@ -1,0 +1,48 @@
+#pragma once
+// `clod experiment NAME`: the study's virtual experiments (STUDY.md section 5,
+// docs/experiments.md). Each one builds its stages (study/stage.hpp), reuses the prepared bed or
+// tube of its replicate from the cache, runs the cut into the results folder and writes
+// experiment.json with the headline figures.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "study/disk.hpp"
+
+namespace clod::study {
+
+struct ExperimentOptions {
+  std::string name;
+  DiskChoice disk;
+  double speed_kmh = 0.0;         ///< planter speed of the seeding experiments (0 = not given)
+  int replicate = 1;              ///< changes only the random packing (the seed of the bed or tube)
+  std::string out;                ///< results folder; empty = results/<case name>
+  std::string cache;              ///< prepared beds and tubes; empty = results/cache
+  std::vector<std::string> sets;  ///< KEY=VALUE: experiment keys and scenario keys
+  bool quiet = false;
+  std::string command_line;
+};
+
+struct Figure {
+  std::string key;
+  double value = 0.0;
+  std::string unit;
+  std::string what;
+};
+
+struct ExperimentOutcome {
+  std::string out;
+  std::vector<Figure> headline;
+  double wall_seconds = 0.0;
+};
+
+/// The experiments, in the order `clod experiment --help` lists them.
+std::vector<std::string> experiment_names();
+/// The case's folder name: soil-cutting_no1_1000x_r1, soil-seeding_original_5kmh_r2, ...
+std::string case_name(const ExperimentOptions& o);
+/// Every key of experiment `name` with its default (docs and `clod experiment NAME --keys`).
+std::vector<ParamDef> experiment_keys(const std::string& name);
+/// Runs it. Throws InputError (exit 2) before anything is written for bad input.
+ExperimentOutcome run_experiment(const ExperimentOptions& options);
+
+}  // namespace clod::study

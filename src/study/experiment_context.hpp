@@ -1,0 +1,52 @@
+#pragma once
+// What one experiment's builder gets (study/experiment.cpp makes it): its options and keys, the
+// folders, the scenario overrides split by where they apply, and the experiment.json it fills.
+#include <yaml-cpp/yaml.h>
+
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "study/experiment.hpp"
+#include "study/params.hpp"
+#include "study/stage.hpp"
+
+namespace clod::study {
+
+struct Context {
+  const ExperimentOptions& options;
+  Params& keys;
+  std::string out;    ///< the results folder of the case
+  std::string cache;  ///< prepared states
+  /// Overrides of materials.*, interactions.*, templates.*: every stage (the model is one).
+  std::vector<std::string> model_overrides;
+  /// Overrides of the other sections: the experiment's own (last) stage only.
+  std::vector<std::string> run_overrides;
+  nlohmann::ordered_json json;  ///< experiment.json (the driver adds the common fields)
+  std::vector<Figure> headline;
+
+  std::uint64_t seed() const { return static_cast<std::uint64_t>(options.replicate); }
+  StageOptions stage(const std::string& label, bool last) const;
+  void figure(const std::string& key, double value, const std::string& unit,
+              const std::string& what);
+  /// experiment.json's entry for the prepared bed or tube the case ran on.
+  void prepared(const std::string& key, const StageResult& stage);
+};
+
+struct ExperimentDef {
+  std::string name;
+  std::string help;
+  std::function<std::vector<ParamDef>(const ExperimentOptions&)> keys;
+  /// Checks what can be checked before anything runs (throws InputError), then runs.
+  std::function<void(Context&)> check;
+  std::function<void(Context&)> run;
+};
+
+std::vector<ExperimentDef> soil_experiments();
+std::vector<ExperimentDef> straw_experiments();
+
+/// Copies the result files of a stage folder (not vtk/) into `to`.
+void copy_results(const std::string& from, const std::string& to);
+
+}  // namespace clod::study

@@ -1,0 +1,284 @@
+#include "study/soil.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "engine/simulation.hpp"
+#include "study/stage.hpp"
+
+namespace clod::study {
+
+std::vector<ParamDef> soil_bin_keys() {
+  // clang-format off
+  return {
+    {"bin_length", 0.300, "m", "inside length of the bin (x)", 0.01, 10},
+    {"bin_width", 0.050, "m", "inside width of the bin (y)", 0.01, 10},
+    {"fill_length", 0.295, "m", "factory rectangle along x", 0.001, 10},
+    {"fill_width", 0.045, "m", "factory rectangle along y", 0.001, 10},
+    {"fill_height", 0.095, "m", "height of the factory rectangle above the floor", 0.001, 10, true},
+    {"mass", 0.55, "kg", "soil poured", 1e-6, 1e3},
+    {"pour_rate", 1.1, "kg/s", "factory rate (0.55 kg in 0.5 s)", 1e-6, 1e6, true},
+    {"pour_speed", 2.0, "m/s", "downward speed of the poured particles", 0, 100},
+    {"long_fraction", 0.5, "-", "number fraction of 2-sphere clumps (the rest 3-sphere)", 0, 1, true},
+    {"scale_mean", 0.98, "-", "size factor, truncated normal: mean", 0.01, 100},
+    {"scale_std", 0.379, "-", "size factor: standard deviation", 0, 100},
+    {"scale_min", 0.827, "-", "size factor: lower cap", 0.01, 100},
+    {"scale_max", 1.25, "-", "size factor: upper cap", 0.01, 100},
+    {"surface_energy", 0.74, "J/m^2", "JKR surface energy soil-soil", 0, 1e3},
+    {"rolling_limiter", 1, "0/1", "cap the standard rolling torque at I|w|/dt (a bed at rest)", 0, 1, true},
+    {"plate_start", 0.200, "m", "height of the plate's lower face at t = 0", 0.001, 10, true},
+    {"plate_thickness", 0.010, "m", "plate thickness", 0.0001, 1},
+    {"plate_gap", 0.0025, "m", "gap between the plate and each wall (295 x 45 mm in 300 x 50)", 0, 1},
+    {"compaction_time", 1.6, "s", "the plate moves down at a constant speed for this time", 1e-3, 100},
+    {"hold_until", 3.0, "s", "the plate holds its lowest height until this time", 1e-3, 100},
+    {"lift_speed", 1.0, "m/s", "the plate leaves upwards at this speed", 1e-3, 100, true},
+    {"lift_time", 0.1, "s", "then it is removed", 1e-4, 10, true},
+    {"settle_time", 0.4, "s", "the bed settles after the plate is gone", 0, 100, true},
+    {"target_bulk_density", 1028, "kg/m^3", "the plate's lowest height fills the bin at this density", 1, 1e5},
+    {"plate_height", 0, "m", "the plate's lowest height above the floor; 0: from target_bulk_density", 0, 10},
+    {"rayleigh_fraction", 0.2, "-", "time step as a fraction of the Rayleigh step", 0.001, 1},
+    {"column_size", 0.010, "m", "column width of the bed-height measure", 0.001, 1, true},
+    {"vtk_every", 0.1, "s", "VTK frames of the bed's making (0: none)", 0, 100},
+  };
+  // clang-format on
+}
+
+double particle_size(const Params& p) {
+  // The 2-sphere clump: centres 1 mm apart, radius 2 mm (STUDY.md section 3).
+  return 0.005 * p["scale_max"];
+}
+
+double plate_height(const Params& p) {
+  if (p["plate_height"] > 0.0) {
+    return p["plate_height"];
+  }
+  return p["mass"] / (p["target_bulk_density"] * p["bin_length"] * p["bin_width"]);
+}
+
+void check_soil_bin(const Params& p) {
+  if (p["fill_length"] > p["bin_length"] || p["fill_width"] > p["bin_width"]) {
+    option_error("--set fill_length", "the factory rectangle must fit in the bin");
+  }
+  if (p["scale_min"] > p["scale_mean"] || p["scale_max"] < p["scale_mean"]) {
+    option_error("--set scale_min", "the caps must bracket the mean size factor");
+  }
+  if (2.0 * p["plate_gap"] >= std::min(p["bin_length"], p["bin_width"])) {
+    option_error("--set plate_gap", "leaves no plate");
+  }
+  const double h = plate_height(p);
+  if (h < 2.0 * particle_size(p)) {
+    option_error(p.given("plate_height") ? "--set plate_height" : "--set target_bulk_density",
+                 fmt::format("the plate would come down to {:.4g} m, within two particles of the "
+                             "floor",
+                             h));
+  }
+  if (h >= p["plate_start"] || p["fill_height"] >= p["plate_start"]) {
+    option_error("--set plate_start", "the plate must start above the factory and the bed");
+  }
+  if (p["hold_until"] < p["compaction_time"]) {
+    option_error("--set hold_until", "is before the compaction ends (compaction_time)");
+  }
+  // The pour must be over, and its last particle below the factory, before the plate passes it.
+  const double speed = (p["plate_start"] - h) / p["compaction_time"];
+  const double plate_at_fill = (p["plate_start"] - p["fill_height"] - p["plate_thickness"]) / speed;
+  const double pour_end = p["mass"] / p["pour_rate"];
+  if (pour_end + 0.05 >= plate_at_fill) {
+    option_error("--set pour_rate",
+                 fmt::format("the pour ends at {:.3g} s, but the plate passes the factory at "
+                             "{:.3g} s: raise pour_rate (or plate_start)",
+                             pour_end, plate_at_fill));
+  }
+}
+
+YAML::Node soil_model(const Params& p, std::uint64_t seed) {
+  YAML::Node root;
+  YAML::Node sim;
+  sim["time_step"]["rayleigh_fraction"] = num(p["rayleigh_fraction"]);
+  sim["gravity"] = vec({0, 0, -9.81});
+  sim["seed"] = seed;
+  sim["max_speed"] = num(std::max(3.0, p["pour_speed"] + 1.0));
+  root["simulation"] = sim;
+  // STUDY.md section 3; the steel of the bin, the plate and the opener (45 steel).
+  root["materials"]["soil"]["density"] = num(1300);
+  root["materials"]["soil"]["poisson"] = num(0.37);
+  root["materials"]["soil"]["shear_modulus"] = num(1.0e8);
+  root["materials"]["steel"]["density"] = num(7850);
+  root["materials"]["steel"]["poisson"] = num(0.3);
+  root["materials"]["steel"]["shear_modulus"] = num(7.9e10);
+  const bool limiter = p["rolling_limiter"] > 0.5;
+  YAML::Node ss;
+  ss["pair"] = YAML::Node(YAML::NodeType::Sequence);
+  ss["pair"].push_back("soil");
+  ss["pair"].push_back("soil");
+  ss["pair"].SetStyle(YAML::EmitterStyle::Flow);
+  ss["restitution"] = num(0.336);
+  ss["friction"] = num(0.212);
+  ss["rolling_friction"] = num(0.417);
+  ss["rolling_model"] = "standard";
+  ss["rolling_limiter"] = limiter;
+  ss["cohesion"]["model"] = "jkr";
+  ss["cohesion"]["surface_energy"] = num(p["surface_energy"]);
+  YAML::Node sw;
+  sw["pair"] = YAML::Node(YAML::NodeType::Sequence);
+  sw["pair"].push_back("soil");
+  sw["pair"].push_back("steel");
+  sw["pair"].SetStyle(YAML::EmitterStyle::Flow);
+  sw["restitution"] = num(0.112);
+  sw["friction"] = num(0.252);
+  sw["rolling_friction"] = num(0.157);
+  sw["rolling_model"] = "standard";
+  sw["rolling_limiter"] = limiter;
+  root["interactions"].push_back(ss);
+  root["interactions"].push_back(sw);
+  auto sphere = [](double x, double y) {
+    YAML::Node s;
+    s["center"] = vec({x, y, 0.0});
+    s["radius"] = num(0.002);
+    s.SetStyle(YAML::EmitterStyle::Flow);
+    return s;
+  };
+  root["templates"]["long2"]["material"] = "soil";
+  root["templates"]["long2"]["spheres"].push_back(sphere(0.0005, 0));
+  root["templates"]["long2"]["spheres"].push_back(sphere(-0.0005, 0));
+  root["templates"]["triple3"]["material"] = "soil";
+  root["templates"]["triple3"]["spheres"].push_back(sphere(0, 0));
+  root["templates"]["triple3"]["spheres"].push_back(sphere(-0.00071, 0.00041));
+  root["templates"]["triple3"]["spheres"].push_back(sphere(-0.00071, -0.00041));
+  return root;
+}
+
+namespace {
+
+YAML::Node plane(const Vec3& point, const Vec3& normal) {
+  YAML::Node g;
+  g["plane"]["point"] = vec(point);
+  g["plane"]["normal"] = vec(normal);
+  g["material"] = "steel";
+  return g;
+}
+
+}  // namespace
+
+/// The bin as five planes, so that the floor's load is a column of its own (the walls carry part
+/// of the weight by friction).
+void add_bin(YAML::Node& root, const Params& p) {
+  const double l = p["bin_length"], w = p["bin_width"];
+  root["geometries"]["bin_floor"] = plane({0, 0, 0}, {0, 0, 1});
+  root["geometries"]["bin_x0"] = plane({0, 0, 0}, {1, 0, 0});
+  root["geometries"]["bin_x1"] = plane({l, 0, 0}, {-1, 0, 0});
+  root["geometries"]["bin_y0"] = plane({0, 0, 0}, {0, 1, 0});
+  root["geometries"]["bin_y1"] = plane({0, w, 0}, {0, -1, 0});
+}
+
+YAML::Node soil_bin_scenario(const Params& p, std::uint64_t seed) {
+  check_soil_bin(p);
+  YAML::Node root = soil_model(p, seed);
+  const double l = p["bin_length"], w = p["bin_width"];
+  const double h = plate_height(p);
+  const double t_end = p["hold_until"] + p["lift_time"] + p["settle_time"];
+  root["simulation"]["duration"] = num(t_end);
+  add_bin(root, p);
+  YAML::Node fill;
+  fill["rectangle"]["center"] = vec({0.5 * l, 0.5 * w, p["fill_height"]});
+  fill["rectangle"]["size"] = vec({p["fill_length"], p["fill_width"]});
+  fill["rectangle"]["normal"] = vec({0, 0, -1});
+  fill["virtual"] = true;
+  root["geometries"]["fill"] = fill;
+  const double gap = p["plate_gap"], z0 = p["plate_start"];
+  YAML::Node plate;
+  plate["box"]["min"] = vec({gap, gap, z0});
+  plate["box"]["max"] = vec({l - gap, w - gap, z0 + p["plate_thickness"]});
+  plate["as_mesh"] = true;
+  plate["material"] = "steel";
+  YAML::Node down, up;
+  down["translate"]["velocity"] = vec({0, 0, -(z0 - h) / p["compaction_time"]});
+  down["start"] = num(0);
+  down["end"] = num(p["compaction_time"]);
+  up["translate"]["velocity"] = vec({0, 0, p["lift_speed"]});
+  up["start"] = num(p["hold_until"]);
+  root["geometries"]["plate"] = plate;
+  root["geometries"]["plate"]["motion"].push_back(down);
+  root["geometries"]["plate"]["motion"].push_back(up);
+  root["geometries"]["plate"]["active_until"] = num(p["hold_until"] + p["lift_time"]);
+  YAML::Node f;
+  f["name"] = "pour";
+  f["region"] = "fill";
+  f["templates"]["long2"] = num(p["long_fraction"]);
+  f["templates"]["triple3"] = num(1.0 - p["long_fraction"]);
+  f["total_mass"] = num(p["mass"]);
+  f["rate"] = num(p["pour_rate"]);
+  f["velocity"] = vec({0, 0, -p["pour_speed"]});
+  f["size"]["distribution"] = "normal";
+  f["size"]["mean"] = num(p["scale_mean"]);
+  f["size"]["std"] = num(p["scale_std"]);
+  f["size"]["min"] = num(p["scale_min"]);
+  f["size"]["max"] = num(p["scale_max"]);
+  root["factories"].push_back(f);
+  root["output"]["timeseries_every"] = num(0.01);
+  root["output"]["vtk_every"] = num(p["vtk_every"]);
+  return root;
+}
+
+nlohmann::ordered_json measure_bed(const Simulation& sim, const Params& p) {
+  const BodyStore& b = sim.bodies();
+  const SphereStore& s = sim.spheres();
+  const double l = p["bin_length"], w = p["bin_width"], c = p["column_size"];
+  // Bed height: the floor is cut into columns of about column_size; in each, the top of the
+  // highest sphere (z + r) whose centre lies in it; the bed height is the median over the columns
+  // (robust to a few particles on top or a dip at a wall).
+  const int nx = std::max(1, static_cast<int>(std::lround(l / c)));
+  const int ny = std::max(1, static_cast<int>(std::lround(w / c)));
+  std::vector<double> top(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny), 0.0);
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    const Vec3& x = s.position[k];
+    const int i = std::clamp(static_cast<int>(x.x / l * nx), 0, nx - 1);
+    const int j = std::clamp(static_cast<int>(x.y / w * ny), 0, ny - 1);
+    double& t = top[static_cast<std::size_t>(i) * static_cast<std::size_t>(ny) +
+                    static_cast<std::size_t>(j)];
+    t = std::max(t, x.z + s.radius[k]);
+  }
+  std::vector<double> sorted = top;
+  std::sort(sorted.begin(), sorted.end());
+  const std::size_t n = sorted.size();
+  const double height = n % 2 == 1 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+  double mass = 0.0;
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    mass += b.mass[k];
+  }
+  const double g = std::abs(sim.scenario().simulation.gravity.z);
+  const double weight = mass * g;
+  double floor = 0.0, bin = 0.0;
+  const auto& geos = sim.scenario().geometries;
+  for (std::size_t k = 0; k < geos.size(); ++k) {
+    if (geos[k].name.rfind("bin_", 0) == 0) {
+      bin -= sim.loads()[k].force.z;
+      if (geos[k].name == "bin_floor") {
+        floor -= sim.loads()[k].force.z;
+      }
+    }
+  }
+  nlohmann::ordered_json j;
+  j["particles"] = b.size();
+  j["spheres"] = s.size();
+  j["mass"] = mass;
+  j["bed_height"] = height;
+  j["bed_height_measure"] = fmt::format(
+      "median over {} x {} columns of the top of the highest sphere (z + r) in each", nx, ny);
+  j["bulk_density"] = height > 0 ? mass / (l * w * height) : 0.0;
+  j["plate_height"] = plate_height(p);
+  j["density_under_plate"] = mass / (l * w * plate_height(p));
+  j["target_bulk_density"] = p["target_bulk_density"];
+  j["kinetic_energy"] = sim.kinetic_energy();
+  j["weight"] = weight;
+  j["floor_load"] = floor;
+  j["bin_load"] = bin;
+  j["floor_load_ratio"] = weight > 0 ? floor / weight : 0.0;
+  j["bin_load_ratio"] = weight > 0 ? bin / weight : 0.0;
+  j["max_overlap"] = sim.max_overlap();
+  return j;
+}
+
+}  // namespace clod::study

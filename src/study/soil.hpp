@@ -1,0 +1,44 @@
+#pragma once
+// The study's soil (STUDY.md section 3) and its bin (section 5, "Soil bin preparation"), as
+// scenario trees: the model block shared by the bed and the cuts, the bed's scenario, and the
+// measurements of a prepared bed.
+#include <yaml-cpp/yaml.h>
+
+#include <nlohmann/json.hpp>
+
+#include "study/params.hpp"
+
+namespace clod {
+class Simulation;
+}
+
+namespace clod::study {
+
+/// The keys of the soil model and the bin (every soil experiment has them).
+std::vector<ParamDef> soil_bin_keys();
+
+/// simulation (without duration), materials, interactions and templates of the soil runs.
+YAML::Node soil_model(const Params& p, std::uint64_t seed);
+
+/// The bin's floor and four walls (planes bin_floor, bin_x0, bin_x1, bin_y0, bin_y1).
+void add_bin(YAML::Node& root, const Params& p);
+
+/// The bed: pour, compact, hold, lift the plate, settle (docs/experiments.md "soil-bin").
+YAML::Node soil_bin_scenario(const Params& p, std::uint64_t seed);
+
+/// The plate's lowest height (m above the floor): `plate_height`, or the height at which the
+/// poured mass fills the bin at `target_bulk_density`.
+double plate_height(const Params& p);
+
+/// The largest extent of one soil particle (m): the 2-sphere clump at the largest scale.
+double particle_size(const Params& p);
+
+/// Checks the keys that go together (pour over before the plate comes, the plate above the floor,
+/// ...); throws InputError naming the key.
+void check_soil_bin(const Params& p);
+
+/// The prepared bed's figures: bed height (median of the column tops), bulk density, count and
+/// mass, kinetic energy, floor and bin load against the weight.
+nlohmann::ordered_json measure_bed(const Simulation& sim, const Params& p);
+
+}  // namespace clod::study

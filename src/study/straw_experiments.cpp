@@ -1,0 +1,402 @@
+// straw-tube, straw-cutting and straw-seeding (STUDY.md sections 4-5, docs/experiments.md).
+//
+// The tube is made standing in its mould (model/specimen.hpp, cached per replicate), then laid
+// down with its axis along y, centred on y = 0, on the ground, with a solid rod of the inner
+// radius in its cavity (the study's "support plate put in the cavity", our reading): the tube's
+// inner surface formed against a core of that radius, so the rod carries it where the core held
+// it, and the ground carries its outside. The disk runs along +x in the plane y = 0 and slices
+// the tube across its axis.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+#include "core/error.hpp"
+#include "geometry/stl.hpp"
+#include "study/cuts.hpp"
+#include "study/disk.hpp"
+#include "study/experiment_context.hpp"
+
+namespace clod::study {
+namespace fs = std::filesystem;
+namespace {
+
+std::vector<ParamDef> tube_keys() {
+  // clang-format off
+  return {
+    {"outer_diameter", 0.060, "m", "tube outside", 0.004, 1, true},
+    {"inner_diameter", 0.040, "m", "tube cavity", 0.001, 1, true},
+    {"length", 0.050, "m", "tube length", 0.002, 1},
+    {"particle_radius", 0.001, "m", "bonded particle radius", 1e-5, 0.1},
+    {"contact_radius", 0.001, "m", "bond contact radius (the study's: = the particle radius)", 1e-5, 0.1},
+    {"packing", 0.55, "-", "solid fraction of the tube", 0.05, 0.74, true},
+    {"form_at", 0.5, "s", "bonds form (the particles are at rest by then)", 0.01, 100, true},
+    {"tube_duration", 0.6, "s", "the tube's making (the core goes at form_at)", 0.02, 100, true},
+    {"press_speed", 0.25, "m/s", "the press that gives the tube its length", 1e-3, 100, true},
+    {"rayleigh_fraction", 0.2, "-", "time step as a fraction of the Rayleigh step", 0.001, 1},
+  };
+  // clang-format on
+}
+
+YAML::Node pair_node(const char* a, const char* b) {
+  YAML::Node n(YAML::NodeType::Sequence);
+  n.push_back(a);
+  n.push_back(b);
+  n.SetStyle(YAML::EmitterStyle::Flow);
+  return n;
+}
+
+YAML::Node straw_model(const Params& p, std::uint64_t seed) {
+  YAML::Node root;
+  root["simulation"]["time_step"]["rayleigh_fraction"] = num(p["rayleigh_fraction"]);
+  root["simulation"]["gravity"] = vec({0, 0, -9.81});
+  root["simulation"]["seed"] = seed;
+  root["materials"]["straw"]["density"] = num(470);
+  root["materials"]["straw"]["poisson"] = num(0.4);
+  root["materials"]["straw"]["shear_modulus"] = num(1.7e6);
+  root["materials"]["steel"]["density"] = num(7850);
+  root["materials"]["steel"]["poisson"] = num(0.3);
+  root["materials"]["steel"]["shear_modulus"] = num(7.9e10);
+  // Straw-straw coefficients are not given: the straw-steel values (STUDY.md section 4).
+  YAML::Node ss;
+  ss["pair"] = pair_node("straw", "straw");
+  ss["restitution"] = num(0.663);
+  ss["friction"] = num(0.226);
+  ss["rolling_friction"] = num(0.119);
+  YAML::Node b;
+  b["normal_stiffness"] = num(9.361e7);
+  b["shear_stiffness"] = num(9.845e7);
+  b["critical_normal_stress"] = num(1.0e8);
+  b["critical_shear_stress"] = num(1.0e8);
+  b["radius"] = num(p["particle_radius"]);
+  b["contact_radius"] = num(p["contact_radius"]);
+  b["form_at"] = num(p["form_at"]);
+  ss["bond"] = b;
+  YAML::Node sw;
+  sw["pair"] = pair_node("straw", "steel");
+  sw["restitution"] = num(0.663);
+  sw["friction"] = num(0.226);
+  sw["rolling_friction"] = num(0.119);
+  root["interactions"].push_back(ss);
+  root["interactions"].push_back(sw);
+  YAML::Node sphere;
+  sphere["center"] = vec({0, 0, 0});
+  sphere["radius"] = num(p["particle_radius"]);
+  sphere.SetStyle(YAML::EmitterStyle::Flow);
+  root["templates"]["straw"]["material"] = "straw";
+  root["templates"]["straw"]["spheres"].push_back(sphere);
+  return root;
+}
+
+void check_tube(const Params& p) {
+  if (p["inner_diameter"] >= p["outer_diameter"]) {
+    option_error("--set inner_diameter", "must be less than outer_diameter");
+  }
+  if (p["tube_duration"] <= p["form_at"]) {
+    option_error("--set tube_duration", "must be after form_at (the bonds form then)");
+  }
+}
+
+YAML::Node tube_scenario(const Params& p, std::uint64_t seed) {
+  check_tube(p);
+  YAML::Node root = straw_model(p, seed);
+  root["simulation"]["duration"] = num(p["tube_duration"]);
+  YAML::Node s;
+  s["name"] = "tube";
+  s["tube"]["outer_diameter"] = num(p["outer_diameter"]);
+  s["tube"]["inner_diameter"] = num(p["inner_diameter"]);
+  s["tube"]["length"] = num(p["length"]);
+  s["template"] = "straw";
+  s["material"] = "steel";
+  s["base"] = vec({0, 0, 0});
+  s["packing"] = num(p["packing"]);
+  s["press_speed"] = num(p["press_speed"]);
+  root["specimens"].push_back(s);
+  root["output"]["timeseries_every"] = num(0.01);
+  root["output"]["vtk_every"] = num(0.05);
+  return root;
+}
+
+StageResult prepare_tube(Context& c, bool last) {
+  return cached_stage(c.cache, "straw-tube", tube_scenario(c.keys, c.seed()),
+                      c.stage("straw-tube", last));
+}
+
+/// The disk's run past the lying tube (the tube's axis at height z_a, along y).
+struct StrawPath {
+  DiskPath disk;
+  double touch = 0.0;  ///< s, the disk's circle first reaches the tube's outside
+};
+
+StrawPath straw_path(const Params& p, double radius, bool seeding) {
+  const double ro = 0.5 * p["outer_diameter"];
+  const double za = ro + 0.0001;
+  const double zc = p["cut_height"] + radius;
+  const double dz = zc - za;
+  const double clear = radius + ro + p["start_gap"];
+  StrawPath s;
+  DiskPath& d = s.disk;
+  d.direction = {1, 0, 0};
+  d.decelerating = false;
+  d.start_speed = seeding ? p["travel_speed"] : p["speed"];
+  d.rpm = seeding ? p["rpm"] : 0.0;
+  const double x0 = -std::sqrt(clear * clear - dz * dz);
+  d.start_center = {x0, 0.0, zc};
+  const double xt = -std::sqrt((radius + ro) * (radius + ro) - dz * dz);
+  s.touch = p["settle_time"] + (xt - x0) / d.start_speed;
+  // Seeding runs until the disk is clear of the tube again; cutting for `duration` (3 s).
+  d.duration = seeding ? p["settle_time"] + 2.0 * (-x0) / d.start_speed : p["duration"];
+  if (p["duration"] > 0.0) {
+    d.duration = p["duration"];
+  }
+  d.travel = d.start_speed * (d.duration - p["settle_time"]);
+  d.window_start = s.touch;
+  d.window_end = d.duration;
+  return s;
+}
+
+YAML::Node straw_cut_scenario(const Context& c, const std::string& tube_dir, const StrawPath& s,
+                              const std::string& stl) {
+  const Params& p = c.keys;
+  YAML::Node root = straw_model(p, c.seed());
+  const DiskPath& d = s.disk;
+  root["simulation"]["duration"] = num(d.duration);
+  root["simulation"]["max_speed"] =
+      num(std::max(1.0, d.start_speed + std::abs(d.rpm) * std::numbers::pi / 30.0 * 0.2));
+  const double ro = 0.5 * p["outer_diameter"], ri = 0.5 * p["inner_diameter"];
+  const double za = ro + 0.0001;
+  // The bonds form again once the tube lies in its mould (relay_at): bonds formed standing
+  // tear when the load turns from along the axis to across it (with the study's contact radius a
+  // bond ends as soon as its spheres part); then the mould goes and the rod and ground carry it.
+  root["interactions"][0]["bond"]["form_at"] = num(p["relay_at"]);
+  YAML::Node src;
+  src["file"] = tube_dir + "/final.csv";
+  src["template"] = "straw";
+  src["rotate"] = vec({90, 0, 0});  // the axis (z, 0 .. length) turns to -y
+  src["translate"] = vec({0, 0.5 * p["length"], za});
+  root["particles"] = src;
+  YAML::Node ground;
+  ground["plane"]["point"] = vec({0, 0, 0});
+  ground["plane"]["normal"] = vec({0, 0, 1});
+  ground["material"] = "steel";
+  root["geometries"]["ground"] = ground;
+  YAML::Node rod;
+  rod["cylinder"]["center"] = vec({0, 0, za});
+  rod["cylinder"]["axis"] = vec({0, 1, 0});
+  rod["cylinder"]["radius"] = num(ri);
+  rod["cylinder"]["length"] = num(p["length"] + 0.02);
+  rod["cylinder"]["side"] = "outside";
+  rod["material"] = "steel";
+  root["geometries"]["support"] = rod;
+  YAML::Node mould;
+  mould["cylinder"]["center"] = vec({0, 0, za});
+  mould["cylinder"]["axis"] = vec({0, 1, 0});
+  mould["cylinder"]["radius"] = num(ro);
+  mould["cylinder"]["length"] = num(p["length"] + 0.02);
+  mould["material"] = "steel";
+  mould["active_until"] = num(p["relay_at"] + p["mould_hold"]);
+  root["geometries"]["mould"] = mould;
+  for (const char* end : {"end0", "end1"}) {
+    const double sgn = end[3] == '0' ? -1.0 : 1.0;
+    YAML::Node e;
+    e["plane"]["point"] = vec({0, sgn * 0.5 * p["length"], 0});
+    e["plane"]["normal"] = vec({0, -sgn, 0});
+    e["material"] = "steel";
+    e["active_until"] = num(p["relay_at"] + p["mould_hold"]);
+    root["geometries"][std::string("mould_") + end] = e;
+  }
+  YAML::Node g;
+  g["mesh"]["file"] = stl;
+  g["mesh"]["translate"] = vec(d.start_center);
+  g["material"] = "steel";
+  g["torque_point"] = vec(d.start_center);
+  YAML::Node tr;
+  tr["translate"]["velocity"] = vec(d.start_speed * d.direction);
+  tr["start"] = num(p["settle_time"]);
+  g["motion"].push_back(tr);
+  if (d.rpm != 0.0) {
+    YAML::Node rot;
+    rot["rotate"]["axis"] = vec({0, 1, 0});
+    rot["rotate"]["center"] = vec(d.start_center);
+    rot["rotate"]["rpm"] = num(d.rpm);
+    rot["start"] = num(p["settle_time"]);
+    g["motion"].push_back(rot);
+  }
+  root["geometries"]["opener"] = g;
+  root["output"]["timeseries_every"] = num(p["timeseries_every"]);
+  root["output"]["vtk_every"] = num(p["cut_vtk_every"]);
+  return root;
+}
+
+std::vector<ParamDef> straw_keys(const ExperimentOptions& o, bool cut, bool seeding) {
+  std::vector<ParamDef> k = tube_keys();
+  if (!cut) {
+    return k;
+  }
+  for (ParamDef& d : disk_keys()) {
+    k.push_back(d);
+  }
+  k.push_back(
+      {"cut_height", 0.0, "m", "height of the disk's lowest point above the ground", 0, 1, true});
+  k.push_back({"start_gap", 0.005, "m", "the disk starts this far from the tube", 0, 1, true});
+  k.push_back({"relay_at", 0.02, "s", "the laid tube's bonds form (in its mould)", 1e-4, 10, true});
+  k.push_back({"mould_hold", 0.01, "s", "then the mould is removed after this time", 0, 10, true});
+  k.push_back(
+      {"settle_time", 0.06, "s", "the laid tube settles before the disk moves", 0, 10, true});
+  if (seeding) {
+    k.push_back(
+        {"travel_speed", o.speed_kmh / 3.6, "m/s", "forward speed (from --speed)", 1e-4, 100});
+    k.push_back({"rpm", study_rpm(o.speed_kmh), "1/min", "rotation, rolling sense (from --speed)",
+                 -1e4, 1e4});
+    k.push_back(
+        {"duration", 0.0, "s", "0: until the disk is clear of the tube again", 0, 1e3, true});
+  } else {
+    k.push_back({"speed", 0.2, "m/s", "cutting speed", 1e-4, 100});
+    k.push_back({"duration", 3.0, "s", "simulated time", 1e-4, 1e3});
+  }
+  k.push_back({"timeseries_every", 0.001, "s", "timeseries rows", 1e-6, 10});
+  k.push_back({"cut_vtk_every", 0.0, "s", "VTK frames of the cut (0: none)", 0, 100});
+  return k;
+}
+
+void run_tube(Context& c) {
+  const StageResult tube = prepare_tube(c, true);
+  copy_results(tube.dir, c.out);
+  c.prepared("tube", tube);
+  std::ifstream in(tube.dir + "/summary.json");
+  const auto s = nlohmann::json::parse(in);
+  c.figure("bonds_formed", s["bonds"]["formed"], "-", "bonds of the tube");
+  c.figure("bonds_intact", s["bonds"]["intact"], "-", "intact at the end of the making");
+}
+
+/// Bond counts from timeseries.csv: intact at the last row at or before `touch`, at the end,
+/// and the curve of breakage since the touch.
+struct Breakage {
+  double intact_at_touch = 0, formed = 0, broken_before = 0, intact_end = 0;
+  std::vector<std::array<double, 2>> curve;  ///< (t, % of bonds intact at touch broken since)
+};
+
+Breakage breakage(const std::string& ts, double touch) {
+  std::ifstream in(ts);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> h;
+  {
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) {
+      h.push_back(cell);
+    }
+  }
+  auto col = [&](const char* n) {
+    return static_cast<std::size_t>(std::find(h.begin(), h.end(), n) - h.begin());
+  };
+  const std::size_t ct = col("time"), cf = col("bonds_formed"), ci = col("bonds_intact");
+  Breakage b;
+  std::vector<std::array<double, 3>> rows;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::string cell;
+    std::vector<double> r;
+    while (std::getline(ss, cell, ',')) {
+      r.push_back(std::stod(cell));
+    }
+    rows.push_back({r[ct], r[cf], r[ci]});
+  }
+  for (const auto& r : rows) {
+    if (r[0] <= touch) {
+      b.intact_at_touch = r[2];
+      b.formed = r[1];
+    }
+  }
+  b.broken_before = b.formed - b.intact_at_touch;
+  b.intact_end = rows.empty() ? 0 : rows.back()[2];
+  const std::size_t step = std::max<std::size_t>(1, rows.size() / 200);
+  for (std::size_t k = 0; k < rows.size(); k += step) {
+    if (rows[k][0] >= touch && b.intact_at_touch > 0) {
+      b.curve.push_back({rows[k][0], 100.0 * (b.intact_at_touch - rows[k][2]) / b.intact_at_touch});
+    }
+  }
+  return b;
+}
+
+void run_straw_cut(Context& c, bool seeding) {
+  const Disk disk = make_disk(c.options.disk, c.keys);
+  const StageResult tube = prepare_tube(c, false);
+  c.prepared("tube", tube);
+  const StrawPath s = straw_path(c.keys, disk.radius, seeding);
+  const std::string probe =
+      (fs::path(c.cache) / fmt::format("opener-probe{}.stl", ::getpid())).string();
+  write_stl(disk.mesh, probe, StlFormat::binary, "opener " + disk.name);
+  (void)resolve_scenario(
+      straw_cut_scenario(c, relative_to(tube.dir, c.cache), s, fs::path(probe).filename()),
+      c.run_overrides, (fs::path(c.cache) / "probe.yaml").string());
+  fs::remove(probe);
+  fs::create_directories(c.out);
+  write_stl(disk.mesh, c.out + "/opener.stl", StlFormat::binary, "opener " + disk.name);
+  const StageResult cut =
+      run_stage(c.out, straw_cut_scenario(c, relative_to(tube.dir, c.out), s, "opener.stl"),
+                c.stage(c.options.name, true));
+  const Breakage b = breakage(c.out + "/timeseries.csv", s.touch);
+  std::ifstream in(c.out + "/summary.json");
+  const auto summary = nlohmann::json::parse(in);
+  const auto& bonds = summary["bonds"];
+  const double during = b.intact_at_touch - b.intact_end;
+  c.figure("bonds_intact_at_touch", b.intact_at_touch, "-",
+           "intact bonds when the disk first reaches the tube");
+  c.figure("bonds_broken_before_touch", b.broken_before, "-",
+           "broken while the laid tube settled (not counted below)");
+  c.figure("bonds_broken_cut", during, "-", "broken from the touch to the end");
+  c.figure("broken_percent", b.intact_at_touch > 0 ? 100.0 * during / b.intact_at_touch : 0.0, "%",
+           "bonds broken by the cut / bonds intact at the touch");
+  c.figure("broken_separation", bonds["broken_separation"], "-",
+           "all run: contact spheres parted (MODELS.md section 4)");
+  c.figure("broken_tension", bonds["broken_tension"], "-", "all run: normal stress criterion");
+  c.figure("broken_shear", bonds["broken_shear"], "-", "all run: shear stress criterion");
+  c.figure("peak_force", summary["geometries"]["opener"]["peak_force"], "N",
+           "peak |F| on the opener");
+  c.json["touch_time"] = s.touch;
+  c.json["breakage_curve"] = b.curve;
+  c.json["opener"] = {{"name", disk.name}, {"triangles", disk.triangles}, {"radius", disk.radius}};
+  c.json["path"] = {
+      {"start_center", {s.disk.start_center.x, s.disk.start_center.y, s.disk.start_center.z}},
+      {"speed", s.disk.start_speed},
+      {"rpm", s.disk.rpm},
+      {"duration", s.disk.duration}};
+  c.json["cut_wall_seconds"] = cut.wall_seconds;
+}
+
+void check_straw_cut(Context& c, bool seeding) {
+  check_tube(c.keys);
+  check_disk_choice(c.options.disk);
+  if (seeding && c.keys["rpm"] == 0.0 && !c.keys.given("rpm")) {
+    option_error("--speed", fmt::format("{:g} km/h is not one of the study's speeds (1, 3, 5): "
+                                        "give --set rpm=...",
+                                        c.options.speed_kmh));
+  }
+  if (c.keys["cut_height"] >= c.keys["outer_diameter"]) {
+    option_error("--set cut_height", "the disk would pass above the tube");
+  }
+}
+
+}  // namespace
+
+std::vector<ExperimentDef> straw_experiments() {
+  std::vector<ExperimentDef> e;
+  e.push_back({"straw-tube", "the bonded straw tube specimen (made standing in its mould)",
+               [](const ExperimentOptions& o) { return straw_keys(o, false, false); },
+               [](Context& c) { check_tube(c.keys); }, run_tube});
+  e.push_back({"straw-cutting", "the opener cuts the laid tube at 0.2 m/s without rotation",
+               [](const ExperimentOptions& o) { return straw_keys(o, true, false); },
+               [](Context& c) { check_straw_cut(c, false); },
+               [](Context& c) { run_straw_cut(c, false); }});
+  e.push_back({"straw-seeding", "the opener rolls through the laid tube at --speed 1|3|5 km/h",
+               [](const ExperimentOptions& o) { return straw_keys(o, true, true); },
+               [](Context& c) { check_straw_cut(c, true); },
+               [](Context& c) { run_straw_cut(c, true); }});
+  return e;
+}
+
+}  // namespace clod::study
