@@ -102,12 +102,8 @@ YAML::Node soil_model(const Params& p, std::uint64_t seed) {
   sim["max_speed"] = num(std::max(3.0, p["pour_speed"] + 1.0));
   root["simulation"] = sim;
   // STUDY.md section 3; the steel of the bin, the plate and the opener (45 steel).
-  root["materials"]["soil"]["density"] = num(1300);
-  root["materials"]["soil"]["poisson"] = num(0.37);
-  root["materials"]["soil"]["shear_modulus"] = num(1.0e8);
-  root["materials"]["steel"]["density"] = num(7850);
-  root["materials"]["steel"]["poisson"] = num(0.3);
-  root["materials"]["steel"]["shear_modulus"] = num(7.9e10);
+  add_material(root, "soil", 1300, 0.37, 1.0e8);
+  add_material(root, "steel", 7850, 0.3, 7.9e10);
   const bool limiter = p["rolling_limiter"] > 0.5;
   YAML::Node ss;
   ss["pair"] = YAML::Node(YAML::NodeType::Sequence);

@@ -31,6 +31,14 @@ YAML::Node vec(std::initializer_list<double> values) {
   return n;
 }
 
+void add_material(YAML::Node& root, const std::string& name, double density, double poisson,
+                  double shear_modulus) {
+  YAML::Node m = root["materials"][name];
+  m["density"] = num(density);
+  m["poisson"] = num(poisson);
+  m["shear_modulus"] = num(shear_modulus);
+}
+
 std::string relative_to(const std::string& target, const std::string& from) {
   return fs::relative(fs::absolute(target), fs::absolute(from)).string();
 }

@@ -32,6 +32,10 @@ YAML::Node num(double x);
 YAML::Node vec(const Vec3& v);
 YAML::Node vec(std::initializer_list<double> values);
 
+/// materials.NAME: {density, poisson, shear_modulus} (kg/m^3, -, Pa).
+void add_material(YAML::Node& root, const std::string& name, double density, double poisson,
+                  double shear_modulus);
+
 struct StageOptions {
   std::string label;                   ///< shown in the progress lines
   std::vector<std::string> overrides;  ///< scenario `--set` overrides

@@ -53,12 +53,8 @@ YAML::Node straw_model(const Params& p, std::uint64_t seed) {
   root["simulation"]["time_step"]["rayleigh_fraction"] = num(p["rayleigh_fraction"]);
   root["simulation"]["gravity"] = vec({0, 0, -9.81});
   root["simulation"]["seed"] = seed;
-  root["materials"]["straw"]["density"] = num(470);
-  root["materials"]["straw"]["poisson"] = num(0.4);
-  root["materials"]["straw"]["shear_modulus"] = num(1.7e6);
-  root["materials"]["steel"]["density"] = num(7850);
-  root["materials"]["steel"]["poisson"] = num(0.3);
-  root["materials"]["steel"]["shear_modulus"] = num(7.9e10);
+  add_material(root, "straw", 470, 0.4, 1.7e6);
+  add_material(root, "steel", 7850, 0.3, 7.9e10);
   // Straw-straw coefficients are not given: the straw-steel values (STUDY.md section 4).
   YAML::Node ss;
   ss["pair"] = pair_node("straw", "straw");
