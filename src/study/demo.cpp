@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/rng.hpp"
+#include "study/experiment.hpp"
 
 namespace clod {
 
@@ -65,3 +66,49 @@ Scenario demo_scenario(const DemoOptions& o) {
 }
 
 }  // namespace clod
+
+namespace clod::study {
+
+std::vector<DemoRow> run_demo_study(const std::string& out, bool quiet) {
+  // The sizes of tests/validation/test_experiments.py: a 100 x 30 mm bin with 30 g of the
+  // study's clumps, a 24 mm straw tube 12 mm long, a 100 mm disk.
+  const std::vector<std::string> bed = {
+      "bin_length=0.1", "bin_width=0.03",      "fill_length=0.095",      "fill_width=0.025",
+      "mass=0.03",      "compaction_time=0.5", "hold_until=0.6",         "settle_time=0.15",
+      "lift_time=0.05", "pour_rate=1",         "target_bulk_density=620"};
+  const std::vector<std::string> disk = {"disk_diameter=0.1", "hub_diameter=0.02"};
+  const std::vector<std::string> tube = {"outer_diameter=0.024", "inner_diameter=0.012",
+                                         "length=0.012", "form_at=0.25", "tube_duration=0.3"};
+  std::vector<DemoRow> rows;
+  for (const std::string profile : {"original", "no1"}) {
+    DemoRow row;
+    row.design = profile == "original" ? "original" : "no1 at 1000x";
+    ExperimentOptions o;
+    o.disk.profile = profile;
+    o.disk.magnification = 1000.0;
+    o.cache = out + "/cache";
+    o.quiet = quiet;
+    o.name = "soil-cutting";
+    o.out = out + "/" + case_name(o);
+    o.sets = bed;
+    o.sets.insert(o.sets.end(), disk.begin(), disk.end());
+    o.sets.insert(o.sets.end(), {"depth=0.008", "start_speed=0.5", "duration=0.12"});
+    o.command_line = "clod demo";
+    for (const Figure& f : run_experiment(o).headline) {
+      row.soil_peak = f.key == "peak_force" ? f.value : row.soil_peak;
+      row.soil_mean = f.key == "mean_force" ? f.value : row.soil_mean;
+    }
+    o.name = "straw-cutting";
+    o.out = out + "/" + case_name(o);
+    o.sets = tube;
+    o.sets.insert(o.sets.end(), disk.begin(), disk.end());
+    o.sets.insert(o.sets.end(), {"speed=0.5", "duration=0.3"});
+    for (const Figure& f : run_experiment(o).headline) {
+      row.straw_broken = f.key == "broken_percent" ? f.value : row.straw_broken;
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+}  // namespace clod::study

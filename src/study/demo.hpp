@@ -1,6 +1,9 @@
 #pragma once
-// The embedded default of `clod demo`. Until the study's own experiments land, it pours 2,000
-// soil-like spheres into the study's 300 x 50 x 100 mm bin and lets them settle.
+// The embedded default of `clod demo`: the short study (run_demo_study); `clod demo --pour` keeps
+// the first demo, 2,000 soil-like spheres poured into the study's 300 x 50 x 100 mm bin.
+#include <string>
+#include <vector>
+
 #include "model/scenario.hpp"
 
 namespace clod {
@@ -16,3 +19,16 @@ struct DemoOptions {
 Scenario demo_scenario(const DemoOptions& options = {});
 
 }  // namespace clod
+
+namespace clod::study {
+
+/// The short study of `clod demo` (docs/experiments.md "clod demo"): a reduced bin and tube and a
+/// 100 mm disk, the plain disk against No. 1 at 1000x, soil cutting and straw cutting.
+struct DemoRow {
+  std::string design;
+  double soil_peak = 0.0, soil_mean = 0.0;  ///< N
+  double straw_broken = 0.0;                ///< %
+};
+std::vector<DemoRow> run_demo_study(const std::string& out, bool quiet);
+
+}  // namespace clod::study

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <omp.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -29,6 +30,13 @@ StageOptions Context::stage(const std::string& label, bool last) const {
 void Context::figure(const std::string& key, double value, const std::string& unit,
                      const std::string& what) {
   headline.push_back({key, value, unit, what});
+}
+
+void Context::warn(const std::string& message) {
+  if (!options.quiet) {
+    std::fprintf(stderr, "clod: warning: %s\n", message.c_str());
+  }
+  warnings.push_back(message);
 }
 
 void Context::prepared(const std::string& key, const StageResult& stage) {
@@ -146,6 +154,7 @@ ExperimentOutcome run_experiment(const ExperimentOptions& o) {
             {},
             {},
             {},
+            {},
             {}};
   for (const std::string& s : o.sets) {
     const auto eq = s.find('=');
@@ -203,6 +212,7 @@ ExperimentOutcome run_experiment(const ExperimentOptions& o) {
   for (auto& [k, v] : c.json.items()) {
     j[k] = v;
   }
+  j["warnings"] = c.warnings;
   j["keys"] = keys.values();
   j["overrides"] = o.sets;
   ExperimentOutcome out;

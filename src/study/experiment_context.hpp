@@ -25,11 +25,14 @@ struct Context {
   std::vector<std::string> run_overrides;
   nlohmann::ordered_json json;  ///< experiment.json (the driver adds the common fields)
   std::vector<Figure> headline;
+  std::vector<std::string> warnings;
 
   std::uint64_t seed() const { return static_cast<std::uint64_t>(options.replicate); }
   StageOptions stage(const std::string& label, bool last) const;
   void figure(const std::string& key, double value, const std::string& unit,
               const std::string& what);
+  /// A warning: on stderr (unless quiet) and in experiment.json's `warnings`.
+  void warn(const std::string& message);
   /// experiment.json's entry for the prepared bed or tube the case ran on.
   void prepared(const std::string& key, const StageResult& stage);
 };

@@ -22,8 +22,18 @@ StageResult prepare_bed(Context& c, bool last) {
   const YAML::Node tree = soil_bin_scenario(c.keys, c.seed());
   StageOptions so = c.stage("soil-bin", last);
   const Params& p = c.keys;
-  return cached_stage(c.cache, "soil-bin", tree, so,
-                      [&p](const Simulation& sim) { return measure_bed(sim, p); });
+  StageResult bed = cached_stage(c.cache, "soil-bin", tree, so,
+                                 [&p](const Simulation& sim) { return measure_bed(sim, p); });
+  const double rho = bed.measures["bulk_density"], target = p["target_bulk_density"];
+  if (!p.given("plate_height") && std::abs(rho - target) > 0.02 * target) {
+    c.warn(
+        fmt::format("the bed rests at {:.4g} kg/m^3, {:+.1f} % off its target {:.4g} kg/m^3 "
+                    "(pressed to {:.4g} kg/m^3 under the plate, it sprang back: "
+                    "docs/experiments.md, \"Open\")",
+                    rho, 100.0 * (rho - target) / target, target,
+                    static_cast<double>(bed.measures["density_under_plate"])));
+  }
+  return bed;
 }
 
 void run_soil_bin(Context& c) {

@@ -115,6 +115,25 @@ YAML::Node tube_scenario(const Params& p, std::uint64_t seed) {
   return root;
 }
 
+/// A part of a pipe's wall along y (two-sided mesh), radius r about the axis (x = 0, z = za),
+/// y in [-l/2, l/2], from angle a0 to a1 (rad, measured from straight down, towards +x).
+TriMesh pipe_part(double r, double za, double l, double a0, double a1) {
+  TriMesh m;
+  const int n = std::max(4, static_cast<int>(std::ceil((a1 - a0) / (std::numbers::pi / 48))));
+  for (int k = 0; k <= n; ++k) {
+    const double a = a0 + (a1 - a0) * k / n;
+    for (double y : {-0.5 * l, 0.5 * l}) {
+      m.vertices.push_back({r * std::sin(a), y, za - r * std::cos(a)});
+    }
+  }
+  for (int k = 0; k < n; ++k) {
+    const std::int32_t v = 2 * k;
+    m.triangles.push_back({v, v + 2, v + 1});
+    m.triangles.push_back({v + 1, v + 2, v + 3});
+  }
+  return m;
+}
+
 StageResult prepare_tube(Context& c, bool last) {
   return cached_stage(c.cache, "straw-tube", tube_scenario(c.keys, c.seed()),
                       c.stage("straw-tube", last));
@@ -153,8 +172,24 @@ StrawPath straw_path(const Params& p, double radius, bool seeding) {
   return s;
 }
 
+/// The meshes of the cut written as PREFIXopener.stl, PREFIXcradle.stl, PREFIXmould_top.stl.
+void write_meshes(const Context& c, const Disk& disk, const std::string& dir,
+                  const std::string& prefix) {
+  const Params& p = c.keys;
+  const double ro = 0.5 * p["outer_diameter"], za = ro + 0.0001, l = p["length"] + 0.02;
+  const double a = p["cradle_angle"] * std::numbers::pi / 180.0;
+  const fs::path d(dir);
+  write_stl(disk.mesh, (d / (prefix + "opener.stl")).string(), StlFormat::binary,
+            "opener " + disk.name);
+  const double r = ro + p["relax_gap"];
+  write_stl(pipe_part(r, za, l, -a, a), (d / (prefix + "cradle.stl")).string(), StlFormat::binary,
+            "cradle");
+  write_stl(pipe_part(r, za, l, a, 2.0 * std::numbers::pi - a),
+            (d / (prefix + "mould_top.stl")).string(), StlFormat::binary, "mould top");
+}
+
 YAML::Node straw_cut_scenario(const Context& c, const std::string& tube_dir, const StrawPath& s,
-                              const std::string& stl) {
+                              const std::string& prefix) {
   const Params& p = c.keys;
   YAML::Node root = straw_model(p, c.seed());
   const DiskPath& d = s.disk;
@@ -181,30 +216,33 @@ YAML::Node straw_cut_scenario(const Context& c, const std::string& tube_dir, con
   YAML::Node rod;
   rod["cylinder"]["center"] = vec({0, 0, za});
   rod["cylinder"]["axis"] = vec({0, 1, 0});
-  rod["cylinder"]["radius"] = num(ri);
+  rod["cylinder"]["radius"] = num(ri - p["relax_gap"]);
   rod["cylinder"]["length"] = num(p["length"] + 0.02);
   rod["cylinder"]["side"] = "outside";
   rod["material"] = "steel";
   root["geometries"]["support"] = rod;
-  YAML::Node mould;
-  mould["cylinder"]["center"] = vec({0, 0, za});
-  mould["cylinder"]["axis"] = vec({0, 1, 0});
-  mould["cylinder"]["radius"] = num(ro);
-  mould["cylinder"]["length"] = num(p["length"] + 0.02);
-  mould["material"] = "steel";
-  mould["active_until"] = num(p["relay_at"] + p["mould_hold"]);
-  root["geometries"]["mould"] = mould;
+  // The cradle (the ground's groove under the straw, our reading) holds the lower part of the
+  // tube for good; the rest of the mould goes after the bonds formed.
+  YAML::Node cradle;
+  cradle["mesh"]["file"] = prefix + "cradle.stl";
+  cradle["material"] = "steel";
+  root["geometries"]["cradle"] = cradle;
+  YAML::Node top;
+  top["mesh"]["file"] = prefix + "mould_top.stl";
+  top["material"] = "steel";
+  top["active_until"] = num(p["relay_at"] + p["mould_hold"]);
+  root["geometries"]["mould"] = top;
+  // The tube is a piece of a longer stalk: its ends stay held, as they were when it was made.
   for (const char* end : {"end0", "end1"}) {
     const double sgn = end[3] == '0' ? -1.0 : 1.0;
     YAML::Node e;
     e["plane"]["point"] = vec({0, sgn * 0.5 * p["length"], 0});
     e["plane"]["normal"] = vec({0, -sgn, 0});
     e["material"] = "steel";
-    e["active_until"] = num(p["relay_at"] + p["mould_hold"]);
-    root["geometries"][std::string("mould_") + end] = e;
+    root["geometries"][std::string("stalk_") + end] = e;
   }
   YAML::Node g;
-  g["mesh"]["file"] = stl;
+  g["mesh"]["file"] = prefix + "opener.stl";
   g["mesh"]["translate"] = vec(d.start_center);
   g["material"] = "steel";
   g["torque_point"] = vec(d.start_center);
@@ -237,6 +275,11 @@ std::vector<ParamDef> straw_keys(const ExperimentOptions& o, bool cut, bool seed
   k.push_back(
       {"cut_height", 0.0, "m", "height of the disk's lowest point above the ground", 0, 1, true});
   k.push_back({"start_gap", 0.005, "m", "the disk starts this far from the tube", 0, 1, true});
+  k.push_back({"cradle_angle", 90.0, "deg",
+               "the cradle under the laid tube reaches this far up from the bottom", 1, 179, true});
+  k.push_back({"relax_gap", 0.0001, "m",
+               "the laid mould and rod leave this gap, so that the pack relaxes before it bonds", 0,
+               0.01, true});
   k.push_back({"relay_at", 0.02, "s", "the laid tube's bonds form (in its mould)", 1e-4, 10, true});
   k.push_back({"mould_hold", 0.01, "s", "then the mould is removed after this time", 0, 10, true});
   k.push_back(
@@ -271,6 +314,7 @@ void run_tube(Context& c) {
 /// and the curve of breakage since the touch.
 struct Breakage {
   double intact_at_touch = 0, formed = 0, broken_before = 0, intact_end = 0;
+  double row_time = 0;  ///< s, the last timeseries row at or before the touch
   std::vector<std::array<double, 2>> curve;  ///< (t, % of bonds intact at touch broken since)
 };
 
@@ -303,6 +347,7 @@ Breakage breakage(const std::string& ts, double touch) {
   }
   for (const auto& r : rows) {
     if (r[0] <= touch) {
+      b.row_time = r[0];
       b.intact_at_touch = r[2];
       b.formed = r[1];
     }
@@ -323,17 +368,19 @@ void run_straw_cut(Context& c, bool seeding) {
   const StageResult tube = prepare_tube(c, false);
   c.prepared("tube", tube);
   const StrawPath s = straw_path(c.keys, disk.radius, seeding);
-  const std::string probe =
-      (fs::path(c.cache) / fmt::format("opener-probe{}.stl", ::getpid())).string();
-  write_stl(disk.mesh, probe, StlFormat::binary, "opener " + disk.name);
-  (void)resolve_scenario(
-      straw_cut_scenario(c, relative_to(tube.dir, c.cache), s, fs::path(probe).filename()),
-      c.run_overrides, (fs::path(c.cache) / "probe.yaml").string());
-  fs::remove(probe);
+  // Validate with the meshes in the cache first: nothing goes into the results folder before
+  // the whole scenario has passed.
+  const std::string probe = fmt::format("probe{}-", ::getpid());
+  write_meshes(c, disk, c.cache, probe);
+  (void)resolve_scenario(straw_cut_scenario(c, relative_to(tube.dir, c.cache), s, probe),
+                         c.run_overrides, (fs::path(c.cache) / "probe.yaml").string());
+  for (const char* f : {"opener.stl", "cradle.stl", "mould_top.stl"}) {
+    fs::remove(fs::path(c.cache) / (probe + f));
+  }
   fs::create_directories(c.out);
-  write_stl(disk.mesh, c.out + "/opener.stl", StlFormat::binary, "opener " + disk.name);
+  write_meshes(c, disk, c.out, "");
   const StageResult cut =
-      run_stage(c.out, straw_cut_scenario(c, relative_to(tube.dir, c.out), s, "opener.stl"),
+      run_stage(c.out, straw_cut_scenario(c, relative_to(tube.dir, c.out), s, ""),
                 c.stage(c.options.name, true));
   const Breakage b = breakage(c.out + "/timeseries.csv", s.touch);
   std::ifstream in(c.out + "/summary.json");
@@ -341,7 +388,7 @@ void run_straw_cut(Context& c, bool seeding) {
   const auto& bonds = summary["bonds"];
   const double during = b.intact_at_touch - b.intact_end;
   c.figure("bonds_intact_at_touch", b.intact_at_touch, "-",
-           "intact bonds when the disk first reaches the tube");
+           "intact bonds at the last timeseries row before the disk reaches the tube");
   c.figure("bonds_broken_before_touch", b.broken_before, "-",
            "broken while the laid tube settled (not counted below)");
   c.figure("bonds_broken_cut", during, "-", "broken from the touch to the end");
@@ -354,6 +401,7 @@ void run_straw_cut(Context& c, bool seeding) {
   c.figure("peak_force", summary["geometries"]["opener"]["peak_force"], "N",
            "peak |F| on the opener");
   c.json["touch_time"] = s.touch;
+  c.json["touch_row_time"] = b.row_time;
   c.json["breakage_curve"] = b.curve;
   c.json["opener"] = {{"name", disk.name}, {"triangles", disk.triangles}, {"radius", disk.radius}};
   c.json["path"] = {

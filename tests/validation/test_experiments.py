@@ -97,8 +97,8 @@ straw = experiment("straw-cutting", "straw", TUBE + DISK + ["speed=0.5", "durati
 print("straw: bonds intact at the touch %d, broken before it %d (the laid tube settling), broken by the cut %d (%.2f %%)" % (
     head(straw, "bonds_intact_at_touch"), head(straw, "bonds_broken_before_touch"), head(straw, "bonds_broken_cut"),
     head(straw, "broken_percent")))
-# The same run stopped at the touch: the bonds broken by then are not the cut's.
-ref = experiment("straw-cutting", "straw_ref", TUBE + DISK + ["speed=0.5", "duration=%r" % straw["touch_time"]])
+# The same run stopped at the headline's touch row: the bonds broken by then are not the cut's.
+ref = experiment("straw-cutting", "straw_ref", TUBE + DISK + ["speed=0.5", "duration=%r" % straw["touch_row_time"]])
 
 
 def broken(folder):
