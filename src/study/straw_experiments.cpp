@@ -314,7 +314,7 @@ void run_tube(Context& c) {
 /// and the curve of breakage since the touch.
 struct Breakage {
   double intact_at_touch = 0, formed = 0, broken_before = 0, intact_end = 0;
-  double row_time = 0;  ///< s, the last timeseries row at or before the touch
+  double row_time = 0;                       ///< s, the last timeseries row at or before the touch
   std::vector<std::array<double, 2>> curve;  ///< (t, % of bonds intact at touch broken since)
 };
 
