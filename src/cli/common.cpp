@@ -7,6 +7,7 @@
 
 #include "engine/simulation.hpp"
 #include "io/run_driver.hpp"
+#include "model/validate.hpp"
 
 namespace clod::cli {
 
@@ -33,6 +34,7 @@ std::string command_line_of(const std::string& command, const std::string& scena
 
 int run_and_report(const Scenario& scenario, const std::vector<std::string>& warnings,
                    const std::string& out_dir, bool quiet, const std::string& command_line) {
+  require_valid(scenario);  // a scenario built in C++ gets the checks of a file
   Simulation sim(scenario);
   for (const auto& w : warnings) {
     print_warning(w);

@@ -15,6 +15,7 @@
 #include "io/particle_csv.hpp"
 #include "io/yaml_reader.hpp"
 #include "model/specimen.hpp"
+#include "model/validate.hpp"
 
 namespace clod {
 namespace {
@@ -85,16 +86,9 @@ void parse_materials(const YamlValue& v, Scenario& sc) {
     MaterialSpec spec;
     spec.name = name;
     spec.where = m.where();
-    auto density = m["density"];
-    spec.density = density.as_double();
-    if (spec.density <= 0.0) {
-      density.fail("must be > 0 (kg/m^3)");
-    }
-    auto poisson = m["poisson"];
-    spec.poisson = poisson.as_double();
-    if (!(spec.poisson > -1.0 && spec.poisson < 0.5)) {
-      poisson.fail("must lie in (-1, 0.5)");
-    }
+    // Ranges are the model's checks (model/validate.hpp); which modulus was given is the text's.
+    spec.density = m["density"].as_double();
+    spec.poisson = m["poisson"].as_double();
     const auto e = m.optional("youngs_modulus");
     const auto g = m.optional("shear_modulus");
     if (e && g) {
@@ -208,23 +202,9 @@ void parse_interactions(const YamlValue& v, Scenario& sc, std::vector<std::strin
     if (!seen.insert(key).second) {
       pair.fail("this pair is given twice");
     }
-    auto e = row["restitution"];
-    spec.restitution = e.as_double();
-    if (!(spec.restitution > 0.0 && spec.restitution <= 1.0)) {
-      e.fail("must lie in (0, 1]");
-    }
-    if (auto f = row.optional("friction")) {
-      spec.friction = f->as_double();
-      if (spec.friction < 0.0) {
-        f->fail("must be >= 0");
-      }
-    }
-    if (auto f = row.optional("rolling_friction")) {
-      spec.rolling_friction = f->as_double();
-      if (spec.rolling_friction < 0.0) {
-        f->fail("must be >= 0");
-      }
-    }
+    spec.restitution = row["restitution"].as_double();
+    spec.friction = row.get_double("friction", spec.friction);
+    spec.rolling_friction = row.get_double("rolling_friction", spec.rolling_friction);
     if (auto m = row.optional("rolling_model")) {
       const std::string s = m->as_string();
       if (s == "standard") {
@@ -733,48 +713,6 @@ void parse_output(const YamlValue& v, Scenario& sc) {
   }
 }
 
-/// Every material that particles are made of must meet every other such material and every
-/// material of a geometry they can touch: the table must say how (no mixing rules).
-void check_pairs(const YamlValue& root, const Scenario& sc) {
-  std::set<int> particle_materials, wall_materials;
-  for (const TemplateSpec& t : sc.templates) {
-    particle_materials.insert(t.material);
-  }
-  for (const GeometrySpec& g : sc.geometries) {
-    if (!g.is_virtual) {
-      wall_materials.insert(g.material);
-    }
-  }
-  std::set<std::pair<int, int>> given;
-  for (const InteractionSpec& i : sc.interactions) {
-    given.insert(std::minmax(i.material_a, i.material_b));
-  }
-  auto require = [&](int a, int b, const std::string& why) {
-    if (given.count(std::minmax(a, b))) {
-      return;
-    }
-    const SourceLocation where = root.has("interactions") ? root["interactions"].where()
-                                                          : SourceLocation{sc.source_file, 0, 0};
-    throw InputError(where, "interactions",
-                     fmt::format("no interaction for the pair [{}, {}] ({}); add "
-                                 "{{pair: [{}, {}], restitution: ..., friction: ...}}",
-                                 sc.materials[static_cast<std::size_t>(a)].name,
-                                 sc.materials[static_cast<std::size_t>(b)].name, why,
-                                 sc.materials[static_cast<std::size_t>(a)].name,
-                                 sc.materials[static_cast<std::size_t>(b)].name));
-  };
-  for (int a : particle_materials) {
-    for (int b : particle_materials) {
-      if (a <= b) {
-        require(a, b, "particles of both materials exist");
-      }
-    }
-    for (int w : wall_materials) {
-      require(a, w, "particles can touch a geometry of the second");
-    }
-  }
-}
-
 }  // namespace
 
 int material_index(const Scenario& sc, const YamlValue& v) {
@@ -835,8 +773,8 @@ ScenarioLoad load_scenario_text(const std::string& text, const std::string& name
   if (auto v = root.optional("output")) {
     parse_output(*v, sc);
   }
-  check_pairs(root, sc);
   sc.locations = doc.locations();
+  require_valid(sc);
   return out;
 }
 

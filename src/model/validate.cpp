@@ -1,0 +1,139 @@
+#include "model/validate.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+namespace clod {
+namespace {
+
+/// Every material that particles are made of must meet every other such material and every
+/// material of a geometry they can touch: the table must say how (no mixing rules).
+void check_pairs(const Scenario& sc, std::vector<Problem>& out) {
+  std::set<int> particle_materials, wall_materials;
+  for (const TemplateSpec& t : sc.templates) {
+    particle_materials.insert(t.material);
+  }
+  for (const GeometrySpec& g : sc.geometries) {
+    if (!g.is_virtual) {
+      wall_materials.insert(g.material);
+    }
+  }
+  std::set<std::pair<int, int>> given;
+  for (const InteractionSpec& i : sc.interactions) {
+    given.insert(std::minmax(i.material_a, i.material_b));
+  }
+  auto name = [&](int m) { return sc.materials[static_cast<std::size_t>(m)].name; };
+  auto require = [&](int a, int b, const char* why) {
+    if (given.count(std::minmax(a, b)) == 0) {
+      out.push_back({"interactions",
+                     fmt::format("no interaction for the pair [{}, {}] ({}); add {{pair: [{}, {}], "
+                                 "restitution: ..., friction: ...}}",
+                                 name(a), name(b), why, name(a), name(b))});
+    }
+  };
+  for (int a : particle_materials) {
+    for (int b : particle_materials) {
+      if (a <= b) {
+        require(a, b, "particles of both materials exist");
+      }
+    }
+    for (int w : wall_materials) {
+      require(a, w, "particles can touch a geometry of the second");
+    }
+  }
+}
+
+void check_materials(const Scenario& sc, std::vector<Problem>& out) {
+  for (const MaterialSpec& m : sc.materials) {
+    const std::string k = "materials." + m.name + ".";
+    if (!(m.density > 0.0) || !std::isfinite(m.density)) {
+      out.push_back({k + "density", "must be > 0 (kg/m^3)"});
+    }
+    if (!(m.poisson > -1.0 && m.poisson < 0.5)) {
+      out.push_back({k + "poisson", "must lie in (-1, 0.5)"});
+    }
+    if (!(m.shear_modulus > 0.0) || !std::isfinite(m.shear_modulus)) {
+      out.push_back(
+          {k + (m.youngs_modulus > 0.0 && std::isfinite(m.youngs_modulus) ? "shear_modulus"
+                                                                          : "youngs_modulus"),
+           "must be > 0 (Pa)"});
+    }
+  }
+}
+
+void check_interactions(const Scenario& sc, std::vector<Problem>& out) {
+  const auto n = static_cast<int>(sc.materials.size());
+  for (std::size_t k = 0; k < sc.interactions.size(); ++k) {
+    const InteractionSpec& i = sc.interactions[k];
+    const std::string key = fmt::format("interactions.{}.", k);
+    if (i.material_a < 0 || i.material_a >= n || i.material_b < 0 || i.material_b >= n) {
+      out.push_back({key + "pair", "names a material that does not exist"});
+      continue;
+    }
+    if (!(i.restitution > 0.0 && i.restitution <= 1.0)) {
+      out.push_back({key + "restitution", "must lie in (0, 1]"});
+    }
+    if (!(i.friction >= 0.0) || !std::isfinite(i.friction)) {
+      out.push_back({key + "friction", "must be >= 0"});
+    }
+    if (!(i.rolling_friction >= 0.0) || !std::isfinite(i.rolling_friction)) {
+      out.push_back({key + "rolling_friction", "must be >= 0"});
+    }
+  }
+}
+
+void check_templates(const Scenario& sc, std::vector<Problem>& out) {
+  const auto n = static_cast<int>(sc.materials.size());
+  for (const TemplateSpec& t : sc.templates) {
+    const std::string key = "templates." + t.name;
+    if (t.material < 0 || t.material >= n) {
+      out.push_back({key + ".material", "names a material that does not exist"});
+    }
+    if (t.spheres.empty()) {
+      out.push_back({key + ".spheres", "a template needs at least one sphere"});
+    }
+    for (std::size_t s = 0; s < t.spheres.size(); ++s) {
+      if (!(t.spheres[s].radius > 0.0) || !std::isfinite(t.spheres[s].radius)) {
+        out.push_back({fmt::format("{}.spheres.{}.radius", key, s), "must be > 0 (m)"});
+      }
+    }
+  }
+  const auto nt = static_cast<int>(sc.templates.size());
+  for (std::size_t k = 0; k < sc.particles.size(); ++k) {
+    const ParticleSpec& p = sc.particles[k];
+    if (p.template_index < 0 || p.template_index >= nt) {
+      out.push_back({"particles", fmt::format("body {} names a template that does not exist", k)});
+    } else if (!(p.scale > 0.0) || !std::isfinite(p.scale)) {
+      out.push_back({"particles", fmt::format("body {} has a scale {} (must be > 0)", k, p.scale)});
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<Problem> validate(const Scenario& sc) {
+  std::vector<Problem> out;
+  if (!(sc.simulation.duration > 0.0) || !std::isfinite(sc.simulation.duration)) {
+    out.push_back({"simulation.duration", "must be > 0 (s)"});
+  }
+  check_materials(sc, out);
+  check_interactions(sc, out);
+  check_templates(sc, out);
+  if (out.empty()) {
+    check_pairs(sc, out);
+  }
+  return out;
+}
+
+void require_valid(const Scenario& sc) {
+  const std::vector<Problem> problems = validate(sc);
+  if (!problems.empty()) {
+    throw InputError(sc.where(problems.front().key), problems.front().key,
+                     problems.front().message);
+  }
+}
+
+}  // namespace clod
