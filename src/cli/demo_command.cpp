@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 
 #include "cli/commands.hpp"
@@ -48,9 +49,21 @@ void add_demo_command(CLI::App& app, CommandContext& ctx) {
                                      "clod demo --pour --out " + args->out);
       return;
     }
-    if (std::filesystem::exists(args->out)) {
-      throw InputError(SourceLocation{"command line", 0, 0}, "--out",
-                       fmt::format("'{}' exists; remove it or choose another folder", args->out));
+    // A folder of an earlier demo (it has demo.txt) is made again; anything else is kept.
+    namespace fs = std::filesystem;
+    if (fs::exists(args->out)) {
+      if (!fs::exists(fs::path(args->out) / "demo.txt")) {
+        throw InputError(SourceLocation{"command line", 0, 0}, "--out",
+                         fmt::format("'{}' exists and is not a demo folder; remove it or choose "
+                                     "another folder",
+                                     args->out));
+      }
+      fs::remove_all(args->out);
+    }
+    fs::create_directories(args->out);
+    {
+      std::ofstream marker(fs::path(args->out) / "demo.txt");
+      marker << "made by clod demo; the next clod demo --out here replaces this folder\n";
     }
     std::fprintf(stderr,
                  "clod demo: the short study: a 100 x 30 mm bin of 30 g of the study's soil and a "

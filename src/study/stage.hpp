@@ -43,6 +43,7 @@ struct StageOptions {
   std::string command_line;  ///< for run.json
 };
 
+// NOLINTNEXTLINE(bugprone-exception-escape): nlohmann::json's moves are not noexcept-marked
 struct StageResult {
   std::string dir;
   std::string digest;
