@@ -30,7 +30,10 @@ std::vector<ParamDef> tube_keys() {
     {"inner_diameter", 0.040, "m", "tube cavity", 0.001, 1, true},
     {"length", 0.050, "m", "tube length", 0.002, 1},
     {"particle_radius", 0.001, "m", "bonded particle radius", 1e-5, 0.1},
-    {"contact_radius", 0.001, "m", "bond contact radius (the study's: = the particle radius)", 1e-5, 0.1},
+    // 1.1 mm, not the study's 1 mm: EDEM's help asks for a contact radius above the physical
+    // one, and with 1 mm the laid full-size tube loses 66 % of its bonds before the cut (1.1 mm:
+    // 0.08 %); docs/experiments.md.
+    {"contact_radius", 0.0011, "m", "bond contact radius (the study's 1 mm: = the particle radius)", 1e-5, 0.1, true},
     {"packing", 0.55, "-", "solid fraction of the tube", 0.05, 0.74, true},
     {"form_at", 0.5, "s", "bonds form (the particles are at rest by then)", 0.01, 100, true},
     {"tube_duration", 0.6, "s", "the tube's making (the core goes at form_at)", 0.02, 100, true},

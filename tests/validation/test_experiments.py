@@ -10,7 +10,8 @@ A 100 x 30 mm bin with 30 g of the study's soil clumps (a timeline of 0.8 s inst
   another packing;
 - the same replicate gives the same bits on 1 and 2 threads; `clod run` of the written scenario.yaml
   gives the experiment's final.csv byte for byte;
-- the straw cut breaks bonds, and the headline counts only those broken after the disk touches;
+- the laid straw tube keeps its bonds until the disk touches; the bonds the cut breaks gather at the
+  disk's plane, and the headline counts only those broken after the touch;
 - bad input gets one line and exit 2, and nothing is written.
 """
 import csv
@@ -106,18 +107,24 @@ def broken(folder):
         return {(r["id_i"], r["sphere_i"], r["id_j"], r["sphere_j"]) for r in csv.DictReader(f) if r["intact"] == "0"}
 
 
-pos = {}
-with open(t.path("straw", "final.csv")) as f:
+pos = {}  # where the bonds were when the disk touched
+with open(t.path("straw_ref", "final.csv")) as f:
     for r in csv.DictReader(f):
         pos[r["id"]] = float(r["y"])
 by_cut = broken("straw") - broken("straw_ref")
-near = sum(1 for b in by_cut if abs(0.5 * (pos[b[0]] + pos[b[2]])) < 0.004)
 t.check(len(by_cut) == head(straw, "bonds_broken_cut"),
         "bonds broken after the touch: %d from bonds.csv, %d in the headline" % (len(by_cut), head(straw, "bonds_broken_cut")))
 t.check(len(by_cut) > 0, "the cut breaks bonds (%d)" % len(by_cut))
-# Not yet a check (docs/experiments.md, "Open"): in this 12 mm tube the cut pushes the whole tube,
-# and the broken bonds spread along it.
-print("bonds broken by the cut within 4 mm of the disk's plane: %d of %d" % (near, len(by_cut)))
+formed = head(straw, "bonds_intact_at_touch") + head(straw, "bonds_broken_before_touch")
+t.check(head(straw, "bonds_broken_before_touch") <= 0.005 * formed,
+        "the laid tube keeps its bonds until the disk touches: %d of %d broken before (limit 0.5 %%)" % (
+            head(straw, "bonds_broken_before_touch"), formed))
+# Near the disk's plane: within 3 mm of y = 0 is half of the 12 mm tube, so bonds broken anywhere
+# alike would give 50 %.
+near3 = sum(1 for b in by_cut if abs(0.5 * (pos[b[0]] + pos[b[2]])) < 0.003)
+t.check(near3 >= 0.6 * len(by_cut),
+        "bonds broken by the cut gather at the disk's plane: %d of %d within 3 mm (50 %% if spread alike)" % (
+            near3, len(by_cut)))
 
 # Bad input: one line, exit 2, nothing written.
 for name, extra, sets, what in (
