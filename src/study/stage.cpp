@@ -39,6 +39,19 @@ void add_material(YAML::Node& root, const std::string& name, double density, dou
   m["shear_modulus"] = num(shear_modulus);
 }
 
+YAML::Node interaction(const std::string& a, const std::string& b, double restitution,
+                       double friction, double rolling_friction) {
+  YAML::Node row;
+  row["pair"] = YAML::Node(YAML::NodeType::Sequence);
+  row["pair"].push_back(a);
+  row["pair"].push_back(b);
+  row["pair"].SetStyle(YAML::EmitterStyle::Flow);
+  row["restitution"] = num(restitution);
+  row["friction"] = num(friction);
+  row["rolling_friction"] = num(rolling_friction);
+  return row;
+}
+
 std::string relative_to(const std::string& target, const std::string& from) {
   return fs::relative(fs::absolute(target), fs::absolute(from)).string();
 }

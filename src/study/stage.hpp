@@ -36,6 +36,10 @@ YAML::Node vec(std::initializer_list<double> values);
 void add_material(YAML::Node& root, const std::string& name, double density, double poisson,
                   double shear_modulus);
 
+/// An interaction row {pair: [a, b], restitution, friction, rolling_friction} (MODELS.md 0).
+YAML::Node interaction(const std::string& a, const std::string& b, double restitution,
+                       double friction, double rolling_friction);
+
 struct StageOptions {
   std::string label;                   ///< shown in the progress lines
   std::vector<std::string> overrides;  ///< scenario `--set` overrides

@@ -43,14 +43,6 @@ std::vector<ParamDef> tube_keys() {
   // clang-format on
 }
 
-YAML::Node pair_node(const char* a, const char* b) {
-  YAML::Node n(YAML::NodeType::Sequence);
-  n.push_back(a);
-  n.push_back(b);
-  n.SetStyle(YAML::EmitterStyle::Flow);
-  return n;
-}
-
 YAML::Node straw_model(const Params& p, std::uint64_t seed) {
   YAML::Node root;
   root["simulation"]["time_step"]["rayleigh_fraction"] = num(p["rayleigh_fraction"]);
@@ -59,11 +51,7 @@ YAML::Node straw_model(const Params& p, std::uint64_t seed) {
   add_material(root, "straw", 470, 0.4, 1.7e6);
   add_material(root, "steel", 7850, 0.3, 7.9e10);
   // Straw-straw coefficients are not given: the straw-steel values (STUDY.md section 4).
-  YAML::Node ss;
-  ss["pair"] = pair_node("straw", "straw");
-  ss["restitution"] = num(0.663);
-  ss["friction"] = num(0.226);
-  ss["rolling_friction"] = num(0.119);
+  YAML::Node ss = interaction("straw", "straw", 0.663, 0.226, 0.119);
   YAML::Node b;
   b["normal_stiffness"] = num(9.361e7);
   b["shear_stiffness"] = num(9.845e7);
@@ -73,11 +61,7 @@ YAML::Node straw_model(const Params& p, std::uint64_t seed) {
   b["contact_radius"] = num(p["contact_radius"]);
   b["form_at"] = num(p["form_at"]);
   ss["bond"] = b;
-  YAML::Node sw;
-  sw["pair"] = pair_node("straw", "steel");
-  sw["restitution"] = num(0.663);
-  sw["friction"] = num(0.226);
-  sw["rolling_friction"] = num(0.119);
+  YAML::Node sw = interaction("straw", "steel", 0.663, 0.226, 0.119);
   root["interactions"].push_back(ss);
   root["interactions"].push_back(sw);
   YAML::Node sphere;
