@@ -11,6 +11,11 @@
 
 namespace clod::study {
 
+namespace {
+constexpr double kSoilDensity = 1300.0;       ///< kg/m^3, particle density (STUDY.md section 3)
+constexpr double kMaxSolidFraction = 0.7405;  ///< the densest packing of equal spheres
+}  // namespace
+
 std::vector<ParamDef> soil_bin_keys() {
   // clang-format off
   return {
@@ -37,7 +42,7 @@ std::vector<ParamDef> soil_bin_keys() {
     {"lift_speed", 1.0, "m/s", "the plate leaves upwards at this speed", 1e-3, 100, true},
     {"lift_time", 0.1, "s", "then it is removed", 1e-4, 10, true},
     {"settle_time", 0.4, "s", "the bed settles after the plate is gone", 0, 100, true},
-    {"target_bulk_density", 1028, "kg/m^3", "the plate's lowest height fills the bin at this density", 1, 1e5},
+    {"target_bulk_density", 650, "kg/m^3", "the plate's lowest height fills the bin at this density", 1, 1e5},
     {"plate_height", 0, "m", "the plate's lowest height above the floor; 0: from target_bulk_density", 0, 10},
     {"rayleigh_fraction", 0.2, "-", "time step as a fraction of the Rayleigh step", 0.001, 1},
     {"column_size", 0.010, "m", "column width of the bed-height measure", 0.001, 1, true},
@@ -59,6 +64,17 @@ double plate_height(const Params& p) {
 }
 
 void check_soil_bin(const Params& p) {
+  // No packing of equal spheres is denser than 0.7405 (Kepler; Hales 2005), and these clumps'
+  // random packings stay well below it: a denser target would press the bed for the whole run
+  // and spring back, which is a wrong input, not a result.
+  if (!p.given("plate_height") && p["target_bulk_density"] > kMaxSolidFraction * kSoilDensity) {
+    option_error("--set target_bulk_density",
+                 fmt::format("{:.4g} kg/m^3 is a solid fraction of {:.2f} for particles of {:.4g} "
+                             "kg/m^3, above any packing of spheres ({:.2f}); the study's measured "
+                             "1028 cannot be held at rest (docs/experiments.md)",
+                             p["target_bulk_density"], p["target_bulk_density"] / kSoilDensity,
+                             kSoilDensity, kMaxSolidFraction));
+  }
   if (p["fill_length"] > p["bin_length"] || p["fill_width"] > p["bin_width"]) {
     option_error("--set fill_length", "the factory rectangle must fit in the bin");
   }
@@ -102,7 +118,7 @@ YAML::Node soil_model(const Params& p, std::uint64_t seed) {
   sim["max_speed"] = num(std::max(3.0, p["pour_speed"] + 1.0));
   root["simulation"] = sim;
   // STUDY.md section 3; the steel of the bin, the plate and the opener (45 steel).
-  add_material(root, "soil", 1300, 0.37, 1.0e8);
+  add_material(root, "soil", kSoilDensity, 0.37, 1.0e8);
   add_material(root, "steel", 7850, 0.3, 7.9e10);
   const bool limiter = p["rolling_limiter"] > 0.5;
   YAML::Node ss = interaction("soil", "soil", 0.336, 0.212, 0.417);

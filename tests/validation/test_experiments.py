@@ -132,7 +132,8 @@ for name, extra, sets, what in (
         ("soil-cutting", ["--magnification", "0"], BED, "magnification 0"),
         ("soil-seeding", ["--speed", "4"], BED, "unknown speed without rpm"),
         ("soil-cutting", [], BED + ["depth=0.015"], "a depth beyond the bed"),
-        ("soil-cutting", [], BED + ["depht=0.015"], "an unknown key")):
+        ("soil-cutting", [], BED + ["depht=0.015"], "an unknown key"),
+        ("soil-bin", [], ["target_bulk_density=1028"], "a bulk density no packing reaches")):
     out = "bad_" + what.replace(" ", "_")
     p = t.run(["experiment", name, "--out", t.path(out), "--cache", cache, *extra, "--set", *sets])
     lines = p.stderr.strip().splitlines()
