@@ -3,9 +3,16 @@
 #include <fmt/format.h>
 #include <omp.h>
 
-#include <cstdio>
+#include <unistd.h>
 
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+
+#include "core/error.hpp"
 #include "engine/simulation.hpp"
+#include "io/atomic_file.hpp"
+#include "io/checkpoint.hpp"
 #include "io/run_driver.hpp"
 #include "model/validate.hpp"
 
@@ -34,8 +41,71 @@ std::string command_line_of(const std::string& command, const std::string& scena
 
 int run_and_report(const Scenario& scenario, const std::vector<std::string>& warnings,
                    const std::string& out_dir, bool quiet, const std::string& command_line) {
+  return run_and_report(scenario, warnings, out_dir, quiet, command_line, RestartChoice{});
+}
+
+namespace {
+
+/// The folder's run lock, held while the run lasts: a second run into the same folder is refused,
+/// and a run.json that says "running" while nobody holds the lock was interrupted.
+class FolderLock {
+ public:
+  explicit FolderLock(const std::string& dir) {
+    std::filesystem::create_directories(dir);
+    fd_ = try_lock(std::filesystem::path(dir) / "run.lock");
+    if (fd_ < 0) {
+      throw InputError(SourceLocation{dir, 0, 0}, "--out",
+                       "another clod run is writing this results folder");
+    }
+  }
+  ~FolderLock() {
+    if (fd_ >= 0) {
+      ::close(fd_);
+    }
+  }
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+/// The checkpoint to continue from, checked before anything is written (exit 2 otherwise).
+std::string chosen_checkpoint(const RestartChoice& restart) {
+  if (!restart.checkpoint.empty()) {
+    return restart.checkpoint;
+  }
+  std::vector<std::string> skipped;
+  const std::string path = newest_valid_checkpoint(restart.resume_dir, skipped);
+  for (const std::string& why : skipped) {
+    print_warning("skipped " + why);
+  }
+  if (path.empty()) {
+    throw InputError(SourceLocation{restart.resume_dir, 0, 0}, "--resume",
+                     "no valid checkpoint in checkpoints/ (set output.checkpoint_every, or stop "
+                     "the run with SIGINT/SIGTERM to write one)");
+  }
+  return path;
+}
+
+}  // namespace
+
+int run_and_report(const Scenario& scenario, const std::vector<std::string>& warnings,
+                   const std::string& out_dir, bool quiet, const std::string& command_line,
+                   const RestartChoice& restart) {
   require_valid(scenario);  // a scenario built in C++ gets the checks of a file
   Simulation sim(scenario);
+  ObserverState observers;
+  std::string from;
+  if (restart.any()) {
+    from = chosen_checkpoint(restart);
+    const CheckpointInfo h = read_checkpoint(from, sim, observers);
+    if (!quiet) {
+      std::fprintf(stderr, "clod: restarting from %s (step %lld, t = %.6g s)\n", from.c_str(),
+                   static_cast<long long>(h.step), h.time);
+    }
+  }
+  const FolderLock lock(out_dir);
   for (const auto& w : warnings) {
     print_warning(w);
   }
@@ -56,7 +126,16 @@ int run_and_report(const Scenario& scenario, const std::vector<std::string>& war
   opt.out_dir = out_dir;
   opt.quiet = quiet;
   opt.command_line = command_line;
+  opt.resume = restart.any() ? &observers : nullptr;
+  opt.restarted_from = from;
   const RunReport rep = run_to_end(sim, opt);
+  if (rep.signal != 0) {
+    std::fprintf(stderr,
+                 "clod: stopped by %s at step %lld, t = %.6g s; continue with --resume %s\n",
+                 rep.signal == SIGINT ? "SIGINT" : "SIGTERM",
+                 static_cast<long long>(sim.step_count()), sim.time(), out_dir.c_str());
+    return 128 + rep.signal;
+  }
   // A factory that could not place all its particles says so, also with --quiet.
   for (const FactoryReport& f : sim.factory_reports()) {
     const std::string why = f.shortfall(sim.time());
@@ -68,6 +147,12 @@ int run_and_report(const Scenario& scenario, const std::vector<std::string>& war
     std::fprintf(stderr, "clod: done, %lld steps in %.2f s (%.3g body-steps/s); results in %s\n",
                  static_cast<long long>(rep.steps), rep.wall_seconds, rep.body_steps_per_second,
                  out_dir.c_str());
+    if (rep.checkpoints > 0) {
+      std::fprintf(stderr, "clod: %lld checkpoints of %.3g MB, %.3g s each\n",
+                   static_cast<long long>(rep.checkpoints),
+                   static_cast<double>(rep.checkpoint_bytes) / 1e6,
+                   rep.checkpoint_seconds / static_cast<double>(rep.checkpoints));
+    }
   }
   return 0;
 }

@@ -12,6 +12,17 @@ namespace clod::cli {
 int run_and_report(const Scenario& scenario, const std::vector<std::string>& warnings,
                    const std::string& out_dir, bool quiet, const std::string& command_line);
 
+/// Where a restarted run continues from: a checkpoint file, or the newest valid checkpoint of a
+/// results folder (`resume_dir`, which is also where the results go).
+struct RestartChoice {
+  std::string checkpoint;
+  std::string resume_dir;
+  bool any() const { return !checkpoint.empty() || !resume_dir.empty(); }
+};
+int run_and_report(const Scenario& scenario, const std::vector<std::string>& warnings,
+                   const std::string& out_dir, bool quiet, const std::string& command_line,
+                   const RestartChoice& restart);
+
 std::string command_line_of(const std::string& command, const std::string& scenario,
                             const std::vector<std::string>& overrides, const std::string& out,
                             int threads = 0, bool quiet = false);

@@ -31,6 +31,9 @@ int main(int argc, char** argv) {
   } catch (const clod::InputError& e) {
     std::fprintf(stderr, "clod: error: %s\n", e.what());
     return 2;
+  } catch (const clod::RunAborted& e) {
+    std::fprintf(stderr, "clod: error: %s\n", e.what());
+    return 3;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "clod: error: %s\n", e.what());
     return 1;

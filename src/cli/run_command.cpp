@@ -16,7 +16,7 @@ namespace clod::cli {
 
 void add_run_command(CLI::App& app, CommandContext& ctx) {
   struct Args {
-    std::string scenario, out, restart;
+    std::string scenario, out, restart, resume;
     std::vector<std::string> overrides;
     int threads = 0;
     bool quiet = false;
@@ -30,25 +30,39 @@ void add_run_command(CLI::App& app, CommandContext& ctx) {
       ->take_all();
   cmd->add_option("--threads", args->threads, "OpenMP threads (default: all cores)")
       ->check(CLI::Range(1, 1024));
-  cmd->add_option("--restart", args->restart, "Continue from a checkpoint (not available yet)");
+  cmd->add_option("--restart", args->restart,
+                  "Continue from a checkpoint file of this scenario (docs/checkpoints.md)");
+  cmd->add_option("--resume", args->resume,
+                  "Continue a results folder from its newest valid checkpoint")
+      ->excludes("--restart");
   cmd->add_flag("--quiet", args->quiet, "No progress output");
   cmd->callback([args, &ctx] {
-    if (!args->restart.empty()) {
-      throw InputError(SourceLocation{args->restart, 0, 0}, "--restart",
-                       "checkpoints are not implemented yet");
-    }
     if (args->threads > 0) {
       omp_set_num_threads(args->threads);
     }
     const ScenarioLoad load = load_scenario(args->scenario, args->overrides);
+    // A resumed folder is its own output; a restart from a file writes into the folder the
+    // checkpoint belongs to unless --out says otherwise.
+    std::string out_given = args->out;
+    if (!args->resume.empty()) {
+      if (!out_given.empty() &&
+          std::filesystem::path(out_given) != std::filesystem::path(args->resume)) {
+        throw InputError(SourceLocation{}, "--out",
+                         "--resume continues its own folder; leave --out out");
+      }
+      out_given = args->resume;
+    } else if (!args->restart.empty() && out_given.empty()) {
+      out_given = std::filesystem::path(args->restart).parent_path().parent_path().string();
+    }
     const std::string out =
-        args->out.empty()
+        out_given.empty()
             ? (std::filesystem::path("results") / std::filesystem::path(args->scenario).stem())
                   .string()
-            : args->out;
+            : out_given;
     ctx.exit_code = run_and_report(
         load.scenario, load.warnings, out, args->quiet,
-        command_line_of("run", args->scenario, args->overrides, out, args->threads, args->quiet));
+        command_line_of("run", args->scenario, args->overrides, out, args->threads, args->quiet),
+        RestartChoice{args->restart, args->resume});
   });
 }
 

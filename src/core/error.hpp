@@ -26,6 +26,13 @@ class InputError : public std::runtime_error {
   std::string message_;
 };
 
+/// A run that stopped because its state stopped meaning anything (a blow-up): `clod` prints the
+/// one line and exits with code 3.
+class RunAborted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// "file:line: key: message" (line omitted when unknown, key omitted when empty).
 std::string format_input_error(const SourceLocation& where, const std::string& key,
                                const std::string& message);

@@ -178,6 +178,7 @@ Simulation::Simulation(const Scenario& scenario)
       neighbors_(default_skin(scenario), scenario.simulation.parallel_min),
       heavy_min_(scenario.simulation.parallel_min),
       light_min_(scenario.simulation.parallel_min * kLightLoopFactor) {
+  check_step_counts(scenario_, dt_);
   warnings_ = time_report_.warnings;
   ranges_.count = laws_.material_count();
   ranges_.range.resize(static_cast<std::size_t>(ranges_.count) *
@@ -271,6 +272,7 @@ Simulation::Simulation(const Scenario& scenario)
   reduce_to_bodies(spheres_, bodies_, single_spheres_, light_min_);
   add_external_loads();
   accumulate_loads();
+  speed_limit_ = kSpeedFactor * reference_speed();
 }
 
 void Simulation::setup_bodies() {

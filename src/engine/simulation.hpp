@@ -12,6 +12,7 @@
 #include "contact/pair_table.hpp"
 #include "engine/contact_batch.hpp"
 #include "engine/factory.hpp"
+#include "engine/state_archive.hpp"
 #include "engine/time_step.hpp"
 #include "geometry/mesh_wall.hpp"
 #include "geometry/primitives.hpp"
@@ -40,11 +41,25 @@ struct LoadStats {
   double mean() const { return active_steps > 0 ? sum / static_cast<double>(active_steps) : 0.0; }
 };
 
+/// What the blow-up checks saw (docs/checkpoints.md "Blow-ups"): the first body found.
+struct HealthIssue {
+  enum class Kind { none, non_finite, too_fast, overlap, mesh_too_fast } kind = Kind::none;
+  std::int64_t body_id = -1;
+  double value =
+      0.0;  ///< the speed (m/s), the overlap / radius, or a mesh's travel per step / radius
+  double limit = 0.0;
+  int mesh_geometry = -1;  ///< an overlap with this mesh geometry (-1: another contact)
+  explicit operator bool() const { return kind != Kind::none; }
+};
+
 enum class Stage : int { integrate, neighbor, contacts, bonds, bodies, loads, count };
 const char* stage_name(Stage s);
 
 class Simulation {
  public:
+  /// A body this many times faster than anything the scenario moves has blown up.
+  static constexpr double kSpeedFactor = 100.0;
+
   /// Builds the stores from a validated scenario. Throws InputError for a bad time step.
   explicit Simulation(const Scenario& scenario);
 
@@ -96,6 +111,21 @@ class Simulation {
     return stage_seconds_;
   }
 
+  /// The cheap check of every step: a body with a non-finite or a far too high speed (above
+  /// speed_limit()). One pass over the bodies' velocities.
+  HealthIssue check_motion() const;
+  /// A mesh in contact with particles that moves more than `ratio` of the smallest sphere radius
+  /// in one step (it can pass through them between two steps). A pass over the mesh contacts.
+  HealthIssue check_meshes(double ratio) const;
+  /// The deepest contact relative to the smaller radius, when it is above `ratio` (a pass over
+  /// the contacts: called every few steps).
+  HealthIssue check_overlaps(double ratio) const;
+  /// m/s: kSpeedFactor times the largest speed the scenario gives anything (factories, moving
+  /// geometries, prescribed bodies) or that a fall through the domain would reach.
+  double speed_limit() const { return speed_limit_; }
+  /// The likely cause of an issue, for its message.
+  std::string likely_cause(const HealthIssue& issue) const;
+
   // Diagnostics, computed on demand from the current state (deterministic sums).
   double kinetic_energy() const;
   /// Elastic energy of the normal Hertz springs (J).
@@ -105,7 +135,18 @@ class Simulation {
   /// Largest normal force of any contact, sphere or wall (N).
   double max_normal_force() const;
 
+  /// Everything that decides the later bits of the run (checkpoints, docs/checkpoints.md).
+  void save_state(StateWriter& out) const;
+  /// Continues from a state that save_state wrote for a Simulation of the same scenario (built
+  /// anew from it): afterwards every step gives the bits the saved run would have given.
+  /// Throws StateMismatch when the state does not fit (the simulation is then unusable). Reads
+  /// only its own fields: the stream may go on with others.
+  void restore_state(StateReader& in);
+
  private:
+  /// The one list of the fields of the state, for both directions.
+  template <typename A>
+  void visit_state(A& a);
   void setup_bodies();
   /// Appends one body of template t scaled by s (centre of mass x, orientation q body -> world).
   void add_body(int t, double s, std::int64_t id, const Vec3& x, const Vec3& v, const Vec3& w,
@@ -152,6 +193,7 @@ class Simulation {
     }
   }
   double mesh_travel() const;
+  double reference_speed() const;
 
   Scenario scenario_;
   std::vector<TemplateMass> template_mass_;  ///< before time_report_: the step depends on them
@@ -209,6 +251,7 @@ class Simulation {
   std::vector<Vec3> load_points_;  ///< scratch: torque point of each geometry this step
   std::vector<LoadStats> load_stats_;
   std::vector<std::string> warnings_;
+  double speed_limit_ = 0.0;
   std::array<double, static_cast<int>(Stage::count)> stage_seconds_{};
 };
 

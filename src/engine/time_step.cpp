@@ -53,7 +53,13 @@ TimeStepReport choose_time_step(const Scenario& sc, const ScaleRange& scales) {
   rep.time_step =
       explicit_step ? sc.simulation.time_step : sc.simulation.rayleigh_fraction * rep.rayleigh;
   const double fraction = rep.time_step / rep.rayleigh;
-  if (fraction > 1.0) {
+  if (fraction > 1.0 && sc.simulation.allow_unstable_time_step) {
+    rep.warnings.push_back(format_input_error(
+        sc.where("simulation.time_step"), "simulation.time_step",
+        fmt::format("{:.4g} s is {:.2f} of the Rayleigh step {:.4g} s: the run is unstable "
+                    "(allow_unstable_time_step)",
+                    rep.time_step, fraction, rep.rayleigh)));
+  } else if (fraction > 1.0) {
     throw InputError(sc.where("simulation.time_step"), "simulation.time_step",
                      fmt::format("time step {:.4g} s is above the Rayleigh limit {:.4g} s (ratio "
                                  "{:.3f}); use at most 0.3 of it, e.g. {{rayleigh_fraction: 0.2}}",
@@ -134,6 +140,39 @@ TimeStepReport choose_time_step(const Scenario& sc, const ScaleRange& scales) {
         t_h / rep.time_step, t_h, speed));
   }
   return rep;
+}
+
+void check_step_counts(const Scenario& sc, double dt) {
+  const double steps = sc.simulation.duration / dt;
+  // Far beyond any run (1e12 steps of a single sphere take days), and far from int64's limit.
+  constexpr double kMaxSteps = 1e12;
+  if (!(dt > 0.0) || !std::isfinite(dt) || !(steps <= kMaxSteps)) {
+    throw InputError(sc.where("simulation.duration"), "simulation.duration",
+                     fmt::format("{:.3g} s in steps of {:.3g} s is {:.3g} steps, more than {:.0e}: "
+                                 "shorten the duration or check the time step",
+                                 sc.simulation.duration, dt, steps, kMaxSteps));
+  }
+  struct Output {
+    const char* key;
+    double interval;
+    double most;
+    const char* what;
+  };
+  // Each interval is at least one step; beyond these counts the disk fills before the run ends.
+  for (const Output& o :
+       {Output{"output.timeseries_every", sc.output.timeseries_every, 1e8, "rows"},
+        Output{"output.vtk_every", sc.output.vtk_every, 1e6, "VTK frames"},
+        Output{"output.checkpoint_every", sc.output.checkpoint_every, 1e6, "checkpoints"}}) {
+    if (o.interval <= 0.0) {
+      continue;
+    }
+    const double count = steps / std::max(1.0, std::round(o.interval / dt));
+    if (count > o.most) {
+      throw InputError(sc.where(o.key), o.key,
+                       fmt::format("{:.3g} s gives {:.3g} {} over the run, more than {:.0e}",
+                                   o.interval, count, o.what, o.most));
+    }
+  }
 }
 
 }  // namespace clod

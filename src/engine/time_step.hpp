@@ -32,4 +32,9 @@ struct ScaleRange {
 /// simulation.time_step, when dt exceeds the Rayleigh step.
 TimeStepReport choose_time_step(const Scenario& scenario, const ScaleRange& scales = {});
 
+/// The counts that follow from dt: steps, timeseries rows, VTK frames, checkpoints. Throws
+/// InputError naming the key when one is not finite or beyond what a run can write or reach
+/// (docs/scenario.md "Limits").
+void check_step_counts(const Scenario& scenario, double dt);
+
 }  // namespace clod

@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "clod/version.hpp"
+#include "io/atomic_file.hpp"
 
 namespace clod {
 namespace fs = std::filesystem;
@@ -36,28 +37,23 @@ std::size_t peak_memory_bytes() {
   return static_cast<std::size_t>(usage.ru_maxrss) * 1024;  // Linux reports kilobytes
 }
 
-ResultsWriter::ResultsWriter(std::string directory, const Simulation& sim, const RunInfo& info)
+ResultsWriter::ResultsWriter(std::string directory, const Simulation& sim, const RunInfo& info,
+                             const ObserverState* resume)
     : dir_(std::move(directory)) {
   fs::create_directories(dir_);
-  write_run_json(sim, info, false);
-  timeseries_ = std::fopen((dir_ + "/timeseries.csv").c_str(), "w");
-  if (!timeseries_) {
-    throw std::runtime_error(fmt::format("cannot write {}/timeseries.csv", dir_));
-  }
-  std::string header =
-      "time,bodies,spheres,contacts,kinetic_energy,max_overlap,bonds_formed,bonds_intact,"
-      "bonds_broken";
-  for (const GeometrySpec& g : sim.scenario().geometries) {
-    for (const char* c : {"fx", "fy", "fz", "f", "tx", "ty", "tz"}) {
-      header += fmt::format(",{}.{}", g.name, c);
+  if (!resume) {
+    // What an earlier run left here would pass for this run's results.
+    for (const char* f : {"final.csv", "bonds.csv", "summary.json"}) {
+      fs::remove(fs::path(dir_) / f);
     }
+    fs::remove_all(fs::path(dir_) / "checkpoints");
   }
-  header += ",elastic_energy,max_normal_force\n";
-  std::fputs(header.c_str(), timeseries_);
+  write_run_json(sim, info);
+  open_timeseries(sim, resume);
   if (sim.scenario().output.vtk_every > 0.0) {
     const std::string vtk = dir_ + "/vtk";
     // Frames of an earlier run in the same folder would mix into the series: remove them.
-    if (fs::exists(vtk)) {
+    if (fs::exists(vtk) && !resume) {
       for (const auto& e : fs::directory_iterator(vtk)) {
         const auto ext = e.path().extension();
         if (ext == ".vtu" || ext == ".pvd") {
@@ -76,7 +72,71 @@ ResultsWriter::ResultsWriter(std::string directory, const Simulation& sim, const
         geometry_series_.emplace_back(vtk, g.name);
       }
     }
+    if (resume) {
+      vtk_index_ = resume->vtk_index;
+      std::size_t k = 0;
+      for (VtkSeries* series : all_series()) {
+        if (k < resume->series.size()) {
+          series->set_frames(resume->series[k]);
+        }
+        ++k;
+      }
+    }
   }
+}
+
+std::vector<VtkSeries*> ResultsWriter::all_series() {
+  std::vector<VtkSeries*> out;
+  for (VtkSeries* s : {particle_series_.get(), bond_series_.get(), body_series_.get()}) {
+    if (s) {
+      out.push_back(s);
+    }
+  }
+  for (VtkSeries& s : geometry_series_) {
+    out.push_back(&s);
+  }
+  return out;
+}
+
+void ResultsWriter::open_timeseries(const Simulation& sim, const ObserverState* resume) {
+  const std::string path = dir_ + "/timeseries.csv";
+  std::error_code ec;
+  if (resume && fs::file_size(path, ec) >= resume->timeseries_bytes && !ec) {
+    // The rows up to the checkpoint are the saved run's; later ones are written again.
+    fs::resize_file(path, resume->timeseries_bytes);
+    timeseries_ = std::fopen(path.c_str(), "ab");
+    if (!timeseries_) {
+      throw std::runtime_error(fmt::format("cannot write {}", path));
+    }
+    return;
+  }
+  timeseries_ = std::fopen(path.c_str(), "wb");
+  if (!timeseries_) {
+    throw std::runtime_error(fmt::format("cannot write {}", path));
+  }
+  std::string header =
+      "time,bodies,spheres,contacts,kinetic_energy,max_overlap,bonds_formed,bonds_intact,"
+      "bonds_broken";
+  for (const GeometrySpec& g : sim.scenario().geometries) {
+    for (const char* c : {"fx", "fy", "fz", "f", "tx", "ty", "tz"}) {
+      header += fmt::format(",{}.{}", g.name, c);
+    }
+  }
+  header += ",elastic_energy,max_normal_force\n";
+  std::fputs(header.c_str(), timeseries_);
+}
+
+ObserverState ResultsWriter::observer_state() {
+  ObserverState o;
+  if (timeseries_) {
+    std::fflush(timeseries_);
+    o.timeseries_bytes = static_cast<std::uint64_t>(std::ftell(timeseries_));
+  }
+  o.vtk_index = vtk_index_;
+  for (VtkSeries* s : all_series()) {
+    o.series.push_back(s->frames());
+  }
+  return o;
 }
 
 ResultsWriter::~ResultsWriter() {
@@ -203,14 +263,20 @@ void write_bonds_csv(const std::string& path, const Simulation& sim) {
   }
 }
 
-void ResultsWriter::write_run_json(const Simulation& sim, const RunInfo& info,
-                                   bool finished) const {
+void ResultsWriter::write_run_json(const Simulation& sim, const RunInfo& info) const {
+  const bool finished = info.status == "finished";
   using nlohmann::json;
   const Scenario& sc = sim.scenario();
   json j;
   j["clod_version"] = kVersion;
   j["git_revision"] = kGitRevision;
-  j["status"] = finished ? "finished" : "running";
+  j["status"] = info.status;
+  if (!info.reason.empty()) {
+    j["reason"] = info.reason;
+  }
+  if (!info.restarted_from.empty()) {
+    j["restarted_from"] = info.restarted_from;
+  }
   j["command_line"] = info.command_line;
   j["scenario"] = sc.source_file;
   j["scenario_digest"] = sc.digest;
@@ -240,8 +306,7 @@ void ResultsWriter::write_run_json(const Simulation& sim, const RunInfo& info,
     j["stage_seconds"] = stages;
     j["peak_memory_bytes"] = info.peak_memory_bytes;
   }
-  std::ofstream out(dir_ + "/run.json");
-  out << j.dump(2) << "\n";
+  write_file_atomic(dir_ + "/run.json", j.dump(2) + "\n");
 }
 
 void ResultsWriter::finish(const Simulation& sim, const RunInfo& info) {
@@ -249,10 +314,13 @@ void ResultsWriter::finish(const Simulation& sim, const RunInfo& info) {
     std::fclose(timeseries_);
     timeseries_ = nullptr;
   }
-  write_final_csv(dir_ + "/final.csv", sim);
+  // Each file whole or not at all; run.json says "finished" only after the last.
+  write_final_csv(dir_ + "/final.csv.tmp", sim);
+  fs::rename(dir_ + "/final.csv.tmp", dir_ + "/final.csv");
   // bonds.csv only when bonds exist; one left by an earlier run in this folder would mislead.
   if (sim.bonds().size() > 0) {
-    write_bonds_csv(dir_ + "/bonds.csv", sim);
+    write_bonds_csv(dir_ + "/bonds.csv.tmp", sim);
+    fs::rename(dir_ + "/bonds.csv.tmp", dir_ + "/bonds.csv");
   } else {
     fs::remove(dir_ + "/bonds.csv");
   }
@@ -304,9 +372,10 @@ void ResultsWriter::finish(const Simulation& sim, const RunInfo& info) {
   s["final_time"] = sim.time();
   s["steps"] = sim.step_count();
   s["warnings"] = warnings;
-  std::ofstream out(dir_ + "/summary.json");
-  out << s.dump(2) << "\n";
-  write_run_json(sim, info, true);
+  write_file_atomic(dir_ + "/summary.json", s.dump(2) + "\n");
+  RunInfo done = info;
+  done.status = "finished";
+  write_run_json(sim, done);
 }
 
 }  // namespace clod

@@ -8,12 +8,18 @@
 #include <vector>
 
 #include "engine/simulation.hpp"
+#include "io/checkpoint.hpp"
 #include "io/vtk.hpp"
 
 namespace clod {
 
 /// How a run was made, for run.json.
 struct RunInfo {
+  /// running, finished, failed (`reason` says why) or interrupted (a signal, or found stale by a
+  /// later command); a folder whose run.json does not say "finished" holds no finished results.
+  std::string status = "running";
+  std::string reason;
+  std::string restarted_from;  ///< the checkpoint a restarted run continued from
   std::string command_line;
   int threads = 1;
   std::string started;   ///< ISO 8601, UTC
@@ -25,20 +31,31 @@ struct RunInfo {
 
 class ResultsWriter {
  public:
-  /// Creates the folder (and vtk/ when VTK is on), writes run.json with status "running".
-  ResultsWriter(std::string directory, const Simulation& sim, const RunInfo& info);
+  /// Creates the folder (and vtk/ when VTK is on), writes run.json with status "running". A fresh
+  /// run removes the results and checkpoints of an earlier run in the folder first; a restarted
+  /// one (`resume`) cuts timeseries.csv back to its length at the checkpoint and goes on.
+  ResultsWriter(std::string directory, const Simulation& sim, const RunInfo& info,
+                const ObserverState* resume = nullptr);
   ~ResultsWriter();
   ResultsWriter(const ResultsWriter&) = delete;
   ResultsWriter& operator=(const ResultsWriter&) = delete;
 
   void sample(const Simulation& sim);     ///< one timeseries.csv row
   void vtk_frame(const Simulation& sim);  ///< particles and every geometry
-  /// final.csv, summary.json and the finished run.json.
+  /// final.csv, bonds.csv, summary.json, each through a temporary file, and then the finished
+  /// run.json.
   void finish(const Simulation& sim, const RunInfo& info);
+  /// run.json with `info.status` (failed, interrupted) and its reason.
+  void set_status(const Simulation& sim, const RunInfo& info) const { write_run_json(sim, info); }
+  /// What a checkpoint must hold of the writer (flushes timeseries.csv).
+  ObserverState observer_state();
   const std::string& directory() const { return dir_; }
 
  private:
-  void write_run_json(const Simulation& sim, const RunInfo& info, bool finished) const;
+  void write_run_json(const Simulation& sim, const RunInfo& info) const;
+  void open_timeseries(const Simulation& sim, const ObserverState* resume);
+  /// Every VTK series in a fixed order (particles, bonds, bodies, geometries).
+  std::vector<VtkSeries*> all_series();
 
   std::string dir_;
   std::FILE* timeseries_ = nullptr;

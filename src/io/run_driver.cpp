@@ -6,9 +6,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 
+#include "core/error.hpp"
 #include "io/results.hpp"
+#include "io/vtk.hpp"
 
 namespace clod {
 namespace {
@@ -84,6 +87,75 @@ class Progress {
   std::int64_t first_step_ = 0;
 };
 
+/// SIGINT / SIGTERM: remembered, acted on between two steps.
+volatile std::sig_atomic_t g_signal = 0;
+extern "C" void remember_signal(int sig) { g_signal = sig; }
+
+/// Installs the handlers for the run's lifetime and puts the earlier ones back.
+class SignalGuard {
+ public:
+  explicit SignalGuard(bool on) : on_(on) {
+    g_signal = 0;
+    if (on_) {
+      old_int_ = std::signal(SIGINT, remember_signal);
+      old_term_ = std::signal(SIGTERM, remember_signal);
+    }
+  }
+  ~SignalGuard() {
+    if (on_) {
+      std::signal(SIGINT, old_int_);
+      std::signal(SIGTERM, old_term_);
+    }
+  }
+  SignalGuard(const SignalGuard&) = delete;
+  SignalGuard& operator=(const SignalGuard&) = delete;
+
+ private:
+  bool on_;
+  void (*old_int_)(int) = SIG_DFL;
+  void (*old_term_)(int) = SIG_DFL;
+};
+
+/// Overlaps relative to the smaller radius: a warning above the first, a stop above the second
+/// (one radius deep, the smaller sphere's centre has crossed the other's surface or the wall: the
+/// contact normal no longer says which side it is on). Soft specimens pressed into shape reach
+/// half a radius without anything being wrong (the straw tube's press).
+constexpr double kOverlapWarn = 0.25;
+constexpr double kOverlapStop = 1.0;
+/// Steps between two overlap checks (a pass over the contacts; the motion check runs every step).
+constexpr std::int64_t kOverlapEvery = 16;
+/// A mesh touching particles may move at most this fraction of the smallest radius in one step.
+constexpr double kMeshStep = 0.5;
+
+std::string describe(const HealthIssue& h, const Simulation& sim) {
+  switch (h.kind) {
+    case HealthIssue::Kind::non_finite:
+      return fmt::format("body {} has a non-finite position or velocity", h.body_id);
+    case HealthIssue::Kind::too_fast:
+      return fmt::format(
+          "body {} moves at {:.4g} m/s, above {:.4g} m/s ({:.0f} x the fastest "
+          "speed of the scenario)",
+          h.body_id, h.value, h.limit, Simulation::kSpeedFactor);
+    case HealthIssue::Kind::overlap:
+      return fmt::format(
+          "body {} overlaps {} by {:.3g} of its radius (limit {:.3g})", h.body_id,
+          h.mesh_geometry >= 0
+              ? "the mesh '" +
+                    sim.scenario().geometries[static_cast<std::size_t>(h.mesh_geometry)].name + "'"
+              : std::string("a neighbour or wall"),
+          h.value, h.limit);
+    case HealthIssue::Kind::mesh_too_fast:
+      return fmt::format(
+          "the mesh '{}' touches body {} and moves {:.3g} of the smallest radius "
+          "in one step (limit {:.3g})",
+          sim.scenario().geometries[static_cast<std::size_t>(h.mesh_geometry)].name, h.body_id,
+          h.value, h.limit);
+    case HealthIssue::Kind::none:
+      break;
+  }
+  return "?";
+}
+
 }  // namespace
 
 RunReport run_to_end(Simulation& sim, const RunOptions& opt) {
@@ -94,24 +166,64 @@ RunReport run_to_end(Simulation& sim, const RunOptions& opt) {
                                                            : sc.simulation.duration / 100.0;
   const std::int64_t sample_every = every_steps(ts_every, dt);
   const std::int64_t vtk_every = every_steps(sc.output.vtk_every, dt);
+  const std::int64_t checkpoint_every = every_steps(sc.output.checkpoint_every, dt);
 
   RunInfo info;
   info.command_line = opt.command_line;
   info.threads = omp_get_max_threads();
   info.started = utc_now();
-  ResultsWriter writer(opt.out_dir, sim, info);
-  writer.sample(sim);
-  if (vtk_every > 0) {
-    writer.vtk_frame(sim);
+  info.restarted_from = opt.restarted_from;
+  ResultsWriter writer(opt.out_dir, sim, info, opt.resume);
+  if (!opt.resume) {
+    writer.sample(sim);
+    if (vtk_every > 0) {
+      writer.vtk_frame(sim);
+    }
   }
+  RunReport rep;
+  auto checkpoint = [&](const std::string& path) {
+    const double t0 = omp_get_wtime();
+    rep.checkpoint_bytes = write_checkpoint(path, sim, writer.observer_state());
+    rep.checkpoint_seconds += omp_get_wtime() - t0;
+    ++rep.checkpoints;
+  };
 
+  SignalGuard signals(opt.checkpoint_on_signal);
   Progress progress(opt.quiet, opt.progress_after);
   progress.set_first_step(sim.step_count());
   const double start = omp_get_wtime();
   const std::int64_t first = sim.step_count();
+  bool warned_overlap = false;
   while (sim.step_count() < total) {
     sim.step();
     const std::int64_t s = sim.step_count();
+    HealthIssue issue = sim.check_motion();
+    if (!issue) {
+      issue = sim.check_meshes(kMeshStep);
+    }
+    if (!issue && s % kOverlapEvery == 0) {
+      const HealthIssue deep = sim.check_overlaps(kOverlapWarn);
+      if (deep && deep.value > kOverlapStop) {
+        issue = deep;
+        issue.limit = kOverlapStop;
+      } else if (deep && !warned_overlap) {
+        warned_overlap = true;
+        std::fprintf(stderr, "clod: warning: step %lld, t = %.6g s: %s\n",
+                     static_cast<long long>(s), sim.time(), describe(deep, sim).c_str());
+      }
+    }
+    if (issue) {
+      // The state that blew up, for inspection (not in checkpoints/: a resume must not take it).
+      const std::string stem = fmt::format("{}/blowup_{:06d}", opt.out_dir, s);
+      checkpoint(stem + ".clod");
+      write_particles_vtu(stem + ".vtu", sim);
+      info.status = "failed";
+      info.reason =
+          fmt::format("step {}, t = {:.6g} s: {}; {} (state in {}.clod and {}.vtu)", s, sim.time(),
+                      describe(issue, sim), sim.likely_cause(issue), stem, stem);
+      writer.set_status(sim, info);
+      throw RunAborted("blow-up at " + info.reason);
+    }
     const bool last = s == total;
     if ((sample_every > 0 && s % sample_every == 0) || last) {
       writer.sample(sim);
@@ -119,17 +231,34 @@ RunReport run_to_end(Simulation& sim, const RunOptions& opt) {
     if (vtk_every > 0 && (s % vtk_every == 0 || last)) {
       writer.vtk_frame(sim);
     }
+    if (checkpoint_every > 0 && s % checkpoint_every == 0 && !last) {
+      checkpoint(checkpoint_path(opt.out_dir, s));
+      prune_checkpoints(opt.out_dir, sc.output.checkpoint_keep);
+    }
+    if (g_signal != 0 && !last) {
+      rep.signal = g_signal;
+      const std::string path = checkpoint_path(opt.out_dir, s);
+      checkpoint(path);
+      prune_checkpoints(opt.out_dir, sc.output.checkpoint_keep);
+      info.status = "interrupted";
+      info.reason = fmt::format("{} at step {}, t = {:.6g} s; checkpoint {}",
+                                g_signal == SIGINT ? "SIGINT" : "SIGTERM", s, sim.time(), path);
+      writer.set_status(sim, info);
+      break;
+    }
     if ((s & 63) == 0 || last) {
       progress.update(sim, total, start, last);
     }
   }
-  RunReport rep;
   rep.wall_seconds = omp_get_wtime() - start;
   rep.steps = sim.step_count() - first;
   rep.body_steps_per_second = rep.wall_seconds > 0
                                   ? static_cast<double>(sim.bodies().size()) *
                                         static_cast<double>(rep.steps) / rep.wall_seconds
                                   : 0.0;
+  if (rep.signal != 0) {
+    return rep;
+  }
   info.finished = utc_now();
   info.wall_seconds = rep.wall_seconds;
   info.steps = rep.steps;

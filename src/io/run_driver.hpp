@@ -4,6 +4,7 @@
 #include <string>
 
 #include "engine/simulation.hpp"
+#include "io/checkpoint.hpp"
 
 namespace clod {
 
@@ -12,15 +13,26 @@ struct RunOptions {
   std::string command_line;
   bool quiet = false;
   double progress_after = 2.0;  ///< s of wall time before progress is first shown
+  /// SIGINT and SIGTERM write a checkpoint before the run stops (docs/checkpoints.md).
+  bool checkpoint_on_signal = true;
+  /// A restarted run: what the checkpoint held of the results writer, and its path.
+  const ObserverState* resume = nullptr;
+  std::string restarted_from;
 };
 
 struct RunReport {
   std::int64_t steps = 0;
   double wall_seconds = 0.0;
   double body_steps_per_second = 0.0;
+  int signal = 0;  ///< the signal that stopped the run early (0: it ran to the end)
+  std::int64_t checkpoints = 0;
+  double checkpoint_seconds = 0.0;     ///< wall time spent writing them
+  std::uint64_t checkpoint_bytes = 0;  ///< size of the last one
 };
 
-/// Advances `sim` to scenario().simulation.duration, writing the results folder.
+/// Advances `sim` to scenario().simulation.duration, writing the results folder and checkpoints.
+/// Throws RunAborted (exit 3) when the blow-up checks stop the run; returns early with `signal`
+/// set after SIGINT or SIGTERM.
 RunReport run_to_end(Simulation& sim, const RunOptions& options);
 
 }  // namespace clod

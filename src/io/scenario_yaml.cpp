@@ -30,7 +30,9 @@ std::string resolve_path(const std::string& scenario_file, const std::string& pa
 }
 
 void parse_simulation(const YamlValue& v, Scenario& sc) {
-  v.expect_map({"duration", "time_step", "gravity", "seed", "skin", "max_speed", "parallel_min"});
+  v.expect_map({"duration", "time_step", "gravity", "seed", "skin", "max_speed", "parallel_min",
+                "allow_unstable_time_step"});
+  sc.simulation.allow_unstable_time_step = v.get_bool("allow_unstable_time_step", false);
   auto duration = v["duration"];
   sc.simulation.duration = duration.as_double();
   if (sc.simulation.duration <= 0.0) {
@@ -309,6 +311,7 @@ void parse_particle_source(const YamlValue& p, Scenario& sc,
       std::stringstream bytes;
       bytes << in.rdbuf();
       sc.digest = fnv1a_hex(sc.digest + fnv1a_hex(bytes.str()));
+      sc.state_digest = fnv1a_hex(sc.state_digest + fnv1a_hex(bytes.str()));
     };
     digest_file(path);
     const std::size_t first_bond = sc.bonds.size();
@@ -696,7 +699,7 @@ void parse_specimens(const YamlValue& v, Scenario& sc) {
 }
 
 void parse_output(const YamlValue& v, Scenario& sc) {
-  v.expect_map({"timeseries_every", "vtk_every", "checkpoint_every"});
+  v.expect_map({"timeseries_every", "vtk_every", "checkpoint_every", "checkpoint_keep"});
   auto nonneg = [&](const char* key, double& out, const char* zero) {
     if (auto x = v.optional(key)) {
       out = x->as_double();
@@ -708,8 +711,12 @@ void parse_output(const YamlValue& v, Scenario& sc) {
   nonneg("timeseries_every", sc.output.timeseries_every, "a hundredth of the duration");
   nonneg("vtk_every", sc.output.vtk_every, "no VTK");
   nonneg("checkpoint_every", sc.output.checkpoint_every, "no checkpoints");
-  if (sc.output.checkpoint_every > 0.0) {
-    v["checkpoint_every"].fail("checkpoints are not implemented yet; use 0");
+  if (auto k = v.optional("checkpoint_keep")) {
+    const std::int64_t keep = k->as_int();
+    if (keep < 1 || keep > 1000) {
+      k->fail("must be from 1 to 1000 (the newest checkpoints kept)");
+    }
+    sc.output.checkpoint_keep = static_cast<int>(keep);
   }
 }
 
@@ -740,6 +747,8 @@ ScenarioLoad load_scenario_text(const std::string& text, const std::string& name
   Scenario& sc = out.scenario;
   sc.source_file = name;
   sc.digest = fnv1a_hex(doc.resolved_text());
+  sc.state_digest = fnv1a_hex(doc.resolved_text_without(
+      {"simulation.duration", "output.checkpoint_every", "output.checkpoint_keep"}));
   const YamlValue root = doc.root();
   root.expect_map({"simulation", "materials", "interactions", "templates", "particles",
                    "geometries", "factories", "specimens", "output"});

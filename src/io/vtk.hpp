@@ -18,6 +18,11 @@ class VtkSeries {
   /// Records that `file` (relative to the directory) holds time `time`, and rewrites the .pvd.
   void add(double time, const std::string& file);
   const std::string& name() const { return name_; }
+  const std::vector<std::pair<double, std::string>>& frames() const { return frames_; }
+  /// A restarted run goes on with the frames of the checkpoint (the .pvd is rewritten at the next).
+  void set_frames(std::vector<std::pair<double, std::string>> frames) {
+    frames_ = std::move(frames);
+  }
 
  private:
   std::string dir_, name_;

@@ -453,6 +453,33 @@ std::string YamlDocument::resolved_text() const {
   return out.c_str();
 }
 
+std::string YamlDocument::resolved_text_without(const std::vector<std::string>& paths) const {
+  YAML::Node copy = YAML::Clone(root_);
+  for (const std::string& path : paths) {
+    const auto dot = path.rfind('.');
+    YAML::Node parent = copy;
+    std::size_t at = 0;
+    bool found = true;
+    while (dot != std::string::npos && at < dot) {
+      const auto next = std::min(path.find('.', at), dot);
+      const std::string key = path.substr(at, next - at);
+      if (!parent.IsMap() || !parent[key]) {
+        found = false;
+        break;
+      }
+      parent.reset(parent[key]);
+      at = next + 1;
+    }
+    const std::string leaf = dot == std::string::npos ? path : path.substr(dot + 1);
+    if (found && parent.IsMap() && parent[leaf]) {
+      parent.remove(leaf);
+    }
+  }
+  YAML::Emitter out;
+  out << copy;
+  return out.c_str();
+}
+
 std::string fnv1a_hex(const std::string& text) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
   for (unsigned char c : text) {

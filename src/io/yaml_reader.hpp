@@ -78,6 +78,8 @@ class YamlDocument {
   const std::string& file() const { return file_; }
   /// The tree as YAML text after overrides (what the digest is taken of).
   std::string resolved_text() const;
+  /// The same without the keys at the given dotted paths (those that are maps' keys).
+  std::string resolved_text_without(const std::vector<std::string>& paths) const;
   SourceLocation location_of(const YAML::Node& node, const std::string& path) const;
   /// Every key path read so far and where it stood.
   std::map<std::string, SourceLocation>& locations() const { return locations_; }

@@ -192,7 +192,9 @@ struct SimulationSpec {
   double duration = 0.0;           ///< s
   double time_step = 0.0;          ///< s; 0 = use rayleigh_fraction
   double rayleigh_fraction = 0.2;  ///< dt = f T_R when time_step == 0
-  Vec3 gravity{0, 0, -9.81};       ///< m/s^2
+  /// A step above the Rayleigh limit is a warning instead of an error (to see a blow-up stopped).
+  bool allow_unstable_time_step = false;
+  Vec3 gravity{0, 0, -9.81};  ///< m/s^2
   std::uint64_t seed = 1;
   double skin = 0.0;       ///< m, neighbour-list skin; 0 = a tenth of the smallest diameter
   double max_speed = 0.0;  ///< m/s for the Hertz contact-time check; 0 = from initial state
@@ -203,11 +205,15 @@ struct OutputSpec {
   double timeseries_every = 0.0;  ///< s between timeseries rows; 0 = a hundredth of the duration
   double vtk_every = 0.0;         ///< s; 0 = no VTK
   double checkpoint_every = 0.0;  ///< s; 0 = no checkpoints
+  int checkpoint_keep = 2;        ///< the newest checkpoints kept
 };
 
 struct Scenario {
   std::string source_file;  ///< the YAML file, for messages and run.json
   std::string digest;       ///< hex digest of the resolved input (after --set overrides)
+  /// The same without the keys a restart may change (simulation.duration, output.checkpoint_*):
+  /// a checkpoint fits every scenario of its state digest.
+  std::string state_digest;
   SimulationSpec simulation;
   OutputSpec output;
   std::vector<MaterialSpec> materials;

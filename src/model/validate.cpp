@@ -2,8 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <unistd.h>
 #include <algorithm>
+
 #include <cmath>
+#include <limits>
 #include <set>
 
 namespace clod {
@@ -112,7 +115,93 @@ void check_templates(const Scenario& sc, std::vector<Problem>& out) {
   }
 }
 
+/// Mass (kg) of template t at scale 1: its spheres' volumes (overlaps counted twice; an upper
+/// bound is what the checks below need) times its material's density.
+double template_mass_bound(const Scenario& sc, const TemplateSpec& t) {
+  double volume = 0.0;
+  for (const SphereSpec& s : t.spheres) {
+    volume += 4.0 / 3.0 * M_PI * s.radius * s.radius * s.radius;
+  }
+  return volume * sc.materials[static_cast<std::size_t>(t.material)].density;
+}
+
+/// Numbers valid one by one can be absurd together: a sphere so small or a density so low that
+/// its mass or inertia is zero or not finite would turn every later number into garbage.
+void check_magnitudes(const Scenario& sc, std::vector<Problem>& out) {
+  for (const TemplateSpec& t : sc.templates) {
+    const double m = template_mass_bound(sc, t);
+    double r_min = t.spheres.front().radius;
+    for (const SphereSpec& s : t.spheres) {
+      r_min = std::min(r_min, s.radius);
+    }
+    const double inertia = 0.4 * m * r_min * r_min;
+    if (!(m > 0.0) || !std::isfinite(m) || !(inertia > 0.0) || !std::isfinite(inertia)) {
+      out.push_back({"templates." + t.name + ".spheres",
+                     fmt::format("mass {:.3g} kg and moment of inertia {:.3g} kg m^2 are not "
+                                 "positive finite numbers (radius and density out of range)",
+                                 m, inertia)});
+    }
+  }
+}
+
+/// Bodies a factory will make at most: its count, or its mass over the lightest body it can make.
+double factory_bodies(const Scenario& sc, const FactorySpec& f) {
+  if (f.count > 0) {
+    return static_cast<double>(f.count);
+  }
+  double lightest = std::numeric_limits<double>::infinity();
+  const double scale = f.size.distribution == SizeDistribution::fixed
+                           ? f.size.value
+                           : (f.size.min > 0.0 ? f.size.min : 0.0);
+  for (int k : f.templates) {
+    if (k >= 0 && static_cast<std::size_t>(k) < sc.templates.size()) {
+      lightest =
+          std::min(lightest, template_mass_bound(sc, sc.templates[static_cast<std::size_t>(k)]) *
+                                 scale * scale * scale);
+    }
+  }
+  if (!(lightest > 0.0)) {
+    return std::numeric_limits<double>::infinity();  // no lower size bound: no estimate either
+  }
+  return f.total_mass / lightest;
+}
+
+/// A scenario that needs more memory than the machine has is refused with its estimate, instead
+/// of being killed by the system after it has written a results folder.
+void check_memory(const Scenario& sc, std::vector<Problem>& out) {
+  std::size_t spheres_per_body = 1;
+  for (const TemplateSpec& t : sc.templates) {
+    spheres_per_body = std::max(spheres_per_body, t.spheres.size());
+  }
+  // Per body and per sphere as the stores hold them (state/stores.hpp), with about 12 candidate
+  // pairs of 60 bytes per sphere, and 48 bytes per planned factory particle.
+  constexpr double kBody = 300.0, kSphere = 300.0 + 12 * 60.0, kPlanned = 48.0;
+  const double available = physical_memory_bytes();
+  auto need = [&](double bodies) {
+    return bodies * (kBody + kPlanned + kSphere * static_cast<double>(spheres_per_body));
+  };
+  double total = need(static_cast<double>(sc.particles.size()));
+  for (std::size_t k = 0; k < sc.factories.size(); ++k) {
+    const FactorySpec& f = sc.factories[k];
+    const double n = factory_bodies(sc, f);
+    total += need(n);
+    if (available > 0.0 && total > 0.8 * available) {
+      out.push_back({fmt::format("factories.{}.{}", k, f.count > 0 ? "count" : "total_mass"),
+                     fmt::format("about {:.3g} bodies would need about {:.3g} GB of memory; this "
+                                 "machine has {:.3g} GB",
+                                 n, total / 1e9, available / 1e9)});
+      return;
+    }
+  }
+}
+
 }  // namespace
+
+double physical_memory_bytes() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES);
+  const long size = ::sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && size > 0 ? static_cast<double>(pages) * static_cast<double>(size) : 0.0;
+}
 
 std::vector<Problem> validate(const Scenario& sc) {
   std::vector<Problem> out;
@@ -124,6 +213,8 @@ std::vector<Problem> validate(const Scenario& sc) {
   check_templates(sc, out);
   if (out.empty()) {
     check_pairs(sc, out);
+    check_magnitudes(sc, out);
+    check_memory(sc, out);
   }
   return out;
 }

@@ -18,6 +18,8 @@ struct Problem {
 /// Every problem found, in the order of the sections (simulation, materials, interactions,
 /// templates, the interaction table as a whole).
 std::vector<Problem> validate(const Scenario& sc);
+/// This machine's physical memory (bytes), 0 when unknown.
+double physical_memory_bytes();
 
 /// Throws the first problem as an InputError at sc.where(key).
 void require_valid(const Scenario& sc);

@@ -55,6 +55,13 @@ class NeighborList {
   void build(BodyStore& bodies, SphereStore& spheres, SpherePairs& pairs, WallPairs& walls,
              const std::vector<Primitive>& primitives, const RangeTable& ranges, bool reorder,
              const std::vector<MeshWall>& meshes = {});
+  /// What decides the next rebuild and the reported counts (checkpoints); the cell arrays are
+  /// scratch of a build.
+  template <typename A>
+  void visit_state(A& a) {
+    a.field("neighbor.reference", reference_);
+    a.scalar("neighbor.stats", stats_);
+  }
   const NeighborStats& stats() const { return stats_; }
 
  private:

@@ -44,6 +44,28 @@ struct BondStore {
   std::size_t size() const { return key_i.size(); }
 };
 
+template <typename A>
+void visit_state(A& a, BondStore& b) {
+  a.field("bond.key_i", b.key_i);
+  a.field("bond.key_j", b.key_j);
+  a.field("bond.i", b.i);
+  a.field("bond.j", b.j);
+  a.field("bond.law", b.law);
+  a.field("bond.radius", b.radius);
+  a.field("bond.fn", b.fn);
+  a.field("bond.ft", b.ft);
+  a.field("bond.mn", b.mn);
+  a.field("bond.mt", b.mt);
+  a.field("bond.normal", b.normal);
+  a.field("bond.end", b.end);
+  a.field("bond.sigma", b.sigma);
+  a.field("bond.sphere_begin", b.sphere_begin);
+  a.field("bond.slot_i", b.slot_i);
+  a.field("bond.slot_j", b.slot_j);
+  a.field("bond.slots", b.slots);
+  a.scalar("bond.intact_count", b.intact_count);
+}
+
 /// Counts kept by the engine for timeseries.csv and summary.json.
 struct BondCounts {
   std::int64_t formed = 0;

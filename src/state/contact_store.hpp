@@ -63,4 +63,37 @@ struct WallPairs {
   std::int32_t slot_row(std::int32_t entry) const { return mesh_row0 + kMeshSlots * entry; }
 };
 
+template <typename A>
+void visit_state(A& a, SpherePairs& p) {
+  a.field("pairs.begin", p.begin);
+  a.field("pairs.j", p.j);
+  a.field("pairs.owner", p.owner);
+  a.field("pairs.active", p.active);
+  a.field("pairs.tangential", p.tangential);
+  a.field("pairs.rolling", p.rolling);
+  a.field("pairs.cbrt_r_eff", p.cbrt_r_eff);
+  a.field("pairs.range_begin", p.range_begin);
+  a.scalar("pairs.max_normal_force", p.max_normal_force);
+}
+
+template <typename A>
+void visit_state(A& a, WallPairs& w) {
+  a.field("walls.begin", w.begin);
+  a.field("walls.primitive", w.primitive);
+  a.field("walls.active", w.active);
+  a.field("walls.tangential", w.tangential);
+  a.field("walls.rolling", w.rolling);
+  a.field("walls.force", w.force);
+  a.field("walls.point", w.point);
+  a.field("walls.geometry", w.geometry);
+  a.scalar("walls.mesh_row0", w.mesh_row0);
+  a.field("walls.mesh_begin", w.mesh_begin);
+  a.field("walls.mesh_index", w.mesh_index);
+  a.field("walls.tri_begin", w.tri_begin);
+  a.field("walls.candidates", w.candidates);
+  a.field("walls.triangle", w.triangle);
+  a.field("walls.normal", w.normal);
+  a.field("walls.overlap", w.overlap);
+}
+
 }  // namespace clod

@@ -71,6 +71,42 @@ inline std::uint64_t sphere_key(std::int64_t body_id, int component) {
   return (static_cast<std::uint64_t>(body_id) << 8) | static_cast<std::uint64_t>(component);
 }
 
+/// The stores' fields for checkpoints (engine/state_archive.hpp): every array, the packed copies
+/// too (they are refreshed within a step, but a restored step must find what the saved one left).
+template <typename A>
+void visit_state(A& a, BodyStore& b) {
+  a.field("body.position", b.position);
+  a.field("body.velocity", b.velocity);
+  a.field("body.angular_velocity", b.angular_velocity);
+  a.field("body.angular_momentum", b.angular_momentum);
+  a.field("body.force", b.force);
+  a.field("body.torque", b.torque);
+  a.field("body.orientation", b.orientation);
+  a.field("body.inv_mass", b.inv_mass);
+  a.field("body.inv_inertia", b.inv_inertia);
+  a.field("body.mass", b.mass);
+  a.field("body.inertia", b.inertia);
+  a.field("body.scale", b.scale);
+  a.field("body.template_index", b.template_index);
+  a.field("body.id", b.id);
+  a.field("body.sphere_begin", b.sphere_begin);
+}
+
+template <typename A>
+void visit_state(A& a, SphereStore& s) {
+  a.field("sphere.position", s.position);
+  a.field("sphere.offset", s.offset);
+  a.field("sphere.local_offset", s.local_offset);
+  a.field("sphere.radius", s.radius);
+  a.field("sphere.body", s.body);
+  a.field("sphere.material", s.material);
+  a.field("sphere.key", s.key);
+  a.field("sphere.force", s.force);
+  a.field("sphere.torque", s.torque);
+  a.field("sphere.hot", s.hot);
+  a.field("sphere.spin", s.spin);
+}
+
 /// Reorders every array of the stores so that new body b is old body order[b]; spheres follow
 /// their bodies. `order` is a permutation of [0, bodies.size()).
 void reorder_bodies(BodyStore& bodies, SphereStore& spheres,

@@ -37,44 +37,7 @@ std::optional<Json> read_json(const fs::path& p) {
   }
 }
 
-void write_file_atomic(const fs::path& path, const std::string& text) {
-  const fs::path tmp = fmt::format("{}.tmp{}", path.string(), ::getpid());  // one per process
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f << text;
-    if (!f) {
-      throw std::runtime_error("cannot write " + tmp.string());
-    }
-  }
-  fs::rename(tmp, path);
-}
-
 void write_json_file(const fs::path& p, const Json& j) { write_file_atomic(p, j.dump(2) + "\n"); }
-
-/// An exclusive lock on `path`, not waiting; -1 when another process holds it.
-int try_lock(const fs::path& path) {
-  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd < 0) {
-    throw std::runtime_error("cannot open " + path.string());
-  }
-  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
-    ::close(fd);
-    return -1;
-  }
-  return fd;
-}
-
-bool lock_busy(const fs::path& path) {
-  if (!fs::exists(path)) {
-    return false;
-  }
-  const int fd = try_lock(path);
-  if (fd < 0) {
-    return true;
-  }
-  ::close(fd);
-  return false;
-}
 
 CaseState read_state(const std::string& dir, const SweepCase& c) {
   CaseState s;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "io/atomic_file.hpp"
 #include "study/sweep_plan.hpp"
 #include "study/sweep_summary.hpp"
 
@@ -17,13 +18,7 @@ std::filesystem::path lock_path(const std::string& dir, const SweepCase& c);
 
 /// The file parsed, or nothing when it is absent or torn (the case then runs again).
 std::optional<nlohmann::ordered_json> read_json(const std::filesystem::path& p);
-/// Writes through a temporary file of this process and renames it: never a half-written file.
-void write_file_atomic(const std::filesystem::path& path, const std::string& text);
 void write_json_file(const std::filesystem::path& p, const nlohmann::ordered_json& j);
-
-/// An exclusive flock on `path`, not waiting; -1 when another process holds it.
-int try_lock(const std::filesystem::path& path);
-bool lock_busy(const std::filesystem::path& path);
 
 /// What the folder says of one case: a "running" case whose lock is free was interrupted.
 CaseState read_state(const std::string& dir, const SweepCase& c);
