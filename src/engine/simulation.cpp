@@ -776,24 +776,33 @@ void Simulation::kick() {
   const Vec3* __restrict t = b.torque.data();
   const double* __restrict inv_m = b.inv_mass.data();
   const Vec3* __restrict inv_i = b.inv_inertia.data();
+  // The blow-up check's first look (check_motion), where the velocities are in registers anyway.
+  const double limit2 = speed_limit_ > 0.0 ? speed_limit_ * speed_limit_ : HUGE_VAL;
+  int bad = 0;
   if (!single_spheres_) {
     // Clumps: kick the world angular momentum, then w = R I^-1 R^T L.
     Vec3* __restrict am = b.angular_momentum.data();
     const Quat* __restrict q = b.orientation.data();
-#pragma omp parallel for schedule(static) if (n >= light_min_)
+#pragma omp parallel for schedule(static) reduction(| : bad) if (n >= light_min_)
     for (std::int64_t k = 0; k < n; ++k) {
-      v[k] += (f[k] * inv_m[k] + g) * h;
+      const Vec3 vk = v[k] + (f[k] * inv_m[k] + g) * h;
+      v[k] = vk;
+      bad |= static_cast<int>(!(norm2(vk) <= limit2));
       const Vec3 L = am[k] + t[k] * h;
       am[k] = L;
       w[k] = rotate(q[k], cmul(inv_i[k], rotate_inverse(q[k], L)));
     }
+    motion_suspect_ = bad != 0;
     return;
   }
-#pragma omp parallel for schedule(static) if (n >= light_min_)
+#pragma omp parallel for schedule(static) reduction(| : bad) if (n >= light_min_)
   for (std::int64_t k = 0; k < n; ++k) {
-    v[k] += (f[k] * inv_m[k] + g) * h;
+    const Vec3 vk = v[k] + (f[k] * inv_m[k] + g) * h;
+    v[k] = vk;
+    bad |= static_cast<int>(!(norm2(vk) <= limit2));  // also true for NaN
     w[k] += cmul(t[k], inv_i[k]) * h;
   }
+  motion_suspect_ = bad != 0;
 }
 
 [[gnu::always_inline]] inline void Simulation::pack_single_sphere(std::size_t k) {

@@ -112,7 +112,7 @@ class Simulation {
   }
 
   /// The cheap check of every step: a body with a non-finite or a far too high speed (above
-  /// speed_limit()). One pass over the bodies' velocities.
+  /// speed_limit()). The kick flags it on the way; only then are the bodies searched.
   HealthIssue check_motion() const;
   /// A mesh in contact with particles that moves more than `ratio` of the smallest sphere radius
   /// in one step (it can pass through them between two steps). A pass over the mesh contacts.
@@ -252,6 +252,7 @@ class Simulation {
   std::vector<LoadStats> load_stats_;
   std::vector<std::string> warnings_;
   double speed_limit_ = 0.0;
+  bool motion_suspect_ = false;  ///< the last kick saw a speed above the limit (or not finite)
   std::array<double, static_cast<int>(Stage::count)> stage_seconds_{};
 };
 

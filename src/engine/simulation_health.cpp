@@ -62,16 +62,11 @@ double Simulation::reference_speed() const {
 }
 
 HealthIssue Simulation::check_motion() const {
-  const double limit2 = speed_limit_ * speed_limit_;
-  const std::size_t n = bodies_.size();
-  bool bad = false;
-  // One branch-free pass; !(v2 <= limit2) is also true for NaN.
-  for (std::size_t k = 0; k < n; ++k) {
-    bad |= !(norm2(bodies_.velocity[k]) <= limit2);
-  }
-  if (!bad) {
+  if (!motion_suspect_) {
     return {};
   }
+  const double limit2 = speed_limit_ * speed_limit_;
+  const std::size_t n = bodies_.size();
   for (std::size_t k = 0; k < n; ++k) {
     const double v2 = norm2(bodies_.velocity[k]);
     if (v2 <= limit2) {

@@ -123,7 +123,7 @@ class SignalGuard {
 constexpr double kOverlapWarn = 0.25;
 constexpr double kOverlapStop = 1.0;
 /// Steps between two overlap checks (a pass over the contacts; the motion check runs every step).
-constexpr std::int64_t kOverlapEvery = 16;
+constexpr std::int64_t kOverlapEvery = 64;
 /// A mesh touching particles may move at most this fraction of the smallest radius in one step.
 constexpr double kMeshStep = 0.5;
 
