@@ -53,6 +53,9 @@ if(NOT OpenCV_FOUND)
   set(OpenCV_INCLUDE_DIRS ${CLOD_OPENCV_INCLUDE})
 endif()
 find_package(Boost REQUIRED)
+# NLopt (Debian's libnlopt-dev): the optimiser of a fitted response surface (clod calibrate).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
 
 # The revision goes into run.json: the header is regenerated on every build (cmake/version.cmake).
 set(CLOD_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/clod/version.hpp)

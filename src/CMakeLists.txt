@@ -33,7 +33,7 @@ clod_room(neighbor DEPS core state geometry LIBS OpenMP::OpenMP_CXX)
 clod_room(contact  DEPS core model state geometry)
 clod_room(engine   DEPS core model state geometry neighbor contact LIBS OpenMP::OpenMP_CXX)
 clod_room(io       DEPS core model geometry engine LIBS yaml-cpp nlohmann_json::nlohmann_json)
-clod_room(stats    DEPS core LIBS Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json)
+clod_room(stats    DEPS core LIBS Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json PkgConfig::NLOPT)
 clod_room(opener   DEPS core geometry LIBS ${OpenCV_LIBS})
 clod_room(study    DEPS core model engine io opener geometry stats LIBS yaml-cpp nlohmann_json::nlohmann_json)
 
