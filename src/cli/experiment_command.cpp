@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "core/error.hpp"
 #include "study/experiment.hpp"
 
 namespace clod::cli {
@@ -16,6 +17,7 @@ void add_experiment_command(CLI::App& app, CommandContext& ctx) {
     study::ExperimentOptions o;
     int threads = 0;
     bool list_keys = false;
+    std::string method;
   };
   auto a = std::make_shared<Args>();
   const auto names = study::experiment_names();
@@ -37,6 +39,8 @@ void add_experiment_command(CLI::App& app, CommandContext& ctx) {
   cmd->add_option("--set", a->o.sets, "KEY=VALUE: an experiment key or a scenario key")->take_all();
   cmd->add_option("--threads", a->threads, "OpenMP threads (default: all cores)")
       ->check(CLI::Range(1, 1024));
+  cmd->add_option("--method", a->method, "repose: funnel (default) or cylinder (= --set method=1)")
+      ->check(CLI::IsMember({"funnel", "cylinder"}));
   cmd->add_flag("--keys", a->list_keys, "List the experiment's keys and defaults, run nothing");
   cmd->add_flag("--quiet", a->o.quiet, "No progress output");
   cmd->callback([a, &ctx] {
@@ -46,6 +50,13 @@ void add_experiment_command(CLI::App& app, CommandContext& ctx) {
                    d.ours ? " (our reading)" : "");
       }
       return;
+    }
+    if (!a->method.empty()) {
+      if (a->o.name != "repose") {
+        throw InputError(SourceLocation{"command line", 0, 0}, "--method",
+                         "only the repose experiment has methods (funnel, cylinder)");
+      }
+      a->o.sets.insert(a->o.sets.begin(), a->method == "cylinder" ? "method=1" : "method=0");
     }
     if (a->threads > 0) {
       omp_set_num_threads(a->threads);

@@ -111,6 +111,9 @@ RunReport run_to_end(Simulation& sim, const RunOptions& opt) {
   const std::int64_t first = sim.step_count();
   while (sim.step_count() < total) {
     sim.step();
+    if (opt.on_step) {
+      opt.on_step(sim);
+    }
     const std::int64_t s = sim.step_count();
     const bool last = s == total;
     if ((sample_every > 0 && s % sample_every == 0) || last) {

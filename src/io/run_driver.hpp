@@ -1,6 +1,7 @@
 #pragma once
 // Runs a simulation to its duration with observers (results folder) and progress reporting.
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "engine/simulation.hpp"
@@ -12,6 +13,9 @@ struct RunOptions {
   std::string command_line;
   bool quiet = false;
   double progress_after = 2.0;  ///< s of wall time before progress is first shown
+  /// Called after every step (a measurement that needs the whole history, e.g. a rebound's
+  /// apex); it must not change the simulation.
+  std::function<void(const Simulation&)> on_step;
 };
 
 struct RunReport {

@@ -64,6 +64,9 @@ std::vector<ExperimentDef> registry() {
   for (ExperimentDef& d : straw_experiments()) {
     all.push_back(std::move(d));
   }
+  for (ExperimentDef& d : calibration_experiments()) {
+    all.push_back(std::move(d));
+  }
   return all;
 }
 

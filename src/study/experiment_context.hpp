@@ -48,6 +48,14 @@ struct ExperimentDef {
 
 std::vector<ExperimentDef> soil_experiments();
 std::vector<ExperimentDef> straw_experiments();
+/// drop, incline, repose, cone (docs/calibration.md).
+std::vector<ExperimentDef> calibration_experiments();
+/// drop and incline (calibration_experiments.cpp).
+std::vector<ExperimentDef> single_body_experiments();
+/// cone (cone_test.cpp).
+ExperimentDef cone_experiment();
+/// The soil bed of this replicate, cached (soil_experiments.cpp); `last`: the case's own stage.
+StageResult prepare_soil_bed(Context& c, bool last);
 
 /// Copies the result files of a stage folder (not vtk/) into `to`.
 void copy_results(const std::string& from, const std::string& to);

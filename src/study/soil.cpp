@@ -94,22 +94,31 @@ void check_soil_bin(const Params& p) {
 }
 
 YAML::Node soil_model(const Params& p, std::uint64_t seed) {
+  SoilModelValues v;
+  v.surface_energy = p["surface_energy"];
+  v.rolling_limiter = p["rolling_limiter"] > 0.5;
+  v.rayleigh_fraction = p["rayleigh_fraction"];
+  v.max_speed = std::max(3.0, p["pour_speed"] + 1.0);
+  return soil_model(v, seed);
+}
+
+YAML::Node soil_model(const SoilModelValues& v, std::uint64_t seed) {
   YAML::Node root;
   YAML::Node sim;
-  sim["time_step"]["rayleigh_fraction"] = num(p["rayleigh_fraction"]);
+  sim["time_step"]["rayleigh_fraction"] = num(v.rayleigh_fraction);
   sim["gravity"] = vec({0, 0, -9.81});
   sim["seed"] = seed;
-  sim["max_speed"] = num(std::max(3.0, p["pour_speed"] + 1.0));
+  sim["max_speed"] = num(v.max_speed);
   root["simulation"] = sim;
   // STUDY.md section 3; the steel of the bin, the plate and the opener (45 steel).
   add_material(root, "soil", 1300, 0.37, 1.0e8);
   add_material(root, "steel", 7850, 0.3, 7.9e10);
-  const bool limiter = p["rolling_limiter"] > 0.5;
+  const bool limiter = v.rolling_limiter;
   YAML::Node ss = interaction("soil", "soil", 0.336, 0.212, 0.417);
   ss["rolling_model"] = "standard";
   ss["rolling_limiter"] = limiter;
   ss["cohesion"]["model"] = "jkr";
-  ss["cohesion"]["surface_energy"] = num(p["surface_energy"]);
+  ss["cohesion"]["surface_energy"] = num(v.surface_energy);
   YAML::Node sw = interaction("soil", "steel", 0.112, 0.252, 0.157);
   sw["rolling_model"] = "standard";
   sw["rolling_limiter"] = limiter;

@@ -20,6 +20,18 @@ std::vector<ParamDef> soil_bin_keys();
 /// simulation (without duration), materials, interactions and templates of the soil runs.
 YAML::Node soil_model(const Params& p, std::uint64_t seed);
 
+/// The values the soil model takes from an experiment's keys.
+struct SoilModelValues {
+  double surface_energy = 0.74;  ///< J/m^2, soil-soil JKR
+  bool rolling_limiter = true;
+  double rayleigh_fraction = 0.2;
+  double max_speed = 3.0;  ///< m/s, for the Hertz contact-time check
+};
+/// The same model for an experiment that has no bin keys (the calibration experiments):
+/// materials soil and steel, interactions soil-soil (0) and soil-steel (1), templates long2 and
+/// triple3.
+YAML::Node soil_model(const SoilModelValues& v, std::uint64_t seed);
+
 /// The bin's floor and four walls (planes bin_floor, bin_x0, bin_x1, bin_y0, bin_y1).
 void add_bin(YAML::Node& root, const Params& p);
 

@@ -15,10 +15,8 @@
 
 namespace clod::study {
 namespace fs = std::filesystem;
-namespace {
-
 /// The prepared bed of this replicate: cached by the digest of its scenario.
-StageResult prepare_bed(Context& c, bool last) {
+StageResult prepare_soil_bed(Context& c, bool last) {
   const YAML::Node tree = soil_bin_scenario(c.keys, c.seed());
   StageOptions so = c.stage("soil-bin", last);
   const Params& p = c.keys;
@@ -36,8 +34,10 @@ StageResult prepare_bed(Context& c, bool last) {
   return bed;
 }
 
+namespace {
+
 void run_soil_bin(Context& c) {
-  const StageResult bed = prepare_bed(c, true);
+  const StageResult bed = prepare_soil_bed(c, true);
   copy_results(bed.dir, c.out);
   c.prepared("bed", bed);
   const auto& m = bed.measures;
@@ -175,7 +175,7 @@ void check_cut(Context& c, bool seeding) {
 
 void run_cut(Context& c, bool seeding) {
   const Disk disk = make_disk(c.options.disk, c.keys);
-  const StageResult bed = prepare_bed(c, false);
+  const StageResult bed = prepare_soil_bed(c, false);
   c.prepared("bed", bed);
   const double surface = bed.measures["bed_height"];
   const DiskPath d = soil_path(c, surface, disk.radius, seeding);

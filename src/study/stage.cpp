@@ -105,6 +105,7 @@ StageResult run_resolved(const std::string& dir, const Resolved& r, const StageO
   ro.out_dir = dir;
   ro.quiet = o.quiet;
   ro.command_line = o.command_line;
+  ro.on_step = o.watch;
   const RunReport rep = run_to_end(sim, ro);
   StageResult s;
   s.dir = dir;

@@ -45,6 +45,8 @@ struct StageOptions {
   std::vector<std::string> overrides;  ///< scenario `--set` overrides
   bool quiet = false;
   std::string command_line;  ///< for run.json
+  /// Called after every step of the run (RunOptions::on_step); not kept by a cached stage.
+  std::function<void(const Simulation&)> watch;
 };
 
 // NOLINTNEXTLINE(bugprone-exception-escape): nlohmann::json's moves are not noexcept-marked

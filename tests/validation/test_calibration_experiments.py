@@ -1,0 +1,92 @@
+#!/usr/bin/env python3
+"""The calibration experiments (`clod experiment drop|incline|repose|cone`, docs/calibration.md).
+
+- drop: a sphere of the study's soil dropped on the steel plate returns the pair's input restitution
+  within 2 % (from the rebound height, e = sqrt(h_rebound / h_drop)), at the study's 0.112 and at 0.5;
+- incline: the block's sliding angle on the slowly tilted plate matches atan(friction) within 2 degrees
+  for the soil-steel friction 0.252 and for 0.5;
+- repose: a shortened, small funnel test (20 g; an 80 mm outlet and a 70 degree funnel, as the cohesive
+  soil arches over the study's 40 mm outlet, and over 50 mm, at this size) gives a larger angle of repose with the
+  study's surface energy 0.74 J/m^2 than without cohesion;
+- cone: on a small bed, the force on the cone grows with depth, and cone.csv and cone.svg are written;
+- bad input: one line naming the key, exit 2, nothing written.
+"""
+import csv
+import json
+import math
+import os
+
+from clodtest import Test
+
+t = Test(__doc__)
+
+
+def experiment(name, out, sets=(), extra=(), expect=0):
+    args = ["experiment", name, "--out", t.path(out), "--cache", t.path("cache"), "--threads", "1", "--quiet",
+            *extra]
+    if sets:
+        args += ["--set", *sets]
+    p = t.run(args, timeout=600)
+    if p.returncode != expect:
+        print(p.stdout, p.stderr)
+    t.check(p.returncode == expect, "clod experiment %s -> %s: exit %d (expected %d)" % (name, out, p.returncode, expect))
+    if p.returncode != 0:
+        return p
+    with open(t.path(out, "experiment.json")) as f:
+        return json.load(f)
+
+
+def head(j, key):
+    return j["headline"][key]["value"]
+
+
+# drop
+for e in (0.112, 0.5):
+    j = experiment("drop", "drop_%g" % e, ["interactions.1.restitution=%g" % e])
+    t.close_to("drop: restitution from the rebound height (input %g)" % e, head(j, "restitution"), e, rel_tol=0.02)
+    t.close_to("drop: the impact speed sqrt(2 g h)", head(j, "impact_speed"), math.sqrt(2 * 9.81 * 0.1), rel_tol=1e-3)
+
+# incline
+for mu in (0.252, 0.5):
+    j = experiment("incline", "incline_%g" % mu, ["interactions.1.friction=%g" % mu])
+    expected = math.degrees(math.atan(mu))
+    t.close_to("incline: sliding angle of the block (friction %g), deg" % mu, head(j, "slide_angle"), expected, abs_tol=2.0)
+    t.close_to("incline: atan(friction) as the experiment read it", head(j, "atan_friction"), expected, abs_tol=1e-9)
+
+# repose: a shortened funnel
+FUNNEL = ("mass=0.02 funnel_top_diameter=0.14 outlet_diameter=0.08 funnel_angle=70 fill_rate=0.2 settle_time=0.1 "
+          "heap_time=0.4").split()
+angles = {}
+for g in (0.0, 0.74):
+    j = experiment("repose", "repose_%g" % g, FUNNEL + ["surface_energy=%g" % g])
+    angles[g] = head(j, "angle_of_repose")
+    t.check(head(j, "held_mass") < 0.1 * 0.02, "repose (%g J/m^2): the funnel emptied (%.3g kg left)" % (g, head(j, "held_mass")))
+    t.check(j["heap"]["fitted_sectors"] == 8, "repose (%g J/m^2): a flank in all 8 sectors" % g)
+    print("        angle of repose at %g J/m^2: %.2f deg (sd %.2f; left %.2f, right %.2f)" % (
+        g, angles[g], head(j, "angle_sd"), head(j, "left_angle"), head(j, "right_angle")))
+t.check(angles[0.74] > angles[0.0] + 1.0,
+        "the angle of repose grows with the surface energy: %.2f deg at 0.74 J/m^2 > %.2f deg at 0" % (angles[0.74], angles[0.0]))
+
+# cone, on a small bed (as test_experiments.py's, 45 g: 24 mm deep)
+BED = ("bin_length=0.1 bin_width=0.03 fill_length=0.095 fill_width=0.025 mass=0.045 compaction_time=0.5 "
+       "hold_until=0.6 settle_time=0.15 lift_time=0.05 pour_rate=1 target_bulk_density=620 vtk_every=0").split()
+j = experiment("cone", "cone", BED + ["max_depth=0.01", "speed=0.1"])
+with open(t.path("cone", "cone.csv")) as f:
+    rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
+t.check(len(rows) > 10 and os.path.exists(t.path("cone", "cone.svg")), "cone: cone.csv (%d rows) and cone.svg" % len(rows))
+half = len(rows) // 2
+shallow = sum(r["force"] for r in rows[:half]) / half
+deep = sum(r["force"] for r in rows[half:]) / (len(rows) - half)
+t.check(deep > shallow > -1e-9, "cone: the force grows with depth (mean %.4g N in the deeper half, %.4g N above)" % (deep, shallow))
+area = math.pi * 0.25 * 0.01283 ** 2
+t.check(all(abs(r["cone_index"] - r["force"] / area) <= 1e-6 * max(1.0, abs(r["cone_index"])) for r in rows),
+        "cone: the cone index is the force over the base area")
+
+# bad input
+p = t.run(["experiment", "repose", "--out", t.path("bad"), "--set", "outlet_diameter=0.3"])
+t.check(p.returncode == 2 and "outlet_diameter" in p.stderr and len(p.stderr.strip().splitlines()) == 1,
+        "repose: an outlet wider than the funnel is one line naming the key, exit 2: %s" % p.stderr.strip())
+t.check(not os.path.exists(t.path("bad")), "nothing was written")
+p = t.run(["experiment", "drop", "--method", "cylinder", "--out", t.path("bad2")])
+t.check(p.returncode == 2 and "--method" in p.stderr, "--method with drop: exit 2 naming --method")
+t.finish()
