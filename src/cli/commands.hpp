@@ -18,6 +18,7 @@ void add_profile_command(CLI::App& app, CommandContext& ctx);
 void add_opener_command(CLI::App& app, CommandContext& ctx);
 void add_experiment_command(CLI::App& app, CommandContext& ctx);
 void add_sweep_command(CLI::App& app, CommandContext& ctx);
+void add_calibrate_command(CLI::App& app, CommandContext& ctx);
 void add_report_command(CLI::App& app, CommandContext& ctx);
 
 }  // namespace clod::cli

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   clod::cli::add_opener_command(app, ctx);
   clod::cli::add_experiment_command(app, ctx);
   clod::cli::add_sweep_command(app, ctx);
+  clod::cli::add_calibrate_command(app, ctx);
   clod::cli::add_report_command(app, ctx);
   try {
     app.parse(argc, argv);

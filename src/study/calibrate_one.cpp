@@ -1,0 +1,89 @@
+// bisection and brent: one parameter to one target (docs/calibration.md). The response is
+// assumed monotone in the parameter over its range; the range must bracket the target. Boost's
+// root finders drive the search (bisection; TOMS 748, Alefeld, Potra & Shi 1995, the refinement
+// of Brent's method, for `brent`): we do not hand-write one. The function they see is the
+// replicate mean minus the target, and exactly 0 where the point meets the target (the target
+// inside the 95 % interval of the mean, or within the tolerance): both finders stop at a zero.
+#include <fmt/format.h>
+
+#include <boost/math/tools/roots.hpp>
+#include <boost/math/tools/toms748_solve.hpp>
+#include <cmath>
+
+#include "study/calibrate_runs.hpp"
+
+namespace clod::study {
+
+namespace {
+
+/// Which evaluated point is the estimate: one that meets the target, else the nearest miss.
+const PointResult* best_point(const CalibrationPlan& plan, const Evaluator& ev) {
+  const PointResult* best = nullptr;
+  for (const PointResult& r : ev.history()) {
+    const bool ok = meets(plan.targets[0], r.stats[0]);
+    if (ok && (best == nullptr || !meets(plan.targets[0], best->stats[0]))) {
+      best = &r;
+    } else if (best == nullptr || (!meets(plan.targets[0], best->stats[0]) &&
+                                   objective(plan, r) < objective(plan, *best))) {
+      best = &r;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+bool solve_one_parameter(const CalibrationPlan& plan, Evaluator& ev, nlohmann::ordered_json& out) {
+  const CalibrationParameter& par = plan.parameters[0];
+  const CalibrationTarget& target = plan.targets[0];
+  auto miss = [&](const PointResult& r) {
+    return meets(target, r.stats[0]) ? 0.0 : r.stats[0].mean - target.value;
+  };
+  // The two ends in one batch (they run side by side with --jobs 2).
+  const std::vector<PointResult> ends =
+      ev.evaluate({{par.min}, {par.max}}, "bracket", plan.replicates);
+  const double fa = miss(ends[0]), fb = miss(ends[1]);
+  out["method"] =
+      plan.method == CalibrationMethod::brent ? "brent (Boost TOMS 748)" : "bisection (Boost)";
+  if (fa * fb > 0.0) {
+    out["status"] = "not bracketed";
+    out["message"] = fmt::format(
+        "the range [{:g}, {:g}] of {} does not bracket the target {} = {:g}: the means at its "
+        "ends are {:.6g} and {:.6g}",
+        par.min, par.max, par.key, target.response, target.value, ends[0].stats[0].mean,
+        ends[1].stats[0].mean);
+    return false;
+  }
+  auto f = [&](double x) { return miss(ev.evaluate({{x}}, "search", plan.replicates)[0]); };
+  const double xtol =
+      plan.parameter_tolerance > 0 ? plan.parameter_tolerance : 1e-4 * (par.max - par.min);
+  auto tol = [xtol](double a, double b) { return std::abs(b - a) <= xtol; };
+  std::uintmax_t iterations = static_cast<std::uintmax_t>(plan.max_evaluations);
+  std::pair<double, double> bracket{par.min, par.max};
+  if (fa != 0.0 && fb != 0.0) {
+    if (plan.method == CalibrationMethod::brent) {
+      iterations -= 2;
+      bracket = boost::math::tools::toms748_solve(f, par.min, par.max, fa, fb, tol, iterations);
+    } else {
+      bracket = boost::math::tools::bisect(f, par.min, par.max, tol, iterations);
+    }
+  }
+  const PointResult* best = best_point(plan, ev);
+  const bool ok = best != nullptr && meets(target, best->stats[0]);
+  out["status"] = ok ? "converged" : "not converged";
+  out["message"] =
+      ok ? fmt::format("{} = {:.6g} meets the target {} = {:g}", par.key, best->x[0],
+                       target.response, target.value)
+         : fmt::format(
+               "no point met the target within {} evaluations (bracket [{:.6g}, {:.6g}]); "
+               "the nearest is {} = {:.6g} with {} = {:.6g}",
+               ev.history().size(), bracket.first, bracket.second, par.key, best->x[0],
+               target.response, best->stats[0].mean);
+  out["bracket"] = {bracket.first, bracket.second};
+  out["evaluations"] = ev.history().size();
+  out["optimum"] = point_json(plan, *best);
+  out["estimate"] = {best->x[0]};
+  return ok;
+}
+
+}  // namespace clod::study

@@ -1,0 +1,76 @@
+#pragma once
+// The runs of a calibration (study/calibrate.hpp): each point of the parameters, at each
+// replicate, is a case of the sweep's runner in DIR/cases/, named by the experiment and a digest
+// of the point, so a rerun of the plan finds it finished.
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "study/calibrate.hpp"
+#include "study/sweep.hpp"
+
+namespace clod::study {
+
+/// Replicate statistics of one response at one point.
+struct ResponseStats {
+  int n = 0;
+  double mean = 0.0;
+  std::optional<double> sd, ci_lo, ci_hi;  ///< 95 %, need n >= 2
+};
+ResponseStats response_stats(const std::vector<double>& values);
+
+struct PointResult {
+  std::string stage;
+  std::vector<double> x;                    ///< parameters, natural units
+  std::vector<std::vector<double>> values;  ///< per target, per replicate
+  std::vector<ResponseStats> stats;         ///< per target
+  std::vector<std::string> cases;           ///< per replicate
+};
+
+/// sum_k w_k ((mean_k - t_k) / t_k)^2 (the absolute miss where t_k == 0).
+double objective(const CalibrationPlan& plan, const PointResult& r);
+/// The point meets target k: its 95 % interval holds the target (n >= 2), or its mean is
+/// within the target's tolerance.
+bool meets(const CalibrationTarget& t, const ResponseStats& s);
+
+class Evaluator {
+ public:
+  Evaluator(const CalibrationPlan& plan, const CalibrateOptions& options, std::string dir);
+  /// Runs (or reuses) every point at `replicates` seeds (1..replicates); throws
+  /// std::runtime_error when a run fails or lacks a target's figure.
+  std::vector<PointResult> evaluate(const std::vector<std::vector<double>>& points,
+                                    const std::string& stage, int replicates);
+  /// Every point evaluated so far, in order.
+  const std::vector<PointResult>& history() const { return history_; }
+  const std::string& dir() const { return dir_; }
+
+ private:
+  const CalibrationPlan& plan_;
+  SweepOptions sweep_;
+  std::string dir_;
+  bool quiet_ = false;
+  SweepPlan all_;
+  std::vector<PointResult> history_;
+};
+
+/// calibration.csv: one row per run (stage, case, replicate, the parameters, the responses).
+void write_calibration_csv(const CalibrationPlan& plan, const Evaluator& ev);
+
+/// calibration.svg: each target's response against the first parameter, every run a dot, the
+/// target and its band, the estimate marked.
+void write_calibration_figure(const CalibrationPlan& plan, const Evaluator& ev,
+                              const std::vector<double>& estimate);
+
+/// The plan as calibration.json's "plan".
+nlohmann::ordered_json plan_json(const CalibrationPlan& plan);
+nlohmann::ordered_json point_json(const CalibrationPlan& plan, const PointResult& r);
+
+/// bisection / brent on the one parameter: fills `out` and returns whether the target was met.
+bool solve_one_parameter(const CalibrationPlan& plan, Evaluator& ev, nlohmann::ordered_json& out);
+/// The response-surface procedure: fills `out` and returns whether the confirmation met the
+/// targets.
+bool solve_response_surface(const CalibrationPlan& plan, Evaluator& ev,
+                            nlohmann::ordered_json& out);
+
+}  // namespace clod::study
