@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -65,84 +66,85 @@ Evaluator::Evaluator(const CalibrationPlan& plan, const CalibrateOptions& o, std
   all_.name = plan.name;
 }
 
+PointResult Evaluator::add_point(const std::vector<double>& x, const std::string& stage,
+                                 int replicates) {
+  PointResult r;
+  r.stage = stage;
+  r.x = x;
+  std::vector<std::string> sets = plan_.sets;
+  std::string point;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sets.push_back(fmt::format("{}={:.17g}", plan_.parameters[i].key, x[i]));
+    point += sets.back() + "\n";
+  }
+  for (int rep = 1; rep <= replicates; ++rep) {
+    ExperimentOptions o;
+    o.name = plan_.experiment;
+    o.replicate = rep;
+    o.sets = sets;
+    SweepCase c = make_sweep_case(o, stage);
+    // Named by the point, not by its order: the same point is the same folder in any stage.
+    c.name = fmt::format("{}_{}_r{}", plan_.experiment, fnv1a_hex(point).substr(0, 10), rep);
+    r.cases.push_back(c.name);
+    if (cases_.emplace(c.name, all_.cases.size()).second) {
+      all_.cases.push_back(c);
+    }
+  }
+  return r;
+}
+
+void Evaluator::read_point(PointResult& r) const {
+  r.values.assign(plan_.targets.size(), {});
+  for (const std::string& name : r.cases) {
+    const CaseState s = read_state(dir_, all_.cases[cases_.at(name)]);
+    if (s.status != CaseStatus::finished) {
+      throw std::runtime_error(fmt::format("calibration run {} {}: {}", name, to_string(s.status),
+                                           s.reason.empty() ? "see its log.txt" : s.reason));
+    }
+    for (std::size_t k = 0; k < plan_.targets.size(); ++k) {
+      const auto f = std::find_if(s.headline.begin(), s.headline.end(), [&](const Figure& g) {
+        return g.key == plan_.targets[k].response;
+      });
+      if (f == s.headline.end()) {
+        throw std::runtime_error(
+            fmt::format("experiment {} has no headline figure '{}' ({}: the "
+                        "plan's target)",
+                        plan_.experiment, plan_.targets[k].response, plan_.file));
+      }
+      r.values[k].push_back(f->value);
+    }
+  }
+  for (const auto& v : r.values) {
+    r.stats.push_back(response_stats(v));
+  }
+}
+
+void Evaluator::report(const PointResult& r) const {
+  std::string text;
+  for (std::size_t i = 0; i < r.x.size(); ++i) {
+    text += fmt::format("{}{} = {:.6g}", i == 0 ? "" : ", ", plan_.parameters[i].key, r.x[i]);
+  }
+  for (std::size_t k = 0; k < r.stats.size(); ++k) {
+    text += fmt::format("; {} = {:.6g} (n = {})", plan_.targets[k].response, r.stats[k].mean,
+                        r.stats[k].n);
+  }
+  std::fprintf(stderr, "calibrate: %s %zu: %s\n", r.stage.c_str(), history_.size() + 1,
+               text.c_str());
+}
+
 std::vector<PointResult> Evaluator::evaluate(const std::vector<std::vector<double>>& points,
                                              const std::string& stage, int replicates) {
   std::vector<PointResult> out;
   for (const std::vector<double>& x : points) {
-    PointResult r;
-    r.stage = stage;
-    r.x = x;
-    std::vector<std::string> sets = plan_.sets;
-    std::string point;
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      sets.push_back(fmt::format("{}={:.17g}", plan_.parameters[i].key, x[i]));
-      point += sets.back() + "\n";
-    }
-    for (int rep = 1; rep <= replicates; ++rep) {
-      ExperimentOptions o;
-      o.name = plan_.experiment;
-      o.replicate = rep;
-      o.sets = sets;
-      SweepCase c = make_sweep_case(o, stage);
-      // Named by the point, not by its order: the same point is the same folder in any stage.
-      c.name = fmt::format("{}_{}_r{}", plan_.experiment, fnv1a_hex(point).substr(0, 10), rep);
-      r.cases.push_back(c.name);
-      bool known = false;
-      for (const SweepCase& k : all_.cases) {
-        known = known || k.name == c.name;
-      }
-      if (!known) {
-        all_.cases.push_back(c);
-      }
-    }
-    out.push_back(r);
+    out.push_back(add_point(x, stage, replicates));
   }
+  // One call for the whole batch: its runs go side by side (--jobs).
   finish_plan(all_);
   run_plan(all_, sweep_);
   for (PointResult& r : out) {
-    r.values.assign(plan_.targets.size(), {});
-    for (const std::string& name : r.cases) {
-      SweepCase c;
-      for (const SweepCase& k : all_.cases) {
-        if (k.name == name) {
-          c = k;
-        }
-      }
-      const CaseState s = read_state(dir_, c);
-      if (s.status != CaseStatus::finished) {
-        throw std::runtime_error(fmt::format("calibration run {} {}: {}", name, to_string(s.status),
-                                             s.reason.empty() ? "see its log.txt" : s.reason));
-      }
-      for (std::size_t k = 0; k < plan_.targets.size(); ++k) {
-        bool found = false;
-        for (const Figure& f : s.headline) {
-          if (f.key == plan_.targets[k].response) {
-            r.values[k].push_back(f.value);
-            found = true;
-          }
-        }
-        if (!found) {
-          throw std::runtime_error(
-              fmt::format("experiment {} has no headline figure '{}' ({}: "
-                          "the plan's target)",
-                          plan_.experiment, plan_.targets[k].response, plan_.file));
-        }
-      }
-    }
-    for (const auto& v : r.values) {
-      r.stats.push_back(response_stats(v));
-    }
+    read_point(r);
     if (!quiet_) {
-      std::string text;
-      for (std::size_t i = 0; i < r.x.size(); ++i) {
-        text += fmt::format("{}{} = {:.6g}", i == 0 ? "" : ", ", plan_.parameters[i].key, r.x[i]);
-      }
-      for (std::size_t k = 0; k < r.stats.size(); ++k) {
-        text += fmt::format("; {} = {:.6g} (n = {})", plan_.targets[k].response, r.stats[k].mean,
-                            r.stats[k].n);
-      }
-      std::fprintf(stderr, "calibrate: %s %zu: %s\n", stage.c_str(), history_.size() + 1,
-                   text.c_str());
+      report(r);
     }
     history_.push_back(r);
   }

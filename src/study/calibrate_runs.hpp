@@ -2,6 +2,7 @@
 // The runs of a calibration (study/calibrate.hpp): each point of the parameters, at each
 // replicate, is a case of the sweep's runner in DIR/cases/, named by the experiment and a digest
 // of the point, so a rerun of the plan finds it finished.
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -46,11 +47,18 @@ class Evaluator {
   const std::string& dir() const { return dir_; }
 
  private:
+  /// The point's cases added to the plan (once each).
+  PointResult add_point(const std::vector<double>& x, const std::string& stage, int replicates);
+  /// Its responses from the finished case folders.
+  void read_point(PointResult& r) const;
+  void report(const PointResult& r) const;  ///< one line on stderr
+
   const CalibrationPlan& plan_;
   SweepOptions sweep_;
   std::string dir_;
   bool quiet_ = false;
   SweepPlan all_;
+  std::map<std::string, std::size_t> cases_;  ///< case name -> index in all_.cases
   std::vector<PointResult> history_;
 };
 

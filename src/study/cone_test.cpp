@@ -183,14 +183,14 @@ void cone_figures(Context& c, const ConeCurve& curve, double area) {
   const Params& p = c.keys;
   double peak = 0.0, deep = 0.0, sum = 0.0;
   int n_deep = 0, n_full = 0;
-  const double l = cone_length(p), dmax = p["max_depth"];
+  const double dmax = p["max_depth"];
   for (std::size_t k = 0; k < curve.depth.size(); ++k) {
     peak = std::max(peak, curve.force[k]);
     if (curve.depth[k] >= dmax - 0.002) {
       deep += curve.force[k];
       ++n_deep;
     }
-    if (curve.depth[k] >= l) {
+    if (curve.depth[k] >= 0.5 * dmax) {
       sum += curve.index[k];
       ++n_full;
     }
@@ -201,7 +201,7 @@ void cone_figures(Context& c, const ConeCurve& curve, double area) {
            fmt::format("mean force over the last 2 mm down to {:g} m", dmax));
   c.figure("cone_index_at_max_depth", deep / area, "Pa", "that force over the base area");
   c.figure("mean_cone_index", n_full > 0 ? sum / n_full : std::nan(""), "Pa",
-           "mean cone index once the whole cone is below the surface");
+           "mean cone index over the deeper half of the penetration");
 }
 
 void run_cone(Context& c) {

@@ -279,6 +279,13 @@ std::string render_report(const ReportInput& in) {
   problems_section(o, in);
   cases_section(o, in);
   field_sections(o, in.fields);
+  if (!in.calibration_svg.empty()) {
+    fmt::format_to(o,
+                   "<section class=\"calibration\" id=\"calibration\">\n<h2>Calibration</h2>\n"
+                   "<p>Each target's response against the first parameter: every run, the target "
+                   "in its band, the estimate (calibration.json).</p>\n{}</section>\n",
+                   in.calibration_svg);
+  }
   fmt::format_to(o, "</main>\n");
   page_close(o);
   return s;
@@ -300,6 +307,10 @@ ReportOutcome write_report(const ReportOptions& options) {
   }
   for (const fs::path& f : options.field_dirs) {
     in.fields.push_back(read_field_results(f));
+  }
+  if (fs::is_regular_file(options.dir / "calibration.svg")) {
+    std::ifstream f(options.dir / "calibration.svg");
+    in.calibration_svg.assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
   }
   ReportOutcome r;
   r.out = options.out.empty() ? options.dir / "report.html" : options.out;

@@ -42,6 +42,8 @@ struct ReportInput {
   std::vector<CaseEntry> cases;
   std::map<std::string, CaseSeries> series;  ///< by case name (finished cases with a timeseries)
   std::vector<FieldResults> fields;
+  /// A calibration folder's calibration.svg (clod calibrate, docs/calibration.md), or empty.
+  std::string calibration_svg;
 };
 
 /// Reads a `clod field` folder: summary.json is required (InputError otherwise).

@@ -160,7 +160,8 @@ double add_cylinder(YAML::Node& root, const Params& p, double pour_end) {
   g["active_until"] = num(gone);
   root["geometries"]["cylinder"] = g;
   const double size = 0.005 * p["scale_max"];
-  root["geometries"]["fill_region"] = virtual_cylinder(r - size, h - 0.02, h);
+  // The pour fills the cylinder's upper 70 %: the particles find room as the first ones fall.
+  root["geometries"]["fill_region"] = virtual_cylinder(r - size, 0.3 * h, h);
   return gone;
 }
 
@@ -239,11 +240,20 @@ void run_repose(Context& c) {
   c.figure("right_angle", finite_or_nan(m["right_angle"]), "deg", "central section, right");
   c.figure("heap_height", m["height"], "m", "highest point of the heap above the plate");
   c.figure("heap_mass", m["heap_mass"], "kg", cylinder ? "all of the soil" : "below the outlet");
-  c.figure("held_mass", m["held_mass"], "kg", "left in the funnel");
+  if (!cylinder) {
+    c.figure("held_mass", m["held_mass"], "kg", "left in the funnel");
+  }
   c.figure("kinetic_energy", m["kinetic_energy"], "J", "at the end (the heap at rest: near 0)");
   if (m["fitted_sectors"].get<int>() < static_cast<int>(p["sectors"])) {
     c.warn(fmt::format("only {} of {} sectors had a flank to fit", m["fitted_sectors"].get<int>(),
                        p["sectors"]));
+  }
+  const double poured = m["heap_mass"].get<double>() + m["held_mass"].get<double>();
+  if (poured < 0.98 * p["mass"]) {
+    c.warn(
+        fmt::format("the factory placed {:.4g} of {:.4g} kg (no room in its region: lower "
+                    "fill_rate)",
+                    poured, p["mass"]));
   }
   if (!cylinder && m["held_mass"].get<double>() > 0.1 * p["mass"]) {
     c.warn(fmt::format("{:.3g} kg of the soil stayed in the funnel (it arched)",

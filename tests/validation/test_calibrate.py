@@ -4,13 +4,15 @@ h_rebound = e^2 h_drop.
 
 - brent (Boost's TOMS 748), one parameter: the soil-steel restitution that makes a sphere dropped
   20 mm rebound 1.8 mm (e = 0.3) is found, its rebound within the target's tolerance; calibration.csv
-  has a row per run, calibration.json the estimate, calibration.svg the target band;
+  has a row per run, calibration.json the estimate, calibration.svg the target band (also in the
+  folder's `clod report` page);
 - a rerun of the plan reuses every finished run (no case folder is run again) and gives the same estimate;
 - bisection with a range that does not bracket the target says so and exits 1;
 - response-surface, two parameters (the restitution and an inert rolling friction) and two targets of
   the same run (the rebound height and the velocity ratio): the confirmation run at the NLopt optimum of
   the fitted quadratics meets both, and the fitted models are in calibration.json;
-- a bad plan (a parameter key the experiment does not have) is one line naming the plan's line, exit 2.
+- a bad plan (a parameter key the experiment does not have; bisection with two parameters) is one line
+  naming the plan's line, exit 2, and nothing is written.
 """
 import csv
 import json
@@ -61,6 +63,10 @@ t.check(len(rows) == len(j["runs"]) and len(rows) >= 3, "calibration.csv: one ro
 with open(t.path("brent", "calibration.svg")) as f:
     svg = f.read()
 t.check("target-band" in svg and svg.count('class="run"') == len(rows), "calibration.svg: the band and every run")
+p = t.run(["report", t.path("brent")])
+with open(t.path("brent", "report.html")) as f:
+    page = f.read()
+t.check(p.returncode == 0 and 'class="chart calibration-chart"' in page, "clod report of the folder shows calibration.svg")
 cases = sorted(os.listdir(t.path("brent", "cases")))
 stamps = {c: os.path.getmtime(t.path("brent", "cases", c, "experiment.json")) for c in cases if not c.endswith(".lock")}
 calibrate(plan, "brent")
@@ -106,4 +112,8 @@ p = t.run(["calibrate", typo, "--out", t.path("typo")])
 t.check(p.returncode == 2 and "typo.yaml:" in p.stderr and len(p.stderr.strip().splitlines()) == 1,
         "a bad parameter key: one line naming the plan file and line, exit 2: %s" % p.stderr.strip())
 t.check(not os.path.exists(t.path("typo")), "nothing was written")
+two = write("two.yaml", open(rs).read().replace("response-surface", "bisection"))
+p = t.run(["calibrate", two, "--out", t.path("two")])
+t.check(p.returncode == 2 and "two.yaml:4: method" in p.stderr and not os.path.exists(t.path("two")),
+        "bisection with two parameters: one line at the method's line, exit 2: %s" % p.stderr.strip())
 t.finish()
