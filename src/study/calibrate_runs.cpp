@@ -1,6 +1,7 @@
 #include "study/calibrate_runs.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -110,6 +111,12 @@ void Evaluator::read_point(PointResult& r) const {
             fmt::format("experiment {} has no headline figure '{}' ({}: the "
                         "plan's target)",
                         plan_.experiment, plan_.targets[k].response, plan_.file));
+      }
+      if (!std::isfinite(f->value)) {
+        const std::string why =
+            s.warnings.empty() ? "" : fmt::format(": {}", fmt::join(s.warnings, "; "));
+        throw std::runtime_error(fmt::format("calibration run {}: {} is undefined{}", name,
+                                             plan_.targets[k].response, why));
       }
       r.values[k].push_back(f->value);
     }

@@ -52,7 +52,8 @@ Shape add_shape(YAML::Node& root, int shape, double radius) {
       t["spheres"].push_back(sphere_at(-0.0005 * s, 0, radius));
       break;
     case 2:
-      // Centred on its centre of mass, so the template needs no shift (an exact principal frame).
+      // Centred on the mean of its centres (the engine puts it on the union's centre of mass);
+      // symmetric about y = 0 and z = 0, so its principal axes are x, y, z: it lies flat.
       for (const auto& [x, y] : {std::pair{0.0, 0.0}, {-0.00071, 0.00041}, {-0.00071, -0.00041}}) {
         t["spheres"].push_back(sphere_at((x + 0.00071 * 2.0 / 3.0) * s, y * s, radius));
       }

@@ -5,6 +5,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <fstream>
 
 namespace clod::study {
@@ -121,7 +122,11 @@ std::vector<Figure> read_headline(const Json& experiment) {
   std::vector<Figure> out;
   if (experiment.contains("headline")) {
     for (const auto& [key, v] : experiment["headline"].items()) {
-      out.push_back({key, v.value("value", 0.0), v.value("unit", ""), v.value("what", "")});
+      // An undefined figure (NaN, written as null: an angle of a heap that did not form) reads
+      // back as NaN, not as an error.
+      const bool number = v.contains("value") && v["value"].is_number();
+      out.push_back({key, number ? v["value"].get<double>() : std::nan(""), v.value("unit", ""),
+                     v.value("what", "")});
     }
   }
   return out;

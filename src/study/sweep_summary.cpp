@@ -114,7 +114,13 @@ std::vector<Group> collect(const SweepPlan& plan, const std::vector<CaseState>& 
       if (std::find(g.figures.begin(), g.figures.end(), f.key) == g.figures.end()) {
         g.figures.push_back(f.key);
       }
-      g.values[f.key].push_back(f.value);
+      // An undefined figure (NaN: the angle of a heap that did not form) is no value: the
+      // statistics (which throw on it) and the ranking (whose sort needs an order) skip it.
+      if (std::isfinite(f.value)) {
+        g.values[f.key].push_back(f.value);
+      } else {
+        g.values[f.key];
+      }
       g.units[f.key] = f.unit;
     }
   }
