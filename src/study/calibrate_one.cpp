@@ -17,14 +17,26 @@ namespace clod::study {
 namespace {
 
 /// Which evaluated point is the estimate: one that meets the target, else the nearest miss.
+/// Whether an evaluated point is an answer: a searched point by meets(), an end of the bracket
+/// by its mean within the tolerance.
+bool accepted(const CalibrationTarget& t, const PointResult& r) {
+  return r.stage == "bracket" ? std::abs(r.stats[0].mean - t.value) <= t.tolerance
+                              : meets(t, r.stats[0]);
+}
+
+/// Which evaluated point is the estimate: the last accepted one, else the nearest miss.
 const PointResult* best_point(const CalibrationPlan& plan, const Evaluator& ev) {
   const PointResult* best = nullptr;
   for (const PointResult& r : ev.history()) {
-    const bool ok = meets(plan.targets[0], r.stats[0]);
-    if (ok && (best == nullptr || !meets(plan.targets[0], best->stats[0]))) {
+    if (accepted(plan.targets[0], r)) {
       best = &r;
-    } else if (best == nullptr || (!meets(plan.targets[0], best->stats[0]) &&
-                                   objective(plan, r) < objective(plan, *best))) {
+    }
+  }
+  if (best != nullptr) {
+    return best;
+  }
+  for (const PointResult& r : ev.history()) {
+    if (best == nullptr || objective(plan, r) < objective(plan, *best)) {
       best = &r;
     }
   }
@@ -39,10 +51,17 @@ bool solve_one_parameter(const CalibrationPlan& plan, Evaluator& ev, nlohmann::o
   auto miss = [&](const PointResult& r) {
     return meets(target, r.stats[0]) ? 0.0 : r.stats[0].mean - target.value;
   };
+  // The ends bracket the target by their means: an end counts as the answer only when its mean
+  // is within the tolerance, not by its interval (with few replicates the interval of an end
+  // far from the target can reach it, and the search would stop before it began).
+  auto end_miss = [&](const PointResult& r) {
+    const double m = r.stats[0].mean - target.value;
+    return std::abs(m) <= target.tolerance ? 0.0 : m;
+  };
   // The two ends in one batch (they run side by side with --jobs 2).
   const std::vector<PointResult> ends =
       ev.evaluate({{par.min}, {par.max}}, "bracket", plan.replicates);
-  const double fa = miss(ends[0]), fb = miss(ends[1]);
+  const double fa = end_miss(ends[0]), fb = end_miss(ends[1]);
   out["method"] =
       plan.method == CalibrationMethod::brent ? "brent (Boost TOMS 748)" : "bisection (Boost)";
   if (fa * fb > 0.0) {
@@ -54,7 +73,13 @@ bool solve_one_parameter(const CalibrationPlan& plan, Evaluator& ev, nlohmann::o
         ends[1].stats[0].mean);
     return false;
   }
-  auto f = [&](double x) { return miss(ev.evaluate({{x}}, "search", plan.replicates)[0]); };
+  // Boost evaluates the ends again: they keep their bracket values.
+  auto f = [&](double x) {
+    if (x == par.min || x == par.max) {
+      return x == par.min ? fa : fb;
+    }
+    return miss(ev.evaluate({{x}}, "search", plan.replicates)[0]);
+  };
   const double xtol =
       plan.parameter_tolerance > 0 ? plan.parameter_tolerance : 1e-4 * (par.max - par.min);
   auto tol = [xtol](double a, double b) { return std::abs(b - a) <= xtol; };
@@ -69,7 +94,7 @@ bool solve_one_parameter(const CalibrationPlan& plan, Evaluator& ev, nlohmann::o
     }
   }
   const PointResult* best = best_point(plan, ev);
-  const bool ok = best != nullptr && meets(target, best->stats[0]);
+  const bool ok = best != nullptr && accepted(target, *best);
   out["status"] = ok ? "converged" : "not converged";
   out["message"] =
       ok ? fmt::format("{} = {:.6g} meets the target {} = {:g}", par.key, best->x[0],

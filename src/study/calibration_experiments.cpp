@@ -112,7 +112,7 @@ void run_drop(Context& c) {
 std::vector<ParamDef> incline_keys() {
   // clang-format off
   std::vector<ParamDef> k = {
-    {"shape", 3, "0/1/2/3", "3 the block (2 x 2 spheres), 2 the 3-sphere clump lying flat, 1 the 2-sphere clump along the slope", 1, 3},
+    {"shape", 3, "1/3", "3 the block (2 x 2 spheres), 1 the 2-sphere clump along the slope", 1, 3},
     {"particle_radius", 0.002, "m", "radius of the block's spheres", 1e-5, 1},
     {"plate", 0, "0/1", "the plate's material: 0 steel (soil-steel pair), 1 soil (soil-soil pair)", 0, 1},
     {"plate_size", 0.1, "m", "side of the square plate", 0.005, 10},
@@ -179,6 +179,10 @@ double pair_friction(const Simulation& sim, const std::string& a, const std::str
 }
 
 void check_incline(Context& c) {
+  if (c.keys["shape"] == 2 || c.keys["shape"] == 0) {
+    // The 3-sphere clump does not rest flat here (it tips at once) and a sphere rolls.
+    option_error("--set shape", "the incline takes the block (3) or the 2-sphere clump (1)");
+  }
   if (c.keys["onset_distance"] >= c.keys["slip_distance"]) {
     option_error("--set onset_distance", "must be less than slip_distance");
   }
