@@ -196,6 +196,9 @@ RunReport run_to_end(Simulation& sim, const RunOptions& opt) {
   bool warned_overlap = false;
   while (sim.step_count() < total) {
     sim.step();
+    if (opt.on_step) {
+      opt.on_step(sim);
+    }
     const std::int64_t s = sim.step_count();
     HealthIssue issue = sim.check_motion();
     if (!issue) {
