@@ -43,7 +43,7 @@ std::string interval(double lo, double hi) {
 }
 
 void header_section(Out o, const ReportInput& in) {
-  const SweepSummary& s = in.summary;
+  const ReportSummary& s = in.summary;
   fmt::format_to(o, "<header id=\"header\">\n<h1>clod report: {}</h1>\n", esc(in.dir));
   const int missing = std::max(s.cases_total - s.cases_finished, 0);
   if (s.complete) {
@@ -74,8 +74,8 @@ void header_section(Out o, const ReportInput& in) {
 }
 
 /// Our row of the design the paper value `p` is about, or nullptr.
-const SummaryRow* our_row(const std::vector<const SummaryRow*>& rows, const PaperValue& p) {
-  for (const SummaryRow* r : rows) {
+const ReportRow* our_row(const std::vector<const ReportRow*>& rows, const PaperValue& p) {
+  for (const ReportRow* r : rows) {
     if (r->profile == p.profile &&
         (p.profile == "original" || r->magnification == p.magnification)) {
       return r;
@@ -85,13 +85,13 @@ const SummaryRow* our_row(const std::vector<const SummaryRow*>& rows, const Pape
 }
 
 /// The paper's values for one chart beside ours, so that a value without a bar is still shown.
-void paper_table(Out o, const ChartKey& k, const std::vector<const SummaryRow*>& rows) {
+void paper_table(Out o, const ChartKey& k, const std::vector<const ReportRow*>& rows) {
   std::string body;
   for (const PaperValue& p : paper_values()) {
     if (p.experiment != k.experiment || p.speed_kmh != k.speed_kmh.value_or(0.0)) {
       continue;
     }
-    const SummaryRow* r = our_row(rows, p);
+    const ReportRow* r = our_row(rows, p);
     std::string design = design_label(std::string(p.profile), p.magnification);
     if (!p.magnification_printed) {
       design += " (magnification not printed; our reading)";
@@ -165,7 +165,7 @@ void ranking_section(Out o, const ReportInput& in) {
                  "and Welch's p.</p>\n");
   for (const ChartKey& k : chart_keys(in.summary)) {
     auto rows = primary_rows(in.summary, k);
-    std::stable_sort(rows.begin(), rows.end(), [](const SummaryRow* a, const SummaryRow* b) {
+    std::stable_sort(rows.begin(), rows.end(), [](const ReportRow* a, const ReportRow* b) {
       return a->rank.value_or(1 << 30) < b->rank.value_or(1 << 30);
     });
     fmt::format_to(o,
@@ -173,7 +173,7 @@ void ranking_section(Out o, const ReportInput& in) {
                    "<th>design</th><th>n</th><th>mean</th><th>95 % CI</th><th>diff</th>"
                    "<th>diff 95 % CI</th><th>p (Welch)</th></tr>\n",
                    esc(chart_name(k)), esc(chart_id(k.experiment, k.speed_kmh)));
-    for (const SummaryRow* r : rows) {
+    for (const ReportRow* r : rows) {
       fmt::format_to(o,
                      "<tr><td>{}</td><td>{}</td><td>{}</td><td>{} {}</td><td>{}</td><td>{}</td>"
                      "<td>{}</td><td>{}</td></tr>\n",
@@ -195,7 +195,7 @@ void summary_section(Out o, const ReportInput& in) {
                  "(km/h)</th><th>design</th><th>figure</th><th>unit</th><th>n</th><th>mean</th>"
                  "<th>sd</th><th>se</th><th>95 % CI</th><th>min</th><th>max</th><th>diff</th>"
                  "<th>diff 95 % CI</th><th>p (Welch)</th><th>rank</th></tr>\n");
-  for (const SummaryRow& r : in.summary.rows) {
+  for (const ReportRow& r : in.summary.rows) {
     fmt::format_to(o,
                    "<tr class=\"row{}\"><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
                    "<td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
@@ -210,7 +210,7 @@ void summary_section(Out o, const ReportInput& in) {
 }
 
 void problems_section(Out o, const ReportInput& in) {
-  const SweepSummary& s = in.summary;
+  const ReportSummary& s = in.summary;
   fmt::format_to(o, "<section id=\"problems\">\n<h2>Warnings</h2>\n");
   if (s.warnings.empty()) {
     fmt::format_to(o, "<p class=\"note\">None.</p>\n");

@@ -38,7 +38,7 @@ struct FieldResults {
 /// Everything the page shows, read before anything is written.
 struct ReportInput {
   std::string dir;  ///< the sweep folder, as given
-  SweepSummary summary;
+  ReportSummary summary;
   std::vector<CaseEntry> cases;
   std::map<std::string, CaseSeries> series;  ///< by case name (finished cases with a timeseries)
   std::vector<FieldResults> fields;

@@ -44,9 +44,9 @@ bool chart_before(const ChartKey& a, const ChartKey& b) {
   return a.speed_kmh.value_or(-1.0) < b.speed_kmh.value_or(-1.0);
 }
 
-bool is_original(const SummaryRow& r) { return r.profile == "original" || r.design == "original"; }
+bool is_original(const ReportRow& r) { return r.profile == "original" || r.design == "original"; }
 
-bool bar_before(const SummaryRow* a, const SummaryRow* b) {
+bool bar_before(const ReportRow* a, const ReportRow* b) {
   if (is_original(*a) != is_original(*b)) {
     return is_original(*a);
   }
@@ -88,14 +88,14 @@ std::string magnification_dash(double m) {
   return "9 3 2 3";
 }
 
-std::string group_label(const SummaryRow& r) {
+std::string group_label(const ReportRow& r) {
   if (is_original(r)) {
     return "";  // its bar says "original" already
   }
   return std::isnan(r.magnification) ? std::string("?") : fmt::format("{:g}x", r.magnification);
 }
 
-std::optional<PaperMark> paper_mark(const SummaryRow& r) {
+std::optional<PaperMark> paper_mark(const ReportRow& r) {
   const PaperValue* p = find_paper_value(r.experiment, r.profile, r.magnification, r.speed_kmh);
   if (!p) {
     return std::nullopt;
@@ -114,9 +114,9 @@ std::optional<PaperMark> paper_mark(const SummaryRow& r) {
 
 }  // namespace
 
-std::vector<ChartKey> chart_keys(const SweepSummary& s) {
+std::vector<ChartKey> chart_keys(const ReportSummary& s) {
   std::vector<ChartKey> keys;
-  for (const SummaryRow& r : s.rows) {
+  for (const ReportRow& r : s.rows) {
     if (!r.primary) {
       continue;
     }
@@ -131,9 +131,9 @@ std::vector<ChartKey> chart_keys(const SweepSummary& s) {
   return keys;
 }
 
-std::vector<const SummaryRow*> primary_rows(const SweepSummary& s, const ChartKey& k) {
-  std::vector<const SummaryRow*> rows;
-  for (const SummaryRow& r : s.rows) {
+std::vector<const ReportRow*> primary_rows(const ReportSummary& s, const ChartKey& k) {
+  std::vector<const ReportRow*> rows;
+  for (const ReportRow& r : s.rows) {
     if (r.primary && r.experiment == k.experiment && same_speed(r.speed_kmh, k.speed_kmh)) {
       rows.push_back(&r);
     }
@@ -172,17 +172,17 @@ std::string figure_label(const std::string& figure) {
   return s;
 }
 
-BarChart bar_chart(const SweepSummary& s, const ChartKey& k) {
+BarChart bar_chart(const ReportSummary& s, const ChartKey& k) {
   BarChart c;
   c.id = chart_id(k.experiment, k.speed_kmh);
   const auto rows = primary_rows(s, k);
-  const SummaryRow* first = rows.empty() ? nullptr : rows.front();
+  const ReportRow* first = rows.empty() ? nullptr : rows.front();
   const std::string figure = first ? first->figure : std::string();
   const std::string unit = first ? first->unit : std::string();
   c.title = fmt::format("{}: {}", chart_name(k), figure_label(figure));
   c.y_label =
       unit.empty() ? figure_label(figure) : fmt::format("{} ({})", figure_label(figure), unit);
-  for (const SummaryRow* r : rows) {
+  for (const ReportRow* r : rows) {
     const std::string group = group_label(*r);
     if (c.groups.empty() || c.groups.back().label != group) {
       c.groups.push_back({group, {}});
@@ -270,7 +270,7 @@ std::optional<LineChart> time_chart(const ReportInput& in, const ChartKey& k, Fi
   LineChart c;
   c.id = prefix + "-" + chart_id(k.experiment, k.speed_kmh);
   c.x_label = "time (s)";
-  for (const SummaryRow* r : primary_rows(in.summary, k)) {
+  for (const ReportRow* r : primary_rows(in.summary, k)) {
     const MeanSeries m = mean_over(finished_series(in, k, r->design), field);
     if (m.replicates == 0) {
       continue;

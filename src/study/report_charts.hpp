@@ -20,10 +20,10 @@ bool same_speed(std::optional<double> a, std::optional<double> b);
 
 /// The experiments (and speeds) with primary rows, in the paper's order: soil cutting, soil
 /// seeding by speed, straw cutting, straw seeding by speed, then any other by name.
-std::vector<ChartKey> chart_keys(const SweepSummary& s);
+std::vector<ChartKey> chart_keys(const ReportSummary& s);
 
 /// The primary rows of one chart in bar order: the original, then by magnification and profile.
-std::vector<const SummaryRow*> primary_rows(const SweepSummary& s, const ChartKey& k);
+std::vector<const ReportRow*> primary_rows(const ReportSummary& s, const ChartKey& k);
 
 /// "soil seeding at 5 km/h".
 std::string chart_name(const ChartKey& k);
@@ -32,7 +32,7 @@ std::string profile_label(const std::string& profile);
 /// "peak |F| on the opener" for peak_force, ...
 std::string figure_label(const std::string& figure);
 
-BarChart bar_chart(const SweepSummary& s, const ChartKey& k);
+BarChart bar_chart(const ReportSummary& s, const ChartKey& k);
 /// |F| on the opener against time, a line per design (mean over its finished replicates);
 /// empty when no case of the chart has the opener's force.
 std::optional<LineChart> force_chart(const ReportInput& in, const ChartKey& k);

@@ -103,8 +103,8 @@ class Reader {
   std::string path_;
 };
 
-SummaryRow parse_row(const Reader& r) {
-  SummaryRow row;
+ReportRow parse_row(const Reader& r) {
+  ReportRow row;
   row.experiment = r.text("experiment", true);
   row.design = r.text("design", true);
   row.figure = r.text("figure", true);
@@ -154,7 +154,7 @@ std::string as_text(const nlohmann::json& v) {
   return v.dump();
 }
 
-void parse_lists(const Reader& top, SweepSummary& s) {
+void parse_lists(const Reader& top, ReportSummary& s) {
   const auto& failed = top.array("cases_failed", false);
   for (std::size_t k = 0; k < failed.size(); ++k) {
     const Reader r(failed[k], top.file(), fmt::format("cases_failed.{}", k));
@@ -189,9 +189,9 @@ std::string read_file(const fs::path& path) {
 
 }  // namespace
 
-SweepSummary parse_sweep_summary(const nlohmann::json& j, const std::string& file) {
+ReportSummary parse_sweep_summary(const nlohmann::json& j, const std::string& file) {
   const Reader top(j, file, "");
-  SweepSummary s;
+  ReportSummary s;
   s.complete = top.flag("complete", true);
   s.cases_total = top.count("cases_total", false);
   s.cases_finished = top.count("cases_finished", false);
@@ -203,7 +203,7 @@ SweepSummary parse_sweep_summary(const nlohmann::json& j, const std::string& fil
   return s;
 }
 
-SweepSummary read_sweep_summary(const fs::path& dir) {
+ReportSummary read_sweep_summary(const fs::path& dir) {
   if (!fs::is_directory(dir)) {
     bad(dir.string(), "", "no such folder (clod report reads a sweep folder)");
   }

@@ -14,7 +14,7 @@ namespace clod::study {
 
 /// One row of summary.json's `rows`: a figure of one design in one experiment (and speed).
 /// Numbers the sweep wrote as null are NaN.
-struct SummaryRow {
+struct ReportRow {
   std::string experiment;           ///< soil-cutting, soil-seeding, straw-cutting, straw-seeding
   std::string design;               ///< "original" or PROFILE-MAGx, e.g. "no1-1000x"
   std::string profile;              ///< original, no1, ...
@@ -36,21 +36,21 @@ struct FailedCase {
 };
 
 /// summary.json of a sweep folder.
-struct SweepSummary {
+struct ReportSummary {
   bool complete = false;
   int cases_total = 0;
   int cases_finished = 0;
   std::vector<FailedCase> failed;
   std::vector<std::string> warnings;
-  std::vector<SummaryRow> rows;
+  std::vector<ReportRow> rows;
   std::vector<std::pair<std::string, std::string>> provenance;  ///< key, value as text
 };
 
 /// Checks and converts a parsed summary.json; `file` names it in errors (InputError, with the
 /// key path, e.g. "rows.3.mean").
-SweepSummary parse_sweep_summary(const nlohmann::json& j, const std::string& file);
+ReportSummary parse_sweep_summary(const nlohmann::json& j, const std::string& file);
 /// Reads DIR/summary.json. Throws InputError for a missing folder or file, bad JSON or bad keys.
-SweepSummary read_sweep_summary(const std::filesystem::path& dir);
+ReportSummary read_sweep_summary(const std::filesystem::path& dir);
 
 /// One row of cases.csv.
 struct CaseEntry {

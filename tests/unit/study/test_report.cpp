@@ -167,7 +167,7 @@ TEST(Report, SummaryKeysAreChecked) {
                       {"cases_total", 4},
                       {"cases_finished", 3},
                       {"rows", {row("soil-cutting", "original", 250.0)}}};
-  const SweepSummary s = parse_sweep_summary(j, "summary.json");
+  const ReportSummary s = parse_sweep_summary(j, "summary.json");
   ASSERT_EQ(s.rows.size(), 1u);
   EXPECT_FALSE(s.rows[0].speed_kmh.has_value());
   EXPECT_TRUE(std::isnan(s.rows[0].diff));  // absent -> NaN
@@ -204,7 +204,7 @@ TEST(Report, BarChartHasABarPerRowAndPaperMarkers) {
        {row("soil-seeding", "no3-500x", 150.0, 3), row("soil-seeding", "original", 240.0, 3),
         row("soil-seeding", "no1-1000x", 200.0, 3), row("soil-cutting", "original", 1.0)}}};
   j["rows"][1]["ci_lo"] = nullptr;  // n < 2: no interval
-  const SweepSummary s = parse_sweep_summary(j, "summary.json");
+  const ReportSummary s = parse_sweep_summary(j, "summary.json");
   const auto keys = chart_keys(s);
   ASSERT_EQ(keys.size(), 2u);
   EXPECT_EQ(keys[0].experiment, "soil-cutting");  // the paper's order, not the file's
