@@ -90,12 +90,20 @@ tube = json.load(open(t.path("full_tube_1", "summary.json")))["bonds"]
 t.check(tube["formed"] > 100, "tube: %d bonds formed before the end" % tube["formed"])
 
 # 2. SIGTERM: a checkpoint, "interrupted", exit 143; the resume gives the same bits.
-longer = ["--set", "simulation.duration=0.6"]
+# Long enough (a few seconds) that the signal comes mid-run: it is sent once timeseries.csv has
+# its first rows, however fast or loaded the machine is.
+longer = ["--set", "simulation.duration=2.0"]
 p = run(["run", scenario("spheres"), "--out", "term_full", "--quiet", "--threads", 1] + longer)
-t.check(p.returncode == 0, "spheres 0.6 s: uninterrupted run")
+t.check(p.returncode == 0, "spheres 2 s: uninterrupted run")
 proc = subprocess.Popen([t.clod, "run", scenario("spheres"), "--out", "term", "--quiet", "--threads", "1"] + longer,
                         cwd=t.work, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-time.sleep(0.8)
+rows = 0
+while proc.poll() is None and rows < 20:
+    time.sleep(0.02)
+    try:
+        rows = open(t.path("term", "timeseries.csv")).read().count("\n")
+    except OSError:
+        rows = 0
 proc.send_signal(signal.SIGTERM)
 out, err = proc.communicate(timeout=120 * ct.TIMEOUT_SCALE)
 info = json.load(open(t.path("term", "run.json")))
