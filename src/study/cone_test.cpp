@@ -164,13 +164,7 @@ YAML::Node cone_scenario(const Context& c, const std::string& bed_csv, const Vec
   YAML::Node root = soil_model(p, c.seed());
   root["simulation"]["duration"] = num((p["start_gap"] + p["max_depth"]) / p["speed"]);
   root["simulation"]["max_speed"] = num(std::max(1.0, p["speed"]));
-  for (const char* t : {"long2", "triple3"}) {
-    YAML::Node src;
-    src["file"] = bed_csv;
-    src["template"] = t;
-    src["only_template"] = true;
-    root["particles"].push_back(src);
-  }
+  add_bed(root, bed_csv);
   add_bin(root, p);
   add_penetrometer(root, p, tip);
   root["output"]["timeseries_every"] = num(p["timeseries_every"]);

@@ -171,6 +171,16 @@ YAML::Node plane(const Vec3& point, const Vec3& normal) {
 
 /// The bin as five planes, so that the floor's load is a column of its own (the walls carry part
 /// of the weight by friction).
+void add_bed(YAML::Node& root, const std::string& bed_csv) {
+  for (const char* t : {"long2", "triple3"}) {
+    YAML::Node src;
+    src["file"] = bed_csv;
+    src["template"] = t;
+    src["only_template"] = true;
+    root["particles"].push_back(src);
+  }
+}
+
 void add_bin(YAML::Node& root, const Params& p) {
   const double l = p["bin_length"], w = p["bin_width"];
   root["geometries"]["bin_floor"] = plane({0, 0, 0}, {0, 0, 1});

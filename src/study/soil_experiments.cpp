@@ -137,13 +137,7 @@ YAML::Node soil_cut_scenario(const Context& c, const std::string& bed_csv, const
   root["simulation"]["duration"] = num(d.duration);
   root["simulation"]["max_speed"] =
       num(std::max(1.0, d.start_speed + std::abs(d.rpm) * std::numbers::pi / 30.0 * 0.2));
-  for (const char* t : {"long2", "triple3"}) {
-    YAML::Node src;
-    src["file"] = bed_csv;
-    src["template"] = t;
-    src["only_template"] = true;
-    root["particles"].push_back(src);
-  }
+  add_bed(root, bed_csv);
   add_bin(root, p);
   root["geometries"]["opener"] = disk_geometry(d, stl);
   root["output"]["timeseries_every"] = num(p["timeseries_every"]);
