@@ -3,6 +3,7 @@
 // advances by a named pipeline of stages (DESIGN.md "Data flow"):
 //   kick+drift -> spheres from bodies -> neighbour update (if needed) -> contacts -> bodies -> kick
 //   -> loads. Output happens only between steps, by observers reading the stores.
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <string>
@@ -194,6 +195,35 @@ class Simulation {
   }
   double mesh_travel() const;
   double reference_speed() const;
+  /// Calls f(i, overlap, radius, mesh_geometry) for every active contact of every sphere i: with
+  /// another sphere (radius: the smaller of the two), an analytic wall or a mesh slot (radius: i's;
+  /// mesh_geometry: the mesh's geometry, else -1). One traversal for the timeseries' max_overlap
+  /// and the blow-up check.
+  template <typename F>
+  void for_each_overlap(F&& f) const {
+    for (std::size_t i = 0; i + 1 < pairs_.begin.size(); ++i) {
+      const double ri = spheres_.radius[i];
+      for (std::int32_t p = pairs_.begin[i]; p < pairs_.begin[i + 1]; ++p) {
+        if (pairs_.active[static_cast<std::size_t>(p)]) {
+          const auto j = static_cast<std::size_t>(pairs_.j[static_cast<std::size_t>(p)]);
+          const double rj = spheres_.radius[j];
+          f(i, ri + rj - norm(spheres_.position[i] - spheres_.position[j]), std::min(ri, rj), -1);
+        }
+      }
+      for (std::int32_t k = walls_.begin[i]; k < walls_.begin[i + 1]; ++k) {
+        if (!walls_.active[static_cast<std::size_t>(k)]) {
+          continue;
+        }
+        const Primitive& prim =
+            primitives_[static_cast<std::size_t>(walls_.primitive[static_cast<std::size_t>(k)])];
+        const WallDistance wd = wall_distance(prim, spheres_.position[i], ri);
+        if (wd.found) {
+          f(i, ri - wd.gap, ri, -1);
+        }
+      }
+      for_mesh_rows(i, [&](std::size_t q) { f(i, walls_.overlap[q], ri, walls_.geometry[q]); });
+    }
+  }
 
   Scenario scenario_;
   std::vector<TemplateMass> template_mass_;  ///< before time_report_: the step depends on them

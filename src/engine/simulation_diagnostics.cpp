@@ -79,28 +79,7 @@ std::int64_t Simulation::contact_count() const {
 
 double Simulation::max_overlap() const {
   double m = 0.0;
-  for (std::size_t i = 0; i + 1 < pairs_.begin.size(); ++i) {
-    for (std::int32_t p = pairs_.begin[i]; p < pairs_.begin[i + 1]; ++p) {
-      if (!pairs_.active[static_cast<std::size_t>(p)]) {
-        continue;
-      }
-      const auto j = static_cast<std::size_t>(pairs_.j[static_cast<std::size_t>(p)]);
-      m = std::max(m, spheres_.radius[i] + spheres_.radius[j] -
-                          norm(spheres_.position[i] - spheres_.position[j]));
-    }
-    for (std::int32_t k = walls_.begin[i]; k < walls_.begin[i + 1]; ++k) {
-      if (!walls_.active[static_cast<std::size_t>(k)]) {
-        continue;
-      }
-      const Primitive& prim =
-          primitives_[static_cast<std::size_t>(walls_.primitive[static_cast<std::size_t>(k)])];
-      const WallDistance wd = wall_distance(prim, spheres_.position[i], spheres_.radius[i]);
-      if (wd.found) {
-        m = std::max(m, spheres_.radius[i] - wd.gap);
-      }
-    }
-    for_mesh_rows(i, [&](std::size_t q) { m = std::max(m, walls_.overlap[q]); });
-  }
+  for_each_overlap([&](std::size_t, double overlap, double, int) { m = std::max(m, overlap); });
   return m;
 }
 

@@ -97,30 +97,9 @@ HealthIssue Simulation::check_overlaps(double ratio) const {
       worst.mesh_geometry = mesh_geometry;
     }
   };
-  for (std::size_t i = 0; i + 1 < pairs_.begin.size(); ++i) {
-    const double ri = spheres_.radius[i];
-    for (std::int32_t p = pairs_.begin[i]; p < pairs_.begin[i + 1]; ++p) {
-      if (!pairs_.active[static_cast<std::size_t>(p)]) {
-        continue;
-      }
-      const auto j = static_cast<std::size_t>(pairs_.j[static_cast<std::size_t>(p)]);
-      const double overlap =
-          ri + spheres_.radius[j] - norm(spheres_.position[i] - spheres_.position[j]);
-      seen(overlap / std::min(ri, spheres_.radius[j]), i, -1);
-    }
-    for (std::int32_t k = walls_.begin[i]; k < walls_.begin[i + 1]; ++k) {
-      if (!walls_.active[static_cast<std::size_t>(k)]) {
-        continue;
-      }
-      const Primitive& prim =
-          primitives_[static_cast<std::size_t>(walls_.primitive[static_cast<std::size_t>(k)])];
-      const WallDistance wd = wall_distance(prim, spheres_.position[i], ri);
-      if (wd.found) {
-        seen((ri - wd.gap) / ri, i, -1);
-      }
-    }
-    for_mesh_rows(i, [&](std::size_t q) { seen(walls_.overlap[q] / ri, i, walls_.geometry[q]); });
-  }
+  for_each_overlap([&](std::size_t i, double overlap, double radius, int mesh_geometry) {
+    seen(overlap / radius, i, mesh_geometry);
+  });
   return worst;
 }
 
