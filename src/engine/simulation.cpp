@@ -13,6 +13,7 @@
 #include "core/parallel.hpp"
 #include "core/reduce.hpp"
 #include "engine/bond_forces.hpp"
+#include "engine/clump_drift.hpp"
 #include "engine/contact_forces.hpp"
 
 namespace clod {
@@ -418,43 +419,21 @@ void Simulation::kick_drift() {
 }
 
 void Simulation::kick_drift_clumps() {
-  // Rigid bodies of any shape (MODELS.md section 5). Translation: velocity Verlet. Rotation: the
-  // world angular momentum L gets the half kick of the torque; over the drift L is constant (no
-  // torque acts between the kicks) and the orientation follows the torque-free motion, by the
-  // implicit midpoint rule on the body angular velocity
-  //   q_mid = q exp(w_b(q_mid) dt/2),  q' = q exp(w_b(q_mid) dt),  w_b(q) = I^-1 R(q)^T L,
-  // solved by fixed-point iteration (a fixed count: the same bits every time; each iteration
-  // gains a factor |w| dt). It is symmetric in time; |L| is kept exactly and the kinetic energy
-  // L.w/2 to O((|w| dt)^2) without drift. Quaternions are renormalised every step.
-  const double h = 0.5 * dt_, dt = dt_;
-  const Vec3 g = scenario_.simulation.gravity;
+  // Rigid bodies of any shape (MODELS.md section 5): velocity Verlet for the translation; the
+  // world angular momentum gets the half kick and the orientation the torque-free motion over the
+  // drift by the implicit midpoint rule (engine/clump_drift.cpp). It is symmetric in time; |L| is
+  // kept exactly and the kinetic energy L.w/2 to O((|w| dt)^2) without drift.
   BodyStore& b = bodies_;
   const auto n = static_cast<std::int64_t>(b.size());
-  Vec3* __restrict x = b.position.data();
-  Vec3* __restrict v = b.velocity.data();
-  Vec3* __restrict w = b.angular_velocity.data();
-  Vec3* __restrict am = b.angular_momentum.data();
-  Quat* __restrict q = b.orientation.data();
-  const Vec3* __restrict f = b.force.data();
-  const Vec3* __restrict t = b.torque.data();
-  const double* __restrict inv_m = b.inv_mass.data();
-  const Vec3* __restrict inv_i = b.inv_inertia.data();
-#pragma omp parallel for schedule(static) if (n >= light_min_)
-  for (std::int64_t k = 0; k < n; ++k) {
-    v[k] += (f[k] * inv_m[k] + g) * h;
-    x[k] += v[k] * dt;
-    const Vec3 L = am[k] + t[k] * h;
-    am[k] = L;
-    const Quat q0 = q[k];
-    Vec3 wb = cmul(inv_i[k], rotate_inverse(q0, L));
-    for (int it = 0; it < 4; ++it) {
-      const Quat qm = q0 * from_rotation_vector(wb * h);
-      wb = cmul(inv_i[k], rotate_inverse(qm, L));
-    }
-    const Quat q1 = normalized(q0 * from_rotation_vector(wb * dt));
-    q[k] = q1;
-    const Vec3 wk = rotate(q1, cmul(inv_i[k], rotate_inverse(q1, L)));
-    w[k] = wk;
+  const ClumpDrift a{b.position.data(),        b.velocity.data(), b.angular_velocity.data(),
+                     b.angular_momentum.data(), b.orientation.data(), b.force.data(),
+                     b.torque.data(),           b.inv_mass.data(), b.inv_inertia.data()};
+#pragma omp parallel if (n >= light_min_)
+  {
+    const auto team = static_cast<std::int64_t>(omp_get_num_threads());
+    const auto th = static_cast<std::int64_t>(omp_get_thread_num());
+    drift_clumps(a, share_begin(n, th, team), share_begin(n, th + 1, team), 0.5 * dt_, dt_,
+                 scenario_.simulation.gravity);
   }
 }
 
