@@ -665,8 +665,13 @@ void Simulation::step() {
     StageTimer t(stage_seconds_, Stage::neighbor);
     // A wall that appears or goes (its activity window) changes the candidates: rebuild.
     const bool switched = update_activity(time_ + dt_);
-    if (switched || neighbors_.needs_rebuild(spheres_, mesh_travel())) {
+    const NeighborList::Due due = neighbors_.due(spheres_, mesh_travel());
+    if (switched || due == NeighborList::Due::all) {
       rebuild_neighbors();
+    } else if (due == NeighborList::Due::meshes) {
+      // Only the moving meshes have outrun the skin: their candidates alone, no reorder.
+      neighbors_.rebuild_meshes(spheres_, walls_, meshes_, ranges_);
+      build_mesh_time_ = mesh_time_;
     }
   }
   {

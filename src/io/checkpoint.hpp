@@ -15,7 +15,7 @@
 
 namespace clod {
 
-constexpr std::uint32_t kCheckpointFormat = 1;
+constexpr std::uint32_t kCheckpointFormat = 2;
 
 /// What the results writer has written by the checkpoint (restored with the simulation).
 struct ObserverState {

@@ -62,26 +62,32 @@ std::int32_t NeighborList::Grid::index(const Vec3& x) const {
   return (k * ny + j) * nx + i;
 }
 
-bool NeighborList::needs_rebuild(const SphereStore& spheres, double wall_travel) const {
+NeighborList::Due NeighborList::due(const SphereStore& spheres, double mesh_travel) const {
   const std::size_t n = spheres.size();
-  if (reference_.size() != n) {
-    return true;
+  if (reference_.size() != n || mesh_reference_.size() != n) {
+    return Due::all;
   }
-  const double limit = 0.5 * skin_ - wall_travel;
-  if (limit <= 0.0) {
-    return true;
+  const double half2 = 0.25 * skin_ * skin_;
+  const double mesh_limit = skin_ - mesh_travel;
+  if (mesh_limit <= 0.0) {
+    return Due::meshes;
   }
-  const double limit2 = limit * limit;
+  const double mesh2 = mesh_limit * mesh_limit;
   const Vec3* x = spheres.position.data();
   const Vec3* x0 = reference_.data();
+  const Vec3* xm = mesh_reference_.data();
   int exceeded = 0;
+  // A pair of spheres missing from the list was more than the skin apart at the build and both
+  // may have moved: half the skin each. A sphere and a moving mesh's triangle missing from it
+  // were more than the skin apart too, but only the sphere's displacement and the mesh's travel
+  // add up: the whole skin. Bit 2: pairs stale; bit 1: mesh candidates stale.
 #pragma omp parallel for schedule(static) \
     reduction(|                           \
               : exceeded) if (static_cast <std::int64_t>(n) >= kLightLoopFactor * parallel_min_)
   for (std::size_t s = 0; s < n; ++s) {
-    exceeded |= norm2(x[s] - x0[s]) > limit2 ? 1 : 0;
+    exceeded |= (norm2(x[s] - x0[s]) > half2 ? 2 : 0) | (norm2(x[s] - xm[s]) > mesh2 ? 1 : 0);
   }
-  return exceeded != 0;
+  return (exceeded & 2) != 0 ? Due::all : (exceeded & 1) != 0 ? Due::meshes : Due::nothing;
 }
 
 namespace {
@@ -453,6 +459,67 @@ void NeighborList::build_mesh_walls(const SphereStore& spheres, WallPairs& walls
   stats_.mesh_candidates = walls.candidates.size();
 }
 
+namespace {
+
+/// The histories of the mesh contacts alive now, keyed by stable sphere key and mesh.
+std::vector<OldMesh> save_mesh_histories(const SphereStore& spheres, const WallPairs& walls) {
+  std::vector<OldMesh> old_meshes;
+  for (std::size_t s = 0; s + 1 < walls.mesh_begin.size(); ++s) {
+    for (std::int32_t e = walls.mesh_begin[s]; e < walls.mesh_begin[s + 1]; ++e) {
+      const auto row = static_cast<std::size_t>(walls.slot_row(e));
+      OldMesh m{spheres.key[s], walls.mesh_index[static_cast<std::size_t>(e)], {}, {}, {}, {}};
+      bool any = false;
+      for (int k = 0; k < WallPairs::kMeshSlots; ++k) {
+        m.active[k] = walls.active[row + k];
+        m.tangential[k] = walls.tangential[row + k];
+        m.rolling[k] = walls.rolling[row + k];
+        m.normal[k] = walls.normal[row + k];
+        any = any || m.active[k];
+      }
+      if (any) {
+        old_meshes.push_back(m);
+      }
+    }
+  }
+  std::sort(old_meshes.begin(), old_meshes.end());
+  return old_meshes;
+}
+
+/// Puts the saved histories back on the (sphere, mesh) entries that are still candidates.
+void restore_mesh_histories(const SphereStore& spheres, WallPairs& walls,
+                            const std::vector<OldMesh>& old_meshes) {
+  if (!old_meshes.empty()) {
+    for (std::size_t s = 0; s + 1 < walls.mesh_begin.size(); ++s) {
+      for (std::int32_t e = walls.mesh_begin[s]; e < walls.mesh_begin[s + 1]; ++e) {
+        const OldMesh probe{
+            spheres.key[s], walls.mesh_index[static_cast<std::size_t>(e)], {}, {}, {}, {}};
+        const auto it = std::lower_bound(old_meshes.begin(), old_meshes.end(), probe);
+        if (it == old_meshes.end() || it->key != probe.key || it->mesh != probe.mesh) {
+          continue;
+        }
+        const auto row = static_cast<std::size_t>(walls.slot_row(e));
+        for (int k = 0; k < WallPairs::kMeshSlots; ++k) {
+          walls.active[row + k] = it->active[k];
+          walls.tangential[row + k] = it->tangential[k];
+          walls.rolling[row + k] = it->rolling[k];
+          walls.normal[row + k] = it->normal[k];
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+void NeighborList::rebuild_meshes(const SphereStore& spheres, WallPairs& walls,
+                                  const std::vector<MeshWall>& meshes, const RangeTable& ranges) {
+  const std::vector<OldMesh> old_meshes = save_mesh_histories(spheres, walls);
+  build_mesh_walls(spheres, walls, meshes, ranges);
+  restore_mesh_histories(spheres, walls, old_meshes);
+  mesh_reference_ = spheres.position;
+  ++stats_.mesh_builds;
+}
+
 void NeighborList::build(BodyStore& bodies, SphereStore& spheres, SpherePairs& pairs,
                          WallPairs& walls, const std::vector<Primitive>& primitives,
                          const RangeTable& ranges, bool reorder,
@@ -486,25 +553,7 @@ void NeighborList::build(BodyStore& bodies, SphereStore& spheres, SpherePairs& p
     }
   }
   std::sort(old_walls.begin(), old_walls.end());
-  std::vector<OldMesh> old_meshes;
-  for (std::size_t s = 0; s + 1 < walls.mesh_begin.size(); ++s) {
-    for (std::int32_t e = walls.mesh_begin[s]; e < walls.mesh_begin[s + 1]; ++e) {
-      const auto row = static_cast<std::size_t>(walls.slot_row(e));
-      OldMesh m{spheres.key[s], walls.mesh_index[static_cast<std::size_t>(e)], {}, {}, {}, {}};
-      bool any = false;
-      for (int k = 0; k < WallPairs::kMeshSlots; ++k) {
-        m.active[k] = walls.active[row + k];
-        m.tangential[k] = walls.tangential[row + k];
-        m.rolling[k] = walls.rolling[row + k];
-        m.normal[k] = walls.normal[row + k];
-        any = any || m.active[k];
-      }
-      if (any) {
-        old_meshes.push_back(m);
-      }
-    }
-  }
-  std::sort(old_meshes.begin(), old_meshes.end());
+  const std::vector<OldMesh> old_meshes = save_mesh_histories(spheres, walls);
 
   // 2. Grid, locality sort, lists.
   double r_max = 0.0;
@@ -552,27 +601,10 @@ void NeighborList::build(BodyStore& bodies, SphereStore& spheres, SpherePairs& p
     }
   }
 
-  if (!old_meshes.empty()) {
-    for (std::size_t s = 0; s + 1 < walls.mesh_begin.size(); ++s) {
-      for (std::int32_t e = walls.mesh_begin[s]; e < walls.mesh_begin[s + 1]; ++e) {
-        const OldMesh probe{
-            spheres.key[s], walls.mesh_index[static_cast<std::size_t>(e)], {}, {}, {}, {}};
-        const auto it = std::lower_bound(old_meshes.begin(), old_meshes.end(), probe);
-        if (it == old_meshes.end() || it->key != probe.key || it->mesh != probe.mesh) {
-          continue;
-        }
-        const auto row = static_cast<std::size_t>(walls.slot_row(e));
-        for (int k = 0; k < WallPairs::kMeshSlots; ++k) {
-          walls.active[row + k] = it->active[k];
-          walls.tangential[row + k] = it->tangential[k];
-          walls.rolling[row + k] = it->rolling[k];
-          walls.normal[row + k] = it->normal[k];
-        }
-      }
-    }
-  }
+  restore_mesh_histories(spheres, walls, old_meshes);
 
   reference_ = spheres.position;
+  mesh_reference_ = spheres.position;
   ++stats_.builds;
   stats_.pairs = pairs.size();
   stats_.wall_pairs = walls.size();

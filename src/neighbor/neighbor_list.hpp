@@ -26,7 +26,8 @@ struct RangeTable {
 };
 
 struct NeighborStats {
-  std::int64_t builds = 0;
+  std::int64_t builds = 0;       ///< full builds (pairs, walls and meshes)
+  std::int64_t mesh_builds = 0;  ///< builds of the mesh candidates alone (rebuild_meshes)
   std::size_t pairs = 0;
   std::size_t wall_pairs = 0;
   std::size_t mesh_entries = 0;     ///< (sphere, mesh) entries
@@ -46,20 +47,33 @@ class NeighborList {
       : skin_(skin), parallel_min_(parallel_min) {}
 
   double skin() const { return skin_; }
-  /// True once any sphere has moved more than half the skin since the last build, less
-  /// `wall_travel` (m), how far any moving mesh has moved since then.
-  bool needs_rebuild(const SphereStore& spheres, double wall_travel = 0.0) const;
+  /// Which lists the spheres' and the meshes' motion since the last builds has made stale.
+  enum class Due { nothing, meshes, all };
+  /// `all` once any sphere has moved more than half the skin since the last full build (a pair
+  /// of spheres may close the skin between them); else `meshes` once the largest sphere
+  /// displacement since the last mesh build plus `mesh_travel` (m, how far any moving mesh has
+  /// moved since then) reaches the skin (a sphere and a triangle may close it).
+  Due due(const SphereStore& spheres, double mesh_travel = 0.0) const;
+  bool needs_rebuild(const SphereStore& spheres, double mesh_travel = 0.0) const {
+    return due(spheres, mesh_travel) != Due::nothing;
+  }
   /// Rebuilds pairs and wall pairs; with `reorder` it first sorts the bodies by cell (which
   /// renumbers bodies and spheres). Histories of pairs still in the list are kept. Mesh
   /// walls are searched through each mesh's own tree, so a sphere tests only the triangles near it.
   void build(BodyStore& bodies, SphereStore& spheres, SpherePairs& pairs, WallPairs& walls,
              const std::vector<Primitive>& primitives, const RangeTable& ranges, bool reorder,
              const std::vector<MeshWall>& meshes = {});
+  /// Rebuilds the mesh candidates alone (no reorder; the pair and analytic wall rows stay), the
+  /// histories of the mesh contacts alive now carried over: what a moving mesh needs between
+  /// the full builds its travel would otherwise force.
+  void rebuild_meshes(const SphereStore& spheres, WallPairs& walls,
+                      const std::vector<MeshWall>& meshes, const RangeTable& ranges);
   /// What decides the next rebuild and the reported counts (checkpoints); the cell arrays are
   /// scratch of a build.
   template <typename A>
   void visit_state(A& a) {
     a.field("neighbor.reference", reference_);
+    a.field("neighbor.mesh_reference", mesh_reference_);
     a.scalar("neighbor.stats", stats_);
   }
   const NeighborStats& stats() const { return stats_; }
@@ -82,7 +96,8 @@ class NeighborList {
 
   double skin_;
   std::int64_t parallel_min_;
-  std::vector<Vec3> reference_;  ///< sphere positions at the last build
+  std::vector<Vec3> reference_;       ///< sphere positions at the last full build
+  std::vector<Vec3> mesh_reference_;  ///< sphere positions at the last build of mesh candidates
   std::vector<std::int32_t> cell_start_, cell_items_, cell_of_;
   std::vector<std::int32_t> tree_hits_;  ///< scratch: one sphere's triangles from a mesh tree
   std::vector<std::vector<std::int32_t>> thread_j_, thread_count_;

@@ -14,6 +14,7 @@
    force equals the weight plus the plate's force within 1 % (last row, and the means of the
    last 0.1 s), and the plate carries a load (at least 5 % of the weight).
 """
+import filecmp
 import os
 import sys
 
@@ -60,9 +61,19 @@ scenario = scenario.replace(sides, sides + plate_line)
 plate_yaml = t.path("plate.yaml")
 with open(plate_yaml, "w") as f:
     f.write(scenario)
-plate = t.run_scenario(plate_yaml, "plate", sets=[
-    "particles.file=" + mesh.file("final.csv"), "simulation.gravity=[0, 0, %r]" % -G,
-    "simulation.duration=%r" % (t_down + hold), "output.timeseries_every=0.005"] + mesh_sets)
+plate_sets = ["particles.file=" + mesh.file("final.csv"), "simulation.gravity=[0, 0, %r]" % -G,
+              "simulation.duration=%r" % (t_down + hold), "output.timeseries_every=0.005"] + mesh_sets
+plate = t.run_scenario(plate_yaml, "plate", sets=plate_sets)
+# The plate outruns the skin long before the bed under it moves: its candidates are rebuilt
+# alone between full builds (docs/scenario.md, skin), and that path too gives the same bits on
+# 1 and 2 threads.
+mesh_builds = plate.run_info.get("mesh_neighbor_builds", 0)
+t.check(mesh_builds > 0, "the plate's candidates rebuilt alone %d times (full builds: %d)"
+        % (mesh_builds, plate.run_info["neighbor_builds"]))
+plate2 = t.run_scenario(plate_yaml, "plate2", sets=plate_sets, threads=2)
+for name in ("final.csv", "timeseries.csv"):
+    t.check(filecmp.cmp(plate.file(name), plate2.file(name), shallow=False),
+            "the pressing plate: %s byte-identical on 1 and 2 threads" % name)
 ts = plate.timeseries
 fz, fp = -ts["floor.fz"], ts["plate.fz"]
 mass = sum(b["mass"] for b in final)

@@ -271,6 +271,32 @@ TEST_F(NeighborListTest, NeedsRebuildExactlyBeyondHalfTheSkin) {
   EXPECT_TRUE(list.needs_rebuild(w.spheres));
 }
 
+TEST_F(NeighborListTest, MovingMeshOutrunsTheWholeSkinNotHalf) {
+  // Two spheres close the gap between them together (half the skin each), a sphere and a moving
+  // triangle by the sphere's displacement plus the mesh's travel (the whole skin).
+  World w = random_world(5);
+  const double skin = 4e-4;
+  NeighborList list(skin);
+  const RangeTable rt = ranges(2, 0.0);
+  list.build(w.bodies, w.spheres, w.pairs, w.walls, {}, rt, true);
+  using Due = NeighborList::Due;
+  EXPECT_EQ(list.due(w.spheres, 0.0), Due::nothing);
+  EXPECT_EQ(list.due(w.spheres, 0.999 * skin), Due::nothing);
+  EXPECT_EQ(list.due(w.spheres, skin), Due::meshes);
+  const Vec3 dir = normalized(Vec3{2.0, 1.0, -2.0});
+  w.spheres.position[77] += dir * (0.3 * skin);
+  EXPECT_EQ(list.due(w.spheres, 0.69 * skin), Due::nothing);
+  EXPECT_EQ(list.due(w.spheres, 0.71 * skin), Due::meshes);
+  // The mesh candidates rebuilt alone: the sphere's displacement counts again from there, and
+  // the pairs still from the full build.
+  list.rebuild_meshes(w.spheres, w.walls, {}, rt);
+  EXPECT_EQ(list.due(w.spheres, 0.99 * skin), Due::nothing);
+  w.spheres.position[77] += dir * (0.21 * skin);
+  EXPECT_EQ(list.due(w.spheres, 0.0), Due::all);  // 0.51 of the skin from the full build
+  EXPECT_EQ(list.stats().builds, 1);
+  EXPECT_EQ(list.stats().mesh_builds, 1);
+}
+
 /// Three unit spheres on the x axis; the cell size is 2 r + skin = 2.1, the grid starts at C.
 /// A (id 7) and B (id 3) overlap across the boundary between cells 0 and 1.
 World three_in_a_row(double xa, double xb) {
