@@ -7,7 +7,7 @@ FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
 FUZZ_CXX ?= clang++-14
 
-.PHONY: all deps configure build demo test test-slow bench bench-straw sanitize fuzz fuzz-build format tidy clean
+.PHONY: all deps configure build demo test test-slow bench bench-clumps bench-straw bench-opener sanitize fuzz fuzz-build format tidy clean
 
 all: build
 
@@ -38,6 +38,15 @@ bench: build
 
 bench-straw: build
 	scripts/bench-straw $(BUILD)/bin/clod
+
+# BASELINE=path/to/other/clod (a build of an earlier revision) adds its reference-workload runs,
+# interleaved, and prints this build's rate over that one's.
+bench-clumps: build
+	THREADS=1 scripts/bench-clumps $(BUILD)/bin/clod $(BASELINE)
+	THREADS=2 scripts/bench-clumps $(BUILD)/bin/clod $(BASELINE)
+
+bench-opener: build
+	scripts/bench-opener $(BUILD)/bin/clod
 
 # The default suite (-LE slow) under AddressSanitizer + UndefinedBehaviorSanitizer, in its own build
 # folder; any report fails its test. Time limits are scaled in tests/CMakeLists.txt. docs/robustness.md.
