@@ -39,6 +39,11 @@ CLOD_MULTIVERSION void batch_bond_update(BondBatch& b, double dt) {
     const BondResult r = bond_update<true>(p, section, kin, dt, loads);
     f[F::kApart][k] = dist >= f[F::kReach][k] ? 1.0 : 0.0;
     f[F::kBigTwist][k] = std::fabs(twist) < 1e-2 ? 0.0 : 1.0;
+    // bond_breakage, tension first, then shear; a set-up evaluation (dt = 0) breaks nothing.
+    const double end = r.sigma >= f[F::kCritN][k] ? static_cast<double>(BondEnd::tension)
+                       : r.tau >= f[F::kCritS][k] ? static_cast<double>(BondEnd::shear)
+                                                  : 0.0;
+    f[F::kEnd][k] = dt > 0.0 ? end : 0.0;
     f[F::kFn][k] = loads.fn;
     f[F::kFtx][k] = loads.ft.x;
     f[F::kFty][k] = loads.ft.y;

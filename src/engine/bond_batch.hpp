@@ -35,6 +35,8 @@ struct BondBatch {
     kSn,
     kSt,
     kReach,  ///< sum of the contact radii
+    kCritN,  ///< sigma_c, Pa
+    kCritS,  ///< tau_c, Pa
     kFn,
     kFtx,
     kFty,
@@ -60,6 +62,7 @@ struct BondBatch {
     kTau,
     kApart,     ///< 1 when the contact spheres no longer overlap (dist >= reach)
     kBigTwist,  ///< 1 when |twist| >= 1e-2: the row must be redone with the scalar law
+    kEnd,       ///< the breakage criteria of the new loads (dt > 0): a BondEnd, 0 = intact
     kFieldCount
   };
   alignas(64) double f[kFieldCount][kCapacity];

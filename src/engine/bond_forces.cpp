@@ -253,9 +253,10 @@ void end_bond(BondStore& bonds, std::size_t b, BondEnd end) {
 }
 
 /// Stores bond b's evaluation: its stress, and when the step advances (dt > 0) its new loads and
-/// the breakage test; an intact bond puts its force and torques in its two spheres' slots.
-void store_bond(BondStore& bonds, std::size_t b, const BondParams& p, double dt,
-                const BondLoads& loads, const BondResult& r) {
+/// `end`, the verdict of the breakage criteria on them; an intact bond puts its force and torques
+/// in its two spheres' slots.
+void store_bond(BondStore& bonds, std::size_t b, BondEnd end, double dt, const BondLoads& loads,
+                const BondResult& r) {
   bonds.sigma[b] = r.sigma;
   if (dt > 0.0) {
     bonds.fn[b] = loads.fn;
@@ -263,7 +264,6 @@ void store_bond(BondStore& bonds, std::size_t b, const BondParams& p, double dt,
     bonds.mn[b] = loads.mn;
     bonds.mt[b] = loads.mt;
     bonds.normal[b] = loads.normal;
-    const BondEnd end = bond_breakage(p, r);
     if (end != BondEnd::intact) {
       end_bond(bonds, b, end);
       return;
@@ -301,7 +301,7 @@ void update_bond_scalar(BondStore& bonds, const SphereHot* hot, const SphereSpin
   k.wj = spin[bonds.j[b]].angular_velocity;
   BondLoads loads{bonds.fn[b], bonds.ft[b], bonds.mn[b], bonds.mt[b], bonds.normal[b]};
   const BondResult r = bond_update(p, section, k, dt, loads);
-  store_bond(bonds, b, p, dt, loads, r);
+  store_bond(bonds, b, dt > 0.0 ? bond_breakage(p, r) : BondEnd::intact, dt, loads, r);
 }
 
 }  // namespace
@@ -354,6 +354,8 @@ void evaluate_bonds(BondStore& bonds, SphereStore& spheres, const BondTable& tab
       f[F::kReach][k] = p.break_on_separation && dt > 0.0
                             ? contact_radius(p, si.radius) + contact_radius(p, sj.radius)
                             : std::numeric_limits<double>::infinity();
+      f[F::kCritN][k] = p.critical_normal_stress;
+      f[F::kCritS][k] = p.critical_shear_stress;
       f[F::kFn][k] = bonds.fn[b];
       put(F::kFtx, bonds.ft[b]);
       f[F::kMn][k] = bonds.mn[b];
@@ -380,7 +382,7 @@ void evaluate_bonds(BondStore& bonds, SphereStore& spheres, const BondTable& tab
       r.torque_j = get(F::kTjx, k);
       r.sigma = f[F::kSigma][k];
       r.tau = f[F::kTau][k];
-      store_bond(bonds, b, laws[static_cast<std::size_t>(bonds.law[b])].params, dt, loads, r);
+      store_bond(bonds, b, static_cast<BondEnd>(static_cast<int>(f[F::kEnd][k])), dt, loads, r);
     }
   }
   // Sum per sphere over its slots, in bond order. A bond broken this step left zeros in its slots
