@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "engine/bond_batch.hpp"
+#include "state/key_index.hpp"
 
 namespace clod {
 namespace {
@@ -140,40 +141,7 @@ void permute(std::vector<T>& v, const std::vector<std::int32_t>& order) {
 void index_bonds(BondStore& bonds, const SphereStore& spheres) {
   const std::size_t ns = spheres.size();
   const std::size_t nb = bonds.size();
-  // Stable key -> local index. Keys are id << 8 | component; the ids are usually dense, so a
-  // table by id of the body's first sphere does it in linear time (checked per key); sparse ids,
-  // and any key the table misses, fall back to a sorted search.
-  std::uint64_t max_id = 0;
-  for (std::size_t s = 0; s < ns; ++s) {
-    max_id = std::max(max_id, spheres.key[s] >> 8);
-  }
-  std::vector<std::int32_t> first;
-  std::vector<std::pair<std::uint64_t, std::int32_t>> by_key;
-  if (max_id < 4 * static_cast<std::uint64_t>(ns) + 1024) {
-    first.assign(static_cast<std::size_t>(max_id) + 1, -1);
-    for (std::size_t s = ns; s-- > 0;) {
-      first[spheres.key[s] >> 8] = static_cast<std::int32_t>(s);
-    }
-  }
-  auto local = [&](std::uint64_t key) -> std::int32_t {
-    if (!first.empty() && (key >> 8) < first.size()) {
-      const std::int32_t f = first[key >> 8];
-      const auto s = static_cast<std::size_t>(f) + (key & 0xFFu);
-      if (f >= 0 && s < ns && spheres.key[s] == key) {
-        return static_cast<std::int32_t>(s);
-      }
-    }
-    if (by_key.empty()) {  // sparse ids, or not where the table says: a sorted search (built once)
-      by_key.resize(ns);
-      for (std::size_t t = 0; t < ns; ++t) {
-        by_key[t] = {spheres.key[t], static_cast<std::int32_t>(t)};
-      }
-      std::sort(by_key.begin(), by_key.end());
-    }
-    const auto it = std::lower_bound(by_key.begin(), by_key.end(),
-                                     std::pair<std::uint64_t, std::int32_t>{key, -1});
-    return (it != by_key.end() && it->first == key) ? it->second : -1;
-  };
+  const KeyIndex local(spheres);
   for (std::size_t b = 0; b < nb; ++b) {
     bonds.i[b] = local(bonds.key_i[b]);
     bonds.j[b] = local(bonds.key_j[b]);
