@@ -70,7 +70,9 @@ PairTable PairTable::build(const Scenario& scenario) {
     law.hertz.clamp_tension = row.clamp_tension;
     law.rolling = row.rolling_friction > 0.0 ? row.rolling_model : RollingModel::none;
     law.rolling_friction = row.rolling_friction;
-    law.rolling_limiter = row.rolling_limiter;
+    law.rolling_limiter = row.rolling_limiter == RollingLimiter::contact;
+    law.body_rolling_limiter =
+        row.rolling_limiter == RollingLimiter::body && law.rolling == RollingModel::standard;
     law.rolling_damping = row.rolling_damping;
     law.cohesive = row.cohesion == CohesionModel::jkr;
     law.range = 0.0;

@@ -241,6 +241,9 @@ template <bool kMixed, bool kLimiter, bool kJkr, bool kEpsd>
         std::min(roll * f[ContactBatch::kRollI][k], kLimiter ? f[ContactBatch::kLimitI][k] : kInf);
     const double mj =
         std::min(roll * f[ContactBatch::kRollJ][k], kLimiter ? f[ContactBatch::kLimitJ][k] : kInf);
+    // The magnitudes, for a cap on the sum per body (rolling_limiter: body); none past the cut-off.
+    f[ContactBatch::kRollMi][k] = touching ? mi : 0.0;
+    f[ContactBatch::kRollMj][k] = touching ? mj : 0.0;
     double tix = -a * cx - mi * f[ContactBatch::kSix][k];
     double tiy = -a * cy - mi * f[ContactBatch::kSiy][k];
     double tiz = -a * cz - mi * f[ContactBatch::kSiz][k];

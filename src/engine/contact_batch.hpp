@@ -66,6 +66,8 @@ struct ContactBatch {
     kTjx,
     kTjy,
     kTjz,
+    kRollMi,  ///< out: |standard rolling torque| on body i (N m), in kTix..; 0 without one
+    kRollMj,  ///< out: the same on body j
     // per-contact law (filled only when the batch mixes material pairs)
     kEStar,
     kGStar,
@@ -106,6 +108,7 @@ struct ContactBatch {
   bool extended = false;  ///< some row has JKR cohesion or type C rolling (PairLaw::extended)
   bool cohesive = false;  ///< some row has JKR cohesion (then kActive is written)
   bool epsd = false;      ///< some row has type C rolling (then kActive is written)
+  bool body_limit = false;  ///< some row's rolling is capped per body (kRollMi/J are summed)
 };
 
 /// Pairs only: normal, overlap, levers r - delta/2 (also set as the rolling levers, right for

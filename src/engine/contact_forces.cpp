@@ -36,15 +36,32 @@ inline std::size_t begin_row(ContactBatch& b, std::int32_t index, std::int32_t o
   return k;
 }
 
+/// rolling_limiter: body: each row's standard rolling moments added, in row order, to the
+/// spheres' sums (Simulation::limit_body_rolling caps them per body).
+void add_rolling_moments(const ContactBatch& b, const std::int32_t* pair_j, double* roll_out,
+                         bool pairs) {
+  for (std::size_t k = 0; k < b.size; ++k) {
+    if (!b.law[k]->body_rolling_limiter) {
+      continue;
+    }
+    roll_out[b.owner[k]] += b.f[ContactBatch::kRollMi][k];
+    if (pairs) {
+      roll_out[pair_j[b.index[k]]] += b.f[ContactBatch::kRollMj][k];
+    }
+  }
+}
+
 /// The batch's flags from the laws of its rows: they differ (mixed), or some row has the rolling
 /// limiter, JKR cohesion or type C rolling.
 inline void set_flags(ContactBatch& b) {
   bool mixed = false, limiter = false, extended = false, cohesive = false, epsd = false;
+  bool body_limit = false;
   const PairLaw* first = b.law[0];
   for (std::size_t k = 0; k < b.size; ++k) {
     const PairLaw* law = b.law[k];
     mixed = mixed || law != first;
     limiter = limiter || law->rolling_limiter;
+    body_limit = body_limit || law->body_rolling_limiter;
     extended = extended || law->extended;
     cohesive = cohesive || law->cohesive;
     epsd = epsd || law->rolling == RollingModel::epsd;
@@ -54,6 +71,7 @@ inline void set_flags(ContactBatch& b) {
   b.extended = extended;
   b.cohesive = cohesive;
   b.epsd = epsd;
+  b.body_limit = body_limit;
 }
 
 /// One sphere-wall contact as a batch row: the law of every kind of wall (analytic primitives,
@@ -163,6 +181,11 @@ void evaluate_contacts(const ForceStage& st) {
   const Vec3* inv_i = bodies.inv_inertia.data();
   Vec3* f_out = spheres.force.data();
   Vec3* t_out = spheres.torque.data();
+  double* roll_out = nullptr;
+  if (st.body_rolling_limit) {
+    spheres.rolling_moment.resize(spheres.size());
+    roll_out = spheres.rolling_moment.data();
+  }
 
   const std::int32_t* pb = pairs.begin.data();
   const std::int32_t* pi = pairs.owner.data();
@@ -220,6 +243,9 @@ void evaluate_contacts(const ForceStage& st) {
       const std::int64_t z1 = r + 2 <= ranges ? range_begin[r + 2] : i1;
       std::fill(f_out + i0, f_out + z1, Vec3{});
       std::fill(t_out + i0, t_out + z1, Vec3{});
+      if (roll_out != nullptr) {
+        std::fill(roll_out + i0, roll_out + z1, 0.0);
+      }
     }
 
     // Evaluates the collected pair rows and adds them, in row order, to their spheres.
@@ -260,6 +286,9 @@ void evaluate_contacts(const ForceStage& st) {
         }
         max_out = fn_max;
       }
+      if (bp.body_limit) {
+        add_rolling_moments(bp, pj, roll_out, /*pairs=*/true);
+      }
       if (bp.extended) {
         // Beyond the JKR cut-off a row is no contact (its outputs are zero); type C springs.
         for (std::size_t k = 0; k < bp.size; ++k) {
@@ -285,6 +314,9 @@ void evaluate_contacts(const ForceStage& st) {
         wforce[q] = -force;
         wpoint[q] = x[i] - bw.f[F::kLeverI][k] * get3(bw, F::kNx, k);
         wactive[q] = 1;
+      }
+      if (bw.body_limit) {
+        add_rolling_moments(bw, nullptr, roll_out, /*pairs=*/false);
       }
       if (bw.extended) {
         for (std::size_t k = 0; k < bw.size; ++k) {

@@ -29,6 +29,8 @@ struct ForceStage {
   double history_dt = 0.0;      ///< s; 0 evaluates forces without advancing the springs (set-up)
   double dt = 0.0;              ///< s, for the optional rolling limiter
   bool single_spheres = false;  ///< every body is one sphere centred on its centre of mass
+  /// Some law caps its rolling per body: the spheres' rolling_moment sums are written.
+  bool body_rolling_limit = false;
   std::vector<ContactBatch>* scratch = nullptr;  ///< per-thread batches, reused across steps
   std::int64_t parallel_min = 4096;              ///< fewest spheres worth a thread team
 };

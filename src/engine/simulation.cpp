@@ -189,6 +189,7 @@ Simulation::Simulation(const Scenario& scenario)
       ranges_.range[static_cast<std::size_t>(a) * static_cast<std::size_t>(ranges_.count) +
                     static_cast<std::size_t>(b)] = laws_(a, b).range;
       ranges_.cohesive = ranges_.cohesive || laws_(a, b).cohesive;
+      body_rolling_limit_ = body_rolling_limit_ || laws_(a, b).body_rolling_limiter;
     }
   }
   bond_table_ = BondTable::build(scenario);
@@ -272,6 +273,7 @@ Simulation::Simulation(const Scenario& scenario)
   walls_.rolling = wall_rolling;
   reduce_to_bodies(spheres_, bodies_, single_spheres_, light_min_);
   add_external_loads();
+  limit_body_rolling();
   accumulate_loads();
   speed_limit_ = kSpeedFactor * reference_speed();
 }
@@ -437,6 +439,47 @@ void Simulation::kick_drift_clumps() {
   }
 }
 
+void Simulation::limit_body_rolling() {
+  if (!body_rolling_limit_ || !(dt_ > 0.0)) {
+    return;
+  }
+  BodyStore& b = bodies_;
+  const auto n = static_cast<std::int64_t>(b.size());
+  const double* moment = spheres_.rolling_moment.data();
+  // The standard rolling torque as a friction law (MODELS.md section 2; docs/scenario.md): a
+  // body's contacts can resist its rotation with at most M = sum mu_r |F_ne| R. The force stage
+  // put -M u (u = w/|w|) into the body's torque; here it becomes the torque that brings w to
+  // rest over the step, -I w / dt less the body's other torques, when that needs no more than M
+  // (the body sticks, and stays at rest under a torque it can resist), else M against that
+  // tendency (it rolls: -M u to round-off while I w / dt dominates, as EDEM's standard model).
+#pragma omp parallel for schedule(static) if (n >= light_min_)
+  for (std::int64_t k = 0; k < n; ++k) {
+    double m = 0.0;
+    for (std::int32_t s = b.sphere_begin[k]; s < b.sphere_begin[k + 1]; ++s) {
+      m += moment[s];
+    }
+    const Vec3 inv_i = b.inv_inertia[k];
+    if (!(m > 0.0) || !(inv_i.x > 0.0 && inv_i.y > 0.0 && inv_i.z > 0.0)) {
+      continue;  // no standard rolling here, or a body that nothing turns
+    }
+    const Vec3 w = b.angular_velocity[k];
+    const double rate = norm(w);
+    const Vec3 u = rate > 0.0 ? w * (1.0 / rate) : Vec3{};
+    const Vec3 other = b.torque[k] + u * m;
+    Vec3 stop;  // -I w / dt, I in the world frame
+    if (single_spheres_) {
+      stop = w * (-1.0 / (inv_i.x * dt_));
+    } else {
+      const Quat& q = b.orientation[k];
+      const Vec3 wb = rotate_inverse(q, w);
+      stop = rotate(q, Vec3{wb.x / inv_i.x, wb.y / inv_i.y, wb.z / inv_i.z} * (-1.0 / dt_));
+    }
+    const Vec3 need = stop - other;
+    const double need2 = norm2(need);
+    b.torque[k] = need2 <= m * m ? stop : other + need * (m / std::sqrt(need2));
+  }
+}
+
 void Simulation::kick() {
   const double h = 0.5 * dt_;
   const Vec3 g = scenario_.simulation.gravity;
@@ -575,6 +618,7 @@ void Simulation::compute_contacts(double history_dt, double bond_dt) {
   stage.history_dt = history_dt;
   stage.dt = dt_;
   stage.single_spheres = single_spheres_;
+  stage.body_rolling_limit = body_rolling_limit_;
   stage.scratch = &batches_;
   stage.parallel_min = heavy_min_;
   {
@@ -600,6 +644,7 @@ void Simulation::recompute_contacts() {
   walls_.rolling = wall_rolling;
   reduce_to_bodies(spheres_, bodies_, single_spheres_, light_min_);
   add_external_loads();
+  limit_body_rolling();
   accumulate_loads();
 }
 
@@ -682,6 +727,7 @@ void Simulation::step() {
     StageTimer t(stage_seconds_, Stage::bodies);
     reduce_to_bodies(spheres_, bodies_, single_spheres_, light_min_);
     add_external_loads();
+    limit_body_rolling();
     kick();
     for (const SpecialBody& sb : special_) {
       if (!sb.fixed) {

@@ -158,6 +158,10 @@ class Simulation {
   void setup_geometries();
   void kick_drift();
   void kick_drift_clumps();
+  /// rolling_limiter: body: a body's standard rolling torques act as one friction law of
+  /// capacity sum mu_r |F_ne| R: they hold its spin at rest when that suffices, else act in full
+  /// against the rotation (engine/simulation.cpp).
+  void limit_body_rolling();
   void kick();
   void update_spheres();
   /// One-sphere body k: its sphere's position and packed SphereHot / SphereSpin from the body.
@@ -233,6 +237,7 @@ class Simulation {
   double time_ = 0.0;
   std::int64_t step_ = 0;
   bool single_spheres_ = true;
+  bool body_rolling_limit_ = false;  ///< some pair's law caps its rolling torques per body
 
   PairTable laws_;
   RangeTable ranges_;

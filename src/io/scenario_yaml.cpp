@@ -231,7 +231,22 @@ void parse_interactions(const YamlValue& v, Scenario& sc, std::vector<std::strin
       parse_cohesion(*c, spec);
     }
     spec.clamp_tension = row.get_bool("clamp_tension", false);
-    spec.rolling_limiter = row.get_bool("rolling_limiter", false);
+    if (auto l = row.optional("rolling_limiter")) {
+      // true / false as before (true: each contact's torque capped), or `body`.
+      const std::string s = l->as_string();
+      if (s == "body") {
+        spec.rolling_limiter = RollingLimiter::body;
+      } else if (s == "contact" || s == "true") {
+        spec.rolling_limiter = RollingLimiter::contact;
+      } else if (s == "none" || s == "false") {
+        spec.rolling_limiter = RollingLimiter::none;
+      } else {
+        const std::string near = nearest_key(s, {"body", "contact", "none", "true", "false"});
+        l->fail(fmt::format("unknown rolling limiter '{}' (known: body, contact or true, none or "
+                            "false){}",
+                            s, near.empty() ? "" : fmt::format("; did you mean '{}'?", near)));
+      }
+    }
     if (auto b = row.optional("bond")) {
       spec.bond = parse_bond(*b, sc, warnings);
     }

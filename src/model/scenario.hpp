@@ -22,6 +22,12 @@ namespace clod {
 /// Rolling resistance model of a material pair (MODELS.md section 2).
 enum class RollingModel : std::uint8_t { none, standard, epsd };
 
+/// How the standard (type A) rolling torque is kept from reversing a spin within a step
+/// (MODELS.md section 2, docs/scenario.md `rolling_limiter`): not at all, each contact's torque
+/// capped at I |w| / dt, or the sum of a body's standard rolling torques capped at what stops its
+/// spin in the step.
+enum class RollingLimiter : std::uint8_t { none, contact, body };
+
 /// Cohesion model of a material pair (MODELS.md section 3).
 enum class CohesionModel : std::uint8_t { none, jkr };
 
@@ -57,7 +63,7 @@ struct InteractionSpec {
   double rolling_friction = 0.0;  ///< rolling friction coefficient mu_r
   RollingModel rolling_model = RollingModel::standard;
   bool clamp_tension = false;    ///< forbid a tensile normal force (changes the achieved e)
-  bool rolling_limiter = false;  ///< cap the standard rolling torque at I |w| / dt
+  RollingLimiter rolling_limiter = RollingLimiter::none;
   double rolling_damping = 0.3;  ///< eta of the type C (EPSD) rolling dashpot, >= 0
   CohesionModel cohesion = CohesionModel::none;
   double surface_energy = 0.0;   ///< J/m^2, JKR gamma (EDEM's "surface energy"), >= 0

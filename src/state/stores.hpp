@@ -61,6 +61,9 @@ struct SphereStore {
   std::vector<std::uint64_t> key;  ///< (body id << 8) | component: stable contact-history key
   std::vector<Vec3> force;         ///< N, contact force on the sphere this step
   std::vector<Vec3> torque;        ///< N m, contact torque about the sphere's centre
+  /// N m: the sum of the magnitudes of the standard rolling torques in `torque` whose law caps
+  /// them per body (rolling_limiter: body); derived per step, sized by the force stage.
+  std::vector<double> rolling_moment;
   std::vector<SphereHot> hot;      ///< packed copy for the force stage (derived, per step)
   std::vector<SphereSpin> spin;    ///< packed copy for the force stage (derived, per step)
 

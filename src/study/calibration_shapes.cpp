@@ -11,7 +11,7 @@ std::vector<ParamDef> calibration_model_keys() {
   // clang-format off
   return {
     {"surface_energy", 0.74, "J/m^2", "JKR surface energy soil-soil", 0, 1e3},
-    {"rolling_limiter", 1, "0/1", "cap the standard rolling torque at I|w|/dt", 0, 1, true},
+    {"rolling_limiter", 2, "0/1/2", "standard rolling torque capped: 0 never, 1 per contact at I|w|/dt, 2 a body's sum", 0, 2, true},
     {"rayleigh_fraction", 0.2, "-", "time step as a fraction of the Rayleigh step", 0.001, 1},
   };
   // clang-format on
@@ -20,7 +20,7 @@ std::vector<ParamDef> calibration_model_keys() {
 YAML::Node calibration_model(const Params& p, std::uint64_t seed, double max_speed) {
   SoilModelValues v;
   v.surface_energy = p["surface_energy"];
-  v.rolling_limiter = p["rolling_limiter"] > 0.5;
+  v.rolling_limiter = rolling_limiter_key(p);
   v.rayleigh_fraction = p["rayleigh_fraction"];
   v.max_speed = max_speed;
   return soil_model(v, seed);

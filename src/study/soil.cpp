@@ -33,7 +33,7 @@ std::vector<ParamDef> soil_bin_keys() {
     {"scale_min", 0.827, "-", "size factor: lower cap", 0.01, 100},
     {"scale_max", 1.25, "-", "size factor: upper cap", 0.01, 100},
     {"surface_energy", 0.74, "J/m^2", "JKR surface energy soil-soil", 0, 1e3},
-    {"rolling_limiter", 1, "0/1", "cap the standard rolling torque at I|w|/dt (a bed at rest)", 0, 1, true},
+    {"rolling_limiter", 2, "0/1/2", "standard rolling torque capped: 0 never, 1 per contact at I|w|/dt, 2 a body's sum (a bed at rest)", 0, 2, true},
     {"plate_start", 0.200, "m", "height of the plate's lower face at t = 0", 0.001, 10, true},
     {"plate_thickness", 0.010, "m", "plate thickness", 0.0001, 1},
     {"plate_gap", 0.0025, "m", "gap between the plate and each wall (295 x 45 mm in 300 x 50)", 0, 1},
@@ -109,10 +109,19 @@ void check_soil_bin(const Params& p) {
   }
 }
 
+int rolling_limiter_key(const Params& p) {
+  const double v = p["rolling_limiter"];
+  if (v != 0.0 && v != 1.0 && v != 2.0) {
+    option_error("--set rolling_limiter",
+                 fmt::format("{} is not 0 (none), 1 (per contact) or 2 (per body)", v));
+  }
+  return static_cast<int>(v);
+}
+
 YAML::Node soil_model(const Params& p, std::uint64_t seed) {
   SoilModelValues v;
   v.surface_energy = p["surface_energy"];
-  v.rolling_limiter = p["rolling_limiter"] > 0.5;
+  v.rolling_limiter = rolling_limiter_key(p);
   v.rayleigh_fraction = p["rayleigh_fraction"];
   v.max_speed = std::max(3.0, p["pour_speed"] + 1.0);
   return soil_model(v, seed);
@@ -129,7 +138,9 @@ YAML::Node soil_model(const SoilModelValues& v, std::uint64_t seed) {
   // STUDY.md section 3; the steel of the bin, the plate and the opener (45 steel).
   add_material(root, "soil", kSoilDensity, 0.37, 1.0e8);
   add_material(root, "steel", 7850, 0.3, 7.9e10);
-  const bool limiter = v.rolling_limiter;
+  const char* const limiter = v.rolling_limiter == 2   ? "body"
+                             : v.rolling_limiter == 1 ? "contact"
+                                                      : "none";
   YAML::Node ss = interaction("soil", "soil", 0.336, 0.212, 0.417);
   ss["rolling_model"] = "standard";
   ss["rolling_limiter"] = limiter;

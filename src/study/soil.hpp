@@ -21,10 +21,15 @@ std::vector<ParamDef> soil_bin_keys();
 /// simulation (without duration), materials, interactions and templates of the soil runs.
 YAML::Node soil_model(const Params& p, std::uint64_t seed);
 
+/// The `rolling_limiter` key's value (0, 1 or 2) as the scenario's word for it; another value
+/// is an error naming the key.
+int rolling_limiter_key(const Params& p);
+
 /// The values the soil model takes from an experiment's keys.
 struct SoilModelValues {
   double surface_energy = 0.74;  ///< J/m^2, soil-soil JKR
-  bool rolling_limiter = true;
+  /// 0 none, 1 each contact's torque capped at I|w|/dt, 2 a body's sum capped (docs/scenario.md)
+  int rolling_limiter = 2;
   double rayleigh_fraction = 0.2;
   double max_speed = 3.0;  ///< m/s, for the Hertz contact-time check
 };

@@ -42,7 +42,7 @@ Scenario three_materials() {
   soil_steel.restitution = 0.4;
   soil_steel.friction = 0.5;
   soil_steel.rolling_friction = 0.05;
-  soil_steel.rolling_limiter = true;
+  soil_steel.rolling_limiter = RollingLimiter::contact;
   InteractionSpec soil_soil;
   soil_soil.restitution = 0.336;
   soil_soil.friction = 0.212;

@@ -118,14 +118,14 @@ TEST(ScenarioYaml, FullScenarioParses) {
   EXPECT_EQ(ss.rolling_friction, 0.417);
   EXPECT_EQ(ss.rolling_model, RollingModel::standard);  // the default
   EXPECT_FALSE(ss.clamp_tension);
-  EXPECT_FALSE(ss.rolling_limiter);
+  EXPECT_EQ(ss.rolling_limiter, RollingLimiter::none);
   const InteractionSpec& st = sc.interactions[1];
   EXPECT_EQ(st.material_a, 1);
   EXPECT_EQ(st.material_b, 0);
   EXPECT_EQ(st.restitution, 0.4);
   EXPECT_EQ(st.rolling_model, RollingModel::none);
   EXPECT_TRUE(st.clamp_tension);
-  EXPECT_TRUE(st.rolling_limiter);
+  EXPECT_EQ(st.rolling_limiter, RollingLimiter::contact);
   // templates
   ASSERT_EQ(sc.templates.size(), 2u);
   EXPECT_EQ(sc.templates[0].name, "ball");
