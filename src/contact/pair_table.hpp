@@ -12,11 +12,11 @@ namespace clod {
 struct PairLaw {
   HertzMindlinParams hertz;
   RollingModel rolling = RollingModel::none;
-  double rolling_friction = 0.0;  ///< mu_r
+  double rolling_friction = 0.0;      ///< mu_r
   bool rolling_limiter = false;       ///< each standard rolling torque capped at I |w| / dt
   bool body_rolling_limiter = false;  ///< a body's standard rolling torques capped together
-  double rolling_damping = 0.0;  ///< eta of the type C dashpot
-  bool cohesive = false;         ///< JKR cohesion (gamma may be 0: then exactly Hertz-Mindlin)
+  double rolling_damping = 0.0;       ///< eta of the type C dashpot
+  bool cohesive = false;              ///< JKR cohesion (gamma may be 0: then exactly Hertz-Mindlin)
   JkrParams jkr;
   /// JKR or type C: the pair's rows take the extended arithmetic of the force stage.
   bool extended = false;

@@ -43,10 +43,10 @@ void drift_clump_exact(const ClumpDrift& a, std::int64_t k, double h, double dt)
 // a = |phi|^2 (the next terms, a^3/5040 and a^3/40320, are below 2.5e-16 for a < 1e-4).
 CLOD_MULTIVERSION_AVX2 void drift_clumps(const ClumpDrift& a, std::int64_t k0, std::int64_t k1,
                                          double h, double dt, const Vec3 g) {
-  alignas(64) double lx[kBlock], ly[kBlock], lz[kBlock];  // L in the body frame at q0
-  alignas(64) double ix[kBlock], iy[kBlock], iz[kBlock];  // I^-1, principal
-  alignas(64) double wx[kBlock], wy[kBlock], wz[kBlock];  // w_b, iterated
-  alignas(64) double gx[kBlock], gy[kBlock], gz[kBlock];  // L in the world frame
+  alignas(64) double lx[kBlock], ly[kBlock], lz[kBlock];              // L in the body frame at q0
+  alignas(64) double ix[kBlock], iy[kBlock], iz[kBlock];              // I^-1, principal
+  alignas(64) double wx[kBlock], wy[kBlock], wz[kBlock];              // w_b, iterated
+  alignas(64) double gx[kBlock], gy[kBlock], gz[kBlock];              // L in the world frame
   alignas(64) double qw[kBlock], qx[kBlock], qy[kBlock], qz[kBlock];  // q0, then q1
   alignas(64) double worst[kBlock];                                   // largest |phi|^2 seen
   for (std::int64_t base = k0; base < k1; base += kBlock) {

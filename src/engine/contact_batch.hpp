@@ -103,11 +103,11 @@ struct ContactBatch {
   std::int32_t owner[kCapacity];  ///< sphere i of each row
   const PairLaw* law[kCapacity];  ///< the row's law
   std::size_t size = 0;
-  bool mixed = false;     ///< rows have different laws (then the law fields are filled)
-  bool limiter = false;   ///< some row uses the rolling limiter (then kLimitI/J are filled)
-  bool extended = false;  ///< some row has JKR cohesion or type C rolling (PairLaw::extended)
-  bool cohesive = false;  ///< some row has JKR cohesion (then kActive is written)
-  bool epsd = false;      ///< some row has type C rolling (then kActive is written)
+  bool mixed = false;       ///< rows have different laws (then the law fields are filled)
+  bool limiter = false;     ///< some row uses the rolling limiter (then kLimitI/J are filled)
+  bool extended = false;    ///< some row has JKR cohesion or type C rolling (PairLaw::extended)
+  bool cohesive = false;    ///< some row has JKR cohesion (then kActive is written)
+  bool epsd = false;        ///< some row has type C rolling (then kActive is written)
   bool body_limit = false;  ///< some row's rolling is capped per body (kRollMi/J are summed)
 };
 

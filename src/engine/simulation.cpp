@@ -427,9 +427,9 @@ void Simulation::kick_drift_clumps() {
   // kept exactly and the kinetic energy L.w/2 to O((|w| dt)^2) without drift.
   BodyStore& b = bodies_;
   const auto n = static_cast<std::int64_t>(b.size());
-  const ClumpDrift a{b.position.data(),        b.velocity.data(), b.angular_velocity.data(),
+  const ClumpDrift a{b.position.data(),         b.velocity.data(),    b.angular_velocity.data(),
                      b.angular_momentum.data(), b.orientation.data(), b.force.data(),
-                     b.torque.data(),           b.inv_mass.data(), b.inv_inertia.data()};
+                     b.torque.data(),           b.inv_mass.data(),    b.inv_inertia.data()};
 #pragma omp parallel if (n >= light_min_)
   {
     const auto team = static_cast<std::int64_t>(omp_get_num_threads());

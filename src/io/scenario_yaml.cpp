@@ -242,9 +242,10 @@ void parse_interactions(const YamlValue& v, Scenario& sc, std::vector<std::strin
         spec.rolling_limiter = RollingLimiter::none;
       } else {
         const std::string near = nearest_key(s, {"body", "contact", "none", "true", "false"});
-        l->fail(fmt::format("unknown rolling limiter '{}' (known: body, contact or true, none or "
-                            "false){}",
-                            s, near.empty() ? "" : fmt::format("; did you mean '{}'?", near)));
+        l->fail(
+            fmt::format("unknown rolling limiter '{}' (known: body, contact or true, none or "
+                        "false){}",
+                        s, near.empty() ? "" : fmt::format("; did you mean '{}'?", near)));
       }
     }
     if (auto b = row.optional("bond")) {

@@ -62,7 +62,7 @@ struct InteractionSpec {
   double friction = 0.0;          ///< static (sliding) friction coefficient mu_s
   double rolling_friction = 0.0;  ///< rolling friction coefficient mu_r
   RollingModel rolling_model = RollingModel::standard;
-  bool clamp_tension = false;    ///< forbid a tensile normal force (changes the achieved e)
+  bool clamp_tension = false;  ///< forbid a tensile normal force (changes the achieved e)
   RollingLimiter rolling_limiter = RollingLimiter::none;
   double rolling_damping = 0.3;  ///< eta of the type C (EPSD) rolling dashpot, >= 0
   CohesionModel cohesion = CohesionModel::none;

@@ -473,8 +473,7 @@ struct BySphere {
     items.resize(filed.size());
     std::vector<std::int32_t> fill(begin.begin(), begin.end() - 1);
     for (const auto& entry : filed) {
-      items[static_cast<std::size_t>(fill[static_cast<std::size_t>(entry.first)]++)] =
-          entry.second;
+      items[static_cast<std::size_t>(fill[static_cast<std::size_t>(entry.first)]++)] = entry.second;
     }
   }
 };

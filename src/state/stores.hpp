@@ -64,8 +64,8 @@ struct SphereStore {
   /// N m: the sum of the magnitudes of the standard rolling torques in `torque` whose law caps
   /// them per body (rolling_limiter: body); derived per step, sized by the force stage.
   std::vector<double> rolling_moment;
-  std::vector<SphereHot> hot;      ///< packed copy for the force stage (derived, per step)
-  std::vector<SphereSpin> spin;    ///< packed copy for the force stage (derived, per step)
+  std::vector<SphereHot> hot;    ///< packed copy for the force stage (derived, per step)
+  std::vector<SphereSpin> spin;  ///< packed copy for the force stage (derived, per step)
 
   std::size_t size() const { return position.size(); }
 };

@@ -139,8 +139,8 @@ YAML::Node soil_model(const SoilModelValues& v, std::uint64_t seed) {
   add_material(root, "soil", kSoilDensity, 0.37, 1.0e8);
   add_material(root, "steel", 7850, 0.3, 7.9e10);
   const char* const limiter = v.rolling_limiter == 2   ? "body"
-                             : v.rolling_limiter == 1 ? "contact"
-                                                      : "none";
+                              : v.rolling_limiter == 1 ? "contact"
+                                                       : "none";
   YAML::Node ss = interaction("soil", "soil", 0.336, 0.212, 0.417);
   ss["rolling_model"] = "standard";
   ss["rolling_limiter"] = limiter;
