@@ -1,43 +1,19 @@
 #include "neighbor/neighbor_list.hpp"
 
 #include "core/parallel.hpp"
-#include "state/key_index.hpp"
+#include "neighbor/contact_history.hpp"
 
 #include <omp.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
 
 namespace clod {
 namespace {
 
 /// m: how much wider a mesh tree's query is than the reach (see build_mesh_walls).
 constexpr double kTreeSlack = 1e-9;
-
-struct OldPair {
-  std::uint64_t lo, hi;
-  Vec3 tangential;  ///< in the orientation lo -> hi
-  Vec3 rolling;     ///< type C spring, in the orientation lo -> hi
-};
-
-struct OldMesh {
-  std::uint64_t key;
-  std::int32_t mesh;
-  std::uint8_t active[WallPairs::kMeshSlots];
-  Vec3 tangential[WallPairs::kMeshSlots];
-  Vec3 rolling[WallPairs::kMeshSlots];
-  Vec3 normal[WallPairs::kMeshSlots];
-  bool operator<(const OldMesh& o) const { return key < o.key || (key == o.key && mesh < o.mesh); }
-};
-
-struct OldWall {
-  std::uint64_t key;
-  std::int32_t primitive;
-  Vec3 tangential;
-  Vec3 rolling;
-};
 
 }  // namespace
 
@@ -457,160 +433,11 @@ void NeighborList::build_mesh_walls(const SphereStore& spheres, WallPairs& walls
   stats_.mesh_candidates = walls.candidates.size();
 }
 
-namespace {
-
-/// Items filed under a sphere (CSR): `begin` per sphere, then the items in the order given.
-template <class T>
-struct BySphere {
-  std::vector<std::int32_t> begin;
-  std::vector<T> items;
-  BySphere(std::size_t n, const std::vector<std::pair<std::int32_t, T>>& filed) {
-    begin.assign(n + 1, 0);
-    for (const auto& entry : filed) {
-      ++begin[static_cast<std::size_t>(entry.first) + 1];
-    }
-    std::partial_sum(begin.begin(), begin.end(), begin.begin());
-    items.resize(filed.size());
-    std::vector<std::int32_t> fill(begin.begin(), begin.end() - 1);
-    for (const auto& entry : filed) {
-      items[static_cast<std::size_t>(fill[static_cast<std::size_t>(entry.first)]++)] = entry.second;
-    }
-  }
-};
-
-struct FiledPair {
-  std::int32_t j = -1;  ///< the other sphere, new local index
-  Vec3 tangential;      ///< in the orientation lo key -> hi key
-  Vec3 rolling;
-};
-
-void restore_pair_histories(const SphereStore& spheres, SpherePairs& pairs, const KeyIndex& local,
-                            const std::vector<OldPair>& old_pairs) {
-  if (old_pairs.empty()) {
-    return;
-  }
-  std::vector<std::pair<std::int32_t, FiledPair>> filed;
-  filed.reserve(old_pairs.size());
-  for (const OldPair& o : old_pairs) {
-    const std::int32_t a = local(o.lo), b = local(o.hi);
-    if (a >= 0 && b >= 0) {
-      filed.push_back({std::min(a, b), FiledPair{std::max(a, b), o.tangential, o.rolling}});
-    }
-  }
-  const BySphere<FiledPair> by(spheres.size(), filed);
-  for (std::size_t i = 0; i + 1 < pairs.begin.size(); ++i) {
-    const std::int32_t f0 = by.begin[i], f1 = by.begin[i + 1];
-    for (std::int32_t p = pairs.begin[i]; p < pairs.begin[i + 1] && f0 != f1; ++p) {
-      const auto pu = static_cast<std::size_t>(p);
-      const std::int32_t j = pairs.j[pu];
-      for (std::int32_t f = f0; f < f1; ++f) {
-        const FiledPair& o = by.items[static_cast<std::size_t>(f)];
-        if (o.j != j) {
-          continue;
-        }
-        // Vector histories are kept lo -> hi: they flip sign with the pair.
-        const bool forward = spheres.key[i] < spheres.key[static_cast<std::size_t>(j)];
-        pairs.tangential[pu] = forward ? o.tangential : -o.tangential;
-        pairs.rolling[pu] = forward ? o.rolling : -o.rolling;
-        pairs.active[pu] = 1;
-        break;
-      }
-    }
-  }
-}
-
-struct FiledWall {
-  std::int32_t primitive = -1;
-  Vec3 tangential;
-  Vec3 rolling;
-};
-
-void restore_wall_histories(const SphereStore& spheres, WallPairs& walls, const KeyIndex& local,
-                            const std::vector<OldWall>& old_walls) {
-  if (old_walls.empty()) {
-    return;
-  }
-  std::vector<std::pair<std::int32_t, FiledWall>> filed;
-  filed.reserve(old_walls.size());
-  for (const OldWall& o : old_walls) {
-    const std::int32_t s = local(o.key);
-    if (s >= 0) {
-      filed.push_back({s, FiledWall{o.primitive, o.tangential, o.rolling}});
-    }
-  }
-  const BySphere<FiledWall> by(spheres.size(), filed);
-  for (std::size_t s = 0; s + 1 < walls.begin.size(); ++s) {
-    const std::int32_t f0 = by.begin[s], f1 = by.begin[s + 1];
-    for (std::int32_t w = walls.begin[s]; w < walls.begin[s + 1] && f0 != f1; ++w) {
-      const auto wu = static_cast<std::size_t>(w);
-      for (std::int32_t f = f0; f < f1; ++f) {
-        const FiledWall& o = by.items[static_cast<std::size_t>(f)];
-        if (o.primitive == walls.primitive[wu]) {
-          walls.tangential[wu] = o.tangential;
-          walls.rolling[wu] = o.rolling;
-          walls.active[wu] = 1;
-          break;
-        }
-      }
-    }
-  }
-}
-
-/// The histories of the mesh contacts alive now, keyed by stable sphere key and mesh.
-std::vector<OldMesh> save_mesh_histories(const SphereStore& spheres, const WallPairs& walls) {
-  std::vector<OldMesh> old_meshes;
-  for (std::size_t s = 0; s + 1 < walls.mesh_begin.size(); ++s) {
-    for (std::int32_t e = walls.mesh_begin[s]; e < walls.mesh_begin[s + 1]; ++e) {
-      const auto row = static_cast<std::size_t>(walls.slot_row(e));
-      OldMesh m{spheres.key[s], walls.mesh_index[static_cast<std::size_t>(e)], {}, {}, {}, {}};
-      bool any = false;
-      for (int k = 0; k < WallPairs::kMeshSlots; ++k) {
-        m.active[k] = walls.active[row + k];
-        m.tangential[k] = walls.tangential[row + k];
-        m.rolling[k] = walls.rolling[row + k];
-        m.normal[k] = walls.normal[row + k];
-        any = any || m.active[k];
-      }
-      if (any) {
-        old_meshes.push_back(m);
-      }
-    }
-  }
-  std::sort(old_meshes.begin(), old_meshes.end());
-  return old_meshes;
-}
-
-/// Puts the saved histories back on the (sphere, mesh) entries that are still candidates.
-void restore_mesh_histories(const SphereStore& spheres, WallPairs& walls,
-                            const std::vector<OldMesh>& old_meshes) {
-  if (!old_meshes.empty()) {
-    for (std::size_t s = 0; s + 1 < walls.mesh_begin.size(); ++s) {
-      for (std::int32_t e = walls.mesh_begin[s]; e < walls.mesh_begin[s + 1]; ++e) {
-        const OldMesh probe{
-            spheres.key[s], walls.mesh_index[static_cast<std::size_t>(e)], {}, {}, {}, {}};
-        const auto it = std::lower_bound(old_meshes.begin(), old_meshes.end(), probe);
-        if (it == old_meshes.end() || it->key != probe.key || it->mesh != probe.mesh) {
-          continue;
-        }
-        const auto row = static_cast<std::size_t>(walls.slot_row(e));
-        for (int k = 0; k < WallPairs::kMeshSlots; ++k) {
-          walls.active[row + k] = it->active[k];
-          walls.tangential[row + k] = it->tangential[k];
-          walls.rolling[row + k] = it->rolling[k];
-          walls.normal[row + k] = it->normal[k];
-        }
-      }
-    }
-  }
-}
-
-}  // namespace
-
 void NeighborList::rebuild_meshes(const SphereStore& spheres, WallPairs& walls,
                                   const std::vector<MeshWall>& meshes, const RangeTable& ranges) {
-  const std::vector<OldMesh> old_meshes = save_mesh_histories(spheres, walls);
+  const ContactHistory old = ContactHistory::save_meshes(spheres, walls);
   build_mesh_walls(spheres, walls, meshes, ranges);
-  restore_mesh_histories(spheres, walls, old_meshes);
+  old.restore(spheres, nullptr, walls);
   mesh_reference_ = spheres.position;
   ++stats_.mesh_builds;
 }
@@ -620,33 +447,7 @@ void NeighborList::build(BodyStore& bodies, SphereStore& spheres, SpherePairs& p
                          const RangeTable& ranges, bool reorder,
                          const std::vector<MeshWall>& meshes) {
   // 1. Save the histories of the contacts alive now, keyed by stable sphere keys.
-  std::vector<OldPair> old_pairs;
-  for (std::size_t i = 0; i + 1 < pairs.begin.size(); ++i) {
-    for (std::int32_t p = pairs.begin[i]; p < pairs.begin[i + 1]; ++p) {
-      if (!pairs.active[static_cast<std::size_t>(p)]) {
-        continue;
-      }
-      const std::uint64_t ki = spheres.key[i];
-      const std::uint64_t kj =
-          spheres.key[static_cast<std::size_t>(pairs.j[static_cast<std::size_t>(p)])];
-      // Vector histories are kept in the orientation lo -> hi: they flip sign with the pair.
-      const Vec3 xi = pairs.tangential[static_cast<std::size_t>(p)];
-      const Vec3 mk = pairs.rolling[static_cast<std::size_t>(p)];
-      old_pairs.push_back(ki < kj ? OldPair{ki, kj, xi, mk} : OldPair{kj, ki, -xi, -mk});
-    }
-  }
-  std::vector<OldWall> old_walls;
-  for (std::size_t s = 0; s + 1 < walls.begin.size(); ++s) {
-    for (std::int32_t w = walls.begin[s]; w < walls.begin[s + 1]; ++w) {
-      if (!walls.active[static_cast<std::size_t>(w)]) {
-        continue;
-      }
-      old_walls.push_back({spheres.key[s], walls.primitive[static_cast<std::size_t>(w)],
-                           walls.tangential[static_cast<std::size_t>(w)],
-                           walls.rolling[static_cast<std::size_t>(w)]});
-    }
-  }
-  const std::vector<OldMesh> old_meshes = save_mesh_histories(spheres, walls);
+  const ContactHistory old = ContactHistory::save(spheres, pairs, walls);
 
   // 2. Grid, locality sort, lists.
   double r_max = 0.0;
@@ -662,14 +463,8 @@ void NeighborList::build(BodyStore& bodies, SphereStore& spheres, SpherePairs& p
   build_walls(spheres, walls, primitives, ranges);
   build_mesh_walls(spheres, walls, meshes, ranges);
 
-  // 3. Carry the histories over: each old contact finds its spheres again by key, is filed
-  // under its new first sphere, and each new row looks among the few filed under its sphere.
-  if (!old_pairs.empty() || !old_walls.empty()) {
-    const KeyIndex local(spheres);
-    restore_pair_histories(spheres, pairs, local, old_pairs);
-    restore_wall_histories(spheres, walls, local, old_walls);
-  }
-  restore_mesh_histories(spheres, walls, old_meshes);
+  // 3. Carry the histories over.
+  old.restore(spheres, &pairs, walls);
 
   reference_ = spheres.position;
   mesh_reference_ = spheres.position;
