@@ -1,0 +1,228 @@
+// The motion stages of a step (MODELS.md sections 5-6): the half kicks and the drift of one-sphere
+// bodies and of clumps, the per-body cap of standard rolling, and the spheres placed on their
+// bodies for the force stage.
+#include <omp.h>
+
+#include <cmath>
+
+#include "core/multiversion.hpp"
+#include "core/parallel.hpp"
+#include "engine/clump_drift.hpp"
+#include "engine/simulation.hpp"
+
+namespace clod {
+namespace {
+
+/// A sphere of body k, packed for the force stage: its position and velocity, the body's spin.
+[[gnu::always_inline]] inline void pack_sphere(SphereHot& hot, SphereSpin& spin, const Vec3& x,
+                                               double radius, const Vec3& v, std::int32_t material,
+                                               std::int64_t k, const Vec3& w, double inv_mass) {
+  hot = {x, radius, v, material, static_cast<std::int32_t>(k)};
+  spin = {w, inv_mass};
+}
+
+/// The arrays of one-sphere bodies that kick_drift_spheres reads and writes.
+struct SphereKickDrift {
+  Vec3* x;
+  Vec3* v;
+  Vec3* w;
+  Quat* q;
+  const Vec3* f;
+  const Vec3* t;
+  const double* inv_m;
+  const Vec3* inv_i;
+  const double* radius;
+  const std::int32_t* material;
+  Vec3* sphere_x;
+  SphereHot* hot;
+  SphereSpin* spin;
+};
+
+/// Bodies [k0, k1) of one sphere each: the first half kick and the drift (velocity Verlet;
+/// dw/dt = T / I for an isotropic body, the orientation following w over the step), then their
+/// spheres packed while the bodies are in cache. A function of its own so that it gets an AVX2
+/// version (CLOD_MULTIVERSION_AVX2: not the AVX-512 one, see there).
+CLOD_MULTIVERSION_AVX2 void kick_drift_spheres(const SphereKickDrift& a, std::int64_t k0,
+                                               std::int64_t k1, double h, double dt, const Vec3 g,
+                                               bool renormalise) {
+  for (std::int64_t k = k0; k < k1; ++k) {
+    const Vec3 vk = a.v[k] + (a.f[k] * a.inv_m[k] + g) * h;
+    a.v[k] = vk;
+    const Vec3 xk = a.x[k] + vk * dt;
+    a.x[k] = xk;
+    const Vec3 wk = a.w[k] + cmul(a.t[k], a.inv_i[k]) * h;
+    a.w[k] = wk;
+    const Quat qk = from_rotation_vector(wk * dt) * a.q[k];
+    a.q[k] = renormalise ? normalized(qk) : qk;
+    a.sphere_x[k] = xk;
+    pack_sphere(a.hot[k], a.spin[k], xk, a.radius[k], vk, a.material[k], k, wk, a.inv_m[k]);
+  }
+}
+
+}  // namespace
+
+void Simulation::kick_drift() {
+  if (!single_spheres_) {
+    kick_drift_clumps();
+    return;
+  }
+  const double h = 0.5 * dt_, dt = dt_;
+  const Vec3 g = scenario_.simulation.gravity;
+  BodyStore& b = bodies_;
+  const auto n = static_cast<std::int64_t>(b.size());
+  spheres_.hot.resize(spheres_.size());  // a factory may have added bodies this step
+  spheres_.spin.resize(spheres_.size());
+  const SphereKickDrift a{
+      b.position.data(),        b.velocity.data(),        b.angular_velocity.data(),
+      b.orientation.data(),     b.force.data(),           b.torque.data(),
+      b.inv_mass.data(),        b.inv_inertia.data(),     spheres_.radius.data(),
+      spheres_.material.data(), spheres_.position.data(), spheres_.hot.data(),
+      spheres_.spin.data()};
+  // The exponential map keeps |q| = 1 to round-off; renormalising every 64 steps bounds the drift.
+  const bool renormalise = (step_ & 63) == 0;
+  // Each thread its share of the bodies, the share of its ranges in the force stage.
+#pragma omp parallel if (n >= light_min_)
+  {
+    const auto team = static_cast<std::int64_t>(omp_get_num_threads());
+    const auto th = static_cast<std::int64_t>(omp_get_thread_num());
+    kick_drift_spheres(a, share_begin(n, th, team), share_begin(n, th + 1, team), h, dt, g,
+                       renormalise);
+  }
+}
+
+void Simulation::kick_drift_clumps() {
+  // Rigid bodies of any shape (MODELS.md section 5): velocity Verlet for the translation; the
+  // world angular momentum gets the half kick and the orientation the torque-free motion over the
+  // drift by the implicit midpoint rule (engine/clump_drift.cpp). It is symmetric in time; |L| is
+  // kept exactly and the kinetic energy L.w/2 to O((|w| dt)^2) without drift.
+  BodyStore& b = bodies_;
+  const auto n = static_cast<std::int64_t>(b.size());
+  const ClumpDrift a{b.position.data(),         b.velocity.data(),    b.angular_velocity.data(),
+                     b.angular_momentum.data(), b.orientation.data(), b.force.data(),
+                     b.torque.data(),           b.inv_mass.data(),    b.inv_inertia.data()};
+#pragma omp parallel if (n >= light_min_)
+  {
+    const auto team = static_cast<std::int64_t>(omp_get_num_threads());
+    const auto th = static_cast<std::int64_t>(omp_get_thread_num());
+    drift_clumps(a, share_begin(n, th, team), share_begin(n, th + 1, team), 0.5 * dt_, dt_,
+                 scenario_.simulation.gravity);
+  }
+}
+
+void Simulation::limit_body_rolling() {
+  if (!body_rolling_limit_ || !(dt_ > 0.0)) {
+    return;
+  }
+  BodyStore& b = bodies_;
+  const auto n = static_cast<std::int64_t>(b.size());
+  const double* moment = spheres_.rolling_moment.data();
+  // The standard rolling torque as a friction law (MODELS.md section 2; docs/scenario.md): a
+  // body's contacts can resist its rotation with at most M = sum mu_r |F_ne| R. The force stage
+  // put -M u (u = w/|w|) into the body's torque; here it becomes the torque that brings w to
+  // rest over the step, -I w / dt less the body's other torques, when that needs no more than M
+  // (the body sticks, and stays at rest under a torque it can resist), else M against that
+  // tendency (it rolls: -M u to round-off while I w / dt dominates, as EDEM's standard model).
+#pragma omp parallel for schedule(static) if (n >= light_min_)
+  for (std::int64_t k = 0; k < n; ++k) {
+    double m = 0.0;
+    for (std::int32_t s = b.sphere_begin[k]; s < b.sphere_begin[k + 1]; ++s) {
+      m += moment[s];
+    }
+    const Vec3 inv_i = b.inv_inertia[k];
+    if (!(m > 0.0) || !(inv_i.x > 0.0 && inv_i.y > 0.0 && inv_i.z > 0.0)) {
+      continue;  // no standard rolling here, or a body that nothing turns
+    }
+    const Vec3 w = b.angular_velocity[k];
+    const double rate = norm(w);
+    const Vec3 u = rate > 0.0 ? w * (1.0 / rate) : Vec3{};
+    const Vec3 other = b.torque[k] + u * m;
+    Vec3 stop;  // -I w / dt, I in the world frame
+    if (single_spheres_) {
+      stop = w * (-1.0 / (inv_i.x * dt_));
+    } else {
+      const Quat& q = b.orientation[k];
+      const Vec3 wb = rotate_inverse(q, w);
+      stop = rotate(q, Vec3{wb.x / inv_i.x, wb.y / inv_i.y, wb.z / inv_i.z} * (-1.0 / dt_));
+    }
+    const Vec3 need = stop - other;
+    const double need2 = norm2(need);
+    b.torque[k] = need2 <= m * m ? stop : other + need * (m / std::sqrt(need2));
+  }
+}
+
+void Simulation::kick() {
+  const double h = 0.5 * dt_;
+  const Vec3 g = scenario_.simulation.gravity;
+  BodyStore& b = bodies_;
+  const auto n = static_cast<std::int64_t>(b.size());
+  Vec3* __restrict v = b.velocity.data();
+  Vec3* __restrict w = b.angular_velocity.data();
+  const Vec3* __restrict f = b.force.data();
+  const Vec3* __restrict t = b.torque.data();
+  const double* __restrict inv_m = b.inv_mass.data();
+  const Vec3* __restrict inv_i = b.inv_inertia.data();
+  // The blow-up check's first look (check_motion), where the velocities are in registers anyway.
+  const double limit2 = speed_limit_ > 0.0 ? speed_limit_ * speed_limit_ : HUGE_VAL;
+  int bad = 0;
+  if (!single_spheres_) {
+    // Clumps: kick the world angular momentum, then w = R I^-1 R^T L.
+    Vec3* __restrict am = b.angular_momentum.data();
+    const Quat* __restrict q = b.orientation.data();
+#pragma omp parallel for schedule(static) reduction(| : bad) if (n >= light_min_)
+    for (std::int64_t k = 0; k < n; ++k) {
+      const Vec3 vk = v[k] + (f[k] * inv_m[k] + g) * h;
+      v[k] = vk;
+      bad |= static_cast<int>(!(norm2(vk) <= limit2));
+      const Vec3 L = am[k] + t[k] * h;
+      am[k] = L;
+      w[k] = rotate(q[k], cmul(inv_i[k], rotate_inverse(q[k], L)));
+    }
+    motion_suspect_ = bad != 0;
+    return;
+  }
+#pragma omp parallel for schedule(static) reduction(| : bad) if (n >= light_min_)
+  for (std::int64_t k = 0; k < n; ++k) {
+    const Vec3 vk = v[k] + (f[k] * inv_m[k] + g) * h;
+    v[k] = vk;
+    bad |= static_cast<int>(!(norm2(vk) <= limit2));  // also true for NaN
+    w[k] += cmul(t[k], inv_i[k]) * h;
+  }
+  motion_suspect_ = bad != 0;
+}
+
+void Simulation::pack_single_sphere(std::size_t k) {
+  // One-sphere bodies: the sphere's position is the body's (the neighbour list reads it); its
+  // velocity lives only in the packed copy.
+  spheres_.position[k] = bodies_.position[k];
+  pack_sphere(spheres_.hot[k], spheres_.spin[k], bodies_.position[k], spheres_.radius[k],
+              bodies_.velocity[k], spheres_.material[k], static_cast<std::int64_t>(k),
+              bodies_.angular_velocity[k], bodies_.inv_mass[k]);
+}
+
+void Simulation::update_spheres() {
+  const auto n = static_cast<std::int64_t>(bodies_.size());
+  spheres_.hot.resize(spheres_.size());
+  spheres_.spin.resize(spheres_.size());
+  SphereHot* hot = spheres_.hot.data();
+  SphereSpin* spin = spheres_.spin.data();
+  if (single_spheres_) {
+#pragma omp parallel for schedule(static) if (n >= light_min_)
+    for (std::int64_t k = 0; k < n; ++k) {
+      pack_single_sphere(static_cast<std::size_t>(k));
+    }
+    return;
+  }
+#pragma omp parallel for schedule(static) if (n >= light_min_)
+  for (std::int64_t k = 0; k < n; ++k) {
+    for (std::int32_t s = bodies_.sphere_begin[k]; s < bodies_.sphere_begin[k + 1]; ++s) {
+      const Vec3 offset = rotate(bodies_.orientation[k], spheres_.local_offset[s]);
+      spheres_.offset[s] = offset;
+      spheres_.position[s] = bodies_.position[k] + offset;
+      const Vec3 velocity = bodies_.velocity[k] + cross(bodies_.angular_velocity[k], offset);
+      pack_sphere(hot[s], spin[s], spheres_.position[s], spheres_.radius[s], velocity,
+                  spheres_.material[s], k, bodies_.angular_velocity[k], bodies_.inv_mass[k]);
+    }
+  }
+}
+
+}  // namespace clod
