@@ -1,8 +1,12 @@
 #pragma once
-// Rolling resistance, MODELS.md section 2.
+// Rolling resistance, MODELS.md section 2. Written once, as branch-free functions that the batched
+// force stage (engine/contact_batch.cpp) calls per row inside its vectorised loop;
+// `rolling_standard` and `rolling_epsd` are thin scalar wrappers over the same functions.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include "contact/hertz_mindlin.hpp"
 #include "core/vec3.hpp"
 
 namespace clod {
@@ -13,57 +17,93 @@ struct Spin {
   double rate = 0.0;  ///< |w|, rad/s
 };
 
-inline Spin spin_of(const Vec3& w) {
+/// w / |w|, zero when w = 0 (the division guarded in the lanes the select drops).
+[[gnu::always_inline]] inline Vec3 spin_direction(const Vec3& w) {
   const double rate = norm(w);
-  if (rate <= 0.0) {
-    return {};
-  }
-  return {w * (1.0 / rate), rate};
+  const bool spinning = rate > 0.0;
+  const double inv = 1.0 / (spinning ? rate : 1.0);
+  return select(spinning, w * inv, Vec3{});
+}
+
+inline Spin spin_of(const Vec3& w) { return {spin_direction(w), norm(w)}; }
+
+/// The optional anti-chatter limiter's cap I |w| / dt (N m) on a body spinning at `rate` with
+/// `inv_inertia` 1/I (1/(kg m^2)): the torque that stops the spin in one step; none when dt = 0.
+inline double rolling_limit(double rate, double inv_inertia, double dt) {
+  return dt > 0.0 ? rate / (inv_inertia * dt) : std::numeric_limits<double>::infinity();
 }
 
 /// Standard (EDEM, Ai et al. 2011 type A) rolling torque on one body:
-/// tau = -mu_r |F_ne| R w / |w|, R the distance from the body's centre of mass to the contact
-/// point, w the body's own absolute angular velocity. Zero when w = 0. With `limit_dt` > 0 the
-/// torque is capped at I |w| / dt (the optional anti-chatter limiter; `inv_inertia` in
-/// 1/(kg m^2)).
+/// tau = -min(mu_r |F_ne| R, cap) w / |w| with `direction` = w / |w| (spin_direction), R the
+/// distance from the body's centre of mass to the contact point; zero when w = 0.
+[[gnu::always_inline]] inline Vec3 rolling_standard_torque(double mu_r, double fn_elastic,
+                                                           double lever, const Vec3& direction,
+                                                           double cap) {
+  const double magnitude = std::min(mu_r * fn_elastic * lever, cap);
+  return direction * -magnitude;
+}
+
+/// The scalar form: w the body's own absolute angular velocity. With `limit_dt` > 0 the torque is
+/// capped at I |w| / dt (rolling_limit; `inv_inertia` in 1/(kg m^2)).
 inline Vec3 rolling_standard(double mu_r, double fn_elastic, double lever, const Spin& spin,
                              double inv_inertia = 0.0, double limit_dt = 0.0) {
-  if (spin.rate <= 0.0) {
-    return {};
-  }
-  double magnitude = mu_r * fn_elastic * lever;
-  if (limit_dt > 0.0) {
-    magnitude = std::min(magnitude, spin.rate / (inv_inertia * limit_dt));
-  }
-  return spin.direction * (-magnitude);
+  return rolling_standard_torque(mu_r, fn_elastic, lever, spin.direction,
+                                 rolling_limit(spin.rate, inv_inertia, limit_dt));
 }
+
+/// 1/I_r for type C rolling, I_r = [1/(I_i + m_i r_i^2) + 1/(I_j + m_j r_j^2)]^-1, from the
+/// inverse inertias, inverse masses and levers of the two bodies; a wall (1/I_j = 1/m_j = 0)
+/// adds 0.
+[[gnu::always_inline]] inline double epsd_inverse_inertia(double inv_ii, double inv_mi,
+                                                          double lever_i, double inv_ij,
+                                                          double inv_mj, double lever_j) {
+  // 1/(I + m r^2) = (1/I) / (1 + (1/I) r^2 / (1/m)), finite for a wall's zeros.
+  auto reduced = [](double inv_i, double inv_m, double lever) {
+    return inv_i / (1.0 + inv_i * lever * lever / (inv_m > 0.0 ? inv_m : 1.0));
+  };
+  return reduced(inv_ii, inv_mi, lever_i) + reduced(inv_ij, inv_mj, lever_j);
+}
+
+/// The type C torque on body i (body j gets the opposite) and the spring after this step.
+struct EpsdTorque {
+  Vec3 torque;  ///< N m, on body i
+  Vec3 spring;  ///< N m, M_k
+};
 
 /// Type C (elastic-plastic spring-dashpot, EPSD; Ai et al. 2011) rolling resistance, MODELS.md
 /// section 2: the spring M_k (N m, history in the orientation i -> j) is turned into the current
 /// tangent plane keeping its length, then loaded by -k_r w_r dt with w_r = w_i - w_j less its
 /// component along n, k_r = 2.25 k_n mu_r^2 R*^2; capped at mu_r R* F_n (then no dashpot), else a
-/// dashpot -eta 2 sqrt(I_r k_r) w_r is added. Returns the torque on body i (body j gets the
-/// opposite). `k_n` (N/m) is 4/3 E* sqrt(R* delta) (JKR: 4/3 E* a); `fn` (N) the normal force of
-/// the cap, the elastic repulsive part as for sliding friction; `i_r` (kg m^2) is
-/// [1/(I_i + m_i r_i^2) + 1/(I_j + m_j r_j^2)]^-1.
+/// dashpot -eta 2 sqrt(I_r k_r) w_r is added. `k_n` (N/m) is 4/3 E* sqrt(R* delta) (JKR: 4/3 E* a,
+/// NormalForce::stiffness); `fn` (N) the normal force of the cap, the elastic repulsive part as
+/// for sliding friction; `inv_ir` (1/(kg m^2)) is 1/I_r (epsd_inverse_inertia).
+[[gnu::always_inline]] inline EpsdTorque rolling_epsd_torque(double mu_r, double eta, double k_n,
+                                                             double r_eff, double fn, double inv_ir,
+                                                             const Vec3& n, const Vec3& w_rel,
+                                                             double dt, const Vec3& spring) {
+  const Vec3 w_r = split_normal(w_rel, n).tangential;
+  const double k_r = 2.25 * k_n * mu_r * mu_r * r_eff * r_eff;
+  const Vec3 loaded = turned_into_tangent_plane(spring, n) - (k_r * dt) * w_r;
+  const double cap = mu_r * r_eff * fn;
+  const double m2 = norm2(loaded);
+  const bool slipping = m2 > cap * cap;
+  const double ratio = cap / std::sqrt(slipping ? m2 : 1.0);
+  EpsdTorque r;
+  r.spring = select(slipping, loaded * ratio, loaded);
+  // sqrt(I_r k_r) as sqrt(k_r / (1/I_r)): the batch brings 1/I_r, 0 in the lanes without type C.
+  const double dash = eta * 2.0 * std::sqrt(k_r / (inv_ir > 0.0 ? inv_ir : 1.0));
+  r.torque = select(slipping, r.spring, r.spring - dash * w_r);
+  return r;
+}
+
+/// The scalar form: `i_r` (kg m^2) is I_r itself; updates `spring` in place and returns the torque
+/// on body i.
 inline Vec3 rolling_epsd(double mu_r, double eta, double k_n, double r_eff, double fn, double i_r,
                          const Vec3& n, const Vec3& w_rel, double dt, Vec3& spring) {
-  const Vec3 w_r = w_rel - dot(w_rel, n) * n;
-  const double len2 = norm2(spring);
-  if (len2 > 0.0) {
-    const Vec3 projected = spring - dot(spring, n) * n;
-    const double proj2 = norm2(projected);
-    spring = proj2 > 0.0 ? projected * std::sqrt(len2 / proj2) : Vec3{};
-  }
-  const double k_r = 2.25 * k_n * mu_r * mu_r * r_eff * r_eff;
-  spring -= k_r * dt * w_r;
-  const double cap = mu_r * r_eff * fn;
-  const double m2 = norm2(spring);
-  if (m2 > cap * cap) {
-    spring = spring * (cap / std::sqrt(m2));
-    return spring;
-  }
-  return spring - (eta * 2.0 * std::sqrt(i_r * k_r)) * w_r;
+  const EpsdTorque t =
+      rolling_epsd_torque(mu_r, eta, k_n, r_eff, fn, 1.0 / i_r, n, w_rel, dt, spring);
+  spring = t.spring;
+  return t.torque;
 }
 
 }  // namespace clod

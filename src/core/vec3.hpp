@@ -47,6 +47,11 @@ inline Vec3 normalized(const Vec3& a) {
   const double n = norm(a);
   return n > 0.0 ? a / n : Vec3{};
 }
+/// `c ? a : b` component by component, written so that a vectorised loop keeps it branch-free
+/// (a blend) instead of a branch on the whole vector.
+constexpr Vec3 select(bool c, const Vec3& a, const Vec3& b) {
+  return {c ? a.x : b.x, c ? a.y : b.y, c ? a.z : b.z};
+}
 /// Component-wise multiplication (for diagonal tensors such as principal inertia).
 constexpr Vec3 cmul(const Vec3& a, const Vec3& b) { return {a.x * b.x, a.y * b.y, a.z * b.z}; }
 

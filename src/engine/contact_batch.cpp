@@ -4,6 +4,9 @@
 #include <cmath>
 #include <limits>
 
+#include "contact/hertz_mindlin.hpp"
+#include "contact/jkr.hpp"
+#include "contact/rolling.hpp"
 #include "core/multiversion.hpp"
 
 namespace clod {
@@ -22,7 +25,7 @@ void fill_laws(ContactBatch& b) {
     b.f[F::kDamping][k] = law.hertz.damping;
     b.f[F::kTanRatio][k] = law.hertz.tangential_ratio;
     b.f[F::kFriction][k] = law.hertz.friction;
-    b.f[F::kClamp][k] = law.hertz.clamp_tension ? 0.0 : -kNoLimit;
+    b.f[F::kClamp][k] = tension_floor(law.hertz.clamp_tension);
     b.f[F::kMuRoll][k] = law.rolling == RollingModel::standard ? law.rolling_friction : 0.0;
     if (b.limiter && !law.rolling_limiter) {
       b.f[F::kLimitI][k] = kNoLimit;
@@ -70,17 +73,12 @@ CLOD_MULTIVERSION void batch_pair_geometry(ContactBatch& b) {
 }
 
 CLOD_MULTIVERSION void batch_spin_directions(ContactBatch& b) {
-  auto& f = b.f;
   const std::size_t n = b.size;
-  // spin_of: rate = |w| = sqrt((x x + y y) + z z), direction w (1 / rate), zero when w = 0.
   auto unit = [&](int w, int s, std::size_t k) {
-    const double x = f[w][k], y = f[w + 1][k], z = f[w + 2][k];
-    const double rate = std::sqrt(x * x + y * y + z * z);
-    const bool spinning = rate > 0.0;
-    const double inv = 1.0 / (spinning ? rate : 1.0);
-    f[s][k] = spinning ? x * inv : 0.0;
-    f[s + 1][k] = spinning ? y * inv : 0.0;
-    f[s + 2][k] = spinning ? z * inv : 0.0;
+    const Vec3 dir = spin_direction({b.f[w][k], b.f[w + 1][k], b.f[w + 2][k]});
+    b.f[s][k] = dir.x;
+    b.f[s + 1][k] = dir.y;
+    b.f[s + 2][k] = dir.z;
   };
 #pragma GCC ivdep
   for (std::size_t k = 0; k < n; ++k) {
@@ -91,229 +89,92 @@ CLOD_MULTIVERSION void batch_spin_directions(ContactBatch& b) {
 
 namespace {
 
-/// The law's parameters either as one value for the whole batch or per row.
-struct LawView {
-  const double* e_star;
-  const double* g_star;
-  const double* damping;
-  const double* tan_ratio;
-  const double* friction;
-  const double* clamp;  ///< lower bound of the normal force: 0 or -inf
-  const double* mu_roll;
-  // extended rows
-  const double* jkr_c;
-  const double* jkr_att;
-  const double* jkr_cut;
-  const double* jkr_start;
-  const double* mu_roll_c;
-  const double* roll_damp;
+/// The law of a batch whose rows share one (`mixed` unset); a mixed batch reads each row's law
+/// from its fields instead (fill_laws). Passed by value: the loop keeps it in registers, where a
+/// pointer into the law could alias the batch's stores.
+struct UniformLaw {
+  double e_star = 0, g_star = 0, damping = 0, tan_ratio = 0, friction = 0;
+  double clamp = 0;    ///< lower bound of the normal force: 0 or -inf (tension_floor)
+  double mu_roll = 0;  ///< standard rolling mu_r (0 = none)
+  double jkr_c = 0, jkr_att = 0, jkr_cut = 0, jkr_start = 0;  ///< JkrParams (c = 0: no cohesion)
+  double mu_roll_c = 0, roll_damp = 0;                        ///< type C mu_r (0 = none), eta
 };
 
-/// One Newton step on f(x) = x^4/R* - c x - delta for x = sqrt(a) (MODELS.md section 3).
-[[gnu::always_inline]] inline double jkr_newton(double x, double inv_r, double c, double d) {
-  const double x2 = x * x;
-  const double f = x2 * x2 * inv_r - c * x - d;
-  const double df = 4.0 * x2 * x * inv_r - c;
-  return x - f / df;
+/// Reads and writes the rows' vector fields (x, y, z are consecutive fields).
+[[gnu::always_inline]] inline Vec3 get3(const ContactBatch& b, int field, std::size_t k) {
+  return {b.f[field][k], b.f[field + 1][k], b.f[field + 2][k]};
+}
+[[gnu::always_inline]] inline void put3(ContactBatch& b, int field, std::size_t k, const Vec3& v) {
+  b.f[field][k] = v.x;
+  b.f[field + 1][k] = v.y;
+  b.f[field + 2][k] = v.z;
 }
 
+/// The batch's loop over its rows: reads a row's fields, calls the law (contact/hertz_mindlin.hpp,
+/// jkr.hpp, rolling.hpp: branch-free, so the loop stays vectorised) and writes the results.
 template <bool kMixed, bool kLimiter, bool kJkr, bool kEpsd>
-[[gnu::always_inline]] inline void hertz_rows(ContactBatch& b, double hdt, const LawView& lv) {
-  auto& f = b.f;
+[[gnu::always_inline]] inline void hertz_rows(ContactBatch& b, double hdt, const UniformLaw u) {
+  using F = ContactBatch::Field;
   const std::size_t n = b.size;
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  // A uniform law is read into registers before the loop (stores to the batch could alias it).
-  const double e0 = lv.e_star[0], g0 = lv.g_star[0], d0 = lv.damping[0], t0 = lv.tan_ratio[0],
-               mu0 = lv.friction[0], c0 = lv.clamp[0], r0 = lv.mu_roll[0];
-  [[maybe_unused]] double jc0 = 0, ja0 = 0, jx0 = 0, rc0 = 0, rd0 = 0;
-  if constexpr (kJkr || kEpsd) {
-    jc0 = lv.jkr_c[0];
-    ja0 = lv.jkr_att[0];
-    jx0 = lv.jkr_cut[0];
-    rc0 = lv.mu_roll_c[0];
-    rd0 = lv.roll_damp[0];
-  }
 #pragma GCC ivdep
   for (std::size_t k = 0; k < n; ++k) {
-    const double e_star = kMixed ? lv.e_star[k] : e0;
-    const double g_star = kMixed ? lv.g_star[k] : g0;
-    const double damping = kMixed ? lv.damping[k] : d0;
-    const double ex = f[ContactBatch::kNx][k], ey = f[ContactBatch::kNy][k],
-                 ez = f[ContactBatch::kNz][k];
-    const double a = f[ContactBatch::kLeverI][k], c = f[ContactBatch::kLeverJ][k];
-    // Relative velocity at the contact point: v_i + w_i x l_i - v_j - w_j x l_j with
-    // l_i = -a n, l_j = c n, i.e. dv - (a w_i + c w_j) x n.
-    const double sx = a * f[ContactBatch::kWix][k] + c * f[ContactBatch::kWjx][k];
-    const double sy = a * f[ContactBatch::kWiy][k] + c * f[ContactBatch::kWjy][k];
-    const double sz = a * f[ContactBatch::kWiz][k] + c * f[ContactBatch::kWjz][k];
-    const double vx = f[ContactBatch::kDvx][k] - (sy * ez - sz * ey);
-    const double vy = f[ContactBatch::kDvy][k] - (sz * ex - sx * ez);
-    const double vz = f[ContactBatch::kDvz][k] - (sx * ey - sy * ex);
-
-    // Normal (MODELS.md 1): Hertz spring and EDEM damping.
-    const double ov = f[ContactBatch::kOverlap][k];
-    double root = std::sqrt(f[ContactBatch::kREff][k] * ov);
-    double fne = (4.0 / 3.0) * e_star * root * ov;
-    [[maybe_unused]] bool touching = true;
-    [[maybe_unused]] double fatt = 0.0;
-    if constexpr (kJkr) {
-      // JKR (MODELS.md 3): the contact radius a = x^2 by Newton from above onto the stable root,
-      // the repulsive part 4 E* a^3/(3 R*) = 4/3 E* a (a^2/R*) and the attraction 2 c E* a^{3/2}.
-      // With c = 0 the row keeps a = sqrt(R* delta), the repulsive part is Hertz's to the bit and
-      // the attraction is zero.
-      const double jc = kMixed ? f[ContactBatch::kJkrC][k] : jc0;
-      const double cbr = f[ContactBatch::kCbrtR][k];
-      const double dcut = (kMixed ? f[ContactBatch::kJkrCut][k] : jx0) * cbr;
-      const bool cohesive = jc > 0.0;
-      const double inv_r = f[ContactBatch::kJkrInvR][k];
-      const double x = f[ContactBatch::kJkrX][k];  // solved by jkr_radius_passes
-      const double radius = cohesive ? x * x : root;
-      const double hertz_overlap = cohesive ? radius * radius * inv_r : ov;
-      root = radius;
-      fne = (4.0 / 3.0) * e_star * root * hertz_overlap;
-      fatt = cohesive ? (kMixed ? f[ContactBatch::kJkrAtt][k] : ja0) * (x * x * x) : 0.0;
-      touching = !cohesive || ov >= dcut;
+    // The row's own law in a mixed batch, else the batch's. (The laws' functions order their
+    // selects so that GCC keeps these reads unconditional: a read of the batch sunk under a select
+    // would stop the loop's if-conversion, hence its vectorisation.)
+    auto law = [&](F field, double uniform) { return kMixed ? b.f[field][k] : uniform; };
+    const double damping = law(F::kDamping, u.damping);
+    const Vec3 nrm = get3(b, F::kNx, k);
+    const double lever_i = b.f[F::kLeverI][k], lever_j = b.f[F::kLeverJ][k];
+    const Vec3 wi = get3(b, F::kWix, k), wj = get3(b, F::kWjx, k);
+    const NormalSplit v =
+        split_normal(contact_velocity(get3(b, F::kDvx, k), wi, wj, nrm, lever_i, lever_j), nrm);
+    const double overlap = b.f[F::kOverlap][k], r_eff = b.f[F::kREff][k];
+    JkrContact contact{hertz_contact_radius(r_eff, overlap), overlap, 0.0, true};
+    if constexpr (kJkr) {  // solved by jkr_radius_passes
+      contact = {b.f[F::kJkrRadius][k], b.f[F::kJkrHertzOverlap][k], b.f[F::kJkrPull][k],
+                 b.f[F::kActive][k] > 0.0};
     }
-    const double s_n = 2.0 * e_star * root;
-    const double sqrt_sm = std::sqrt(s_n * f[ContactBatch::kMEff][k]);
-    const double vn = vx * ex + vy * ey + vz * ez;
-    double fn;
-    if constexpr (kJkr) {
-      fn = (fne - fatt) - damping * sqrt_sm * vn;
-    } else {
-      fn = fne - damping * sqrt_sm * vn;
+    const double a = contact.radius;
+    const NormalForce fn =
+        hertz_normal(law(F::kEStar, u.e_star), damping, law(F::kClamp, u.clamp), a,
+                     contact.hertz_overlap, contact.attraction, b.f[F::kMEff][k], v.normal);
+    const TangentialForce ft = hertz_tangential(
+        law(F::kGStar, u.g_star), law(F::kFriction, u.friction), damping,
+        law(F::kTanRatio, u.tan_ratio), a, fn, nrm, v.tangential, hdt, get3(b, F::kXix, k));
+    // Beyond the JKR cut-off the row is no contact: nothing acts and the springs are cleared.
+    const bool touching = contact.touching;
+    const Vec3 force = select(touching, fn.force * nrm + ft.force, Vec3{});
+    put3(b, F::kXix, k, select(touching, ft.spring, Vec3{}));
+    put3(b, F::kFx, k, force);
+    if constexpr (kEpsd && !kJkr) {
+      b.f[F::kActive][k] = 1.0;  // (with JKR, jkr_radius_passes wrote it)
     }
-    fn = std::max(fn, kMixed ? lv.clamp[k] : c0);  // the floor is 0 with clamp_tension, else -inf
-
-    // Tangential: the spring turned into the tangent plane keeping its length, then incremented.
-    const double vtx = vx - vn * ex, vty = vy - vn * ey, vtz = vz - vn * ez;
-    const double qx = f[ContactBatch::kXix][k], qy = f[ContactBatch::kXiy][k],
-                 qz = f[ContactBatch::kXiz][k];
-    const double q_len2 = qx * qx + qy * qy + qz * qz;
-    const double q_n = qx * ex + qy * ey + qz * ez;
-    const double px = qx - q_n * ex, py = qy - q_n * ey, pz = qz - q_n * ez;
-    const double p_len2 = px * px + py * py + pz * pz;
-    const double scale = p_len2 > 0.0 ? std::sqrt(q_len2 / (p_len2 > 0.0 ? p_len2 : 1.0)) : 0.0;
-    double zx = px * scale + vtx * hdt, zy = py * scale + vty * hdt, zz = pz * scale + vtz * hdt;
-    const double s_t = 8.0 * g_star * root;
-    const double ftex = -s_t * zx, ftey = -s_t * zy, ftez = -s_t * zz;
-    const double ft_max = (kMixed ? lv.friction[k] : mu0) * fne;
-    const double ft_len2 = ftex * ftex + ftey * ftey + ftez * ftez;
-    const bool sliding = ft_len2 > ft_max * ft_max;
-    // Sliding: on the Coulomb cone, the spring reset to match, no tangential damping.
-    const double ratio = ft_max / std::sqrt(sliding ? ft_len2 : 1.0);
-    const double damp_t = damping * (kMixed ? lv.tan_ratio[k] : t0) * sqrt_sm;
-    const double ftx = sliding ? ftex * ratio : ftex - damp_t * vtx;
-    const double fty = sliding ? ftey * ratio : ftey - damp_t * vty;
-    const double ftz = sliding ? ftez * ratio : ftez - damp_t * vtz;
-    const double inv_st = -1.0 / (s_t > 0.0 ? s_t : 1.0);
-    const double xix = sliding ? ftx * inv_st : zx;
-    const double xiy = sliding ? fty * inv_st : zy;
-    const double xiz = sliding ? ftz * inv_st : zz;
-
-    double Fx = fn * ex + ftx, Fy = fn * ey + fty, Fz = fn * ez + ftz;
-    if constexpr (kJkr) {
-      // Beyond the JKR cut-off the row is no contact: nothing acts and the springs are cleared.
-      f[ContactBatch::kXix][k] = touching ? xix : 0.0;
-      f[ContactBatch::kXiy][k] = touching ? xiy : 0.0;
-      f[ContactBatch::kXiz][k] = touching ? xiz : 0.0;
-      Fx = touching ? Fx : 0.0;
-      Fy = touching ? Fy : 0.0;
-      Fz = touching ? Fz : 0.0;
-      f[ContactBatch::kActive][k] = touching ? 1.0 : 0.0;
-    } else {
-      f[ContactBatch::kXix][k] = xix;
-      f[ContactBatch::kXiy][k] = xiy;
-      f[ContactBatch::kXiz][k] = xiz;
-      if constexpr (kEpsd) {
-        f[ContactBatch::kActive][k] = 1.0;
-      }
-    }
-    f[ContactBatch::kFx][k] = Fx;
-    f[ContactBatch::kFy][k] = Fy;
-    f[ContactBatch::kFz][k] = Fz;
-    // Torques of the contact force about each centre: l_i x F = -a (n x F), l_j x (-F) = -c (n x
-    // F).
-    const double cx = ey * Fz - ez * Fy, cy = ez * Fx - ex * Fz, cz = ex * Fy - ey * Fx;
-    // Standard rolling resistance (type A): -mu_r |F_ne| R w/|w| on each body, optionally capped.
-    const double roll = (kMixed ? lv.mu_roll[k] : r0) * fne;
-    const double mi =
-        std::min(roll * f[ContactBatch::kRollI][k], kLimiter ? f[ContactBatch::kLimitI][k] : kInf);
-    const double mj =
-        std::min(roll * f[ContactBatch::kRollJ][k], kLimiter ? f[ContactBatch::kLimitJ][k] : kInf);
-    double tix = -a * cx - mi * f[ContactBatch::kSix][k];
-    double tiy = -a * cy - mi * f[ContactBatch::kSiy][k];
-    double tiz = -a * cz - mi * f[ContactBatch::kSiz][k];
-    double tjx = -c * cx - mj * f[ContactBatch::kSjx][k];
-    double tjy = -c * cy - mj * f[ContactBatch::kSjy][k];
-    double tjz = -c * cz - mj * f[ContactBatch::kSjz][k];
+    // The contact force about each centre, l_i x F = -lever_i (n x F) and l_j x (-F) =
+    // -lever_j (n x F), plus the standard rolling torque of each body.
+    const Vec3 nxf = cross(nrm, force);
+    const double mu_roll = law(F::kMuRoll, u.mu_roll);
+    Vec3 ti = nxf * -lever_i + rolling_standard_torque(mu_roll, fn.elastic, b.f[F::kRollI][k],
+                                                       get3(b, F::kSix, k),
+                                                       kLimiter ? b.f[F::kLimitI][k] : kInf);
+    Vec3 tj = nxf * -lever_j + rolling_standard_torque(mu_roll, fn.elastic, b.f[F::kRollJ][k],
+                                                       get3(b, F::kSjx, k),
+                                                       kLimiter ? b.f[F::kLimitJ][k] : kInf);
     if constexpr (kEpsd) {
-      // Type C rolling (MODELS.md 2): relative rolling rate without its twist part, the spring
-      // turned into the tangent plane keeping its length and loaded, capped at mu_r R* F_ne.
-      const double mur = kMixed ? f[ContactBatch::kMuRollC][k] : rc0;
-      const bool epsd = mur > 0.0;
-      const double r = f[ContactBatch::kREff][k];
-      const double wrx0 = f[ContactBatch::kWix][k] - f[ContactBatch::kWjx][k];
-      const double wry0 = f[ContactBatch::kWiy][k] - f[ContactBatch::kWjy][k];
-      const double wrz0 = f[ContactBatch::kWiz][k] - f[ContactBatch::kWjz][k];
-      const double wn = wrx0 * ex + wry0 * ey + wrz0 * ez;
-      const double wrx = wrx0 - wn * ex, wry = wry0 - wn * ey, wrz = wrz0 - wn * ez;
-      const double mx = f[ContactBatch::kMkx][k], my = f[ContactBatch::kMky][k],
-                   mz = f[ContactBatch::kMkz][k];
-      const double m_len2 = mx * mx + my * my + mz * mz;
-      const double m_n = mx * ex + my * ey + mz * ez;
-      const double ux = mx - m_n * ex, uy = my - m_n * ey, uz = mz - m_n * ez;
-      const double u_len2 = ux * ux + uy * uy + uz * uz;
-      const double m_scale = u_len2 > 0.0 ? std::sqrt(m_len2 / (u_len2 > 0.0 ? u_len2 : 1.0)) : 0.0;
-      const double k_r = 2.25 * ((4.0 / 3.0) * e_star * root) * mur * mur * r * r;
-      const double kdt = k_r * hdt;
-      double mkx = ux * m_scale - kdt * wrx, mky = uy * m_scale - kdt * wry,
-             mkz = uz * m_scale - kdt * wrz;
-      const double cap = mur * r * fne;
-      const double mk_len2 = mkx * mkx + mky * mky + mkz * mkz;
-      const bool rolling_slip = mk_len2 > cap * cap;
-      const double cap_ratio = cap / std::sqrt(rolling_slip ? mk_len2 : 1.0);
-      // I_r = [1/(I_i + m_i r_i^2) + 1/(I_j + m_j r_j^2)]^-1; a wall (1/I_j = 1/m_j = 0) adds 0.
-      auto reduced = [](double inv_i, double inv_m, double lever) {
-        return inv_i / (1.0 + inv_i * lever * lever / (inv_m > 0.0 ? inv_m : 1.0));
-      };
-      const double inv_ir = reduced(f[ContactBatch::kInvIi][k], f[ContactBatch::kInvMi][k],
-                                    f[ContactBatch::kRollI][k]) +
-                            reduced(f[ContactBatch::kInvIj][k], f[ContactBatch::kInvMj][k],
-                                    f[ContactBatch::kRollJ][k]);
-      const double dash = (kMixed ? f[ContactBatch::kRollDamp][k] : rd0) * 2.0 *
-                          std::sqrt(k_r / (inv_ir > 0.0 ? inv_ir : 1.0));
-      mkx = rolling_slip ? mkx * cap_ratio : mkx;
-      mky = rolling_slip ? mky * cap_ratio : mky;
-      mkz = rolling_slip ? mkz * cap_ratio : mkz;
-      const double mrx = rolling_slip ? mkx : mkx - dash * wrx;
-      const double mry = rolling_slip ? mky : mky - dash * wry;
-      const double mrz = rolling_slip ? mkz : mkz - dash * wrz;
-      const bool on = epsd && touching;
-      f[ContactBatch::kMkx][k] = on ? mkx : 0.0;
-      f[ContactBatch::kMky][k] = on ? mky : 0.0;
-      f[ContactBatch::kMkz][k] = on ? mkz : 0.0;
-      tix = on ? tix + mrx : tix;
-      tiy = on ? tiy + mry : tiy;
-      tiz = on ? tiz + mrz : tiz;
-      tjx = on ? tjx - mrx : tjx;
-      tjy = on ? tjy - mry : tjy;
-      tjz = on ? tjz - mrz : tjz;
+      const double mu_c = law(F::kMuRollC, u.mu_roll_c);
+      const double inv_ir =
+          epsd_inverse_inertia(b.f[F::kInvIi][k], b.f[F::kInvMi][k], b.f[F::kRollI][k],
+                               b.f[F::kInvIj][k], b.f[F::kInvMj][k], b.f[F::kRollJ][k]);
+      const EpsdTorque m =
+          rolling_epsd_torque(mu_c, law(F::kRollDamp, u.roll_damp), fn.stiffness, r_eff, fn.elastic,
+                              inv_ir, nrm, wi - wj, hdt, get3(b, F::kMkx, k));
+      const bool on = mu_c > 0.0 && touching;  // rows without type C keep no spring
+      put3(b, F::kMkx, k, select(on, m.spring, Vec3{}));
+      ti = select(on, ti + m.torque, ti);
+      tj = select(on, tj - m.torque, tj);
     }
-    if constexpr (kJkr) {
-      tix = touching ? tix : 0.0;
-      tiy = touching ? tiy : 0.0;
-      tiz = touching ? tiz : 0.0;
-      tjx = touching ? tjx : 0.0;
-      tjy = touching ? tjy : 0.0;
-      tjz = touching ? tjz : 0.0;
-    }
-    f[ContactBatch::kTix][k] = tix;
-    f[ContactBatch::kTiy][k] = tiy;
-    f[ContactBatch::kTiz][k] = tiz;
-    f[ContactBatch::kTjx][k] = tjx;
-    f[ContactBatch::kTjy][k] = tjy;
-    f[ContactBatch::kTjz][k] = tjz;
+    put3(b, F::kTix, k, select(touching, ti, Vec3{}));
+    put3(b, F::kTjx, k, select(touching, tj, Vec3{}));
   }
 }
 
@@ -331,67 +192,79 @@ void prepare_extended(ContactBatch& b) {
   }
 }
 
-/// The JKR contact radius of every row, x = sqrt(a) into kJkrX (MODELS.md section 3): the start
-/// x0 = max((2 c R*)^{1/3}, (2 R* max(d, 0))^{1/4}) with d = max(delta, delta_c), then
+/// The JKR contact radius of every row, x = sqrt(a) into kJkrX (MODELS.md section 3, the scalar
+/// jkr_sqrt_radius): the start jkr_newton_start on d = max(delta, delta_c), then
 /// kJkrNewtonIterations Newton steps, each a pass over all rows: the rows' chains of dependent
 /// divisions then overlap instead of waiting on each other.
 template <bool kMixed>
-[[gnu::always_inline]] inline void jkr_radius_passes(ContactBatch& b, const LawView& lv) {
+[[gnu::always_inline]] inline void jkr_radius_passes(ContactBatch& b, const UniformLaw u) {
+  using F = ContactBatch::Field;
   auto& f = b.f;
   const std::size_t n = b.size;
-  const double jc0 = lv.jkr_c[0], jx0 = lv.jkr_cut[0], js0 = lv.jkr_start[0];
 #pragma GCC ivdep
   for (std::size_t k = 0; k < n; ++k) {
-    const double r = f[ContactBatch::kREff][k];
-    const double cbr = f[ContactBatch::kCbrtR][k];
-    const double dcut = (kMixed ? f[ContactBatch::kJkrCut][k] : jx0) * cbr;
-    const double d = std::max(f[ContactBatch::kOverlap][k], dcut);
-    f[ContactBatch::kJkrD][k] = d;
-    f[ContactBatch::kJkrInvR][k] = 1.0 / r;
-    f[ContactBatch::kJkrX][k] = std::max((kMixed ? f[ContactBatch::kJkrStart][k] : js0) * cbr,
-                                         std::sqrt(std::sqrt(2.0 * r * std::max(d, 0.0))));
+    const double r = f[F::kREff][k], cbr = f[F::kCbrtR][k];
+    const double d =
+        jkr_solved_overlap(kMixed ? f[F::kJkrCut][k] : u.jkr_cut, cbr, f[F::kOverlap][k]);
+    f[F::kJkrD][k] = d;
+    f[F::kJkrInvR][k] = 1.0 / r;
+    f[F::kJkrX][k] = jkr_newton_start(kMixed ? f[F::kJkrStart][k] : u.jkr_start, r, cbr, d);
   }
   for (int it = 0; it < kJkrNewtonIterations; ++it) {
 #pragma GCC ivdep
     for (std::size_t k = 0; k < n; ++k) {
-      f[ContactBatch::kJkrX][k] =
-          jkr_newton(f[ContactBatch::kJkrX][k], f[ContactBatch::kJkrInvR][k],
-                     kMixed ? f[ContactBatch::kJkrC][k] : jc0, f[ContactBatch::kJkrD][k]);
+      f[F::kJkrX][k] = jkr_newton(f[F::kJkrX][k], f[F::kJkrInvR][k],
+                                  kMixed ? f[F::kJkrC][k] : u.jkr_c, f[F::kJkrD][k]);
     }
+  }
+  // The contact on that radius, in a pass of its own: the law's pass then reads it unconditionally
+  // (its selects on the cohesion would otherwise hold the only reads of x, which GCC sinks under
+  // them, and a conditional read of the batch stops the loop's vectorisation).
+#pragma GCC ivdep
+  for (std::size_t k = 0; k < n; ++k) {
+    const double overlap = f[F::kOverlap][k];
+    const JkrContact c =
+        jkr_contact(kMixed ? f[F::kJkrC][k] : u.jkr_c, kMixed ? f[F::kJkrAtt][k] : u.jkr_att,
+                    kMixed ? f[F::kJkrCut][k] : u.jkr_cut, f[F::kCbrtR][k], f[F::kJkrInvR][k],
+                    f[F::kJkrX][k], overlap, hertz_contact_radius(f[F::kREff][k], overlap));
+    f[F::kJkrRadius][k] = c.radius;
+    f[F::kJkrHertzOverlap][k] = c.hertz_overlap;
+    f[F::kJkrPull][k] = c.attraction;
+    f[F::kActive][k] = c.touching ? 1.0 : 0.0;
   }
 }
 
 /// The instantiation for the batch's flags: only the arithmetic some row needs is done.
 template <bool kMixed>
-[[gnu::always_inline]] inline void dispatch(ContactBatch& b, double hdt, const LawView& lv) {
+[[gnu::always_inline]] inline void dispatch(ContactBatch& b, double hdt, const UniformLaw& u) {
   if (b.cohesive) {
-    jkr_radius_passes<kMixed>(b, lv);
+    jkr_radius_passes<kMixed>(b, u);
   }
   const int which = (b.limiter ? 4 : 0) | (b.cohesive ? 2 : 0) | (b.epsd ? 1 : 0);
   switch (which) {
     case 0:
-      hertz_rows<kMixed, false, false, false>(b, hdt, lv);
+      hertz_rows<kMixed, false, false, false>(b, hdt, u);
       break;
     case 1:
-      hertz_rows<kMixed, false, false, true>(b, hdt, lv);
+      hertz_rows<kMixed, false, false, true>(b, hdt, u);
       break;
     case 2:
-      hertz_rows<kMixed, false, true, false>(b, hdt, lv);
+      hertz_rows<kMixed, false, true, false>(b, hdt, u);
       break;
     case 3:
-      hertz_rows<kMixed, false, true, true>(b, hdt, lv);
+      hertz_rows<kMixed, false, true, true>(b, hdt, u);
       break;
     case 4:
-      hertz_rows<kMixed, true, false, false>(b, hdt, lv);
+      hertz_rows<kMixed, true, false, false>(b, hdt, u);
       break;
     case 5:
-      hertz_rows<kMixed, true, false, true>(b, hdt, lv);
+      hertz_rows<kMixed, true, false, true>(b, hdt, u);
       break;
     case 6:
-      hertz_rows<kMixed, true, true, false>(b, hdt, lv);
+      hertz_rows<kMixed, true, true, false>(b, hdt, u);
       break;
     default:
-      hertz_rows<kMixed, true, true, true>(b, hdt, lv);
+      hertz_rows<kMixed, true, true, true>(b, hdt, u);
       break;
   }
 }
@@ -406,34 +279,25 @@ CLOD_MULTIVERSION void batch_hertz_mindlin(ContactBatch& b, double history_dt) {
     prepare_extended(b);
   }
   if (b.mixed) {
-    const LawView lv{
-        b.f[ContactBatch::kEStar],    b.f[ContactBatch::kGStar],    b.f[ContactBatch::kDamping],
-        b.f[ContactBatch::kTanRatio], b.f[ContactBatch::kFriction], b.f[ContactBatch::kClamp],
-        b.f[ContactBatch::kMuRoll],   b.f[ContactBatch::kJkrC],     b.f[ContactBatch::kJkrAtt],
-        b.f[ContactBatch::kJkrCut],   b.f[ContactBatch::kJkrStart], b.f[ContactBatch::kMuRollC],
-        b.f[ContactBatch::kRollDamp]};
-    dispatch<true>(b, history_dt, lv);
+    dispatch<true>(b, history_dt, UniformLaw{});
     return;
   }
   const PairLaw& law = *b.law[0];
-  const double clamp = law.hertz.clamp_tension ? 0.0 : -std::numeric_limits<double>::infinity();
-  const double mu_roll = law.rolling == RollingModel::standard ? law.rolling_friction : 0.0;
-  const double mu_roll_c = law.rolling == RollingModel::epsd ? law.rolling_friction : 0.0;
-  const double jkr_c = law.cohesive ? law.jkr.c : 0.0;
-  const LawView lv{&law.hertz.e_star,
-                   &law.hertz.g_star,
-                   &law.hertz.damping,
-                   &law.hertz.tangential_ratio,
-                   &law.hertz.friction,
-                   &clamp,
-                   &mu_roll,
-                   &jkr_c,
-                   &law.jkr.attraction,
-                   &law.jkr.cutoff_factor,
-                   &law.jkr.start_factor,
-                   &mu_roll_c,
-                   &law.rolling_damping};
-  dispatch<false>(b, history_dt, lv);
+  UniformLaw u;
+  u.e_star = law.hertz.e_star;
+  u.g_star = law.hertz.g_star;
+  u.damping = law.hertz.damping;
+  u.tan_ratio = law.hertz.tangential_ratio;
+  u.friction = law.hertz.friction;
+  u.clamp = tension_floor(law.hertz.clamp_tension);
+  u.mu_roll = law.rolling == RollingModel::standard ? law.rolling_friction : 0.0;
+  u.jkr_c = law.cohesive ? law.jkr.c : 0.0;
+  u.jkr_att = law.jkr.attraction;
+  u.jkr_cut = law.jkr.cutoff_factor;
+  u.jkr_start = law.jkr.start_factor;
+  u.mu_roll_c = law.rolling == RollingModel::epsd ? law.rolling_friction : 0.0;
+  u.roll_damp = law.rolling_damping;
+  dispatch<false>(b, history_dt, u);
 }
 
 }  // namespace clod

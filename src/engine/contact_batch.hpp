@@ -1,5 +1,7 @@
 #pragma once
-// The arithmetic of the force stage over a batch of contacts, struct of arrays and branch-free, so
+// The force stage over a batch of contacts, struct of arrays: one loop reads each row's fields,
+// calls the contact law (the branch-free functions of contact/hertz_mindlin.hpp, jkr.hpp and
+// rolling.hpp, the same ones the scalar laws and their unit tests use) and writes the results, so
 // that the compiler vectorises it (SSE2, and AVX2 through function multi-versioning where the CPU
 // has it). IEEE add, multiply, divide and square root are correctly rounded in every ISA and the
 // build does not contract to FMA, so every version gives the same bits.
@@ -94,6 +96,10 @@ struct ContactBatch {
     kJkrX,     ///< x = sqrt(a), m^{1/2}
     kJkrD,     ///< the overlap solved for, max(delta, delta_c)
     kJkrInvR,  ///< 1/R*
+    // ... and its result (jkr_contact), read by the law's pass
+    kJkrRadius,        ///< a (m): x^2, or sqrt(R* delta) on rows without cohesion
+    kJkrHertzOverlap,  ///< a^2/R* (m), delta on rows without cohesion
+    kJkrPull,          ///< the attraction 4 sqrt(pi gamma E*) a^{3/2} (N), 0 without cohesion
     kFieldCount
   };
   alignas(64) double f[kFieldCount][kCapacity];

@@ -7,6 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "contact/rolling.hpp"
 #include "core/parallel.hpp"
 #include "engine/contact_batch.hpp"
 
@@ -195,10 +196,8 @@ void evaluate_contacts(const ForceStage& st) {
   const double dt = st.dt;
   const bool single = st.single_spheres;
   const bool any_range = laws.max_range() != 0.0;
-  // The rolling limiter's cap |w| / (dt / I) for body b.
-  auto limit_of = [&](std::int32_t bb) {
-    return dt > 0.0 ? norm(body_w[bb]) / (inv_i[bb].x * dt) : kNoLimit;
-  };
+  // The rolling limiter's cap I |w| / dt for body b (none when dt = 0).
+  auto limit_of = [&](std::int32_t bb) { return rolling_limit(norm(body_w[bb]), inv_i[bb].x, dt); };
 
   const auto ranges = static_cast<std::int64_t>(pairs.range_begin.size()) - 1;
   if (ranges < 1 || range_begin[ranges] != n || pairs.owner.size() != pairs.j.size()) {
