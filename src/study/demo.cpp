@@ -29,7 +29,7 @@ Scenario demo_scenario(const DemoOptions& o) {
   ss.rolling_friction = 0.417;
   // The standard (type A) rolling model makes resting spheres chatter (MODELS.md section 2); the
   // demo wants a bed at rest, so it turns on the optional limiter |tau| <= I |w| / dt.
-  ss.rolling_limiter = RollingLimiter::body;
+  ss.rolling_limiter = RollingLimiter::contact;
   InteractionSpec sw = ss;
   sw.material_b = 1;
   sw.restitution = 0.112;

@@ -33,7 +33,7 @@ std::vector<ParamDef> soil_bin_keys() {
     {"scale_min", 0.827, "-", "size factor: lower cap", 0.01, 100},
     {"scale_max", 1.25, "-", "size factor: upper cap", 0.01, 100},
     {"surface_energy", 0.74, "J/m^2", "JKR surface energy soil-soil", 0, 1e3},
-    {"rolling_limiter", 2, "0/1/2", "standard rolling torque capped: 0 never, 1 per contact at I|w|/dt, 2 a body's sum (a bed at rest)", 0, 2, true},
+    {"rolling_limiter", 1, "0/1/2", "standard rolling torque capped: 0 never, 1 per contact at I|w|/dt, 2 per body, sticking (docs/experiments.md)", 0, 2, true},
     {"plate_start", 0.200, "m", "height of the plate's lower face at t = 0", 0.001, 10, true},
     {"plate_thickness", 0.010, "m", "plate thickness", 0.0001, 1},
     {"plate_gap", 0.0025, "m", "gap between the plate and each wall (295 x 45 mm in 300 x 50)", 0, 1},

@@ -29,7 +29,7 @@ int rolling_limiter_key(const Params& p);
 struct SoilModelValues {
   double surface_energy = 0.74;  ///< J/m^2, soil-soil JKR
   /// 0 none, 1 each contact's torque capped at I|w|/dt, 2 a body's sum capped (docs/scenario.md)
-  int rolling_limiter = 2;
+  int rolling_limiter = 1;
   double rayleigh_fraction = 0.2;
   double max_speed = 3.0;  ///< m/s, for the Hertz contact-time check
 };

@@ -56,16 +56,24 @@ for mu in (0.252, 0.5):
 # repose: a shortened funnel
 FUNNEL = ("mass=0.02 funnel_top_diameter=0.14 outlet_diameter=0.08 funnel_angle=70 fill_rate=0.2 settle_time=0.1 "
           "heap_time=0.4").split()
+# The heap of a shortened funnel is small (a few degrees, 2-3 degrees between its sectors), and one
+# packing's angle moves by a degree or two with any change that moves the particles' paths (the
+# angle at 0.74 J/m^2 was 5.6, 3.8 and 2.4 degrees for replicate 1 on three builds): the means of
+# three replicates are compared.
 angles = {}
 for g in (0.0, 0.74):
-    j = experiment("repose", "repose_%g" % g, FUNNEL + ["surface_energy=%g" % g])
-    angles[g] = head(j, "angle_of_repose")
-    t.check(head(j, "held_mass") < 0.1 * 0.02, "repose (%g J/m^2): the funnel emptied (%.3g kg left)" % (g, head(j, "held_mass")))
-    t.check(j["heap"]["fitted_sectors"] == 8, "repose (%g J/m^2): a flank in all 8 sectors" % g)
-    print("        angle of repose at %g J/m^2: %.2f deg (sd %.2f; left %.2f, right %.2f)" % (
-        g, angles[g], head(j, "angle_sd"), head(j, "left_angle"), head(j, "right_angle")))
-t.check(angles[0.74] > angles[0.0] + 1.0,
-        "the angle of repose grows with the surface energy: %.2f deg at 0.74 J/m^2 > %.2f deg at 0" % (angles[0.74], angles[0.0]))
+    angles[g] = []
+    for rep in (1, 2, 3):
+        j = experiment("repose", "repose_%g_r%d" % (g, rep), FUNNEL + ["surface_energy=%g" % g],
+                       ["--replicate", str(rep)])
+        angles[g].append(head(j, "angle_of_repose"))
+        t.check(head(j, "held_mass") < 0.1 * 0.02, "repose (%g J/m^2, r%d): the funnel emptied (%.3g kg left)" % (g, rep, head(j, "held_mass")))
+        t.check(j["heap"]["fitted_sectors"] == 8, "repose (%g J/m^2, r%d): a flank in all 8 sectors" % (g, rep))
+        print("        angle of repose at %g J/m^2, replicate %d: %.2f deg (sd %.2f; left %.2f, right %.2f)" % (
+            g, rep, angles[g][-1], head(j, "angle_sd"), head(j, "left_angle"), head(j, "right_angle")))
+mean = {g: sum(a) / len(a) for g, a in angles.items()}
+t.check(mean[0.74] > mean[0.0] + 1.0,
+        "the angle of repose grows with the surface energy: %.2f deg at 0.74 J/m^2 > %.2f deg at 0 (means of 3)" % (mean[0.74], mean[0.0]))
 
 # cone, on a small bed (as test_experiments.py's, 45 g: 24 mm deep)
 BED = ("bin_length=0.1 bin_width=0.03 fill_length=0.095 fill_width=0.025 mass=0.045 compaction_time=0.5 "

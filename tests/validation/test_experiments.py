@@ -10,7 +10,7 @@ A 100 x 30 mm bin with 30 g of the study's soil clumps (a timeline of 0.8 s inst
   another packing;
 - the same replicate gives the same bits on 1 and 2 threads; `clod run` of the written scenario.yaml
   gives the experiment's final.csv byte for byte;
-- the laid straw tube keeps its bonds until the disk touches; the bonds the cut breaks gather at the
+- the laid straw tube keeps its bonds until the disk touches (at most 1 % go before); the bonds the cut breaks gather at the
   disk's plane, and the headline counts only those broken after the touch;
 - bad input gets one line and exit 2, and nothing is written.
 """
@@ -50,7 +50,19 @@ def head(j, key):
 
 # The bed.
 bed = experiment("soil-bin", "bed", BED)
-t.close_to("floor load / weight of the bed at rest", head(bed, "floor_load_ratio"), 1.0, rel_tol=0.01)
+# At rest the floor and the bin's walls carry the weight together; in this 30 mm bin the walls take
+# a few percent either way (arching, friction against the springback after the plate), and which
+# way depends on the packing: floor / weight was 0.94-1.03 over eight beds of three builds and
+# replicates, the floor and the walls together 0.994-1.016. So the floor within 5 %, the whole
+# support within 2 % (each the mean of the last 0.05 s).
+t.close_to("floor load / weight of the bed at rest", head(bed, "floor_load_ratio"), 1.0, rel_tol=0.05)
+with open(t.path("bed", "timeseries.csv"), newline="") as f:
+    rows = list(csv.DictReader(f))
+with open(t.path("bed", "final.csv"), newline="") as f:
+    weight = sum(float(r["mass"]) for r in csv.DictReader(f)) * 9.81
+tail = [r for r in rows if float(r["time"]) >= float(rows[-1]["time"]) - 0.05]
+support = sum(-float(r[k]) for r in tail for k in r if k.endswith(".fz")) / len(tail)
+t.close_to("floor and walls together / weight of the bed at rest", support / weight, 1.0, rel_tol=0.02)
 t.close_to("bulk density (kg/m^3)", head(bed, "bulk_density"), 620.0, rel_tol=0.02)
 t.check(head(bed, "kinetic_energy") < 1e-6, "bed at rest: kinetic energy %.3g J" % head(bed, "kinetic_energy"))
 t.check(os.path.exists(t.path("bed", "scenario.yaml")), "the bed's folder has its scenario.yaml")
@@ -116,8 +128,11 @@ t.check(len(by_cut) == head(straw, "bonds_broken_cut"),
         "bonds broken after the touch: %d from bonds.csv, %d in the headline" % (len(by_cut), head(straw, "bonds_broken_cut")))
 t.check(len(by_cut) > 0, "the cut breaks bonds (%d)" % len(by_cut))
 formed = head(straw, "bonds_intact_at_touch") + head(straw, "bonds_broken_before_touch")
-t.check(head(straw, "bonds_broken_before_touch") <= 0.005 * formed,
-        "the laid tube keeps its bonds until the disk touches: %d of %d broken before (limit 0.5 %%)" % (
+# A handful of the small tube's bonds go while it settles in the cradle, and how many moves with
+# the particles' paths (5 of 1,560 and 8 of 1,583 on two builds whose neighbour rebuilds fall on
+# other steps; the full-size tube: 41 of 34,764): at most 1 %.
+t.check(head(straw, "bonds_broken_before_touch") <= 0.01 * formed,
+        "the laid tube keeps its bonds until the disk touches: %d of %d broken before (limit 1 %%)" % (
             head(straw, "bonds_broken_before_touch"), formed))
 # Near the disk's plane: within 3 mm of y = 0 is half of the 12 mm tube, so bonds broken anywhere
 # alike would give 50 %.
