@@ -480,17 +480,16 @@ void Simulation::step() {
       run_factories(true);
     }
     hold_fixed_bodies(false);
-    kick_drift();  // also places and packs the bodies' spheres (no second pass)
+    kick_drift();  // one-sphere bodies: also packs their spheres (no second pass)
     hold_fixed_bodies(true);
-    for (const SpecialBody& sb : special_) {
-      if (!sb.fixed) {
-        continue;
+    if (single_spheres_) {
+      for (const SpecialBody& sb : special_) {
+        if (sb.fixed) {
+          pack_single_sphere(static_cast<std::size_t>(sb.local));
+        }
       }
-      if (single_spheres_) {
-        pack_single_sphere(static_cast<std::size_t>(sb.local));
-      } else {
-        place_body_spheres(sb.local);
-      }
+    } else {
+      update_spheres();
     }
     // The walls where they are at the end of the step, like the spheres.
     if (!meshes_.empty()) {

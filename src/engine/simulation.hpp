@@ -166,8 +166,6 @@ class Simulation {
   void update_spheres();
   /// One-sphere body k: its sphere's position and packed SphereHot / SphereSpin from the body.
   void pack_single_sphere(std::size_t k);
-  /// Body k's spheres where its position and orientation put them, packed for the force stage.
-  void place_body_spheres(std::int64_t k);
   void rebuild_neighbors();
   /// Contact forces (springs advanced by `history_dt`) and bond forces (loads advanced by
   /// `bond_dt`; 0 = the current loads, as at set-up).

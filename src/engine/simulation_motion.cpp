@@ -3,7 +3,6 @@
 // bodies for the force stage.
 #include <omp.h>
 
-#include <algorithm>
 #include <cmath>
 
 #include "core/multiversion.hpp"
@@ -98,8 +97,6 @@ void Simulation::kick_drift_clumps() {
   // kept exactly and the kinetic energy L.w/2 to O((|w| dt)^2) without drift.
   BodyStore& b = bodies_;
   const auto n = static_cast<std::int64_t>(b.size());
-  spheres_.hot.resize(spheres_.size());  // a factory may have added bodies this step
-  spheres_.spin.resize(spheres_.size());
   const ClumpDrift a{b.position.data(),         b.velocity.data(),    b.angular_velocity.data(),
                      b.angular_momentum.data(), b.orientation.data(), b.force.data(),
                      b.torque.data(),           b.inv_mass.data(),    b.inv_inertia.data()};
@@ -107,16 +104,8 @@ void Simulation::kick_drift_clumps() {
   {
     const auto team = static_cast<std::int64_t>(omp_get_num_threads());
     const auto th = static_cast<std::int64_t>(omp_get_thread_num());
-    // In chunks, each followed by its bodies' spheres while the bodies are in cache.
-    constexpr std::int64_t kChunk = 256;
-    const std::int64_t k1 = share_begin(n, th + 1, team);
-    for (std::int64_t c0 = share_begin(n, th, team); c0 < k1; c0 += kChunk) {
-      const std::int64_t c1 = std::min(k1, c0 + kChunk);
-      drift_clumps(a, c0, c1, 0.5 * dt_, dt_, scenario_.simulation.gravity);
-      for (std::int64_t k = c0; k < c1; ++k) {
-        place_body_spheres(k);
-      }
-    }
+    drift_clumps(a, share_begin(n, th, team), share_begin(n, th + 1, team), 0.5 * dt_, dt_,
+                 scenario_.simulation.gravity);
   }
 }
 
@@ -214,6 +203,8 @@ void Simulation::update_spheres() {
   const auto n = static_cast<std::int64_t>(bodies_.size());
   spheres_.hot.resize(spheres_.size());
   spheres_.spin.resize(spheres_.size());
+  SphereHot* hot = spheres_.hot.data();
+  SphereSpin* spin = spheres_.spin.data();
   if (single_spheres_) {
 #pragma omp parallel for schedule(static) if (n >= light_min_)
     for (std::int64_t k = 0; k < n; ++k) {
@@ -223,20 +214,14 @@ void Simulation::update_spheres() {
   }
 #pragma omp parallel for schedule(static) if (n >= light_min_)
   for (std::int64_t k = 0; k < n; ++k) {
-    place_body_spheres(k);
-  }
-}
-
-void Simulation::place_body_spheres(std::int64_t k) {
-  SphereHot* hot = spheres_.hot.data();
-  SphereSpin* spin = spheres_.spin.data();
-  for (std::int32_t s = bodies_.sphere_begin[k]; s < bodies_.sphere_begin[k + 1]; ++s) {
-    const Vec3 offset = rotate(bodies_.orientation[k], spheres_.local_offset[s]);
-    spheres_.offset[s] = offset;
-    spheres_.position[s] = bodies_.position[k] + offset;
-    const Vec3 velocity = bodies_.velocity[k] + cross(bodies_.angular_velocity[k], offset);
-    pack_sphere(hot[s], spin[s], spheres_.position[s], spheres_.radius[s], velocity,
-                spheres_.material[s], k, bodies_.angular_velocity[k], bodies_.inv_mass[k]);
+    for (std::int32_t s = bodies_.sphere_begin[k]; s < bodies_.sphere_begin[k + 1]; ++s) {
+      const Vec3 offset = rotate(bodies_.orientation[k], spheres_.local_offset[s]);
+      spheres_.offset[s] = offset;
+      spheres_.position[s] = bodies_.position[k] + offset;
+      const Vec3 velocity = bodies_.velocity[k] + cross(bodies_.angular_velocity[k], offset);
+      pack_sphere(hot[s], spin[s], spheres_.position[s], spheres_.radius[s], velocity,
+                  spheres_.material[s], k, bodies_.angular_velocity[k], bodies_.inv_mass[k]);
+    }
   }
 }
 
