@@ -42,11 +42,10 @@ NeighborList::Due NeighborList::due(const SphereStore& spheres, double mesh_trav
     return Due::all;
   }
   const double half2 = 0.25 * skin_ * skin_;
+  // A mesh that has travelled the whole skin makes its candidates stale whatever the spheres did
+  // (every sphere then passes the test below); the pairs are still checked.
   const double mesh_limit = skin_ - mesh_travel;
-  if (mesh_limit <= 0.0) {
-    return Due::meshes;
-  }
-  const double mesh2 = mesh_limit * mesh_limit;
+  const double mesh2 = mesh_limit > 0.0 ? mesh_limit * mesh_limit : -1.0;
   const Vec3* x = spheres.position.data();
   const Vec3* x0 = reference_.data();
   const Vec3* xm = mesh_reference_.data();

@@ -293,6 +293,8 @@ TEST_F(NeighborListTest, MovingMeshOutrunsTheWholeSkinNotHalf) {
   EXPECT_EQ(list.due(w.spheres, 0.99 * skin), Due::nothing);
   w.spheres.position[77] += dir * (0.21 * skin);
   EXPECT_EQ(list.due(w.spheres, 0.0), Due::all);  // 0.51 of the skin from the full build
+  EXPECT_EQ(list.due(w.spheres, 2.0 * skin),
+            Due::all);  // a mesh past the skin: pairs still checked
   EXPECT_EQ(list.stats().builds, 1);
   EXPECT_EQ(list.stats().mesh_builds, 1);
 }
