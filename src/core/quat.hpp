@@ -33,15 +33,24 @@ constexpr Vec3 rotate(const Quat& q, const Vec3& v) {
 /// Rotates v from the world frame to the body frame.
 constexpr Vec3 rotate_inverse(const Quat& q, const Vec3& v) { return rotate(conj(q), v); }
 
-/// The rotation by the vector phi (axis phi/|phi|, angle |phi|), the exact exponential map.
-/// Small angles use the Taylor series of cos(a/2) and sin(a/2)/a (error below 1e-16 for
-/// |phi| < 1e-2), which avoids a square root and two transcendental calls per body and step.
+/// Below this |phi|^2 the Taylor series of from_small_rotation_vector is exact to round-off.
+inline constexpr double kSmallRotation2 = 1e-4;
+
+/// The rotation by a small vector phi, |phi|^2 = a2 < kSmallRotation2: the Taylor series of
+/// cos(a/2) and sin(a/2)/a (error below 1e-16), with no square root or transcendental call, and
+/// no branch (the clumps' vectorised drift calls it for every body of a block).
+constexpr Quat from_small_rotation_vector(const Vec3& phi, double a2) {
+  const double c = 1.0 - a2 / 8.0 + a2 * a2 / 384.0;
+  const double s = 0.5 - a2 / 48.0 + a2 * a2 / 3840.0;
+  return {c, phi.x * s, phi.y * s, phi.z * s};
+}
+
+/// The rotation by the vector phi (axis phi/|phi|, angle |phi|), the exact exponential map;
+/// small angles by the series.
 inline Quat from_rotation_vector(const Vec3& phi) {
   const double a2 = norm2(phi);
-  if (a2 < 1e-4) {
-    const double c = 1.0 - a2 / 8.0 + a2 * a2 / 384.0;
-    const double s = 0.5 - a2 / 48.0 + a2 * a2 / 3840.0;
-    return {c, phi.x * s, phi.y * s, phi.z * s};
+  if (a2 < kSmallRotation2) {
+    return from_small_rotation_vector(phi, a2);
   }
   const double angle = std::sqrt(a2);
   const double half = 0.5 * angle;

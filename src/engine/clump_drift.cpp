@@ -14,9 +14,10 @@ constexpr int kMidpointIterations = 4;
 /// Bodies per block: the passes' arrays (a few KiB) stay in L1.
 constexpr std::int64_t kBlock = 32;
 
-/// Above this |phi|^2 (phi = w_b dt/2) the series below is not exact to round-off: that body is
-/// redone by drift_clump_exact. |phi| = 1e-2 is w = 5,000 rad/s at dt = 4 us.
-constexpr double kSeriesLimit = 1e-4;
+/// At or above this |phi|^2, for phi = w_b dt/2 in the iteration or w_b dt in the step, the
+/// series are not exact to round-off and the body is redone by drift_clump_exact: it turns 0.01
+/// rad or more in a step (w = 2,500 rad/s at dt = 4 us).
+constexpr double kSeriesLimit = kSmallRotation2;
 
 }  // namespace
 
@@ -95,17 +96,15 @@ CLOD_MULTIVERSION_AVX2 void drift_clumps(const ClumpDrift& a, std::int64_t k0, s
         wz[r] = iz[r] * ((uz - s * cz) + c * dz);
       }
     }
-    // The step q1 = q0 exp(w_b dt) by from_rotation_vector's series (the same expressions), then
-    // normalised, and w = R(q1) I^-1 R(q1)^T L: a pass over the block, vectorised.
+    // The step q1 = q0 exp(w_b dt) by the small-rotation series, then normalised, and
+    // w = R(q1) I^-1 R(q1)^T L: a pass over the block, vectorised.
 #pragma GCC ivdep
     for (std::int64_t r = 0; r < n; ++r) {
       const Vec3 phi{wx[r] * dt, wy[r] * dt, wz[r] * dt};
       const double a2 = norm2(phi);
       worst[r] = std::max(worst[r], a2);
-      const double ce = 1.0 - a2 / 8.0 + a2 * a2 / 384.0;
-      const double se = 0.5 - a2 / 48.0 + a2 * a2 / 3840.0;
       const Quat q0{qw[r], qx[r], qy[r], qz[r]};
-      const Quat q1 = normalized(q0 * Quat{ce, phi.x * se, phi.y * se, phi.z * se});
+      const Quat q1 = normalized(q0 * from_small_rotation_vector(phi, a2));
       const Vec3 L{gx[r], gy[r], gz[r]};
       const Vec3 wk = rotate(q1, cmul(Vec3{ix[r], iy[r], iz[r]}, rotate_inverse(q1, L)));
       qw[r] = q1.w;

@@ -30,8 +30,8 @@ void drift_clumps(const ClumpDrift& a, std::int64_t k0, std::int64_t k1, double 
                   Vec3 g);
 
 /// One body by the same rule with the exact exponential map at every angle: the reference the
-/// blocks reproduce (to round-off) and the path of a body that turns more than 0.02 rad in a
-/// half step, where the blocks' series would lose accuracy.
+/// blocks reproduce (to round-off) and the path of a body that turns 0.01 rad or more in a step,
+/// where the blocks' series would lose accuracy. Its L has had the half kick.
 void drift_clump_exact(const ClumpDrift& a, std::int64_t k, double h, double dt);
 
 }  // namespace clod

@@ -54,9 +54,6 @@ class NeighborList {
   /// displacement since the last mesh build plus `mesh_travel` (m, how far any moving mesh has
   /// moved since then) reaches the skin (a sphere and a triangle may close it).
   Due due(const SphereStore& spheres, double mesh_travel = 0.0) const;
-  bool needs_rebuild(const SphereStore& spheres, double mesh_travel = 0.0) const {
-    return due(spheres, mesh_travel) != Due::nothing;
-  }
   /// Rebuilds pairs and wall pairs; with `reorder` it first sorts the bodies by cell (which
   /// renumbers bodies and spheres). Histories of pairs still in the list are kept. Mesh
   /// walls are searched through each mesh's own tree, so a sphere tests only the triangles near it.

@@ -251,24 +251,24 @@ TEST_F(NeighborListTest, NeedsRebuildExactlyBeyondHalfTheSkin) {
   World w = random_world(3);
   const double skin = 4e-4;
   NeighborList list(skin);
-  EXPECT_TRUE(list.needs_rebuild(w.spheres));  // never built
+  EXPECT_TRUE((list.due(w.spheres) != NeighborList::Due::nothing));  // never built
   list.build(w.bodies, w.spheres, w.pairs, w.walls, {}, ranges(2, 0.0), true);
-  EXPECT_FALSE(list.needs_rebuild(w.spheres));
+  EXPECT_FALSE((list.due(w.spheres) != NeighborList::Due::nothing));
   const std::size_t s = 1234;
   const Vec3 dir = normalized(Vec3{1.0, -2.0, 2.0});
   // Everything moves by just under skin/2: still valid.
   for (std::size_t k = 0; k < w.spheres.size(); ++k)
     w.spheres.position[k] += dir * (0.5 * skin * (1 - 1e-9));
-  EXPECT_FALSE(list.needs_rebuild(w.spheres));
+  EXPECT_FALSE((list.due(w.spheres) != NeighborList::Due::nothing));
   // One sphere goes just beyond.
   w.spheres.position[s] += dir * (0.5 * skin * 2e-9);
-  EXPECT_TRUE(list.needs_rebuild(w.spheres));
+  EXPECT_TRUE((list.due(w.spheres) != NeighborList::Due::nothing));
   list.build(w.bodies, w.spheres, w.pairs, w.walls, {}, ranges(2, 0.0), true);
-  EXPECT_FALSE(list.needs_rebuild(w.spheres));
+  EXPECT_FALSE((list.due(w.spheres) != NeighborList::Due::nothing));
   EXPECT_EQ(list.stats().builds, 2);
   // A change in the number of spheres always asks for a rebuild.
   w.add_sphere(99999999, {0.01, 0.01, 0.01}, 1e-3);
-  EXPECT_TRUE(list.needs_rebuild(w.spheres));
+  EXPECT_TRUE((list.due(w.spheres) != NeighborList::Due::nothing));
 }
 
 TEST_F(NeighborListTest, MovingMeshOutrunsTheWholeSkinNotHalf) {
