@@ -28,82 +28,77 @@ struct BySphere {
   }
 };
 
-struct FiledPair {
-  std::int32_t j = -1;  ///< the other sphere, new local index
-  Vec3 tangential;      ///< in the orientation lo key -> hi key
+/// An old contact's history filed under one of its spheres: the other side (a sphere's new local
+/// index, or a wall primitive) and its springs.
+struct Filed {
+  std::int32_t other = -1;
+  Vec3 tangential;  ///< sphere pairs: in the orientation lo key -> hi key
   Vec3 rolling;
 };
+
+/// Each new row (CSR `begin` over spheres, its other side in `other`) whose contact was filed
+/// under its sphere takes that history: apply(sphere, row, filed).
+template <class Apply>
+void carry_over(const BySphere<Filed>& by, const std::vector<std::int32_t>& begin,
+                const std::vector<std::int32_t>& other, Apply apply) {
+  for (std::size_t s = 0; s + 1 < begin.size(); ++s) {
+    const std::int32_t f0 = by.begin[s], f1 = by.begin[s + 1];
+    for (std::int32_t r = begin[s]; r < begin[s + 1] && f0 != f1; ++r) {
+      const auto ru = static_cast<std::size_t>(r);
+      for (std::int32_t f = f0; f < f1; ++f) {
+        const Filed& o = by.items[static_cast<std::size_t>(f)];
+        if (o.other == other[ru]) {
+          apply(s, ru, o);
+          break;
+        }
+      }
+    }
+  }
+}
 
 void restore_pair_histories(const SphereStore& spheres, SpherePairs& pairs, const KeyIndex& local,
                             const std::vector<ContactHistory::OldPair>& old_pairs) {
   if (old_pairs.empty()) {
     return;
   }
-  std::vector<std::pair<std::int32_t, FiledPair>> filed;
+  std::vector<std::pair<std::int32_t, Filed>> filed;
   filed.reserve(old_pairs.size());
   for (const ContactHistory::OldPair& o : old_pairs) {
     const std::int32_t a = local(o.lo), b = local(o.hi);
     if (a >= 0 && b >= 0) {
-      filed.push_back({std::min(a, b), FiledPair{std::max(a, b), o.tangential, o.rolling}});
+      filed.push_back({std::min(a, b), Filed{std::max(a, b), o.tangential, o.rolling}});
     }
   }
-  const BySphere<FiledPair> by(spheres.size(), filed);
-  for (std::size_t i = 0; i + 1 < pairs.begin.size(); ++i) {
-    const std::int32_t f0 = by.begin[i], f1 = by.begin[i + 1];
-    for (std::int32_t p = pairs.begin[i]; p < pairs.begin[i + 1] && f0 != f1; ++p) {
-      const auto pu = static_cast<std::size_t>(p);
-      const std::int32_t j = pairs.j[pu];
-      for (std::int32_t f = f0; f < f1; ++f) {
-        const FiledPair& o = by.items[static_cast<std::size_t>(f)];
-        if (o.j != j) {
-          continue;
-        }
-        // Vector histories are kept lo -> hi: they flip sign with the pair.
-        const bool forward = spheres.key[i] < spheres.key[static_cast<std::size_t>(j)];
-        pairs.tangential[pu] = forward ? o.tangential : -o.tangential;
-        pairs.rolling[pu] = forward ? o.rolling : -o.rolling;
-        pairs.active[pu] = 1;
-        break;
-      }
-    }
-  }
+  carry_over(BySphere<Filed>(spheres.size(), filed), pairs.begin, pairs.j,
+             [&](std::size_t i, std::size_t p, const Filed& o) {
+               // Vector histories are kept lo -> hi: they flip sign with the pair.
+               const bool forward =
+                   spheres.key[i] < spheres.key[static_cast<std::size_t>(pairs.j[p])];
+               pairs.tangential[p] = forward ? o.tangential : -o.tangential;
+               pairs.rolling[p] = forward ? o.rolling : -o.rolling;
+               pairs.active[p] = 1;
+             });
 }
-
-struct FiledWall {
-  std::int32_t primitive = -1;
-  Vec3 tangential;
-  Vec3 rolling;
-};
 
 void restore_wall_histories(const SphereStore& spheres, WallPairs& walls, const KeyIndex& local,
                             const std::vector<ContactHistory::OldWall>& old_walls) {
   if (old_walls.empty()) {
     return;
   }
-  std::vector<std::pair<std::int32_t, FiledWall>> filed;
+  std::vector<std::pair<std::int32_t, Filed>> filed;
   filed.reserve(old_walls.size());
   for (const ContactHistory::OldWall& o : old_walls) {
     const std::int32_t s = local(o.key);
     if (s >= 0) {
-      filed.push_back({s, FiledWall{o.primitive, o.tangential, o.rolling}});
+      filed.push_back({s, Filed{o.primitive, o.tangential, o.rolling}});
     }
   }
-  const BySphere<FiledWall> by(spheres.size(), filed);
-  for (std::size_t s = 0; s + 1 < walls.begin.size(); ++s) {
-    const std::int32_t f0 = by.begin[s], f1 = by.begin[s + 1];
-    for (std::int32_t w = walls.begin[s]; w < walls.begin[s + 1] && f0 != f1; ++w) {
-      const auto wu = static_cast<std::size_t>(w);
-      for (std::int32_t f = f0; f < f1; ++f) {
-        const FiledWall& o = by.items[static_cast<std::size_t>(f)];
-        if (o.primitive == walls.primitive[wu]) {
-          walls.tangential[wu] = o.tangential;
-          walls.rolling[wu] = o.rolling;
-          walls.active[wu] = 1;
-          break;
-        }
-      }
-    }
-  }
+  carry_over(BySphere<Filed>(spheres.size(), filed), walls.begin, walls.primitive,
+             [&](std::size_t, std::size_t w, const Filed& o) {
+               walls.tangential[w] = o.tangential;
+               walls.rolling[w] = o.rolling;
+               walls.active[w] = 1;
+             });
 }
 
 /// The histories of the mesh contacts alive now, keyed by stable sphere key and mesh.

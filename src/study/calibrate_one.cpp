@@ -94,20 +94,34 @@ bool solve_one_parameter(const CalibrationPlan& plan, Evaluator& ev, nlohmann::o
     }
   }
   const PointResult* best = best_point(plan, ev);
-  const bool ok = best != nullptr && accepted(target, *best);
-  out["status"] = ok ? "converged" : "not converged";
-  out["message"] =
-      ok ? fmt::format("{} = {:.6g} meets the target {} = {:g}", par.key, best->x[0],
-                       target.response, target.value)
-         : fmt::format(
-               "no point met the target within {} evaluations (bracket [{:.6g}, {:.6g}]); "
-               "the nearest is {} = {:.6g} with {} = {:.6g}",
-               ev.history().size(), bracket.first, bracket.second, par.key, best->x[0],
-               target.response, best->stats[0].mean);
+  const bool found = best != nullptr && accepted(target, *best);
   out["bracket"] = {bracket.first, bracket.second};
   out["evaluations"] = ev.history().size();
   out["optimum"] = point_json(plan, *best);
   out["estimate"] = {best->x[0]};
+  if (!found) {
+    out["status"] = "not converged";
+    out["message"] = fmt::format(
+        "no point met the target within {} evaluations (bracket [{:.6g}, {:.6g}]); the nearest "
+        "is {} = {:.6g} with {} = {:.6g}",
+        ev.history().size(), bracket.first, bracket.second, par.key, best->x[0], target.response,
+        best->stats[0].mean);
+    return false;
+  }
+  // The search stopped on its own replicates: other packings (the next seeds) at the estimate
+  // tell whether the answer holds or was the luck of those few.
+  const double x = best->x[0];
+  const double searched = best->stats[0].mean;
+  const PointResult conf =
+      ev.evaluate({{x}}, "confirmation", plan.confirmation_replicates, plan.replicates + 1)[0];
+  const bool ok = meets(target, conf.stats[0]);
+  out["optimum"]["confirmed"] = point_json(plan, conf);
+  out["status"] = ok ? "converged" : "not confirmed";
+  out["message"] = fmt::format(
+      "{} = {:.6g} meets the target {} = {:g} ({:.6g}); the confirmation run ({} other "
+      "packing{}) {} it: {:.6g}",
+      par.key, x, target.response, target.value, searched, plan.confirmation_replicates,
+      plan.confirmation_replicates > 1 ? "s" : "", ok ? "meets" : "misses", conf.stats[0].mean);
   return ok;
 }
 

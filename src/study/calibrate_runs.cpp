@@ -68,7 +68,7 @@ Evaluator::Evaluator(const CalibrationPlan& plan, const CalibrateOptions& o, std
 }
 
 PointResult Evaluator::add_point(const std::vector<double>& x, const std::string& stage,
-                                 int replicates) {
+                                 int replicates, int first) {
   PointResult r;
   r.stage = stage;
   r.x = x;
@@ -78,7 +78,7 @@ PointResult Evaluator::add_point(const std::vector<double>& x, const std::string
     sets.push_back(fmt::format("{}={:.17g}", plan_.parameters[i].key, x[i]));
     point += sets.back() + "\n";
   }
-  for (int rep = 1; rep <= replicates; ++rep) {
+  for (int rep = first; rep < first + replicates; ++rep) {
     ExperimentOptions o;
     o.name = plan_.experiment;
     o.replicate = rep;
@@ -140,10 +140,10 @@ void Evaluator::report(const PointResult& r) const {
 }
 
 std::vector<PointResult> Evaluator::evaluate(const std::vector<std::vector<double>>& points,
-                                             const std::string& stage, int replicates) {
+                                             const std::string& stage, int replicates, int first) {
   std::vector<PointResult> out;
   for (const std::vector<double>& x : points) {
-    out.push_back(add_point(x, stage, replicates));
+    out.push_back(add_point(x, stage, replicates, first));
   }
   // One call for the whole batch: its runs go side by side (--jobs).
   finish_plan(all_);

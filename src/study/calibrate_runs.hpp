@@ -38,17 +38,18 @@ bool meets(const CalibrationTarget& t, const ResponseStats& s);
 class Evaluator {
  public:
   Evaluator(const CalibrationPlan& plan, const CalibrateOptions& options, std::string dir);
-  /// Runs (or reuses) every point at `replicates` seeds (1..replicates); throws
+  /// Runs (or reuses) every point at `replicates` seeds (first..first + replicates - 1); throws
   /// std::runtime_error when a run fails or lacks a target's figure.
   std::vector<PointResult> evaluate(const std::vector<std::vector<double>>& points,
-                                    const std::string& stage, int replicates);
+                                    const std::string& stage, int replicates, int first = 1);
   /// Every point evaluated so far, in order.
   const std::vector<PointResult>& history() const { return history_; }
   const std::string& dir() const { return dir_; }
 
  private:
   /// The point's cases added to the plan (once each).
-  PointResult add_point(const std::vector<double>& x, const std::string& stage, int replicates);
+  PointResult add_point(const std::vector<double>& x, const std::string& stage, int replicates,
+                        int first);
   /// Its responses from the finished case folders.
   void read_point(PointResult& r) const;
   void report(const PointResult& r) const;  ///< one line on stderr

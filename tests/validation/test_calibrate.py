@@ -48,6 +48,7 @@ targets:
 parameters:
   - {key: interactions.1.restitution, min: 0.05, max: 0.9}
 max_evaluations: 12
+confirmation_replicates: 2
 """ % (H, E * E * H, 0.005 * E * E * H))
 calibrate(plan, "brent")
 with open(t.path("brent", "calibration.json")) as f:
@@ -57,9 +58,14 @@ e = j["estimate"][0]
 t.close_to("brent: the restitution found", e, E, rel_tol=0.02)
 rebound = j["optimum"]["responses"]["rebound_height"]["mean"]
 t.close_to("brent: its rebound height (m)", rebound, E * E * H, rel_tol=0.005)
+conf = j["optimum"]["confirmed"]
+t.check(conf["stage"] == "confirmation" and [c[-3:] for c in conf["cases"]] == ["_r2", "_r3"]
+        and conf["responses"]["rebound_height"]["meets_target"],
+        "brent: confirmed at two other seeds (%s)" % conf["cases"])
 with open(t.path("brent", "calibration.csv")) as f:
     rows = list(csv.DictReader(f))
-t.check(len(rows) == len(j["runs"]) and len(rows) >= 3, "calibration.csv: one row per run (%d)" % len(rows))
+n_runs = sum(len(point["cases"]) for point in j["runs"])
+t.check(len(rows) == n_runs and len(rows) >= 3, "calibration.csv: one row per run (%d of %d)" % (len(rows), n_runs))
 with open(t.path("brent", "calibration.svg")) as f:
     svg = f.read()
 t.check("target-band" in svg and svg.count('class="run"') == len(rows), "calibration.svg: the band and every run")

@@ -1,0 +1,476 @@
+// The bodies of a scenario: the `particles` (templates placed one by one, or read from a CSV
+// with its bonds), `factories` and `specimens` sections. Used by io/scenario_yaml.cpp.
+#include "io/body_yaml.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <unordered_set>
+
+#include "geometry/shapes.hpp"
+#include "io/geometry_yaml.hpp"
+#include "io/particle_csv.hpp"
+#include "model/specimen.hpp"
+
+namespace clod {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string resolve_path(const std::string& scenario_file, const std::string& path) {
+  if (fs::path(path).is_absolute() || scenario_file.empty()) {
+    return path;
+  }
+  return (fs::path(scenario_file).parent_path() / path).string();
+}
+
+int template_index(const Scenario& sc, const YamlValue& v) {
+  const std::string name = v.as_string();
+  std::vector<std::string> names;
+  for (std::size_t k = 0; k < sc.templates.size(); ++k) {
+    if (sc.templates[k].name == name) {
+      return static_cast<int>(k);
+    }
+    names.push_back(sc.templates[k].name);
+  }
+  const std::string near = nearest_key(name, names);
+  v.fail(fmt::format("unknown template '{}'{}", name,
+                     near.empty() ? std::string() : fmt::format("; did you mean '{}'?", near)));
+}
+
+/// Ids are the bodies' stable global ids (they key the contact history): no two may be equal.
+void check_new_ids(Scenario& sc, std::size_t first, std::unordered_set<std::int64_t>& seen,
+                   const std::string& explicit_key) {
+  for (std::size_t k = first; k < sc.particles.size(); ++k) {
+    const ParticleSpec& p = sc.particles[k];
+    if (p.id < 0 || seen.insert(p.id).second) {
+      continue;
+    }
+    throw InputError(p.where, explicit_key.empty() ? "id" : explicit_key,
+                     fmt::format("particle id {} is used twice; ids must be unique", p.id));
+  }
+}
+
+void parse_particle_source(const YamlValue& p, Scenario& sc,
+                           std::unordered_set<std::int64_t>& seen) {
+  const std::size_t first = sc.particles.size();
+  if (p.has("file")) {
+    p.expect_map({"file", "template", "only_template", "bonds", "rotate", "translate"});
+    const int t = template_index(sc, p["template"]);
+    auto file = p["file"];
+    const std::string path = resolve_path(sc.source_file, file.as_string());
+    const bool only = p.get_bool("only_template", false);
+    read_particle_csv(path, t, file.where(), file.path(), sc.particles,
+                      only ? &sc.templates[static_cast<std::size_t>(t)].name : nullptr);
+    check_new_ids(sc, first, seen, "");
+    // The digest says what the run was made from: the files' bytes count too.
+    auto digest_file = [&](const std::string& f) {
+      std::ifstream in(f, std::ios::binary);
+      std::stringstream bytes;
+      bytes << in.rdbuf();
+      sc.digest = fnv1a_hex(sc.digest + fnv1a_hex(bytes.str()));
+      sc.state_digest = fnv1a_hex(sc.state_digest + fnv1a_hex(bytes.str()));
+    };
+    digest_file(path);
+    const std::size_t first_bond = sc.bonds.size();
+    if (auto b = p.optional("bonds")) {
+      const std::string bonds = resolve_path(sc.source_file, b->as_string());
+      read_bond_csv(bonds, b->where(), b->path(), sc, first, sc.bonds);
+      digest_file(bonds);
+      // The source's first body index names the specimen (unique per source).
+      for (std::size_t k = first; k < sc.particles.size(); ++k) {
+        sc.particles[k].specimen = static_cast<int>(first);
+      }
+    }
+    // Placement: p' = R p + t; velocities, spins and the bonds' vectors turn with R.
+    const Vec3 rot = p.get_vec3("rotate", Vec3{}), shift = p.get_vec3("translate", Vec3{});
+    if (rot != Vec3{} || shift != Vec3{}) {
+      const Quat q = fixed_axes_rotation(rot);
+      auto turn = [&](const Vec3& v) { return rot == Vec3{} ? v : rotate_fixed_axes(v, rot); };
+      for (std::size_t k = first; k < sc.particles.size(); ++k) {
+        ParticleSpec& s = sc.particles[k];
+        s.position = turn(s.position) + shift;
+        s.velocity = turn(s.velocity);
+        s.angular_velocity = turn(s.angular_velocity);
+        if (rot != Vec3{}) {
+          s.orientation = normalized(q * s.orientation);
+        }
+      }
+      for (std::size_t k = first_bond; k < sc.bonds.size(); ++k) {
+        BondRecord& r = sc.bonds[k];
+        r.ft = turn(r.ft);
+        r.mt = turn(r.mt);
+        r.normal = turn(r.normal);
+      }
+    }
+    return;
+  }
+  p.expect_map({"template", "position", "velocity", "angular_velocity", "orientation", "id",
+                "fixed", "external_force", "external_torque"});
+  ParticleSpec spec;
+  spec.where = p.where();
+  spec.template_index = template_index(sc, p["template"]);
+  spec.position = p["position"].as_vec3();
+  spec.velocity = p.get_vec3("velocity", Vec3{});
+  spec.angular_velocity = p.get_vec3("angular_velocity", Vec3{});
+  spec.fixed = p.get_bool("fixed", false);
+  spec.external_force = p.get_vec3("external_force", Vec3{});
+  spec.external_torque = p.get_vec3("external_torque", Vec3{});
+  if (auto q = p.optional("orientation")) {
+    const auto c = q->items();
+    if (c.size() != 4) {
+      q->fail("expected a quaternion [w, x, y, z] (principal frame -> world)");
+    }
+    const Quat o{c[0].as_double(), c[1].as_double(), c[2].as_double(), c[3].as_double()};
+    const double len = std::sqrt(o.w * o.w + o.x * o.x + o.y * o.y + o.z * o.z);
+    if (!(len > 0.0)) {
+      q->fail("must not be zero");
+    }
+    spec.orientation = normalized(o);
+  }
+  if (auto id = p.optional("id")) {
+    spec.id = id->as_int();
+    if (spec.id < 0) {
+      id->fail("must be >= 0");
+    }
+    spec.where = id->where();
+  }
+  sc.particles.push_back(spec);
+  check_new_ids(sc, first, seen, p.path() + ".id");
+}
+
+void parse_size(const YamlValue& v, SizeSpec& size) {
+  v.expect_map({"distribution", "value", "mean", "std", "min", "max", "basis"});
+  auto dist = v["distribution"];
+  const std::string d = dist.as_string();
+  auto need = [&](const char* key) {
+    auto x = v[key];
+    return x.as_double();
+  };
+  auto positive = [&](const char* key, double value) {
+    if (!(value > 0.0)) {
+      v[key].fail("must be > 0");
+    }
+  };
+  if (d == "fixed") {
+    v.expect_map({"distribution", "value", "basis"});
+    size.distribution = SizeDistribution::fixed;
+    size.value = need("value");
+    positive("value", size.value);
+  } else if (d == "uniform") {
+    v.expect_map({"distribution", "min", "max", "basis"});
+    size.distribution = SizeDistribution::uniform;
+    size.min = need("min");
+    size.max = need("max");
+    positive("min", size.min);
+  } else if (d == "normal" || d == "lognormal") {
+    size.distribution = d == "normal" ? SizeDistribution::normal : SizeDistribution::lognormal;
+    size.mean = need("mean");
+    size.std = need("std");
+    positive("mean", size.mean);
+    if (size.std < 0.0) {
+      v["std"].fail("must be >= 0");
+    }
+    if (size.distribution == SizeDistribution::normal) {
+      // Re-drawing needs a positive lower cap and a window that holds probability.
+      size.min = need("min");
+      size.max = need("max");
+      positive("min", size.min);
+    } else {
+      size.min = v.get_double("min", 0.0);
+      size.max = v.get_double("max", 0.0);
+      if (size.min < 0.0) {
+        v["min"].fail("must be >= 0 (0 = no lower cap)");
+      }
+      if (size.max < 0.0) {
+        v["max"].fail("must be >= 0 (0 = no upper cap)");
+      }
+    }
+  } else {
+    const std::string near = nearest_key(d, {"fixed", "uniform", "normal", "lognormal"});
+    dist.fail(fmt::format("unknown distribution '{}' (known: fixed, uniform, normal, lognormal){}",
+                          d, near.empty() ? "" : fmt::format("; did you mean '{}'?", near)));
+  }
+  if (size.max > 0.0 && size.min > size.max) {
+    v["min"].fail(fmt::format("min {} is greater than max {}", size.min, size.max));
+  }
+  if (size.distribution == SizeDistribution::normal && size.std > 0.0) {
+    // A window many standard deviations from the mean would make re-drawing endless.
+    const double lo = (size.min - size.mean) / size.std, hi = (size.max - size.mean) / size.std;
+    const double p = 0.5 * (std::erfc(-hi / std::sqrt(2.0)) - std::erfc(-lo / std::sqrt(2.0)));
+    if (p < 1e-3) {
+      v["min"].fail("the window [min, max] holds less than 0.1 % of the normal");
+    }
+  }
+  if (auto b = v.optional("basis")) {
+    const std::string basis = b->as_string();
+    if (basis == "mass") {
+      size.by_mass = true;
+    } else if (basis != "number") {
+      b->fail(fmt::format("unknown basis '{}' (known: number, mass)", basis));
+    }
+    if (size.by_mass && size.distribution == SizeDistribution::normal && size.min <= 0.0) {
+      b->fail("a mass basis needs min > 0");
+    }
+  }
+}
+
+}  // namespace
+
+void parse_particles(const YamlValue& v, Scenario& sc) {
+  std::unordered_set<std::int64_t> seen;
+  if (v.is_sequence()) {
+    for (const YamlValue& p : v.items()) {
+      parse_particle_source(p, sc, seen);
+    }
+  } else {
+    parse_particle_source(v, sc, seen);
+  }
+}
+
+void parse_factories(const YamlValue& v, Scenario& sc) {
+  std::set<std::string> names;
+  for (const YamlValue& f : v.items()) {
+    f.expect_map({"name", "region", "templates", "total_mass", "count", "rate", "count_rate",
+                  "start", "velocity", "velocity_spread", "orientation", "size", "max_attempts"});
+    FactorySpec spec;
+    spec.where = f.where();
+    spec.name = f.get_string("name", fmt::format("factory{}", sc.factories.size()));
+    if (!names.insert(spec.name).second) {
+      f["name"].fail("two factories have this name");
+    }
+    auto region = f["region"];
+    const std::string rname = region.as_string();
+    std::vector<std::string> gnames;
+    for (std::size_t g = 0; g < sc.geometries.size(); ++g) {
+      if (sc.geometries[g].name == rname) {
+        spec.region = static_cast<int>(g);
+      }
+      gnames.push_back(sc.geometries[g].name);
+    }
+    if (spec.region < 0) {
+      const std::string near = nearest_key(rname, gnames);
+      region.fail(
+          fmt::format("unknown geometry '{}'{}", rname,
+                      near.empty() ? std::string() : fmt::format("; did you mean '{}'?", near)));
+    }
+    const ShapeSpec& shape = sc.geometries[static_cast<std::size_t>(spec.region)].shape;
+    if (std::holds_alternative<PlaneSpec>(shape)) {
+      region.fail("a factory region must be a box, a cylinder or a rectangle, not a plane");
+    }
+    if (std::holds_alternative<MeshSpec>(shape)) {
+      region.fail("a factory region must be an analytic box, cylinder or rectangle, not a mesh");
+    }
+    if (const auto* c = std::get_if<CylinderSpec>(&shape); c && c->length <= 0.0) {
+      region.fail("a cylinder region needs a finite length");
+    }
+    if (const auto* c = std::get_if<CylinderSpec>(&shape); c && c->outside) {
+      region.fail(
+          "a solid rod (side: outside) cannot be a factory region: particles stay outside it");
+    }
+    auto templates = f["templates"];
+    double sum = 0.0;
+    for (auto& [name, frac] : templates.entries()) {
+      int t = -1;
+      std::vector<std::string> tnames;
+      for (std::size_t k = 0; k < sc.templates.size(); ++k) {
+        if (sc.templates[k].name == name) {
+          t = static_cast<int>(k);
+        }
+        tnames.push_back(sc.templates[k].name);
+      }
+      if (t < 0) {
+        const std::string near = nearest_key(name, tnames);
+        frac.fail(
+            fmt::format("unknown template '{}'{}", name,
+                        near.empty() ? std::string() : fmt::format("; did you mean '{}'?", near)));
+      }
+      spec.templates.push_back(t);
+      const double x = frac.as_double();
+      if (x < 0.0) {
+        frac.fail("a number fraction must be >= 0");
+      }
+      spec.fractions.push_back(x);
+      sum += x;
+    }
+    if (spec.templates.empty()) {
+      templates.fail("give at least one template: {name: fraction}");
+    }
+    if (std::fabs(sum - 1.0) > 1e-6) {
+      templates.fail(fmt::format("the number fractions sum to {:.9g}, not 1", sum));
+    }
+    if (auto m = f.optional("total_mass")) {
+      spec.total_mass = m->as_double();
+      if (spec.total_mass <= 0.0) {
+        m->fail("must be > 0 (kg)");
+      }
+    }
+    if (auto c = f.optional("count")) {
+      spec.count = c->as_int();
+      if (spec.count <= 0) {
+        c->fail("must be >= 1");
+      }
+    }
+    if (spec.total_mass <= 0.0 && spec.count <= 0) {
+      f.fail("give total_mass (kg) or count");
+    }
+    if (auto r = f.optional("rate")) {
+      spec.mass_rate = r->as_double();
+      if (spec.mass_rate <= 0.0) {
+        r->fail("must be > 0 (kg/s)");
+      }
+    }
+    if (auto r = f.optional("count_rate")) {
+      if (spec.mass_rate > 0.0) {
+        r->fail("give rate (kg/s) or count_rate (1/s), not both");
+      }
+      spec.count_rate = r->as_double();
+      if (spec.count_rate <= 0.0) {
+        r->fail("must be > 0 (1/s)");
+      }
+    }
+    if (auto st = f.optional("start")) {
+      spec.start = st->as_double();
+      if (spec.start < 0.0) {
+        st->fail("must be >= 0 (s)");
+      }
+    }
+    spec.velocity = f.get_vec3("velocity", Vec3{});
+    spec.velocity_spread = f.get_vec3("velocity_spread", Vec3{});
+    if (spec.velocity_spread.x < 0 || spec.velocity_spread.y < 0 || spec.velocity_spread.z < 0) {
+      f["velocity_spread"].fail("components must be >= 0 (m/s)");
+    }
+    if (auto o = f.optional("orientation")) {
+      const std::string s = o->as_string();
+      if (s == "fixed") {
+        spec.random_orientation = false;
+      } else if (s != "random") {
+        o->fail(fmt::format("unknown orientation '{}' (known: random, fixed)", s));
+      }
+    }
+    if (auto size = f.optional("size")) {
+      parse_size(*size, spec.size);
+    }
+    if (auto a = f.optional("max_attempts")) {
+      const std::int64_t n = a->as_int();
+      if (n < 1 || n > 1000000) {
+        a->fail("must lie in [1, 1000000]");
+      }
+      spec.max_attempts = static_cast<int>(n);
+    }
+    sc.factories.push_back(spec);
+  }
+}
+
+/// `specimens`: building blocks expanded into geometries and a factory (model/specimen.hpp).
+void parse_specimens(const YamlValue& v, Scenario& sc) {
+  std::size_t index = 0;
+  for (const YamlValue& s : v.items()) {
+    s.expect_map({"name", "tube", "template", "material", "base", "packing", "press_speed",
+                  "release_at", "max_attempts"});
+    TubeSpecimenSpec spec;
+    spec.where = s.where();
+    spec.name = s.get_string("name", fmt::format("specimen{}", index++));
+    auto tube = s["tube"];
+    tube.expect_map({"outer_diameter", "inner_diameter", "length"});
+    auto length = [&](const char* key) {
+      auto x = tube[key];
+      const double d = x.as_double();
+      if (!(d > 0.0)) {
+        x.fail("must be > 0 (m)");
+      }
+      return d;
+    };
+    spec.outer_diameter = length("outer_diameter");
+    spec.inner_diameter = length("inner_diameter");
+    spec.length = length("length");
+    auto tmpl = s["template"];
+    spec.template_index = template_index(sc, tmpl);
+    const TemplateSpec& t = sc.templates[static_cast<std::size_t>(spec.template_index)];
+    if (t.spheres.size() != 1) {
+      tmpl.fail("a tube is made of one-sphere particles; this template has " +
+                std::to_string(t.spheres.size()) + " spheres");
+    }
+    const double r = t.spheres.front().radius;
+    if (spec.inner_diameter >= spec.outer_diameter) {
+      tube["inner_diameter"].fail(
+          fmt::format("must be less than outer_diameter ({} m)", spec.outer_diameter));
+    }
+    if (0.5 * (spec.outer_diameter - spec.inner_diameter) < 2.0 * r) {
+      tube["inner_diameter"].fail(
+          fmt::format("the wall ({} m) is thinner than one particle (diameter {} m)",
+                      0.5 * (spec.outer_diameter - spec.inner_diameter), 2.0 * r));
+    }
+    if (spec.length < 2.0 * r) {
+      tube["length"].fail(fmt::format("is shorter than one particle (diameter {} m)", 2.0 * r));
+    }
+    spec.material = material_index(sc, s["material"]);
+    spec.base = s.get_vec3("base", Vec3{});
+    if (auto p = s.optional("packing")) {
+      spec.packing = p->as_double();
+      if (!(spec.packing > 0.0 && spec.packing <= 0.74)) {
+        p->fail("must be in (0, 0.74] (solid fraction)");
+      }
+    }
+    if (auto p = s.optional("press_speed")) {
+      spec.press_speed = p->as_double();
+      if (!(spec.press_speed > 0.0)) {
+        p->fail("must be > 0 (m/s)");
+      }
+    }
+    if (auto a = s.optional("max_attempts")) {
+      const std::int64_t n = a->as_int();
+      if (n < 1 || n > 1000000) {
+        a->fail("must be in 1 .. 1000000");
+      }
+      spec.max_attempts = static_cast<int>(n);
+    }
+    if (norm(sc.simulation.gravity) == 0.0) {
+      s.fail("a tube is made standing against gravity: simulation.gravity must not be zero");
+    }
+    // The tube is bonded: the particles' material needs a bond with itself.
+    const BondSpec* bond = self_bond(sc, t.material);
+    if (bond == nullptr) {
+      tmpl.fail(
+          fmt::format("material '{}' has no bond with itself in the interaction table (a "
+                      "tube is bonded: add bond: {{...}} to its pair)",
+                      sc.materials[static_cast<std::size_t>(t.material)].name));
+    }
+    spec.release_at = bond->form_at;
+    if (auto a = s.optional("release_at")) {
+      spec.release_at = a->as_double();
+      if (spec.release_at < bond->form_at) {
+        a->fail(fmt::format("is before the bonds form (form_at = {} s): the tube would fall apart",
+                            bond->form_at));
+      }
+    }
+    const TubePlan plan = plan_tube(spec, sc);
+    if (plan.press_arrival > bond->form_at) {
+      (s.has("press_speed") ? s["press_speed"] : s)
+          .fail(fmt::format(
+              "the press reaches the tube's length at {:.4g} s, after the bonds form (form_at = {} "
+              "s): raise press_speed or form_at",
+              plan.press_arrival, bond->form_at));
+    }
+    for (const char* suffix : {"floor", "mould", "core", "press", "fill"}) {
+      const std::string g = spec.name + "_" + suffix;
+      for (const GeometrySpec& other : sc.geometries) {
+        if (other.name == g) {
+          s.fail(fmt::format("its geometry '{}' is already defined", g));
+        }
+      }
+    }
+    for (const FactorySpec& f : sc.factories) {
+      if (f.name == spec.name) {
+        s.fail(fmt::format("a factory is already named '{}'", spec.name));
+      }
+    }
+    expand_tube(spec, sc);
+  }
+}
+}  // namespace clod
