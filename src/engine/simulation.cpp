@@ -215,20 +215,7 @@ Simulation::Simulation(const Scenario& scenario)
         fmt::format("particles: {} pairs of spheres overlap at the start (ids {}{})", count, list,
                     count > overlapping.size() ? ", ..." : ""));
   }
-  // The forces at t = 0 for the first half kick: each spring as if it had loaded for one step
-  // (so that a contact sliding from the start is on its Coulomb cone), then the springs are put
-  // back so that the first step loads them from the start.
-  const std::vector<Vec3> springs = pairs_.tangential, wall_springs = walls_.tangential;
-  const std::vector<Vec3> rolling = pairs_.rolling, wall_rolling = walls_.rolling;
-  compute_contacts(dt_, 0.0);
-  pairs_.tangential = springs;
-  walls_.tangential = wall_springs;
-  pairs_.rolling = rolling;
-  walls_.rolling = wall_rolling;
-  reduce_to_bodies(spheres_, bodies_, single_spheres_, light_min_);
-  add_external_loads();
-  limit_body_rolling();
-  accumulate_loads();
+  recompute_contacts();  // the forces at t = 0 for the first half kick
   speed_limit_ = kSpeedFactor * reference_speed();
 }
 
