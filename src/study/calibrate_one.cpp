@@ -16,25 +16,9 @@ namespace clod::study {
 
 namespace {
 
-/// Which evaluated point is the estimate: one that meets the target, else the nearest miss.
-/// Whether an evaluated point is an answer: a searched point by meets(), an end of the bracket
-/// by its mean within the tolerance.
-bool accepted(const CalibrationTarget& t, const PointResult& r) {
-  return r.stage == "bracket" ? std::abs(r.stats[0].mean - t.value) <= t.tolerance
-                              : meets(t, r.stats[0]);
-}
-
-/// Which evaluated point is the estimate: the last accepted one, else the nearest miss.
-const PointResult* best_point(const CalibrationPlan& plan, const Evaluator& ev) {
+/// The estimate when no point met the target: the nearest miss.
+const PointResult* nearest_point(const CalibrationPlan& plan, const PointSource& ev) {
   const PointResult* best = nullptr;
-  for (const PointResult& r : ev.history()) {
-    if (accepted(plan.targets[0], r)) {
-      best = &r;
-    }
-  }
-  if (best != nullptr) {
-    return best;
-  }
   for (const PointResult& r : ev.history()) {
     if (best == nullptr || objective(plan, r) < objective(plan, *best)) {
       best = &r;
@@ -43,9 +27,23 @@ const PointResult* best_point(const CalibrationPlan& plan, const Evaluator& ev) 
   return best;
 }
 
+/// The replicates of two evaluations of one point as one.
+PointResult pooled(const PointResult& a, const PointResult& b) {
+  PointResult r = a;
+  r.stage = a.stage + "+" + b.stage;
+  r.stats.clear();
+  for (std::size_t k = 0; k < r.values.size(); ++k) {
+    r.values[k].insert(r.values[k].end(), b.values[k].begin(), b.values[k].end());
+    r.stats.push_back(response_stats(r.values[k]));
+  }
+  r.cases.insert(r.cases.end(), b.cases.begin(), b.cases.end());
+  return r;
+}
+
 }  // namespace
 
-bool solve_one_parameter(const CalibrationPlan& plan, Evaluator& ev, nlohmann::ordered_json& out) {
+bool solve_one_parameter(const CalibrationPlan& plan, PointSource& ev,
+                         nlohmann::ordered_json& out) {
   const CalibrationParameter& par = plan.parameters[0];
   const CalibrationTarget& target = plan.targets[0];
   auto miss = [&](const PointResult& r) {
@@ -73,56 +71,97 @@ bool solve_one_parameter(const CalibrationPlan& plan, Evaluator& ev, nlohmann::o
         ends[1].stats[0].mean);
     return false;
   }
-  // Boost evaluates the ends again: they keep their bracket values.
-  auto f = [&](double x) {
-    if (x == par.min || x == par.max) {
-      return x == par.min ? fa : fb;
-    }
-    return miss(ev.evaluate({{x}}, "search", plan.replicates)[0]);
-  };
   const double xtol =
       plan.parameter_tolerance > 0 ? plan.parameter_tolerance : 1e-4 * (par.max - par.min);
   auto tol = [xtol](double a, double b) { return std::abs(b - a) <= xtol; };
-  std::uintmax_t iterations = static_cast<std::uintmax_t>(plan.max_evaluations);
+  // The bracket: its ends and their misses. A point the confirmation refutes replaces the end of
+  // its sign, and the search goes on inside the narrower bracket.
+  std::pair<double, double> lo{par.min, fa}, hi{par.max, fb};
   std::pair<double, double> bracket{par.min, par.max};
-  if (fa != 0.0 && fb != 0.0) {
-    if (plan.method == CalibrationMethod::brent) {
-      iterations -= 2;
-      bracket = boost::math::tools::toms748_solve(f, par.min, par.max, fa, fb, tol, iterations);
-    } else {
-      bracket = boost::math::tools::bisect(f, par.min, par.max, tol, iterations);
-    }
+  nlohmann::ordered_json refuted = nlohmann::ordered_json::array();
+  const PointResult* found = nullptr;
+  if (fa == 0.0 || fb == 0.0) {
+    found = &ev.history()[fa == 0.0 ? 0 : 1];
   }
-  const PointResult* best = best_point(plan, ev);
-  const bool found = best != nullptr && accepted(target, *best);
-  out["bracket"] = {bracket.first, bracket.second};
+  while (true) {
+    if (found == nullptr) {
+      const std::size_t used = ev.history().size();
+      if (used >= static_cast<std::size_t>(plan.max_evaluations) || lo.second * hi.second > 0.0) {
+        break;  // out of evaluations, or a refuted end no longer brackets the target
+      }
+      // Boost evaluates the ends again: they keep their bracket values.
+      // Boost evaluates the ends again: they keep their bracket values. Every point with a miss
+      // narrows our bracket too, so that a refuted answer restarts inside the narrowest one.
+      const std::pair<double, double> a = lo, b = hi;
+      auto f = [&, a, b](double x) {
+        if (x == a.first || x == b.first) {
+          return x == a.first ? a.second : b.second;
+        }
+        const double m = miss(ev.evaluate({{x}}, "search", plan.replicates)[0]);
+        if (m != 0.0) {
+          (m * lo.second > 0.0 ? lo : hi) = {x, m};
+        }
+        return m;
+      };
+      // Boost's counts: TOMS 748 (given the ends' values) evaluates `iterations` points, bisect
+      // three fewer midpoints (it counts its two calls at the ends and one more).
+      const std::uintmax_t left = static_cast<std::uintmax_t>(plan.max_evaluations) - used;
+      std::uintmax_t iterations = plan.method == CalibrationMethod::brent ? left : left + 3;
+      bracket = plan.method == CalibrationMethod::brent
+                    ? boost::math::tools::toms748_solve(f, a.first, b.first, a.second, b.second,
+                                                        tol, iterations)
+                    : boost::math::tools::bisect(f, a.first, b.first, tol, iterations);
+      const PointResult& last = ev.history().back();
+      if (ev.history().size() == used || last.stage != "search" || miss(last) != 0.0) {
+        break;  // the bracket closed, or the evaluations ran out, without a zero
+      }
+      found = &last;
+    }
+    // The search stopped on its own replicates, and where their interval first held the target:
+    // other packings (the next seeds) at that point, judged together with the search's, tell
+    // whether the answer holds or was the luck of those few.
+    PointResult search = *found;
+    const PointResult conf = ev.evaluate({search.x}, "confirmation", plan.confirmation_replicates,
+                                         plan.replicates + 1)[0];
+    const PointResult all = pooled(search, conf);
+    if (meets(target, all.stats[0])) {
+      out["status"] = "converged";
+      out["message"] = fmt::format(
+          "{} = {:.6g} meets the target {} = {:g}: {:.6g} over its {} packings ({:.6g} in the "
+          "search, {:.6g} in the confirmation)",
+          par.key, search.x[0], target.response, target.value, all.stats[0].mean, all.stats[0].n,
+          search.stats[0].mean, conf.stats[0].mean);
+      out["bracket"] = {bracket.first, bracket.second};
+      out["evaluations"] = ev.history().size();
+      out["optimum"] = point_json(plan, all);
+      out["optimum"]["search"] = point_json(plan, search);
+      out["optimum"]["confirmed"] = point_json(plan, conf);
+      out["refuted"] = refuted;
+      out["estimate"] = {search.x[0]};
+      return true;
+    }
+    const double m = all.stats[0].mean - target.value;
+    refuted.push_back(point_json(plan, all));
+    if (search.x[0] == lo.first || search.x[0] == hi.first) {
+      (search.x[0] == lo.first ? lo : hi).second = m;  // an end, answer by its tolerance
+    } else {
+      (m * lo.second > 0.0 ? lo : hi) = {search.x[0], m};
+    }
+    found = nullptr;
+  }
+  const PointResult* best = nearest_point(plan, ev);
+  out["status"] = "not converged";
+  out["message"] = fmt::format(
+      "no point met the target within {} evaluations (bracket [{:.6g}, {:.6g}]); the nearest is "
+      "{} = {:.6g} with {} = {:.6g}",
+      ev.history().size(), lo.first, hi.first, par.key, best->x[0], target.response,
+      best->stats[0].mean);
+  out["bracket"] = {lo.first, hi.first};
   out["evaluations"] = ev.history().size();
   out["optimum"] = point_json(plan, *best);
+  out["refuted"] = refuted;
   out["estimate"] = {best->x[0]};
-  if (!found) {
-    out["status"] = "not converged";
-    out["message"] = fmt::format(
-        "no point met the target within {} evaluations (bracket [{:.6g}, {:.6g}]); the nearest "
-        "is {} = {:.6g} with {} = {:.6g}",
-        ev.history().size(), bracket.first, bracket.second, par.key, best->x[0], target.response,
-        best->stats[0].mean);
-    return false;
-  }
-  // The search stopped on its own replicates: other packings (the next seeds) at the estimate
-  // tell whether the answer holds or was the luck of those few.
-  const double x = best->x[0];
-  const double searched = best->stats[0].mean;
-  const PointResult conf =
-      ev.evaluate({{x}}, "confirmation", plan.confirmation_replicates, plan.replicates + 1)[0];
-  const bool ok = meets(target, conf.stats[0]);
-  out["optimum"]["confirmed"] = point_json(plan, conf);
-  out["status"] = ok ? "converged" : "not confirmed";
-  out["message"] = fmt::format(
-      "{} = {:.6g} meets the target {} = {:g} ({:.6g}); the confirmation run ({} other "
-      "packing{}) {} it: {:.6g}",
-      par.key, x, target.response, target.value, searched, plan.confirmation_replicates,
-      plan.confirmation_replicates > 1 ? "s" : "", ok ? "meets" : "misses", conf.stats[0].mean);
-  return ok;
+  return false;
 }
 
 }  // namespace clod::study

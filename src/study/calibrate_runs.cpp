@@ -126,7 +126,7 @@ void Evaluator::read_point(PointResult& r) const {
   }
 }
 
-void Evaluator::report(const PointResult& r) const {
+void Evaluator::report(const PointResult& r, std::size_t number) const {
   std::string text;
   for (std::size_t i = 0; i < r.x.size(); ++i) {
     text += fmt::format("{}{} = {:.6g}", i == 0 ? "" : ", ", plan_.parameters[i].key, r.x[i]);
@@ -135,12 +135,12 @@ void Evaluator::report(const PointResult& r) const {
     text += fmt::format("; {} = {:.6g} (n = {})", plan_.targets[k].response, r.stats[k].mean,
                         r.stats[k].n);
   }
-  std::fprintf(stderr, "calibrate: %s %zu: %s\n", r.stage.c_str(), history_.size() + 1,
-               text.c_str());
+  std::fprintf(stderr, "calibrate: %s %zu: %s\n", r.stage.c_str(), number, text.c_str());
 }
 
-std::vector<PointResult> Evaluator::evaluate(const std::vector<std::vector<double>>& points,
-                                             const std::string& stage, int replicates, int first) {
+std::vector<PointResult> Evaluator::run_points(const std::vector<std::vector<double>>& points,
+                                               const std::string& stage, int replicates,
+                                               int first) {
   std::vector<PointResult> out;
   for (const std::vector<double>& x : points) {
     out.push_back(add_point(x, stage, replicates, first));
@@ -151,9 +151,8 @@ std::vector<PointResult> Evaluator::evaluate(const std::vector<std::vector<doubl
   for (PointResult& r : out) {
     read_point(r);
     if (!quiet_) {
-      report(r);
+      report(r, history().size() + static_cast<std::size_t>(&r - out.data()) + 1);
     }
-    history_.push_back(r);
   }
   return out;
 }

@@ -35,16 +35,40 @@ double objective(const CalibrationPlan& plan, const PointResult& r);
 /// within the target's tolerance.
 bool meets(const CalibrationTarget& t, const ResponseStats& s);
 
-class Evaluator {
+/// What the methods evaluate through: the runs of a plan (Evaluator), or a stand-in in tests.
+class PointSource {
  public:
-  Evaluator(const CalibrationPlan& plan, const CalibrateOptions& options, std::string dir);
-  /// Runs (or reuses) every point at `replicates` seeds (first..first + replicates - 1); throws
-  /// std::runtime_error when a run fails or lacks a target's figure.
+  virtual ~PointSource() = default;
+  /// Every point at `replicates` seeds (first..first + replicates - 1), kept in history().
   std::vector<PointResult> evaluate(const std::vector<std::vector<double>>& points,
-                                    const std::string& stage, int replicates, int first = 1);
+                                    const std::string& stage, int replicates, int first = 1) {
+    std::vector<PointResult> out = run_points(points, stage, replicates, first);
+    history_.insert(history_.end(), out.begin(), out.end());
+    return out;
+  }
   /// Every point evaluated so far, in order.
   const std::vector<PointResult>& history() const { return history_; }
+
+ protected:
+  virtual std::vector<PointResult> run_points(const std::vector<std::vector<double>>& points,
+                                              const std::string& stage, int replicates,
+                                              int first) = 0;
+
+ private:
+  std::vector<PointResult> history_;
+};
+
+/// The runs of a plan: each point at each replicate a case of the sweep's runner.
+class Evaluator : public PointSource {
+ public:
+  Evaluator(const CalibrationPlan& plan, const CalibrateOptions& options, std::string dir);
   const std::string& dir() const { return dir_; }
+
+ protected:
+  /// Runs (or reuses) the points' cases; throws std::runtime_error when a run fails or lacks a
+  /// target's figure.
+  std::vector<PointResult> run_points(const std::vector<std::vector<double>>& points,
+                                      const std::string& stage, int replicates, int first) override;
 
  private:
   /// The point's cases added to the plan (once each).
@@ -52,7 +76,7 @@ class Evaluator {
                         int first);
   /// Its responses from the finished case folders.
   void read_point(PointResult& r) const;
-  void report(const PointResult& r) const;  ///< one line on stderr
+  void report(const PointResult& r, std::size_t number) const;  ///< one line on stderr
 
   const CalibrationPlan& plan_;
   SweepOptions sweep_;
@@ -60,7 +84,6 @@ class Evaluator {
   bool quiet_ = false;
   SweepPlan all_;
   std::map<std::string, std::size_t> cases_;  ///< case name -> index in all_.cases
-  std::vector<PointResult> history_;
 };
 
 /// calibration.csv: one row per run (stage, case, replicate, the parameters, the responses).
@@ -76,7 +99,7 @@ nlohmann::ordered_json plan_json(const CalibrationPlan& plan);
 nlohmann::ordered_json point_json(const CalibrationPlan& plan, const PointResult& r);
 
 /// bisection / brent on the one parameter: fills `out` and returns whether the target was met.
-bool solve_one_parameter(const CalibrationPlan& plan, Evaluator& ev, nlohmann::ordered_json& out);
+bool solve_one_parameter(const CalibrationPlan& plan, PointSource& ev, nlohmann::ordered_json& out);
 /// The response-surface procedure: fills `out` and returns whether the confirmation met the
 /// targets.
 bool solve_response_surface(const CalibrationPlan& plan, Evaluator& ev,
