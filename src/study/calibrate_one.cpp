@@ -77,7 +77,6 @@ bool solve_one_parameter(const CalibrationPlan& plan, PointSource& ev,
   // The bracket: its ends and their misses. A point the confirmation refutes replaces the end of
   // its sign, and the search goes on inside the narrower bracket.
   std::pair<double, double> lo{par.min, fa}, hi{par.max, fb};
-  std::pair<double, double> bracket{par.min, par.max};
   nlohmann::ordered_json refuted = nlohmann::ordered_json::array();
   const PointResult* found = nullptr;
   if (fa == 0.0 || fb == 0.0) {
@@ -89,7 +88,6 @@ bool solve_one_parameter(const CalibrationPlan& plan, PointSource& ev,
       if (used >= static_cast<std::size_t>(plan.max_evaluations) || lo.second * hi.second > 0.0) {
         break;  // out of evaluations, or a refuted end no longer brackets the target
       }
-      // Boost evaluates the ends again: they keep their bracket values.
       // Boost evaluates the ends again: they keep their bracket values. Every point with a miss
       // narrows our bracket too, so that a refuted answer restarts inside the narrowest one.
       const std::pair<double, double> a = lo, b = hi;
@@ -107,10 +105,12 @@ bool solve_one_parameter(const CalibrationPlan& plan, PointSource& ev,
       // three fewer midpoints (it counts its two calls at the ends and one more).
       const std::uintmax_t left = static_cast<std::uintmax_t>(plan.max_evaluations) - used;
       std::uintmax_t iterations = plan.method == CalibrationMethod::brent ? left : left + 3;
-      bracket = plan.method == CalibrationMethod::brent
-                    ? boost::math::tools::toms748_solve(f, a.first, b.first, a.second, b.second,
-                                                        tol, iterations)
-                    : boost::math::tools::bisect(f, a.first, b.first, tol, iterations);
+      // The bracket Boost returns is not needed: lo and hi follow every point it evaluates.
+      if (plan.method == CalibrationMethod::brent) {
+        boost::math::tools::toms748_solve(f, a.first, b.first, a.second, b.second, tol, iterations);
+      } else {
+        boost::math::tools::bisect(f, a.first, b.first, tol, iterations);
+      }
       const PointResult& last = ev.history().back();
       if (ev.history().size() == used || last.stage != "search" || miss(last) != 0.0) {
         break;  // the bracket closed, or the evaluations ran out, without a zero
@@ -131,7 +131,7 @@ bool solve_one_parameter(const CalibrationPlan& plan, PointSource& ev,
           "search, {:.6g} in the confirmation)",
           par.key, search.x[0], target.response, target.value, all.stats[0].mean, all.stats[0].n,
           search.stats[0].mean, conf.stats[0].mean);
-      out["bracket"] = {bracket.first, bracket.second};
+      out["bracket"] = {lo.first, hi.first};
       out["evaluations"] = ev.history().size();
       out["optimum"] = point_json(plan, all);
       out["optimum"]["search"] = point_json(plan, search);
