@@ -142,6 +142,7 @@ std::vector<PointResult> Evaluator::run_points(const std::vector<std::vector<dou
                                                const std::string& stage, int replicates,
                                                int first) {
   std::vector<PointResult> out;
+  out.reserve(points.size());
   for (const std::vector<double>& x : points) {
     out.push_back(add_point(x, stage, replicates, first));
   }
