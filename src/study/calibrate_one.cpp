@@ -9,6 +9,7 @@
 #include <boost/math/tools/roots.hpp>
 #include <boost/math/tools/toms748_solve.hpp>
 #include <cmath>
+#include <optional>
 
 #include "study/calibrate_runs.hpp"
 
@@ -38,6 +39,64 @@ PointResult pooled(const PointResult& a, const PointResult& b) {
   }
   r.cases.insert(r.cases.end(), b.cases.begin(), b.cases.end());
   return r;
+}
+
+/// The search's bracket: each end's parameter and miss (replicate mean minus target).
+struct Bracket {
+  std::pair<double, double> lo, hi;
+  bool brackets() const { return lo.second * hi.second <= 0.0; }
+  /// A point with the miss m narrows the bracket on m's side; an end keeps its place, with m.
+  void narrow(double x, double m) {
+    if (x == lo.first || x == hi.first) {
+      (x == lo.first ? lo : hi).second = m;
+    } else {
+      (m * lo.second > 0.0 ? lo : hi) = {x, m};
+    }
+  }
+};
+
+/// One run of Boost's finder inside the bracket, which follows every point it evaluates: the
+/// search point that met the target, or none when the bracket closed or the evaluations ran out.
+template <class Miss>
+std::optional<PointResult> search_round(const CalibrationPlan& plan, PointSource& ev,
+                                        Bracket& bracket, const Miss& miss) {
+  const std::size_t used = ev.history().size();
+  if (used >= static_cast<std::size_t>(plan.max_evaluations) || !bracket.brackets()) {
+    return std::nullopt;
+  }
+  const Bracket start = bracket;
+  // Boost evaluates the ends again: they keep their bracket values.
+  auto f = [&](double x) {
+    if (x == start.lo.first || x == start.hi.first) {
+      return x == start.lo.first ? start.lo.second : start.hi.second;
+    }
+    const double m = miss(ev.evaluate({{x}}, "search", plan.replicates)[0]);
+    if (m != 0.0) {
+      bracket.narrow(x, m);
+    }
+    return m;
+  };
+  const CalibrationParameter& par = plan.parameters[0];
+  const double xtol =
+      plan.parameter_tolerance > 0 ? plan.parameter_tolerance : 1e-4 * (par.max - par.min);
+  auto tol = [xtol](double a, double b) { return std::abs(b - a) <= xtol; };
+  // Boost's counts: TOMS 748 (given the ends' values) evaluates `iterations` points, bisect
+  // three fewer midpoints (it counts its two calls at the ends and one more). The bracket Boost
+  // returns is not needed: ours has followed every point.
+  const std::uintmax_t left = static_cast<std::uintmax_t>(plan.max_evaluations) - used;
+  if (plan.method == CalibrationMethod::brent) {
+    std::uintmax_t iterations = left;
+    boost::math::tools::toms748_solve(f, start.lo.first, start.hi.first, start.lo.second,
+                                      start.hi.second, tol, iterations);
+  } else {
+    std::uintmax_t iterations = left + 3;
+    boost::math::tools::bisect(f, start.lo.first, start.hi.first, tol, iterations);
+  }
+  const PointResult& last = ev.history().back();
+  if (ev.history().size() == used || last.stage != "search" || miss(last) != 0.0) {
+    return std::nullopt;
+  }
+  return last;
 }
 
 }  // namespace
@@ -71,56 +130,24 @@ bool solve_one_parameter(const CalibrationPlan& plan, PointSource& ev,
         ends[1].stats[0].mean);
     return false;
   }
-  const double xtol =
-      plan.parameter_tolerance > 0 ? plan.parameter_tolerance : 1e-4 * (par.max - par.min);
-  auto tol = [xtol](double a, double b) { return std::abs(b - a) <= xtol; };
-  // The bracket: its ends and their misses. A point the confirmation refutes replaces the end of
-  // its sign, and the search goes on inside the narrower bracket.
-  std::pair<double, double> lo{par.min, fa}, hi{par.max, fb};
+  // A point the confirmation refutes narrows the bracket as a missed point does, and the search
+  // goes on inside it.
+  Bracket bracket{{par.min, fa}, {par.max, fb}};
   nlohmann::ordered_json refuted = nlohmann::ordered_json::array();
-  const PointResult* found = nullptr;
-  if (fa == 0.0 || fb == 0.0) {
-    found = &ev.history()[fa == 0.0 ? 0 : 1];
-  }
   while (true) {
-    if (found == nullptr) {
-      const std::size_t used = ev.history().size();
-      if (used >= static_cast<std::size_t>(plan.max_evaluations) || lo.second * hi.second > 0.0) {
-        break;  // out of evaluations, or a refuted end no longer brackets the target
-      }
-      // Boost evaluates the ends again: they keep their bracket values. Every point with a miss
-      // narrows our bracket too, so that a refuted answer restarts inside the narrowest one.
-      const std::pair<double, double> a = lo, b = hi;
-      auto f = [&, a, b](double x) {
-        if (x == a.first || x == b.first) {
-          return x == a.first ? a.second : b.second;
-        }
-        const double m = miss(ev.evaluate({{x}}, "search", plan.replicates)[0]);
-        if (m != 0.0) {
-          (m * lo.second > 0.0 ? lo : hi) = {x, m};
-        }
-        return m;
-      };
-      // Boost's counts: TOMS 748 (given the ends' values) evaluates `iterations` points, bisect
-      // three fewer midpoints (it counts its two calls at the ends and one more).
-      const std::uintmax_t left = static_cast<std::uintmax_t>(plan.max_evaluations) - used;
-      std::uintmax_t iterations = plan.method == CalibrationMethod::brent ? left : left + 3;
-      // The bracket Boost returns is not needed: lo and hi follow every point it evaluates.
-      if (plan.method == CalibrationMethod::brent) {
-        boost::math::tools::toms748_solve(f, a.first, b.first, a.second, b.second, tol, iterations);
-      } else {
-        boost::math::tools::bisect(f, a.first, b.first, tol, iterations);
-      }
-      const PointResult& last = ev.history().back();
-      if (ev.history().size() == used || last.stage != "search" || miss(last) != 0.0) {
-        break;  // the bracket closed, or the evaluations ran out, without a zero
-      }
-      found = &last;
+    std::optional<PointResult> found;
+    if (refuted.empty() && (fa == 0.0 || fb == 0.0)) {
+      found = ends[fa == 0.0 ? 0 : 1];
+    } else {
+      found = search_round(plan, ev, bracket, miss);
+    }
+    if (!found) {
+      break;
     }
     // The search stopped on its own replicates, and where their interval first held the target:
     // other packings (the next seeds) at that point, judged together with the search's, tell
     // whether the answer holds or was the luck of those few.
-    PointResult search = *found;
+    const PointResult& search = *found;
     const PointResult conf = ev.evaluate({search.x}, "confirmation", plan.confirmation_replicates,
                                          plan.replicates + 1)[0];
     const PointResult all = pooled(search, conf);
@@ -131,7 +158,7 @@ bool solve_one_parameter(const CalibrationPlan& plan, PointSource& ev,
           "search, {:.6g} in the confirmation)",
           par.key, search.x[0], target.response, target.value, all.stats[0].mean, all.stats[0].n,
           search.stats[0].mean, conf.stats[0].mean);
-      out["bracket"] = {lo.first, hi.first};
+      out["bracket"] = {bracket.lo.first, bracket.hi.first};
       out["evaluations"] = ev.history().size();
       out["optimum"] = point_json(plan, all);
       out["optimum"]["search"] = point_json(plan, search);
@@ -140,23 +167,17 @@ bool solve_one_parameter(const CalibrationPlan& plan, PointSource& ev,
       out["estimate"] = {search.x[0]};
       return true;
     }
-    const double m = all.stats[0].mean - target.value;
     refuted.push_back(point_json(plan, all));
-    if (search.x[0] == lo.first || search.x[0] == hi.first) {
-      (search.x[0] == lo.first ? lo : hi).second = m;  // an end, answer by its tolerance
-    } else {
-      (m * lo.second > 0.0 ? lo : hi) = {search.x[0], m};
-    }
-    found = nullptr;
+    bracket.narrow(search.x[0], all.stats[0].mean - target.value);
   }
   const PointResult* best = nearest_point(plan, ev);
   out["status"] = "not converged";
   out["message"] = fmt::format(
       "no point met the target within {} evaluations (bracket [{:.6g}, {:.6g}]); the nearest is "
       "{} = {:.6g} with {} = {:.6g}",
-      ev.history().size(), lo.first, hi.first, par.key, best->x[0], target.response,
+      ev.history().size(), bracket.lo.first, bracket.hi.first, par.key, best->x[0], target.response,
       best->stats[0].mean);
-  out["bracket"] = {lo.first, hi.first};
+  out["bracket"] = {bracket.lo.first, bracket.hi.first};
   out["evaluations"] = ev.history().size();
   out["optimum"] = point_json(plan, *best);
   out["refuted"] = refuted;

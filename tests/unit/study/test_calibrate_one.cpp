@@ -79,8 +79,23 @@ TEST(CalibrateOne, TheConfirmationRefutesALuckyPointAndTheSearchGoesOn) {
     stages.push_back(r.stage);
   }
   EXPECT_EQ(stages, (std::vector<std::string>{"bracket", "bracket", "search", "search", "search",
-                                               "confirmation", "search", "search",
-                                               "confirmation"}));
+                                              "confirmation", "search", "search", "confirmation"}));
+}
+
+TEST(CalibrateOne, AnEndMetByItsToleranceCanBeRefutedToo) {
+  // Target 3.4 +- 0.5: the end x = 0 reads 3.0 with the search's seeds (an answer by the
+  // tolerance), 1.875 [0.43, 3.32] with three more: refuted, and bisection from [0, 0.5] finds
+  // 0.015625 (4.56 [3.32, 5.80]; with the confirmation 3.44).
+  CalibrationPlan p = plan(CalibrationMethod::bisection);
+  p.targets = {{"angle", 3.4, 1.0, 0.5}};
+  KnownResponse runs;
+  nlohmann::ordered_json out;
+  ASSERT_TRUE(solve_one_parameter(p, runs, out)) << out.dump(1);
+  ASSERT_EQ(out["refuted"].size(), 1u);
+  EXPECT_EQ(out["refuted"][0]["parameters"]["x"].get<double>(), 0.0);
+  EXPECT_EQ(out["refuted"][0]["responses"]["angle"]["n"], 8);
+  EXPECT_DOUBLE_EQ(out["estimate"][0].get<double>(), 0.015625);
+  EXPECT_EQ(out["bracket"][0].get<double>(), 0.0);  // the refuted end keeps its place
 }
 
 TEST(CalibrateOne, BrentConvergesOnTheSameResponse) {
