@@ -119,8 +119,8 @@ class SignalGuard {
 /// Overlaps relative to the smaller radius: a warning above the first, a stop above the second
 /// (one radius deep, the smaller sphere's centre has crossed the other's surface or the wall: the
 /// contact normal no longer says which side it is on). Soft specimens pressed into shape reach
-/// half a radius without anything being wrong (the straw tube's press).
-constexpr double kOverlapWarn = 0.25;
+/// half a radius without anything being wrong (the straw tube's press): their scenarios raise the
+/// warning's level (simulation.overlap_warning, 0.25 by default).
 constexpr double kOverlapStop = 1.0;
 /// Steps between two overlap checks (a pass over the contacts; the motion check runs every step).
 constexpr std::int64_t kOverlapEvery = 64;
@@ -206,7 +206,7 @@ RunReport run_to_end(Simulation& sim, const RunOptions& opt) {
       issue = sim.check_meshes(kMeshStep);
     }
     if (!issue && s % kOverlapEvery == 0) {
-      const HealthIssue deep = sim.check_overlaps(kOverlapWarn);
+      const HealthIssue deep = sim.check_overlaps(sim.scenario().simulation.overlap_warning);
       if (deep && deep.value > kOverlapStop) {
         issue = deep;
         issue.limit = kOverlapStop;

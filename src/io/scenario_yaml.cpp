@@ -17,8 +17,9 @@ namespace {
 
 void parse_simulation(const YamlValue& v, Scenario& sc) {
   v.expect_map({"duration", "time_step", "gravity", "seed", "skin", "max_speed", "parallel_min",
-                "allow_unstable_time_step"});
+                "allow_unstable_time_step", "overlap_warning"});
   sc.simulation.allow_unstable_time_step = v.get_bool("allow_unstable_time_step", false);
+  sc.simulation.overlap_warning = v.get_double("overlap_warning", sc.simulation.overlap_warning);
   auto duration = v["duration"];
   sc.simulation.duration = duration.as_double();
   if (sc.simulation.duration <= 0.0) {

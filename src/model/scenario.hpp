@@ -247,6 +247,8 @@ struct SimulationSpec {
   double skin = 0.0;       ///< m, neighbour-list skin; 0 = a tenth of the smallest diameter
   double max_speed = 0.0;  ///< m/s for the Hertz contact-time check; 0 = from initial state
   std::int64_t parallel_min = kDefaultParallelMin;  ///< fewest spheres for an OpenMP team
+  /// The deepest overlap / smaller radius that draws a warning (once per run; the stop is at 1).
+  double overlap_warning = 0.25;
 };
 
 struct OutputSpec {

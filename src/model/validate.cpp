@@ -250,6 +250,10 @@ std::vector<Problem> validate(const Scenario& sc) {
   if (!(sc.simulation.duration > 0.0) || !std::isfinite(sc.simulation.duration)) {
     out.push_back({"simulation.duration", "must be > 0 (s)"});
   }
+  if (!(sc.simulation.overlap_warning > 0.0 && sc.simulation.overlap_warning <= 1.0)) {
+    out.push_back({"simulation.overlap_warning",
+                   "must be in (0, 1] (a fraction of the smaller radius; the stop is at 1)"});
+  }
   check_materials(sc, out);
   check_interactions(sc, out);
   check_templates(sc, out);

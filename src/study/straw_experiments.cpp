@@ -1,11 +1,11 @@
 // straw-tube, straw-cutting and straw-seeding (STUDY.md sections 4-5, docs/experiments.md).
 //
 // The tube is made standing in its mould (model/specimen.hpp, cached per replicate), then laid
-// down with its axis along y, centred on y = 0, on the ground, with a solid rod of the inner
+// down with its axis along y, centred on y = 0, in a steel cradle, with a solid rod of the inner
 // radius in its cavity (the study's "support plate put in the cavity", our reading): the tube's
 // inner surface formed against a core of that radius, so the rod carries it where the core held
-// it, and the ground carries its outside. The disk runs along +x in the plane y = 0 and slices
-// the tube across its axis.
+// it, and the cradle carries its outside. The disk runs along +x in the plane y = 0 and slices
+// the tube across its axis, through a slot in the cradle.
 #include <fmt/format.h>
 
 #include <cmath>
@@ -49,6 +49,11 @@ YAML::Node straw_model(const Params& p, std::uint64_t seed) {
   root["simulation"]["time_step"]["rayleigh_fraction"] = num(p["rayleigh_fraction"]);
   root["simulation"]["gravity"] = vec({0, 0, -9.81});
   root["simulation"]["seed"] = seed;
+  // The paper's straw is soft (G = 1.7 MPa): Hertz gives two of its 1 mm spheres a quarter radius
+  // of overlap at 0.33 N, about what a sphere under the disk's rim carries (0.33 of the radius
+  // measured in the demo's cuts, 0.55 in the tube's press at full size). Nothing is wrong there,
+  // so the overlap warning is at 0.6 (the stop stays at a full radius).
+  root["simulation"]["overlap_warning"] = num(0.6);
   add_material(root, "straw", 470, 0.4, 1.7e6);
   add_material(root, "steel", 7850, 0.3, 7.9e10);
   // Straw-straw coefficients are not given: the straw-steel values (STUDY.md section 4).
@@ -120,24 +125,27 @@ nlohmann::ordered_json measure_tube(const Simulation& sim) {
   return j;
 }
 
-/// A part of a pipe's wall along y (two-sided mesh), radius r about the axis (x = 0, z = za),
-/// y in [-l/2, l/2], from angle a0 to a1 (rad, measured from straight down, towards +x).
-TriMesh pipe_part(double r, double za, double l, double a0, double a1) {
-  TriMesh m;
+/// Adds to m a part of a pipe's wall along y (two-sided), radius r about the axis (x = 0,
+/// z = za), y in [y0, y1], from angle a0 to a1 (rad, measured from straight down, towards +x).
+void add_pipe_part(TriMesh& m, double r, double za, double y0, double y1, double a0, double a1) {
+  const auto first = static_cast<std::int32_t>(m.vertices.size());
   const int n = std::max(4, static_cast<int>(std::ceil((a1 - a0) / (std::numbers::pi / 48))));
   for (int k = 0; k <= n; ++k) {
     const double a = a0 + (a1 - a0) * k / n;
-    for (double y : {-0.5 * l, 0.5 * l}) {
+    for (double y : {y0, y1}) {
       m.vertices.push_back({r * std::sin(a), y, za - r * std::cos(a)});
     }
   }
   for (int k = 0; k < n; ++k) {
-    const std::int32_t v = 2 * k;
+    const std::int32_t v = first + 2 * k;
     m.triangles.push_back({v, v + 2, v + 1});
     m.triangles.push_back({v + 1, v + 2, v + 3});
   }
-  return m;
 }
+
+/// The slot's width at the disk's plane y = 0: the disk's thickness and the clearance on either
+/// side.
+double slot_width(const Params& p) { return p["disk_thickness"] + 2.0 * p["slot_clearance"]; }
 
 StageResult prepare_tube(Context& c, bool last) {
   return cached_stage(c.cache, "straw-tube", tube_scenario(c.keys, c.seed()),
@@ -187,10 +195,16 @@ void write_meshes(const Context& c, const Disk& disk, const std::string& dir,
   write_stl(disk.mesh, (d / (prefix + "opener.stl")).string(), StlFormat::binary,
             "opener " + disk.name);
   const double r = ro + p["relax_gap"];
-  write_stl(pipe_part(r, za, l, -a, a), (d / (prefix + "cradle.stl")).string(), StlFormat::binary,
-            "cradle");
-  write_stl(pipe_part(r, za, l, a, 2.0 * std::numbers::pi - a),
-            (d / (prefix + "mould_top.stl")).string(), StlFormat::binary, "mould top");
+  // The cradle in two halves with the slot between them, where the disk passes
+  // (straw_cut_scenario).
+  TriMesh cradle;
+  const double w = 0.5 * slot_width(p);
+  add_pipe_part(cradle, r, za, -0.5 * l, -w, -a, a);
+  add_pipe_part(cradle, r, za, w, 0.5 * l, -a, a);
+  write_stl(cradle, (d / (prefix + "cradle.stl")).string(), StlFormat::binary, "cradle");
+  TriMesh top;
+  add_pipe_part(top, r, za, -0.5 * l, 0.5 * l, a, 2.0 * std::numbers::pi - a);
+  write_stl(top, (d / (prefix + "mould_top.stl")).string(), StlFormat::binary, "mould top");
 }
 
 YAML::Node straw_cut_scenario(const Context& c, const std::string& tube_state,
@@ -218,8 +232,13 @@ YAML::Node straw_cut_scenario(const Context& c, const std::string& tube_state,
   src["rotate"] = vec({90, 0, 0});  // the axis (z) turns to -y
   src["translate"] = vec({0, 0.5 * (end_low + end_high), za});
   root["particles"].push_back(src);
+  // The ground is the slot's floor, slot_depth below the cradle's bottom: the disk's rim goes
+  // through the whole tube down to the cradle's bottom (cut_height 0), and steel under it there
+  // (the cradle or the ground) crushed the lowest spheres between the two (overlaps of a quarter
+  // to a whole radius, fragments thrown at tens of m/s); in the field the soil under the straw
+  // gives way.
   YAML::Node ground;
-  ground["plane"]["point"] = vec({0, 0, 0});
+  ground["plane"]["point"] = vec({0, 0, -p["slot_depth"]});
   ground["plane"]["normal"] = vec({0, 0, 1});
   ground["material"] = "steel";
   root["geometries"]["ground"] = ground;
@@ -239,7 +258,7 @@ YAML::Node straw_cut_scenario(const Context& c, const std::string& tube_state,
   // tube for good; the rest of the mould goes after the bonds formed.
   YAML::Node cradle;
   cradle["mesh"]["file"] = prefix + "cradle.stl";
-  // The cradle and the mould's top are parts of a pipe's wall (pipe_part): open surfaces by
+  // The cradle and the mould's top are parts of a pipe's wall (add_pipe_part): open surfaces by
   // design, whose edges are not defects.
   cradle["mesh"]["open"] = true;
   cradle["material"] = "steel";
@@ -290,8 +309,14 @@ std::vector<ParamDef> straw_keys(const ExperimentOptions& o, bool cut, bool seed
   for (ParamDef& d : disk_keys()) {
     k.push_back(d);
   }
+  k.push_back({"cut_height", 0.0, "m",
+               "height of the disk's lowest point above the cradle's bottom", 0, 1, true});
+  k.push_back({"slot_clearance", 0.001, "m",
+               "the cradle has a slot at the disk's plane: the disk's thickness and this on either "
+               "side",
+               0, 0.1, true});
   k.push_back(
-      {"cut_height", 0.0, "m", "height of the disk's lowest point above the ground", 0, 1, true});
+      {"slot_depth", 0.005, "m", "the slot's floor (the ground) is this far below", 0, 1, true});
   k.push_back({"start_gap", 0.005, "m", "the disk starts this far from the tube", 0, 1, true});
   k.push_back({"cradle_angle", 90.0, "deg",
                "the cradle under the laid tube reaches this far up from the bottom", 1, 179, true});
@@ -389,6 +414,12 @@ void check_straw_cut(Context& c, bool seeding) {
   }
   if (c.keys["cut_height"] >= c.keys["outer_diameter"]) {
     option_error("--set cut_height", "the disk would pass above the tube");
+  }
+  if (slot_width(c.keys) >= c.keys["length"]) {
+    option_error("--set slot_clearance",
+                 fmt::format("the slot ({:g} m with the disk's thickness) leaves no cradle under "
+                             "the {:g} m tube",
+                             slot_width(c.keys), c.keys["length"]));
   }
 }
 

@@ -6,7 +6,10 @@ an empty `--out` folder that the user has just made.
   "warning" on stderr or stdout. The demo's warning-prone parts are all in it: the prepared bed and
   tube handed to their cuts (through checkpoints: no "pairs of spheres overlap at the start"), the
   generated cradle and mould meshes (open by design: no open-edge report), the laid tube between
-  its stalk's ends (planes where the tube ends: no sphere starts pressed into one);
+  its stalk's ends (planes where the tube ends: no sphere starts pressed into one), the disk's rim
+  through the tube down to its cradle (a slot in the cradle: no sphere crushed against steel), the
+  soft straw under the rim (its scenario's overlap warning at 0.6 of the radius, above what the
+  paper's G = 1.7 MPa gives under the rim's load);
 - a non-empty folder that is not a demo's is refused by the demo (exit 2, naming --out), as one
   holding a finished experiment is refused by `clod experiment`;
 - an empty existing folder is taken by `clod run`, `clod experiment`, `clod sweep` and
@@ -33,14 +36,7 @@ print(p.stdout)
 print(p.stderr)
 t.check(p.returncode == 0, "clod demo into an empty folder: exit %d (%.0f s wall)" % (p.returncode, wall))
 lines = [line for line in (p.stdout + p.stderr).splitlines() if "warning" in line]
-# Open (docs/experiments.md, straw-cutting): the soft straw under the demo's 0.5 m/s cut still
-# reaches overlaps a little above a quarter radius (0.25-0.27) during the cut; that one in-run
-# warning is not asserted away here. Everything about the project's own parts is.
-in_cut = [line for line in lines if "of its radius" in line]  # the run's one overlap warning
-warned = [line for line in lines if line not in in_cut]
-t.check(not warned, "clod demo prints no warning about its own parts (%d: %s)"
-        % (len(warned), "; ".join(warned)[:800]))
-t.check(len(in_cut) <= 2, "at most one in-cut overlap warning per straw cut (%d)" % len(in_cut))
+t.check(not lines, "clod demo prints no warning (%d: %s)" % (len(lines), "; ".join(lines)[:800]))
 for key in ("overlap at the start", "open edges"):
     t.check(not any(key in line for line in lines), "no '%s' warning" % key)
 with open(os.path.join(demo, "demo.txt")) as f:

@@ -303,6 +303,10 @@ TEST(ScenarioYaml, EveryValidationErrorNamesTheKey) {
        "simulation.parallel_min",
        {">= 1"}},
       {"negative skin", edited("skin: 2.0e-4", "skin: -2.0e-4"), "simulation.skin", {"> 0"}},
+      {"overlap warning above the stop",
+       edited("skin: 2.0e-4", "skin: 2.0e-4\n  overlap_warning: 1.5"),
+       "simulation.overlap_warning",
+       {"(0, 1]"}},
   };
   for (const BadCase& c : cases) {
     SCOPED_TRACE(c.what);
