@@ -340,14 +340,15 @@ void Simulation::restore_saved_contacts() {
   std::vector<ContactHistory::OldPair> pairs;
   pairs.reserve(saved.pairs.size());
   for (const SavedContacts::Pair& p : saved.pairs) {
-    pairs.push_back({p.lo, p.hi, p.tangential, p.rolling, p.max_overlap});
+    pairs.push_back({p.lo, p.hi, {p.tangential, p.rolling, p.max_overlap}});
   }
   std::vector<ContactHistory::OldWall> walls;
   for (const SavedContacts::Wall& c : saved.wall_contacts) {
     const auto& here = parts[static_cast<std::size_t>(c.wall)];
     if (c.part < static_cast<std::int32_t>(here.size())) {
-      walls.push_back(
-          {c.key, here[static_cast<std::size_t>(c.part)], c.tangential, c.rolling, c.max_overlap});
+      walls.push_back({c.key,
+                       here[static_cast<std::size_t>(c.part)],
+                       {c.tangential, c.rolling, c.max_overlap}});
     }
   }
   ContactHistory(std::move(pairs), std::move(walls)).restore(spheres_, &pairs_, walls_);

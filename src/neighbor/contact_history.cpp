@@ -32,9 +32,7 @@ struct BySphere {
 /// index, or a wall primitive) and its springs.
 struct Filed {
   std::int32_t other = -1;
-  Vec3 tangential;  ///< sphere pairs: in the orientation lo key -> hi key
-  Vec3 rolling;
-  double max_overlap = 0.0;
+  ContactHistoryRow history;  ///< sphere pairs: in the orientation lo key -> hi key
 };
 
 /// Each new row (CSR `begin` over spheres, its other side in `other`) whose contact was filed
@@ -67,8 +65,7 @@ void restore_pair_histories(const SphereStore& spheres, SpherePairs& pairs, cons
   for (const ContactHistory::OldPair& o : old_pairs) {
     const std::int32_t a = local(o.lo), b = local(o.hi);
     if (a >= 0 && b >= 0) {
-      filed.push_back(
-          {std::min(a, b), Filed{std::max(a, b), o.tangential, o.rolling, o.max_overlap}});
+      filed.push_back({std::min(a, b), Filed{std::max(a, b), o.history}});
     }
   }
   carry_over(BySphere<Filed>(spheres.size(), filed), pairs.begin, pairs.j,
@@ -76,9 +73,7 @@ void restore_pair_histories(const SphereStore& spheres, SpherePairs& pairs, cons
                // Vector histories are kept lo -> hi: they flip sign with the pair.
                const bool forward =
                    spheres.key[i] < spheres.key[static_cast<std::size_t>(pairs.j[p])];
-               pairs.tangential[p] = forward ? o.tangential : -o.tangential;
-               pairs.rolling[p] = forward ? o.rolling : -o.rolling;
-               pairs.max_overlap[p] = o.max_overlap;
+               pairs.history().set(p, forward ? o.history : o.history.reversed());
                pairs.active[p] = 1;
              });
 }
@@ -93,14 +88,12 @@ void restore_wall_histories(const SphereStore& spheres, WallPairs& walls, const 
   for (const ContactHistory::OldWall& o : old_walls) {
     const std::int32_t s = local(o.key);
     if (s >= 0) {
-      filed.push_back({s, Filed{o.primitive, o.tangential, o.rolling, o.max_overlap}});
+      filed.push_back({s, Filed{o.primitive, o.history}});
     }
   }
   carry_over(BySphere<Filed>(spheres.size(), filed), walls.begin, walls.primitive,
              [&](std::size_t, std::size_t w, const Filed& o) {
-               walls.tangential[w] = o.tangential;
-               walls.rolling[w] = o.rolling;
-               walls.max_overlap[w] = o.max_overlap;
+               walls.history().set(w, o.history);
                walls.active[w] = 1;
              });
 }
@@ -113,13 +106,11 @@ std::vector<ContactHistory::OldMesh> save_mesh_histories(const SphereStore& sphe
     for (std::int32_t e = walls.mesh_begin[s]; e < walls.mesh_begin[s + 1]; ++e) {
       const auto row = static_cast<std::size_t>(walls.slot_row(e));
       ContactHistory::OldMesh m{
-          spheres.key[s], walls.mesh_index[static_cast<std::size_t>(e)], {}, {}, {}, {}, {}};
+          spheres.key[s], walls.mesh_index[static_cast<std::size_t>(e)], {}, {}, {}};
       bool any = false;
       for (int k = 0; k < WallPairs::kMeshSlots; ++k) {
         m.active[k] = walls.active[row + k];
-        m.tangential[k] = walls.tangential[row + k];
-        m.rolling[k] = walls.rolling[row + k];
-        m.max_overlap[k] = walls.max_overlap[row + k];
+        m.history[k] = walls.history(row + k);
         m.normal[k] = walls.normal[row + k];
         any = any || m.active[k];
       }
@@ -139,7 +130,7 @@ void restore_mesh_histories(const SphereStore& spheres, WallPairs& walls,
     for (std::size_t s = 0; s + 1 < walls.mesh_begin.size(); ++s) {
       for (std::int32_t e = walls.mesh_begin[s]; e < walls.mesh_begin[s + 1]; ++e) {
         const ContactHistory::OldMesh probe{
-            spheres.key[s], walls.mesh_index[static_cast<std::size_t>(e)], {}, {}, {}, {}, {}};
+            spheres.key[s], walls.mesh_index[static_cast<std::size_t>(e)], {}, {}, {}};
         const auto it = std::lower_bound(old_meshes.begin(), old_meshes.end(), probe);
         if (it == old_meshes.end() || it->key != probe.key || it->mesh != probe.mesh) {
           continue;
@@ -147,9 +138,7 @@ void restore_mesh_histories(const SphereStore& spheres, WallPairs& walls,
         const auto row = static_cast<std::size_t>(walls.slot_row(e));
         for (int k = 0; k < WallPairs::kMeshSlots; ++k) {
           walls.active[row + k] = it->active[k];
-          walls.tangential[row + k] = it->tangential[k];
-          walls.rolling[row + k] = it->rolling[k];
-          walls.max_overlap[row + k] = it->max_overlap[k];
+          walls.history().set(row + k, it->history[k]);
           walls.normal[row + k] = it->normal[k];
         }
       }
@@ -172,10 +161,8 @@ ContactHistory ContactHistory::save(const SphereStore& spheres, const SpherePair
       const std::uint64_t kj =
           spheres.key[static_cast<std::size_t>(pairs.j[static_cast<std::size_t>(p)])];
       // Vector histories are kept in the orientation lo -> hi: they flip sign with the pair.
-      const Vec3 xi = pairs.tangential[static_cast<std::size_t>(p)];
-      const Vec3 mk = pairs.rolling[static_cast<std::size_t>(p)];
-      const double dm = pairs.max_overlap[static_cast<std::size_t>(p)];
-      old_pairs.push_back(ki < kj ? OldPair{ki, kj, xi, mk, dm} : OldPair{kj, ki, -xi, -mk, dm});
+      const ContactHistoryRow h = pairs.history(static_cast<std::size_t>(p));
+      old_pairs.push_back(ki < kj ? OldPair{ki, kj, h} : OldPair{kj, ki, h.reversed()});
     }
   }
   std::vector<OldWall>& old_walls = h.walls_;
@@ -185,9 +172,7 @@ ContactHistory ContactHistory::save(const SphereStore& spheres, const SpherePair
         continue;
       }
       old_walls.push_back({spheres.key[s], walls.primitive[static_cast<std::size_t>(w)],
-                           walls.tangential[static_cast<std::size_t>(w)],
-                           walls.rolling[static_cast<std::size_t>(w)],
-                           walls.max_overlap[static_cast<std::size_t>(w)]});
+                           walls.history(static_cast<std::size_t>(w))});
     }
   }
   return h;

@@ -17,18 +17,14 @@ class ContactHistory {
  public:
   struct OldPair {
     std::uint64_t lo, hi;
-    Vec3 tangential;     ///< in the orientation lo -> hi
-    Vec3 rolling;        ///< type C spring, in the orientation lo -> hi
-    double max_overlap;  ///< EEPA history (a scalar: no orientation)
+    ContactHistoryRow history;  ///< in the orientation lo -> hi
   };
 
   struct OldMesh {
     std::uint64_t key;
     std::int32_t mesh;
     std::uint8_t active[WallPairs::kMeshSlots];
-    Vec3 tangential[WallPairs::kMeshSlots];
-    Vec3 rolling[WallPairs::kMeshSlots];
-    double max_overlap[WallPairs::kMeshSlots];
+    ContactHistoryRow history[WallPairs::kMeshSlots];
     Vec3 normal[WallPairs::kMeshSlots];
     bool operator<(const OldMesh& o) const {
       return key < o.key || (key == o.key && mesh < o.mesh);
@@ -38,9 +34,7 @@ class ContactHistory {
   struct OldWall {
     std::uint64_t key;
     std::int32_t primitive;
-    Vec3 tangential;
-    Vec3 rolling;
-    double max_overlap;
+    ContactHistoryRow history;
   };
 
   ContactHistory() = default;

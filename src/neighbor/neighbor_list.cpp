@@ -288,9 +288,7 @@ void NeighborList::build_pairs(const SphereStore& spheres, SpherePairs& pairs, c
               static_cast<std::int32_t>(i));
   }
   pairs.active.assign(total, 0);
-  pairs.tangential.assign(total, Vec3{});
-  pairs.rolling.assign(total, Vec3{});
-  pairs.max_overlap.assign(total, 0.0);
+  size_history(pairs, total, /*fresh=*/true);
   pairs.cbrt_r_eff.clear();
   if (ranges.cohesive) {
     pairs.cbrt_r_eff.resize(total);
@@ -356,9 +354,7 @@ void NeighborList::build_walls(const SphereStore& spheres, WallPairs& walls,
   walls.begin[n] = static_cast<std::int32_t>(walls.primitive.size());
   const std::size_t total = walls.primitive.size();
   walls.active.assign(total, 0);
-  walls.tangential.assign(total, Vec3{});
-  walls.rolling.assign(total, Vec3{});
-  walls.max_overlap.assign(total, 0.0);
+  size_history(walls, total, /*fresh=*/true);
   walls.force.resize(total);
   walls.point.resize(total);
   walls.geometry.resize(total);
@@ -412,9 +408,7 @@ void NeighborList::build_mesh_walls(const SphereStore& spheres, WallPairs& walls
   const std::size_t rows =
       static_cast<std::size_t>(walls.mesh_row0) + WallPairs::kMeshSlots * walls.mesh_index.size();
   walls.active.resize(rows, 0);
-  walls.tangential.resize(rows);
-  walls.rolling.resize(rows);
-  walls.max_overlap.resize(rows);
+  size_history(walls, rows, /*fresh=*/false);
   walls.force.resize(rows);
   walls.point.resize(rows);
   walls.geometry.resize(rows);
@@ -426,9 +420,7 @@ void NeighborList::build_mesh_walls(const SphereStore& spheres, WallPairs& walls
     const auto row = static_cast<std::size_t>(walls.slot_row(static_cast<std::int32_t>(e)));
     for (int k = 0; k < WallPairs::kMeshSlots; ++k) {
       walls.active[row + k] = 0;
-      walls.tangential[row + k] = Vec3{};
-      walls.rolling[row + k] = Vec3{};
-      walls.max_overlap[row + k] = 0.0;
+      walls.history().reset(row + k);
       walls.geometry[row + k] = g;
     }
   }

@@ -11,6 +11,33 @@
 
 namespace clod {
 
+/// The history one contact carries from step to step, one member per sub-model that keeps one:
+/// the tangential spring (Hertz-Mindlin), the rolling spring (type C) and the largest overlap
+/// (EEPA). A contact that ends or starts anew gets ContactHistoryRow{}; a new history member is
+/// added here and in HistoryColumns, and every reset and carry-over follows.
+struct ContactHistoryRow {
+  Vec3 tangential;           ///< m
+  Vec3 rolling;              ///< N m
+  double max_overlap = 0.0;  ///< m
+  /// The same history seen from the other sphere: the vector histories flip sign.
+  ContactHistoryRow reversed() const { return {-tangential, -rolling, max_overlap}; }
+};
+
+/// Raw views of a store's history columns (the force stage's loops use them without a store).
+struct HistoryColumns {
+  Vec3* tangential = nullptr;
+  Vec3* rolling = nullptr;
+  double* max_overlap = nullptr;
+  ContactHistoryRow get(std::size_t q) const { return {tangential[q], rolling[q], max_overlap[q]}; }
+  void set(std::size_t q, const ContactHistoryRow& h) const {
+    tangential[q] = h.tangential;
+    rolling[q] = h.rolling;
+    max_overlap[q] = h.max_overlap;
+  }
+  /// The contact has ended or starts anew: every history back to zero.
+  void reset(std::size_t q) const { set(q, ContactHistoryRow{}); }
+};
+
 struct SpherePairs {
   std::vector<std::int32_t> begin;   ///< CSR over spheres i: pairs [begin[i], begin[i+1])
   std::vector<std::int32_t> j;       ///< second sphere
@@ -30,6 +57,10 @@ struct SpherePairs {
   double max_normal_force = 0.0;
 
   std::size_t size() const { return j.size(); }
+  HistoryColumns history() { return {tangential.data(), rolling.data(), max_overlap.data()}; }
+  ContactHistoryRow history(std::size_t p) const {
+    return {tangential[p], rolling[p], max_overlap[p]};
+  }
 };
 
 /// Sphere-wall contacts. Rows [0, mesh_row0) are sphere-primitive candidates of the analytic
@@ -61,9 +92,28 @@ struct WallPairs {
   std::vector<double> overlap;           ///< mesh rows: m
 
   std::size_t size() const { return active.size(); }
+  HistoryColumns history() { return {tangential.data(), rolling.data(), max_overlap.data()}; }
+  ContactHistoryRow history(std::size_t q) const {
+    return {tangential[q], rolling[q], max_overlap[q]};
+  }
   std::size_t analytic_size() const { return primitive.size(); }
   std::int32_t slot_row(std::int32_t entry) const { return mesh_row0 + kMeshSlots * entry; }
 };
+
+/// Sizes a store's history columns to `rows`: every row zero (`fresh`), or the first rows kept
+/// and the new ones zero.
+template <class Store>
+void size_history(Store& s, std::size_t rows, bool fresh) {
+  if (fresh) {
+    s.tangential.assign(rows, Vec3{});
+    s.rolling.assign(rows, Vec3{});
+    s.max_overlap.assign(rows, 0.0);
+  } else {
+    s.tangential.resize(rows);
+    s.rolling.resize(rows);
+    s.max_overlap.resize(rows);
+  }
+}
 
 template <typename A>
 void visit_state(A& a, SpherePairs& p) {
