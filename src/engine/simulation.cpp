@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <unordered_map>
 
 #include "contact/rolling.hpp"
 #include "core/multiversion.hpp"
@@ -172,51 +171,7 @@ Simulation::Simulation(const Scenario& scenario)
   load_bonds();
   form_due_bonds(0.0);
 
-  // Explicitly placed spheres that overlap at the start are probably a mistake: say which.
-  // Spheres of one saved specimen (a file with its bonds) overlap by design: not counted.
-  std::unordered_map<std::int64_t, int> specimen_of;
-  for (const ParticleSpec& p : scenario_.particles) {
-    if (p.specimen >= 0) {
-      specimen_of[p.id] = p.specimen;
-    }
-  }
-  auto same_specimen = [&](std::size_t i, std::size_t j) {
-    if (specimen_of.empty()) {
-      return false;
-    }
-    const auto a = specimen_of.find(bodies_.id[static_cast<std::size_t>(spheres_.body[i])]);
-    const auto b = specimen_of.find(bodies_.id[static_cast<std::size_t>(spheres_.body[j])]);
-    return a != specimen_of.end() && b != specimen_of.end() && a->second == b->second;
-  };
-  std::vector<std::string> overlapping;
-  std::size_t count = 0;
-  for (std::size_t i = 0; i + 1 < pairs_.begin.size(); ++i) {
-    for (std::int32_t p = pairs_.begin[i]; p < pairs_.begin[i + 1]; ++p) {
-      const auto j = static_cast<std::size_t>(pairs_.j[static_cast<std::size_t>(p)]);
-      // A contact carried over from a saved state (restore_saved_contacts) is its state too.
-      if (same_specimen(i, j) || pairs_.active[static_cast<std::size_t>(p)]) {
-        continue;
-      }
-      const double gap = norm(spheres_.position[i] - spheres_.position[j]) - spheres_.radius[i] -
-                         spheres_.radius[j];
-      if (gap < 0.0) {
-        if (++count <= 5) {
-          overlapping.push_back(
-              fmt::format("{}-{}", bodies_.id[static_cast<std::size_t>(spheres_.body[i])],
-                          bodies_.id[static_cast<std::size_t>(spheres_.body[j])]));
-        }
-      }
-    }
-  }
-  if (count > 0) {
-    std::string list;
-    for (const auto& s : overlapping) {
-      list += (list.empty() ? "" : ", ") + s;
-    }
-    warnings_.push_back(
-        fmt::format("particles: {} pairs of spheres overlap at the start (ids {}{})", count, list,
-                    count > overlapping.size() ? ", ..." : ""));
-  }
+  warn_start_overlaps();
   recompute_contacts();  // the forces at t = 0 for the first half kick
   speed_limit_ = kSpeedFactor * reference_speed();
 }
@@ -385,6 +340,7 @@ Vec3 Simulation::torque_point(int geometry) const {
 }
 
 void Simulation::compute_contacts(double history_dt, double bond_dt) {
+  summary_valid_ = false;  // the contacts change
   ForceStage stage;
   stage.bodies = &bodies_;
   stage.spheres = &spheres_;

@@ -163,6 +163,9 @@ class Simulation {
   void run_factories(bool advance);
   void place_particles(std::size_t f, std::int64_t due);
   void setup_geometries();
+  /// Explicitly placed spheres that overlap at the start (not of one saved specimen, not a
+  /// contact carried over from a saved state): one warning naming the first few.
+  void warn_start_overlaps();
   void kick_drift();
   void kick_drift_clumps();
   /// rolling_limiter: body: a body's standard rolling torques act as one friction law of
@@ -209,35 +212,32 @@ class Simulation {
   }
   double mesh_travel() const;
   double reference_speed() const;
-  /// Calls f(i, overlap, radius, mesh_geometry) for every active contact of every sphere i: with
-  /// another sphere (radius: the smaller of the two), an analytic wall or a mesh slot (radius: i's;
-  /// mesh_geometry: the mesh's geometry, else -1). One traversal for the timeseries' max_overlap
-  /// and the blow-up check.
+  /// One active contact as the post-step walk sees it (for_each_contact).
+  struct ContactSample {
+    std::size_t i = 0;         ///< its sphere (the first of a pair)
+    double overlap = 0.0;      ///< m (negative for a JKR pair beyond touching)
+    double radius = 0.0;       ///< m: the smaller of a pair's, the sphere's for a wall
+    double r_eff = 0.0;        ///< m, R* of the Hertz energy
+    int material = 0;          ///< the other side's material
+    int mesh_geometry = -1;    ///< a mesh slot's geometry, else -1
+    double normal_force = -1;  ///< N, |F.n| on a wall (-1 for a pair: the force stage has it)
+  };
+  /// Calls f(sample) for every active contact of every sphere, in sphere order: its sphere pairs,
+  /// its analytic walls (the wall distance computed once), its mesh slots. The one walk behind
+  /// contact_summary().
   template <typename F>
-  void for_each_overlap(F&& f) const {
-    for (std::size_t i = 0; i + 1 < pairs_.begin.size(); ++i) {
-      const double ri = spheres_.radius[i];
-      for (std::int32_t p = pairs_.begin[i]; p < pairs_.begin[i + 1]; ++p) {
-        if (pairs_.active[static_cast<std::size_t>(p)]) {
-          const auto j = static_cast<std::size_t>(pairs_.j[static_cast<std::size_t>(p)]);
-          const double rj = spheres_.radius[j];
-          f(i, ri + rj - norm(spheres_.position[i] - spheres_.position[j]), std::min(ri, rj), -1);
-        }
-      }
-      for (std::int32_t k = walls_.begin[i]; k < walls_.begin[i + 1]; ++k) {
-        if (!walls_.active[static_cast<std::size_t>(k)]) {
-          continue;
-        }
-        const Primitive& prim =
-            primitives_[static_cast<std::size_t>(walls_.primitive[static_cast<std::size_t>(k)])];
-        const WallDistance wd = wall_distance(prim, spheres_.position[i], ri);
-        if (wd.found) {
-          f(i, ri - wd.gap, ri, -1);
-        }
-      }
-      for_mesh_rows(i, [&](std::size_t q) { f(i, walls_.overlap[q], ri, walls_.geometry[q]); });
-    }
-  }
+  void for_each_contact(F&& f) const;
+  /// The diagnostics and the overlap check of the current state, from one walk (cached until
+  /// the contacts are evaluated again or a state is restored).
+  struct ContactSummary {
+    double max_overlap = 0.0;       ///< m
+    double elastic_energy = 0.0;    ///< J
+    double max_normal_force = 0.0;  ///< N
+    double deepest = 0.0;           ///< the largest overlap / radius (first in walk order)
+    std::int64_t deepest_body = -1;
+    int deepest_mesh = -1;
+  };
+  const ContactSummary& contact_summary() const;
 
   Scenario scenario_;
   std::vector<TemplateMass> template_mass_;  ///< before time_report_: the step depends on them
@@ -298,6 +298,9 @@ class Simulation {
   std::vector<std::string> warnings_;
   double speed_limit_ = 0.0;
   bool motion_suspect_ = false;  ///< the last kick saw a speed above the limit (or not finite)
+  mutable ContactSummary summary_;
+  mutable bool summary_valid_ = false;         ///< summary_ is that of the current contacts
+  mutable std::vector<double> sphere_energy_;  ///< scratch of contact_summary()
   std::array<double, static_cast<int>(Stage::count)> stage_seconds_{};
 };
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/reduce.hpp"
 #include "engine/simulation.hpp"
@@ -21,50 +22,71 @@ double Simulation::kinetic_energy() const {
       light_min_);
 }
 
-double Simulation::elastic_energy() const {
-  const double pair_energy = deterministic_sum(
-      spheres_.size(),
-      [&](std::size_t i) {
-        double e = 0.0;
-        for (std::int32_t p = pairs_.begin[i]; p < pairs_.begin[i + 1]; ++p) {
-          if (!pairs_.active[static_cast<std::size_t>(p)]) {
-            continue;
-          }
-          const auto j = static_cast<std::size_t>(pairs_.j[static_cast<std::size_t>(p)]);
-          const double overlap = spheres_.radius[i] + spheres_.radius[j] -
-                                 norm(spheres_.position[i] - spheres_.position[j]);
-          const double r_eff =
-              spheres_.radius[i] * spheres_.radius[j] / (spheres_.radius[i] + spheres_.radius[j]);
-          if (overlap > 0.0) {
-            e += hertz_normal_energy(laws_(spheres_.material[i], spheres_.material[j]).hertz.e_star,
-                                     r_eff, overlap);
-          }
-        }
-        for (std::int32_t k = walls_.begin[i]; k < walls_.begin[i + 1]; ++k) {
-          if (!walls_.active[static_cast<std::size_t>(k)]) {
-            continue;
-          }
-          const Primitive& prim =
-              primitives_[static_cast<std::size_t>(walls_.primitive[static_cast<std::size_t>(k)])];
-          const WallDistance wd = wall_distance(prim, spheres_.position[i], spheres_.radius[i]);
-          const double overlap = spheres_.radius[i] - wd.gap;
-          if (wd.found && overlap > 0.0) {
-            e += hertz_normal_energy(laws_(spheres_.material[i], prim.material).hertz.e_star,
-                                     spheres_.radius[i], overlap);
-          }
-        }
-        for_mesh_rows(i, [&](std::size_t q) {
-          const int mat = meshes_[static_cast<std::size_t>(mesh_of(walls_.geometry[q]))].material;
-          if (walls_.overlap[q] > 0.0) {
-            e += hertz_normal_energy(laws_(spheres_.material[i], mat).hertz.e_star,
-                                     spheres_.radius[i], walls_.overlap[q]);
-          }
-        });
-        return e;
-      },
-      heavy_min_);
-  return pair_energy;
+template <typename F>
+void Simulation::for_each_contact(F&& f) const {
+  for (std::size_t i = 0; i + 1 < pairs_.begin.size(); ++i) {
+    const double ri = spheres_.radius[i];
+    for (std::int32_t p = pairs_.begin[i]; p < pairs_.begin[i + 1]; ++p) {
+      if (!pairs_.active[static_cast<std::size_t>(p)]) {
+        continue;
+      }
+      const auto j = static_cast<std::size_t>(pairs_.j[static_cast<std::size_t>(p)]);
+      const double rj = spheres_.radius[j];
+      f(ContactSample{i, ri + rj - norm(spheres_.position[i] - spheres_.position[j]),
+                      std::min(ri, rj), ri * rj / (ri + rj), spheres_.material[j], -1, -1.0});
+    }
+    for (std::int32_t k = walls_.begin[i]; k < walls_.begin[i + 1]; ++k) {
+      const auto q = static_cast<std::size_t>(k);
+      if (!walls_.active[q]) {
+        continue;
+      }
+      const Primitive& prim = primitives_[static_cast<std::size_t>(walls_.primitive[q])];
+      const WallDistance wd = wall_distance(prim, spheres_.position[i], ri);
+      if (wd.found) {
+        f(ContactSample{i, ri - wd.gap, ri, ri, prim.material, -1,
+                        std::fabs(dot(walls_.force[q], wd.normal))});
+      }
+    }
+    for_mesh_rows(i, [&](std::size_t q) {
+      const int mat = meshes_[static_cast<std::size_t>(mesh_of(walls_.geometry[q]))].material;
+      f(ContactSample{i, walls_.overlap[q], ri, ri, mat, walls_.geometry[q],
+                      std::fabs(dot(walls_.force[q], walls_.normal[q]))});
+    });
+  }
 }
+
+const Simulation::ContactSummary& Simulation::contact_summary() const {
+  if (summary_valid_) {
+    return summary_;
+  }
+  ContactSummary s;
+  s.max_normal_force = pairs_.max_normal_force;  // the force stage's, over the sphere pairs
+  s.deepest = -std::numeric_limits<double>::infinity();
+  sphere_energy_.assign(spheres_.size(), 0.0);
+  for_each_contact([&](const ContactSample& c) {
+    s.max_overlap = std::max(s.max_overlap, c.overlap);
+    if (c.overlap > 0.0) {
+      sphere_energy_[c.i] += hertz_normal_energy(
+          laws_(spheres_.material[c.i], c.material).hertz.e_star, c.r_eff, c.overlap);
+    }
+    if (c.normal_force >= 0.0) {
+      s.max_normal_force = std::max(s.max_normal_force, c.normal_force);
+    }
+    const double r = c.overlap / c.radius;
+    if (r > s.deepest) {
+      s.deepest = r;
+      s.deepest_body = bodies_.id[static_cast<std::size_t>(spheres_.body[c.i])];
+      s.deepest_mesh = c.mesh_geometry;
+    }
+  });
+  s.elastic_energy = deterministic_sum(
+      sphere_energy_.size(), [&](std::size_t i) { return sphere_energy_[i]; }, heavy_min_);
+  summary_ = s;
+  summary_valid_ = true;
+  return summary_;
+}
+
+double Simulation::elastic_energy() const { return contact_summary().elastic_energy; }
 
 std::int64_t Simulation::contact_count() const {
   std::int64_t c = 0;
@@ -77,31 +99,8 @@ std::int64_t Simulation::contact_count() const {
   return c;
 }
 
-double Simulation::max_overlap() const {
-  double m = 0.0;
-  for_each_overlap([&](std::size_t, double overlap, double, int) { m = std::max(m, overlap); });
-  return m;
-}
+double Simulation::max_overlap() const { return contact_summary().max_overlap; }
 
-double Simulation::max_normal_force() const {
-  double m = pairs_.max_normal_force;  // the force stage's, over the sphere pairs
-  for (std::size_t i = 0; i + 1 < pairs_.begin.size(); ++i) {
-    for (std::int32_t k = walls_.begin[i]; k < walls_.begin[i + 1]; ++k) {
-      if (!walls_.active[static_cast<std::size_t>(k)]) {
-        continue;
-      }
-      const Primitive& prim =
-          primitives_[static_cast<std::size_t>(walls_.primitive[static_cast<std::size_t>(k)])];
-      const WallDistance wd = wall_distance(prim, spheres_.position[i], spheres_.radius[i]);
-      if (wd.found) {
-        m = std::max(m, std::fabs(dot(walls_.force[static_cast<std::size_t>(k)], wd.normal)));
-      }
-    }
-    for_mesh_rows(i, [&](std::size_t q) {
-      m = std::max(m, std::fabs(dot(walls_.force[q], walls_.normal[q])));
-    });
-  }
-  return m;
-}
+double Simulation::max_normal_force() const { return contact_summary().max_normal_force; }
 
 }  // namespace clod

@@ -86,20 +86,16 @@ HealthIssue Simulation::check_motion() const {
 }
 
 HealthIssue Simulation::check_overlaps(double ratio) const {
+  const ContactSummary& s = contact_summary();
   HealthIssue worst;
   worst.limit = ratio;
   worst.value = ratio;
-  auto seen = [&](double r, std::size_t sphere, int mesh_geometry) {
-    if (r > worst.value) {
-      worst.kind = HealthIssue::Kind::overlap;
-      worst.value = r;
-      worst.body_id = bodies_.id[static_cast<std::size_t>(spheres_.body[sphere])];
-      worst.mesh_geometry = mesh_geometry;
-    }
-  };
-  for_each_overlap([&](std::size_t i, double overlap, double radius, int mesh_geometry) {
-    seen(overlap / radius, i, mesh_geometry);
-  });
+  if (s.deepest > ratio) {
+    worst.kind = HealthIssue::Kind::overlap;
+    worst.value = s.deepest;
+    worst.body_id = s.deepest_body;
+    worst.mesh_geometry = s.deepest_mesh;
+  }
   return worst;
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
 
 #include "engine/simulation.hpp"
 #include "neighbor/contact_history.hpp"
@@ -59,33 +60,31 @@ void Simulation::add_body(int t_index, double s, std::int64_t id, const Vec3& x,
     mass = m.density * tm.volume * s3;
     inertia = (m.density * s3 * s2) * tm.principal;
   }
-  b.position.push_back(x);
-  b.velocity.push_back(v);
-  b.angular_velocity.push_back(w);
-  b.angular_momentum.push_back(rotate(q, cmul(inertia, rotate_inverse(q, w))));
-  b.force.emplace_back();
-  b.torque.emplace_back();
-  b.orientation.push_back(q);
-  b.mass.push_back(mass);
-  b.inv_mass.push_back(1.0 / mass);
-  b.inertia.push_back(inertia);
-  b.inv_inertia.push_back({1.0 / inertia.x, 1.0 / inertia.y, 1.0 / inertia.z});
-  b.scale.push_back(s);
-  b.template_index.push_back(t_index);
-  b.id.push_back(id);
-  const auto body = static_cast<std::int32_t>(b.id.size() - 1);
-  for (std::size_t k = 0; k < t.spheres.size(); ++k) {
-    const Vec3 local = s * tm.centers[k];
+  const std::size_t k = append_body(b);
+  b.position[k] = x;
+  b.velocity[k] = v;
+  b.angular_velocity[k] = w;
+  b.angular_momentum[k] = rotate(q, cmul(inertia, rotate_inverse(q, w)));
+  b.orientation[k] = q;
+  b.mass[k] = mass;
+  b.inv_mass[k] = 1.0 / mass;
+  b.inertia[k] = inertia;
+  b.inv_inertia[k] = {1.0 / inertia.x, 1.0 / inertia.y, 1.0 / inertia.z};
+  b.scale[k] = s;
+  b.template_index[k] = t_index;
+  b.id[k] = id;
+  const auto body = static_cast<std::int32_t>(k);
+  for (std::size_t c = 0; c < t.spheres.size(); ++c) {
+    const Vec3 local = s * tm.centers[c];
     const Vec3 offset = rotate(q, local);
-    spheres_.position.push_back(x + offset);
-    spheres_.offset.push_back(offset);
-    spheres_.local_offset.push_back(local);
-    spheres_.radius.push_back(t.spheres[k].radius * s);
-    spheres_.body.push_back(body);
-    spheres_.material.push_back(t.material);
-    spheres_.key.push_back(sphere_key(id, static_cast<int>(k)));
-    spheres_.force.emplace_back();
-    spheres_.torque.emplace_back();
+    const std::size_t sp = append_sphere(spheres_);
+    spheres_.position[sp] = x + offset;
+    spheres_.offset[sp] = offset;
+    spheres_.local_offset[sp] = local;
+    spheres_.radius[sp] = t.spheres[c].radius * s;
+    spheres_.body[sp] = body;
+    spheres_.material[sp] = t.material;
+    spheres_.key[sp] = sphere_key(id, static_cast<int>(c));
   }
   b.sphere_begin.push_back(static_cast<std::int32_t>(spheres_.size()));
 }
@@ -352,6 +351,54 @@ void Simulation::restore_saved_contacts() {
     }
   }
   ContactHistory(std::move(pairs), std::move(walls)).restore(spheres_, &pairs_, walls_);
+}
+
+void Simulation::warn_start_overlaps() {
+  // Explicitly placed spheres that overlap at the start are probably a mistake: say which.
+  // Spheres of one saved specimen (a file with its bonds) overlap by design: not counted.
+  std::unordered_map<std::int64_t, int> specimen_of;
+  for (const ParticleSpec& p : scenario_.particles) {
+    if (p.specimen >= 0) {
+      specimen_of[p.id] = p.specimen;
+    }
+  }
+  auto same_specimen = [&](std::size_t i, std::size_t j) {
+    if (specimen_of.empty()) {
+      return false;
+    }
+    const auto a = specimen_of.find(bodies_.id[static_cast<std::size_t>(spheres_.body[i])]);
+    const auto b = specimen_of.find(bodies_.id[static_cast<std::size_t>(spheres_.body[j])]);
+    return a != specimen_of.end() && b != specimen_of.end() && a->second == b->second;
+  };
+  std::vector<std::string> overlapping;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i + 1 < pairs_.begin.size(); ++i) {
+    for (std::int32_t p = pairs_.begin[i]; p < pairs_.begin[i + 1]; ++p) {
+      const auto j = static_cast<std::size_t>(pairs_.j[static_cast<std::size_t>(p)]);
+      // A contact carried over from a saved state (restore_saved_contacts) is its state too.
+      if (same_specimen(i, j) || pairs_.active[static_cast<std::size_t>(p)]) {
+        continue;
+      }
+      const double gap = norm(spheres_.position[i] - spheres_.position[j]) - spheres_.radius[i] -
+                         spheres_.radius[j];
+      if (gap < 0.0) {
+        if (++count <= 5) {
+          overlapping.push_back(
+              fmt::format("{}-{}", bodies_.id[static_cast<std::size_t>(spheres_.body[i])],
+                          bodies_.id[static_cast<std::size_t>(spheres_.body[j])]));
+        }
+      }
+    }
+  }
+  if (count > 0) {
+    std::string list;
+    for (const auto& s : overlapping) {
+      list += (list.empty() ? "" : ", ") + s;
+    }
+    warnings_.push_back(
+        fmt::format("particles: {} pairs of spheres overlap at the start (ids {}{})", count, list,
+                    count > overlapping.size() ? ", ..." : ""));
+  }
 }
 
 }  // namespace clod

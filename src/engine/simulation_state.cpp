@@ -93,6 +93,9 @@ void Simulation::save_state(StateWriter& out) const {
   const_cast<Simulation*>(this)->visit_state(out);  // NOLINT(cppcoreguidelines-pro-type-const-cast)
 }
 
-void Simulation::restore_state(StateReader& in) { visit_state(in); }
+void Simulation::restore_state(StateReader& in) {
+  summary_valid_ = false;
+  visit_state(in);
+}
 
 }  // namespace clod

@@ -30,30 +30,10 @@ void reorder_bodies(BodyStore& bodies, SphereStore& spheres,
   }
   begin[n] = static_cast<std::int32_t>(sphere_order.size());
 
-  permute(bodies.position, order);
-  permute(bodies.velocity, order);
-  permute(bodies.angular_velocity, order);
-  permute(bodies.angular_momentum, order);
-  permute(bodies.force, order);
-  permute(bodies.torque, order);
-  permute(bodies.orientation, order);
-  permute(bodies.inv_mass, order);
-  permute(bodies.inv_inertia, order);
-  permute(bodies.mass, order);
-  permute(bodies.inertia, order);
-  permute(bodies.scale, order);
-  permute(bodies.template_index, order);
-  permute(bodies.id, order);
+  for_each_body_field(bodies, [&](const char*, auto& v) { permute(v, order); });
   bodies.sphere_begin.swap(begin);
-
-  permute(spheres.position, sphere_order);
-  permute(spheres.offset, sphere_order);
-  permute(spheres.local_offset, sphere_order);
-  permute(spheres.radius, sphere_order);
-  permute(spheres.material, sphere_order);
-  permute(spheres.key, sphere_order);
-  permute(spheres.force, sphere_order);
-  permute(spheres.torque, sphere_order);
+  // (sphere.body is permuted too, then set to the new body of each sphere.)
+  for_each_sphere_field(spheres, [&](const char*, auto& v) { permute(v, sphere_order); });
   // Body indices of spheres: new body of each sphere.
   for (std::size_t b = 0; b < n; ++b) {
     for (std::int32_t s = bodies.sphere_begin[b]; s < bodies.sphere_begin[b + 1]; ++s) {

@@ -74,38 +74,67 @@ inline std::uint64_t sphere_key(std::int64_t body_id, int component) {
   return (static_cast<std::uint64_t>(body_id) << 8) | static_cast<std::uint64_t>(component);
 }
 
+/// The one list of a body's arrays, each with its checkpoint name, in checkpoint order: the
+/// checkpoint (visit_state), the reorder and the appends (append_body) all follow it, so a new
+/// per-body array is declared above and named here only. `sphere_begin` (the CSR over the
+/// spheres, one longer) is kept apart.
+template <class Store, class F>
+void for_each_body_field(Store& b, F&& f) {
+  f("body.position", b.position);
+  f("body.velocity", b.velocity);
+  f("body.angular_velocity", b.angular_velocity);
+  f("body.angular_momentum", b.angular_momentum);
+  f("body.force", b.force);
+  f("body.torque", b.torque);
+  f("body.orientation", b.orientation);
+  f("body.inv_mass", b.inv_mass);
+  f("body.inv_inertia", b.inv_inertia);
+  f("body.mass", b.mass);
+  f("body.inertia", b.inertia);
+  f("body.scale", b.scale);
+  f("body.template_index", b.template_index);
+  f("body.id", b.id);
+}
+
+/// The same for a sphere's own arrays (the packed copies and the rolling sums, derived per step,
+/// are not in it).
+template <class Store, class F>
+void for_each_sphere_field(Store& s, F&& f) {
+  f("sphere.position", s.position);
+  f("sphere.offset", s.offset);
+  f("sphere.local_offset", s.local_offset);
+  f("sphere.radius", s.radius);
+  f("sphere.body", s.body);
+  f("sphere.material", s.material);
+  f("sphere.key", s.key);
+  f("sphere.force", s.force);
+  f("sphere.torque", s.torque);
+}
+
+/// Appends one value-initialised row to every array of for_each_body_field (the caller sets the
+/// row's values); gives its index.
+inline std::size_t append_body(BodyStore& b) {
+  for_each_body_field(b, [](const char*, auto& v) { v.emplace_back(); });
+  return b.size() - 1;
+}
+
+/// The same for a sphere.
+inline std::size_t append_sphere(SphereStore& s) {
+  for_each_sphere_field(s, [](const char*, auto& v) { v.emplace_back(); });
+  return s.size() - 1;
+}
+
 /// The stores' fields for checkpoints (engine/state_archive.hpp): every array, the packed copies
 /// too (they are refreshed within a step, but a restored step must find what the saved one left).
 template <typename A>
 void visit_state(A& a, BodyStore& b) {
-  a.field("body.position", b.position);
-  a.field("body.velocity", b.velocity);
-  a.field("body.angular_velocity", b.angular_velocity);
-  a.field("body.angular_momentum", b.angular_momentum);
-  a.field("body.force", b.force);
-  a.field("body.torque", b.torque);
-  a.field("body.orientation", b.orientation);
-  a.field("body.inv_mass", b.inv_mass);
-  a.field("body.inv_inertia", b.inv_inertia);
-  a.field("body.mass", b.mass);
-  a.field("body.inertia", b.inertia);
-  a.field("body.scale", b.scale);
-  a.field("body.template_index", b.template_index);
-  a.field("body.id", b.id);
+  for_each_body_field(b, [&](const char* name, auto& v) { a.field(name, v); });
   a.field("body.sphere_begin", b.sphere_begin);
 }
 
 template <typename A>
 void visit_state(A& a, SphereStore& s) {
-  a.field("sphere.position", s.position);
-  a.field("sphere.offset", s.offset);
-  a.field("sphere.local_offset", s.local_offset);
-  a.field("sphere.radius", s.radius);
-  a.field("sphere.body", s.body);
-  a.field("sphere.material", s.material);
-  a.field("sphere.key", s.key);
-  a.field("sphere.force", s.force);
-  a.field("sphere.torque", s.torque);
+  for_each_sphere_field(s, [&](const char* name, auto& v) { a.field(name, v); });
   a.field("sphere.hot", s.hot);
   a.field("sphere.spin", s.spin);
 }
