@@ -155,6 +155,7 @@ Simulation::Simulation(const Scenario& scenario)
   }
   setup_bodies();
   setup_geometries();
+  build_step_context();
   update_activity(0.0);
   factory_state_.resize(scenario_.factories.size());
   for (std::size_t f = 0; f < scenario_.factories.size(); ++f) {
@@ -192,24 +193,27 @@ void Simulation::resolve_special_bodies() {
   }
 }
 
-void Simulation::hold_fixed_bodies(bool after_drift) {
-  for (SpecialBody& sb : special_) {
-    if (!sb.fixed) {
-      continue;
-    }
+void Simulation::hold_prescribed(Hold when) {
+  for (const std::int32_t index : prescribed_) {
+    SpecialBody& sb = special_[static_cast<std::size_t>(index)];
     const auto k = static_cast<std::size_t>(sb.local);
-    if (!after_drift) {
+    if (when == Hold::before_drift) {
       sb.saved_position = bodies_.position[k];
       sb.saved_orientation = bodies_.orientation[k];
       continue;
     }
-    // The prescribed motion, exactly: x + V dt and the rotation by W dt.
-    bodies_.position[k] = sb.saved_position + sb.velocity * dt_;
-    bodies_.orientation[k] =
-        normalized(from_rotation_vector(sb.angular_velocity * dt_) * sb.saved_orientation);
+    if (when == Hold::after_drift) {
+      // The prescribed motion, exactly: x + V dt and the rotation by W dt.
+      bodies_.position[k] = sb.saved_position + sb.velocity * dt_;
+      bodies_.orientation[k] =
+          normalized(from_rotation_vector(sb.angular_velocity * dt_) * sb.saved_orientation);
+    }
     bodies_.velocity[k] = sb.velocity;
     bodies_.angular_velocity[k] = sb.angular_velocity;
     hold_angular_momentum(k);
+    if (when == Hold::after_drift && single_spheres_) {
+      pack_single_sphere(k);  // (clumps: update_spheres repacks every sphere after)
+    }
   }
 }
 
@@ -339,9 +343,8 @@ Vec3 Simulation::torque_point(int geometry) const {
   return spec.torque_point + spec.motion.displacement(mesh_time_);
 }
 
-void Simulation::compute_contacts(double history_dt, double bond_dt) {
-  summary_valid_ = false;  // the contacts change
-  ForceStage stage;
+void Simulation::build_step_context() {
+  ForceStage& stage = context_.force;
   stage.bodies = &bodies_;
   stage.spheres = &spheres_;
   stage.pairs = &pairs_;
@@ -350,12 +353,17 @@ void Simulation::compute_contacts(double history_dt, double bond_dt) {
   stage.primitive_velocity = &primitive_velocity_;
   stage.meshes = &meshes_;
   stage.laws = &laws_;
-  stage.history_dt = history_dt;
   stage.dt = dt_;
-  stage.single_spheres = single_spheres_;
   stage.body_rolling_limit = body_rolling_limit_;
   stage.scratch = &batches_;
   stage.parallel_min = heavy_min_;
+}
+
+void Simulation::compute_contacts(double history_dt, double bond_dt) {
+  summary_valid_ = false;  // the contacts change
+  ForceStage stage = context_.force;
+  stage.history_dt = history_dt;
+  stage.single_spheres = single_spheres_;  // a factory's clumps may end it
   {
     StageTimer t(stage_seconds_, Stage::contacts);
     evaluate_contacts(stage);
@@ -418,66 +426,71 @@ void Simulation::accumulate_loads() {
   }
 }
 
-void Simulation::step() {
-  {
-    StageTimer t(stage_seconds_, Stage::integrate);
-    if (factories_pending_) {
-      run_factories(true);
-    }
-    hold_fixed_bodies(false);
-    kick_drift();  // one-sphere bodies: also packs their spheres (no second pass)
-    hold_fixed_bodies(true);
-    if (single_spheres_) {
-      for (const SpecialBody& sb : special_) {
-        if (sb.fixed) {
-          pack_single_sphere(static_cast<std::size_t>(sb.local));
-        }
-      }
-    } else {
-      update_spheres();
-    }
-    // The walls where they are at the end of the step, like the spheres.
-    if (!meshes_.empty()) {
-      move_meshes(static_cast<double>(step_ + 1) * dt_);
-    }
+void Simulation::integrate_stage() {
+  if (factories_pending_) {
+    run_factories(true);
   }
-  {
-    StageTimer t(stage_seconds_, Stage::neighbor);
-    // A wall that appears or goes (its activity window) changes the candidates: rebuild.
-    const bool switched = update_activity(time_ + dt_);
-    const NeighborList::Due due = neighbors_.due(spheres_, mesh_travel());
-    if (switched || due == NeighborList::Due::all) {
-      rebuild_neighbors();
-    } else if (due == NeighborList::Due::meshes) {
-      // Only the moving meshes have outrun the skin: their candidates alone, no reorder.
-      neighbors_.rebuild_meshes(spheres_, walls_, meshes_, ranges_);
-      build_mesh_time_ = mesh_time_;
-    }
+  hold_prescribed(Hold::before_drift);
+  kick_drift();  // one-sphere bodies: also packs their spheres (no second pass)
+  hold_prescribed(Hold::after_drift);
+  if (!single_spheres_) {
+    update_spheres();
   }
-  {
-    form_due_bonds(time_ + dt_);
-    compute_contacts(dt_, dt_);  // times its own stages: contacts, bonds
+  // The walls where they are at the end of the step, like the spheres.
+  if (!meshes_.empty()) {
+    move_meshes(static_cast<double>(step_ + 1) * dt_);
   }
-  {
-    StageTimer t(stage_seconds_, Stage::bodies);
-    reduce_to_bodies(spheres_, bodies_, single_spheres_, light_min_);
-    add_external_loads();
-    limit_body_rolling();
-    kick();
-    for (const SpecialBody& sb : special_) {
-      if (!sb.fixed) {
-        continue;
-      }
-      bodies_.velocity[static_cast<std::size_t>(sb.local)] = sb.velocity;
-      bodies_.angular_velocity[static_cast<std::size_t>(sb.local)] = sb.angular_velocity;
-      hold_angular_momentum(static_cast<std::size_t>(sb.local));
-    }
+}
+
+void Simulation::neighbor_stage() {
+  // A wall that appears or goes (its activity window) changes the candidates: rebuild.
+  const bool switched = update_activity(time_ + dt_);
+  const NeighborList::Due due = neighbors_.due(spheres_, mesh_travel());
+  if (switched || due == NeighborList::Due::all) {
+    rebuild_neighbors();
+  } else if (due == NeighborList::Due::meshes) {
+    // Only the moving meshes have outrun the skin: their candidates alone, no reorder.
+    neighbors_.rebuild_meshes(spheres_, walls_, meshes_, ranges_);
+    build_mesh_time_ = mesh_time_;
   }
+}
+
+void Simulation::contact_stage() {
+  form_due_bonds(time_ + dt_);
+  compute_contacts(dt_, dt_);  // times its own stages: contacts, bonds
+}
+
+void Simulation::body_stage() {
+  reduce_to_bodies(spheres_, bodies_, single_spheres_, light_min_);
+  add_external_loads();
+  limit_body_rolling();
+  kick();
+  hold_prescribed(Hold::after_kick);
   time_ = static_cast<double>(step_ + 1) * dt_;
   ++step_;
-  {
-    StageTimer t(stage_seconds_, Stage::loads);
-    accumulate_loads();
+}
+
+void Simulation::load_stage() { accumulate_loads(); }
+
+void Simulation::step() {
+  // The stages in order, each timed under its name (the contact stage times its contacts and
+  // its bonds apart: Stage::count here).
+  struct Entry {
+    Stage timed;
+    void (Simulation::*run)();
+  };
+  static constexpr Entry kStages[] = {{Stage::integrate, &Simulation::integrate_stage},
+                                      {Stage::neighbor, &Simulation::neighbor_stage},
+                                      {Stage::count, &Simulation::contact_stage},
+                                      {Stage::bodies, &Simulation::body_stage},
+                                      {Stage::loads, &Simulation::load_stage}};
+  for (const Entry& e : kStages) {
+    if (e.timed == Stage::count) {
+      (this->*e.run)();
+    } else {
+      StageTimer t(stage_seconds_, e.timed);
+      (this->*e.run)();
+    }
   }
 }
 

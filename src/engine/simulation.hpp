@@ -12,6 +12,7 @@
 #include "contact/bond_table.hpp"
 #include "contact/pair_table.hpp"
 #include "engine/contact_batch.hpp"
+#include "engine/contact_forces.hpp"
 #include "engine/factory.hpp"
 #include "engine/state_archive.hpp"
 #include "engine/time_step.hpp"
@@ -63,6 +64,9 @@ class Simulation {
 
   /// Builds the stores from a validated scenario. Throws InputError for a bad time step.
   explicit Simulation(const Scenario& scenario);
+  /// The step's context points into the simulation's own stores: neither copied nor moved.
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
 
   void step();
   void run_steps(std::int64_t steps) {
@@ -188,7 +192,22 @@ class Simulation {
   /// material pairs count as formed (their form_at is not used).
   void load_bonds();
   void resolve_special_bodies();
-  void hold_fixed_bodies(bool after_drift);
+  /// When in the step a prescribed body is held to its motion.
+  enum class Hold {
+    before_drift,  ///< its pose is saved
+    after_drift,   ///< its pose advanced exactly, its velocities set (and its sphere packed)
+    after_kick     ///< its velocities set again
+  };
+  /// The one place the prescribed bodies are patched (prescribed_, at the three points of Hold).
+  void hold_prescribed(Hold when);
+  /// The context of every step, built once at set-up (after the stores exist).
+  void build_step_context();
+  // The stages of one step, in order (step()): each a named function over the context.
+  void integrate_stage();  ///< factories, kick + drift, prescribed bodies, spheres, meshes
+  void neighbor_stage();   ///< walls switched on or off, the lists rebuilt when due
+  void contact_stage();    ///< bonds due, contact forces, bond forces
+  void body_stage();       ///< loads onto bodies, the closing half kick, the clock
+  void load_stage();       ///< the geometries' loads and their statistics
   void add_external_loads();
   void hold_angular_momentum(std::size_t body);
   void accumulate_loads();
@@ -282,6 +301,16 @@ class Simulation {
     Quat saved_orientation;
   };
   std::vector<SpecialBody> special_;
+  /// The prescribed bodies (special_ entries with `fixed`): an index set into special_, which
+  /// holds their state (prescribed velocities, the pose saved before the drift).
+  std::vector<std::int32_t> prescribed_;
+  /// What every stage of a step reads besides the simulation's scalars, built once at set-up
+  /// (as Box2D v3's b2StepContext): the force stage's views of the stores (pointers to members,
+  /// stable: a Simulation is neither copied nor moved).
+  struct StepContext {
+    ForceStage force;
+  };
+  StepContext context_;
   struct FactoryState {
     std::int64_t next = 0;  ///< next planned particle
     double budget = 0.0;    ///< kg or particles carried over between steps (dynamic)

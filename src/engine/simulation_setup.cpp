@@ -36,6 +36,9 @@ void Simulation::setup_bodies() {
     sb.angular_velocity = p.angular_velocity;
     sb.force = p.external_force;
     sb.torque = p.external_torque;
+    if (sb.fixed) {
+      prescribed_.push_back(static_cast<std::int32_t>(special_.size()));
+    }
     special_.push_back(sb);
   }
 }
