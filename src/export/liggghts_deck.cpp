@@ -9,7 +9,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <numeric>
 #include <stdexcept>
 
 #include "clod/version.hpp"
@@ -117,14 +116,19 @@ std::vector<Wall> walls_of(const Scenario& sc) {
 
 std::string vec(const Vec3& v) { return fmt::format("{:.17g} {:.17g} {:.17g}", v.x, v.y, v.z); }
 
-/// The data file: one atom per body (every body is one sphere in the subset), ids clod's + 1
-/// (LIGGGHTS ids start at 1), in id order. The density is the body's mass over the sphere's
-/// volume, so that LIGGGHTS' mass is clod's to the bit's worth of the formula.
+/// The data file: one atom per single-sphere body, ids clod's + 1 (LIGGGHTS ids start at 1), in
+/// id order. Clumps are not in it: the deck inserts them (insertion_section), with LIGGGHTS' ids.
+/// The density is the body's mass over the sphere's volume, so that LIGGGHTS' mass is clod's to the
+/// bit's worth of the formula.
 std::string data_file(const Simulation& start, const Bounds& box, int types) {
   const BodyStore& b = start.bodies();
   const SphereStore& s = start.spheres();
-  std::vector<std::size_t> order(b.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    if (!is_clump_template(start.scenario(), b.template_index[i])) {
+      order.push_back(i);
+    }
+  }
   std::sort(order.begin(), order.end(),
             [&](std::size_t i, std::size_t j) { return b.id[i] < b.id[j]; });
   std::string atoms, velocities;
@@ -140,8 +144,8 @@ std::string data_file(const Simulation& start, const Bounds& box, int types) {
   std::string text = fmt::format(
       "LIGGGHTS data file written by clod {} export liggghts\n\n{} atoms\n{} atom types\n\n"
       "{:.17g} {:.17g} xlo xhi\n{:.17g} {:.17g} ylo yhi\n{:.17g} {:.17g} zlo zhi\n",
-      kVersion, b.size(), types, box.lo.x, box.hi.x, box.lo.y, box.hi.y, box.lo.z, box.hi.z);
-  if (b.size() > 0) {
+      kVersion, order.size(), types, box.lo.x, box.hi.x, box.lo.y, box.hi.y, box.lo.z, box.hi.z);
+  if (!order.empty()) {
     text += "\nAtoms\n\n" + atoms + "\nVelocities\n\n" + velocities;
   }
   return text;
@@ -213,9 +217,13 @@ std::string wall_section(const std::vector<Wall>& walls, const std::string& mode
   return text;
 }
 
-/// The time series: clod's timeseries.csv columns that LIGGGHTS can give, by the same names.
-std::string output_section(const std::vector<Wall>& walls, long long every) {
-  std::string title = "time,bodies,spheres,kinetic_energy", row = "${t},${n},${n},${ke}", vars;
+/// The time series: clod's timeseries.csv columns that LIGGGHTS can give, by the same names. With
+/// clumps (the group clumps_ of inserted bodies) the kinetic energy is the single spheres' plus
+/// the bodies' (ke/multisphere, erotate/multisphere: the atoms' own would count each body's
+/// spheres), and `bodies` is not written: no LIGGGHTS 3.8 output counts the bodies.
+std::string output_section(const std::vector<Wall>& walls, long long every, bool clumps) {
+  std::string title = clumps ? "time,spheres,kinetic_energy" : "time,bodies,spheres,kinetic_energy";
+  std::string row = clumps ? "${t},${n},${ke}" : "${t},${n},${n},${ke}", vars;
   for (const Wall& w : walls) {
     const char* names[] = {"fx", "fy", "fz", "f", "tx", "ty", "tz"};
     const int index[] = {1, 2, 3, 0, 4, 5, 6};
@@ -231,11 +239,16 @@ std::string output_section(const std::vector<Wall>& walls, long long every) {
       row += fmt::format(",${{{}}}", var);
     }
   }
+  const std::string ke =
+      clumps ? "compute ke_tc clumps_ ke\ncompute ke_rc clumps_ erotate/sphere\n"
+               "compute ke_tm all ke/multisphere\ncompute ke_rm all erotate/multisphere\n"
+               "variable ke equal c_ke_t+c_ke_r-c_ke_tc-c_ke_rc+c_ke_tm+c_ke_rm\n"
+             : "variable ke equal c_ke_t+c_ke_r\n";
   return fmt::format(
-      "compute ke_t all ke\ncompute ke_r all erotate/sphere\n"
-      "variable t equal step*dt\nvariable n equal count(all)\nvariable ke equal c_ke_t+c_ke_r\n"
+      "compute ke_t all ke\ncompute ke_r all erotate/sphere\n{}"
+      "variable t equal step*dt\nvariable n equal count(all)\n"
       "{}fix series all print {} \"{}\" file timeseries.csv screen no title \"{}\"\n",
-      vars, every, row, title);
+      ke, vars, every, row, title);
 }
 
 std::string dump_formats(int n) {
@@ -311,8 +324,12 @@ LiggghtsDeck liggghts_deck(const Scenario& sc, const Simulation& start) {
                       vec(sc.simulation.gravity / g));
   }
   in += wall_section(walls, model);
+  const std::string inserts = insertion_section(sc, start);
+  in += inserts;
+  // With clumps too: fix multisphere integrates its bodies and nve/sphere leaves their atoms alone
+  // (a free fall of both kinds is exact, tests/validation/test_xcheck_clumps.py).
   in += "fix integrate all nve/sphere\n";
-  in += output_section(walls, every);
+  in += output_section(walls, every, !inserts.empty());
   in += fmt::format(
       "thermo {}\nthermo_style custom step atoms ke\nthermo_modify lost ignore norm no\n"
       "dump final all custom {} final.liggghts id type radius mass x y z vx vy vz omegax omegay "

@@ -31,6 +31,20 @@ void check_liggghts_subset(const Scenario& sc);
 /// time step and skin are the deck's. Calls check_liggghts_subset first.
 LiggghtsDeck liggghts_deck(const Scenario& sc, const Simulation& start);
 
+/// Whether template `t` is a clump (more than one sphere).
+bool is_clump_template(const Scenario& sc, int t);
+
+/// Whether the deck makes factory `f`'s bodies itself: a factory of clumps, exported as
+/// particletemplate/multisphere + particledistribution/discrete/numberbased + insert/pack
+/// (a statistical match). Other (static) factories' spheres are in data.clod, clod's own start.
+bool inserted_by_liggghts(const Scenario& sc, const FactorySpec& f);
+
+/// The deck's lines for those factories (empty without one): a block region, the templates at
+/// the factory's scale with clod's mass and principal inertia, the number fractions and
+/// insert/pack, then fix multisphere. Throws InputError where the start state already holds
+/// particles in a region (insert/pack would count them towards the region's number).
+std::string insertion_section(const Scenario& sc, const Simulation& start);
+
 /// Writes every file under `dir` (created with its subfolders); throws std::runtime_error when a
 /// file cannot be written.
 void write_deck(const LiggghtsDeck& deck, const std::string& dir);

@@ -4,9 +4,9 @@
 // than approximated.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
-#include <set>
 
 #include "export/liggghts_deck.hpp"
 
@@ -56,25 +56,53 @@ void check_interactions(const Scenario& sc) {
   }
 }
 
-/// The templates that bodies of the run use: those of the particles and of the factories.
-std::set<int> used_templates(const Scenario& sc) {
-  std::set<int> used;
-  for (const ParticleSpec& p : sc.particles) {
-    used.insert(p.template_index);
+void check_clump_factory(const Scenario& sc, std::size_t k) {
+  const FactorySpec& f = sc.factories[k];
+  const std::string key = fmt::format("factories.{}.", k);
+  for (int t : f.templates) {
+    if (!is_clump_template(sc, t)) {
+      refuse(sc, key + "templates",
+             "a factory of clumps and single spheres together: give the single spheres a "
+             "factory of their own");
+    }
   }
-  for (const FactorySpec& f : sc.factories) {
-    used.insert(f.templates.begin(), f.templates.end());
+  if (f.dynamic() || f.start > 0.0) {
+    refuse(sc, key.substr(0, key.size() - 1),
+           "a dynamic or delayed factory of clumps: only a static one, filled at the start "
+           "(insert/pack insert_every once), is exported");
   }
-  return used;
+  if (f.size.distribution != SizeDistribution::fixed) {
+    refuse(sc, key + "size",
+           "a size distribution: a LIGGGHTS multisphere template has one size, and a discrete "
+           "set of templates would only approximate the distribution; give size: {distribution: "
+           "fixed, value: S}");
+  }
+  if (!f.random_orientation) {
+    refuse(sc, key + "orientation",
+           "clod's unrotated principal frame is not LIGGGHTS' orientation template (its own "
+           "eigenvectors)");
+  }
+  if (norm(f.velocity_spread) > 0.0) {
+    refuse(sc, key + "velocity_spread",
+           "a velocity spread: insert/pack's vel uniform is not known to draw clod's uniform "
+           "v +- spread");
+  }
+  if (!std::holds_alternative<BoxSpec>(sc.geometries[static_cast<std::size_t>(f.region)].shape)) {
+    refuse(sc, key + "region", "a region other than a box (insert/pack into a block region)");
+  }
+  if ((f.count > 0) == (f.total_mass > 0.0)) {
+    refuse(sc, key + "count",
+           "insert/pack fills to one limit: give count or total_mass, not both or neither");
+  }
 }
 
 void check_bodies(const Scenario& sc) {
-  for (int t : used_templates(sc)) {
-    const TemplateSpec& spec = sc.templates[static_cast<std::size_t>(t)];
-    if (spec.spheres.size() != 1) {
+  for (const ParticleSpec& p : sc.particles) {
+    if (is_clump_template(sc, p.template_index)) {
+      const TemplateSpec& spec = sc.templates[static_cast<std::size_t>(p.template_index)];
       refuse(sc, "templates." + spec.name + ".spheres",
-             "a clump (multi-sphere template): LIGGGHTS reads no multisphere bodies from a data "
-             "file, and the factory mapping to particletemplate/multisphere is not written yet");
+             "a clump read from a file or a list: LIGGGHTS reads no multisphere bodies from a "
+             "data file (clumps are exported through a static factory only: insert/pack)");
     }
   }
   for (const ParticleSpec& p : sc.particles) {
@@ -92,10 +120,12 @@ void check_bodies(const Scenario& sc) {
   }
   for (std::size_t k = 0; k < sc.factories.size(); ++k) {
     const FactorySpec& f = sc.factories[k];
-    if (f.dynamic() || f.start > 0.0) {
+    if (inserted_by_liggghts(sc, f)) {
+      check_clump_factory(sc, k);
+    } else if (f.dynamic() || f.start > 0.0) {
       refuse(sc, fmt::format("factories.{}", k),
-             "a dynamic or delayed factory: only a static one, whose particles clod places at "
-             "t = 0 and the deck reads as its starting state, is exported");
+             "a dynamic or delayed factory of spheres: only a static one, whose particles clod "
+             "places at t = 0 and the deck reads as its starting state, is exported");
     }
   }
 }
@@ -139,6 +169,15 @@ void check_geometries(const Scenario& sc) {
 }
 
 }  // namespace
+
+bool is_clump_template(const Scenario& sc, int t) {
+  return sc.templates[static_cast<std::size_t>(t)].spheres.size() != 1;
+}
+
+bool inserted_by_liggghts(const Scenario& sc, const FactorySpec& f) {
+  return std::any_of(f.templates.begin(), f.templates.end(),
+                     [&](int t) { return is_clump_template(sc, t); });
+}
 
 void check_liggghts_subset(const Scenario& sc) {
   check_interactions(sc);

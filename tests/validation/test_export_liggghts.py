@@ -50,7 +50,7 @@ REFUSALS = [
     ("hertz_impact.yaml", ["interactions.0.rolling_model=epsd",
                            "interactions.0.rolling_friction=0.1"], "interactions.0.rolling_model"),
     ("factory_bin.yaml", ["interactions.0.rolling_model=none", "interactions.1.rolling_model=none"],
-     "templates.long2.spheres"),
+     "factories.0.size"),
 ]
 for scenario, sets, key in REFUSALS:
     out = t.path("refused")
@@ -59,4 +59,26 @@ for scenario, sets, key in REFUSALS:
     t.check(r.returncode == 2 and len(lines) == 1 and key in lines[0] and "LIGGGHTS" in lines[0]
             and not os.path.exists(out) and r.stdout == "",
             "%s %s refused: exit %d, %r" % (scenario, sets, r.returncode, lines))
+
+# The clump examples (examples/bench/clump_bed*.yaml): clump_bed.yaml reads its clumps from a file
+# (refused: templates.long2.spheres, LIGGGHTS reads no clumps from a data file, once its bed exists)
+# and clump_bed_make.yaml is refused for its type A rolling, then for its size distribution; with
+# neither (the study's shapes at one scale, docs/crosscheck.md "Clumps") its deck runs 5 steps.
+MAKE = os.path.join(src, "examples", "bench", "clump_bed_make.yaml")
+NO_ROLLING = ["interactions.0.rolling_model=none", "interactions.1.rolling_model=none"]
+for sets, key in ((["factories.0.count=500"], "interactions.0.rolling_model"),
+                  (NO_ROLLING + ["factories.0.count=500"], "factories.0.size")):
+    out = t.path("refused")
+    r = xcheck.export(t, MAKE, out, sets)
+    lines = r.stderr.strip().splitlines()
+    t.check(r.returncode == 2 and len(lines) == 1 and key + ":" in lines[0]
+            and not os.path.exists(out), "clump_bed_make.yaml %s refused by %s: %r" % (sets, key, lines))
+out = t.path("clump_bed_make")
+r = xcheck.export(t, MAKE, out, NO_ROLLING + ["factories.0.count=500",
+                                              "factories.0.size={distribution: fixed, value: 0.98}"])
+if t.check(r.returncode == 0, "clump_bed_make.yaml with no rolling and one size exported: %s"
+           % r.stderr.strip()):
+    rc, text, wall = xcheck.run_deck(out, steps=5)
+    t.check(rc == 0 and "inserted 500 particle templates" in text,
+            "its deck inserts the 500 clumps and runs 5 steps in LIGGGHTS (exit %d, %.1f s)" % (rc, wall))
 t.finish()
