@@ -94,3 +94,5 @@ foreach(script ${CLOD_CROSSCHECK_TESTS})
                    --work ${CMAKE_CURRENT_BINARY_DIR}/crosscheck/${name} --source ${CMAKE_SOURCE_DIR})
   set_tests_properties(crosscheck.${name} PROPERTIES LABELS crosscheck TIMEOUT 1800)
 endforeach()
+# The clump bed and the disk through it pour 3 beds in both codes (about 15 minutes of one core).
+set_tests_properties(crosscheck.xcheck_clump_bed PROPERTIES TIMEOUT 3600)

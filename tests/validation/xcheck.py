@@ -194,3 +194,51 @@ def blade_rows(test, table, case, states, steady, tol, columns=None):
     np.savetxt(test.path("blade_force_liggghts.csv"),
                np.column_stack([ls["time"], ls["blade.fx"], ls["blade.fz"]]), delimiter=",",
                header="time,fx,fz", comments="")
+
+
+def deck_templates(deck):
+    """The multisphere templates of an exported deck, in the order of its fixes: for each, the
+    sphere centres (clod's principal frame, scaled) and radii, and the body's mass."""
+    out = []
+    with open(os.path.join(deck, "in.clod"), encoding="utf-8") as f:
+        for line in f:
+            w = line.split()
+            if len(w) > 3 and w[3] == "particletemplate/multisphere":
+                n = int(w[w.index("nspheres") + 1])
+                k = w.index("spheres", w.index("ntry")) + 1
+                v = np.array([float(x) for x in w[k:k + 4 * n]]).reshape(n, 4)
+                out.append((v[:, :3], v[:, 3], float(w[w.index("mass") + 1])))
+    return out
+
+
+def rotate(q, v):
+    """Rotates the rows of v by the unit quaternions q (rows w, x, y, z)."""
+    w, u = q[:, :1], q[:, 1:]
+    t = 2 * np.cross(u, v)
+    return v + w * t + np.cross(u, t)
+
+
+def clod_clump_spheres(res, templates, names):
+    """The spheres of clod's final.csv bodies (template name in `names`, in the deck's template
+    order): centre of mass + orientation applied to the deck's principal-frame centres. Returns
+    (positions, radii, total body mass)."""
+    pos, rad, mass = [], [], 0.0
+    for b in res.final:
+        centres, radii, _ = templates[names.index(b["template"])]
+        q = np.tile([b["qw"], b["qx"], b["qy"], b["qz"]], (len(radii), 1))
+        pos.append(np.array([b["x"], b["y"], b["z"]]) + rotate(q, centres))
+        rad.append(radii)
+        mass += b["mass"]
+    return np.concatenate(pos), np.concatenate(rad), mass
+
+
+def bulk_density(pos, rad, mass, lo, hi, cell):
+    """Mass over the occupied volume: the floor lo..hi (x, y) in square columns of side `cell`,
+    the height of each the top of its highest sphere (centre in the column), the volume their
+    mean height times the floor's area. The same function for both codes' spheres."""
+    nx, ny = int(round((hi[0] - lo[0]) / cell)), int(round((hi[1] - lo[1]) / cell))
+    ix = np.clip(((pos[:, 0] - lo[0]) / cell).astype(int), 0, nx - 1)
+    iy = np.clip(((pos[:, 1] - lo[1]) / cell).astype(int), 0, ny - 1)
+    top = np.zeros(nx * ny)
+    np.maximum.at(top, ix * ny + iy, pos[:, 2] + rad)
+    return mass / (top.mean() * (hi[0] - lo[0]) * (hi[1] - lo[1]))
