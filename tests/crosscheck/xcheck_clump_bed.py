@@ -17,7 +17,6 @@ mean of |F| on the disk, its mean draught and vertical force per seed, and the p
 LIGGGHTS - clod with its 95 % CI (Student t, 2 degrees of freedom): the check is that the CI holds
 0 or the difference is within 5 %, as for the disk in the sphere bed (xcheck_disk.py).
 """
-import math
 import os
 import re
 import sys
@@ -28,7 +27,6 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import clodtest as ct
 import xcheck
 
-T975_2 = 4.302652729911275  # Student t, 97.5 % quantile, 2 degrees of freedom
 TOL_BED = 0.02
 SETTLED, STEADY, G = 0.35, 0.5, 9.81
 FLOOR = ((0.0, 0.0), (0.16, 0.04))
@@ -110,18 +108,7 @@ with open(t.path("clump_bed_seeds.csv"), "w", encoding="utf-8") as f:
             t.check(c.min() > 0 and l.min() > 0, "the disk meets the bed in every run of both codes")
         for s in range(len(c)):
             f.write("disk %s,%d,%.9g,%.9g\n" % (name, s + 1, c[s], l[s]))
-        d = l - c
-        half = T975_2 * d.std(ddof=1) / math.sqrt(len(d))
-        rel = d.mean() / abs(c.mean())
-        verdict = "pass" if abs(d.mean()) <= half or abs(rel) <= 0.05 else "FAIL"
-        print("disk in clump bed  %-22s clod %s (mean %.4g, sd %.3g)  LIGGGHTS %s (mean %.4g, sd "
-              "%.3g)  difference %.4g +- %.3g (95 %% CI) = %+.2f %%  %s"
-              % (name, np.array2string(c, precision=4), c.mean(), c.std(ddof=1),
-                 np.array2string(l, precision=4), l.mean(), l.std(ddof=1), d.mean(), half,
-                 100 * rel, verdict), flush=True)
-        table.append(("disk in clump bed", name, c.mean(), l.mean(), rel,
-                      "CI %+.2f..%+.2f %% or 5 %%" % (100 * (d.mean() - half) / abs(c.mean()),
-                                                     100 * (d.mean() + half) / abs(c.mean())), verdict))
+        xcheck.paired_row(table, "disk in clump bed", name, c, l)
 xcheck.save_table(t, table)
 for line in table:
     t.check(line[-1] == "pass", "%s %s: %s" % (line[0], line[1], line[5] if isinstance(line[5], str)

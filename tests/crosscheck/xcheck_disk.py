@@ -13,7 +13,6 @@ of |F| on the disk (disk.f), and the mean draught (-disk.fx) and vertical force 
 difference LIGGGHTS - clod is paired by start state; its mean and 95 % CI (Student t, 2 degrees of
 freedom) are reported. The check: the CI of each mean figure holds 0 or the difference is within 5 %.
 """
-import math
 import os
 import sys
 
@@ -23,7 +22,6 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import clodtest as ct
 import xcheck
 
-T975_2 = 4.302652729911275  # Student t, 97.5 % quantile, 2 degrees of freedom
 t = ct.Test(__doc__)
 stl = t.path("disk.stl")
 r = t.run(["opener", "--profile", "no1", "--diameter", "120", "--hub-diameter", "20",
@@ -51,19 +49,7 @@ with open(t.path("disk_replicates.csv"), "w", encoding="utf-8") as f:
         l = np.array([fig(s[1]) for s in states])
         for k in range(len(c)):
             f.write("%s,%d,%.9g,%.9g\n" % (name, k, c[k], l[k]))
-        d = l - c
-        half = T975_2 * d.std(ddof=1) / math.sqrt(len(d))
-        rel = d.mean() / abs(c.mean())
-        holds = abs(d.mean()) <= half or abs(rel) <= 0.05
-        verdict = "pass" if holds else "FAIL"
-        print("disk rolled  %-22s clod %s (mean %.4g, sd %.3g)  LIGGGHTS %s (mean %.4g, sd %.3g)  "
-              "difference %.4g +- %.3g (95 %% CI) = %+.2f %%  %s"
-              % (name, np.array2string(c, precision=4), c.mean(), c.std(ddof=1),
-                 np.array2string(l, precision=4), l.mean(), l.std(ddof=1), d.mean(), half,
-                 100 * rel, verdict), flush=True)
-        table.append(("disk rolled", name, c.mean(), l.mean(), rel,
-                      "CI %+.2f..%+.2f %% or 5 %%" % (100 * (d.mean() - half) / abs(c.mean()),
-                                                     100 * (d.mean() + half) / abs(c.mean())), verdict))
+        xcheck.paired_row(table, "disk rolled", name, c, l)
 cs, ls, _ = states[0]
 np.savetxt(t.path("disk_force.csv"), np.column_stack([cs["time"], cs["disk.fx"], cs["disk.fz"]]),
            delimiter=",", header="time,fx,fz", comments="")

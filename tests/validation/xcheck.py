@@ -4,6 +4,7 @@ final.liggghts), and measure both codes' results the same way.
 """
 import csv
 import json
+import math
 import os
 import shutil
 import subprocess
@@ -242,3 +243,24 @@ def bulk_density(pos, rad, mass, lo, hi, cell):
     top = np.zeros(nx * ny)
     np.maximum.at(top, ix * ny + iy, pos[:, 2] + rad)
     return mass / (top.mean() * (hi[0] - lo[0]) * (hi[1] - lo[1]))
+
+
+T975_2 = 4.302652729911275  # Student t, 97.5 % quantile, 2 degrees of freedom
+
+
+def paired_row(table, case, figure, c, l):
+    """One figure of 3 replicates paired by start state or seed (the disk cases): the difference
+    l - c, its mean and 95 % CI (Student t); it passes when the CI holds 0 or the mean difference
+    is within 5 % of clod's mean. Prints both codes' values and appends the table row."""
+    d = l - c
+    half = T975_2 * d.std(ddof=1) / math.sqrt(len(d))
+    rel = d.mean() / abs(c.mean())
+    verdict = "pass" if abs(d.mean()) <= half or abs(rel) <= 0.05 else "FAIL"
+    print("%s  %-22s clod %s (mean %.4g, sd %.3g)  LIGGGHTS %s (mean %.4g, sd %.3g)  "
+          "difference %.4g +- %.3g (95 %% CI) = %+.2f %%  %s"
+          % (case, figure, np.array2string(c, precision=4), c.mean(), c.std(ddof=1),
+             np.array2string(l, precision=4), l.mean(), l.std(ddof=1), d.mean(), half,
+             100 * rel, verdict), flush=True)
+    table.append((case, figure, c.mean(), l.mean(), rel,
+                  "CI %+.2f..%+.2f %% or 5 %%" % (100 * (d.mean() - half) / abs(c.mean()),
+                                                 100 * (d.mean() + half) / abs(c.mean())), verdict))
