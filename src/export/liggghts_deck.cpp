@@ -355,6 +355,12 @@ LiggghtsDeck liggghts_deck(const Scenario& sc, const Simulation& start) {
         "LIGGGHTS caps the tangential force at mu |F_n| with the damped normal force; clod at "
         "mu |F_ne| with the elastic one (docs/crosscheck.md)");
   }
+  if (!inserts.empty()) {
+    deck.notes.push_back(
+        "LIGGGHTS inserts the clumps of the factories with its own random numbers (insert/pack): "
+        "the bed is a statistical match of clod's, not the same packing (docs/crosscheck.md "
+        "\"Clumps\")");
+  }
   std::string readme = fmt::format(
       "LIGGGHTS 3.8 deck of {} written by clod {} export liggghts.\nRun it here with:\n  {}\n"
       "(as root, OpenMPI also needs --allow-run-as-root). It writes timeseries.csv with clod's "

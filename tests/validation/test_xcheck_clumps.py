@@ -41,6 +41,8 @@ for mass, name in zip(templates, ("long2", "triple3")):
     t.close_to("%s mass in the deck" % name, float(mass), body["mass"], rel_tol=1e-12)
 data = ct.read_text(os.path.join(deck, "data.clod"))
 t.check("\n1 atoms\n" in data, "data.clod holds the single sphere only")
+t.check("statistical match" in ct.read_text(os.path.join(deck, "README")),
+        "the deck's README says the clump bed is a statistical match")
 
 rc, out, wall = xcheck.run_deck(deck)
 if rc != 0:
