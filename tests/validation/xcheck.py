@@ -4,6 +4,7 @@ final.liggghts), and measure both codes' results the same way.
 """
 import csv
 import json
+import math
 import os
 import shutil
 import subprocess
@@ -194,3 +195,72 @@ def blade_rows(test, table, case, states, steady, tol, columns=None):
     np.savetxt(test.path("blade_force_liggghts.csv"),
                np.column_stack([ls["time"], ls["blade.fx"], ls["blade.fz"]]), delimiter=",",
                header="time,fx,fz", comments="")
+
+
+def deck_templates(deck):
+    """The multisphere templates of an exported deck, in the order of its fixes: for each, the
+    sphere centres (clod's principal frame, scaled) and radii, and the body's mass."""
+    out = []
+    with open(os.path.join(deck, "in.clod"), encoding="utf-8") as f:
+        for line in f:
+            w = line.split()
+            if len(w) > 3 and w[3] == "particletemplate/multisphere":
+                n = int(w[w.index("nspheres") + 1])
+                k = w.index("spheres", w.index("ntry")) + 1
+                v = np.array([float(x) for x in w[k:k + 4 * n]]).reshape(n, 4)
+                out.append((v[:, :3], v[:, 3], float(w[w.index("mass") + 1])))
+    return out
+
+
+def rotate(q, v):
+    """Rotates the rows of v by the unit quaternions q (rows w, x, y, z)."""
+    w, u = q[:, :1], q[:, 1:]
+    t = 2 * np.cross(u, v)
+    return v + w * t + np.cross(u, t)
+
+
+def clod_clump_spheres(res, templates, names):
+    """The spheres of clod's final.csv bodies (template name in `names`, in the deck's template
+    order): centre of mass + orientation applied to the deck's principal-frame centres. Returns
+    (positions, radii, total body mass)."""
+    pos, rad, mass = [], [], 0.0
+    for b in res.final:
+        centres, radii, _ = templates[names.index(b["template"])]
+        q = np.tile([b["qw"], b["qx"], b["qy"], b["qz"]], (len(radii), 1))
+        pos.append(np.array([b["x"], b["y"], b["z"]]) + rotate(q, centres))
+        rad.append(radii)
+        mass += b["mass"]
+    return np.concatenate(pos), np.concatenate(rad), mass
+
+
+def bulk_density(pos, rad, mass, lo, hi, cell):
+    """Mass over the occupied volume: the floor lo..hi (x, y) in square columns of side `cell`,
+    the height of each the top of its highest sphere (centre in the column), the volume their
+    mean height times the floor's area. The same function for both codes' spheres."""
+    nx, ny = int(round((hi[0] - lo[0]) / cell)), int(round((hi[1] - lo[1]) / cell))
+    ix = np.clip(((pos[:, 0] - lo[0]) / cell).astype(int), 0, nx - 1)
+    iy = np.clip(((pos[:, 1] - lo[1]) / cell).astype(int), 0, ny - 1)
+    top = np.zeros(nx * ny)
+    np.maximum.at(top, ix * ny + iy, pos[:, 2] + rad)
+    return mass / (top.mean() * (hi[0] - lo[0]) * (hi[1] - lo[1]))
+
+
+T975_2 = 4.302652729911275  # Student t, 97.5 % quantile, 2 degrees of freedom
+
+
+def paired_row(table, case, figure, c, l):
+    """One figure of 3 replicates paired by start state or seed (the disk cases): the difference
+    l - c, its mean and 95 % CI (Student t); it passes when the CI holds 0 or the mean difference
+    is within 5 % of clod's mean. Prints both codes' values and appends the table row."""
+    d = l - c
+    half = T975_2 * d.std(ddof=1) / math.sqrt(len(d))
+    rel = d.mean() / abs(c.mean())
+    verdict = "pass" if abs(d.mean()) <= half or abs(rel) <= 0.05 else "FAIL"
+    print("%s  %-22s clod %s (mean %.4g, sd %.3g)  LIGGGHTS %s (mean %.4g, sd %.3g)  "
+          "difference %.4g +- %.3g (95 %% CI) = %+.2f %%  %s"
+          % (case, figure, np.array2string(c, precision=4), c.mean(), c.std(ddof=1),
+             np.array2string(l, precision=4), l.mean(), l.std(ddof=1), d.mean(), half,
+             100 * rel, verdict), flush=True)
+    table.append((case, figure, c.mean(), l.mean(), rel,
+                  "CI %+.2f..%+.2f %% or 5 %%" % (100 * (d.mean() - half) / abs(c.mean()),
+                                                 100 * (d.mean() + half) / abs(c.mean())), verdict))
