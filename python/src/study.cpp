@@ -1,12 +1,13 @@
 // clod._clod.experiment and clod._clod.sweep: the functions `clod experiment` and `clod sweep`
-// call (study/experiment.hpp, study/sweep.hpp), with the GIL released while they run.
+// call (study/experiment/experiment.hpp, study/sweep/sweep.hpp), with the GIL released while they
+// run.
 #include <pybind11/stl.h>
 
 #include <filesystem>
 
 #include "bind.hpp"
-#include "study/experiment.hpp"
-#include "study/sweep.hpp"
+#include "study/experiment/experiment.hpp"
+#include "study/sweep/sweep.hpp"
 
 namespace clod::python {
 
@@ -77,7 +78,7 @@ void bind_study(py::module_& m) {
          const std::string& executable) {
         study::SweepOptions o;
         o.study = study;
-        // The folder `clod sweep` would choose (study/sweep.cpp), so that Python can read it.
+        // The folder `clod sweep` would choose (study/sweep/sweep.cpp), so that Python can read it.
         o.out = out.empty() ? (std::filesystem::path("results") /
                                ("sweep-" + study::load_sweep_plan(study).name))
                                   .string()

@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
-#include "study/calibrate.hpp"
+#include "study/calibrate/calibrate.hpp"
 
 namespace clod::cli {
 

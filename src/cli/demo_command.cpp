@@ -11,7 +11,7 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "core/error.hpp"
-#include "study/demo.hpp"
+#include "study/experiments/demo.hpp"
 
 namespace clod::cli {
 

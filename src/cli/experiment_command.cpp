@@ -8,7 +8,7 @@
 
 #include "cli/commands.hpp"
 #include "core/error.hpp"
-#include "study/experiment.hpp"
+#include "study/experiment/experiment.hpp"
 
 namespace clod::cli {
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
-#include "study/report.hpp"
+#include "study/report/report.hpp"
 
 namespace clod::cli {
 

@@ -1,9 +1,9 @@
-#include "study/calibration_shapes.hpp"
+#include "study/build/calibration_shapes.hpp"
 
 #include <stdexcept>
 
-#include "study/soil.hpp"
-#include "study/stage.hpp"
+#include "study/build/soil.hpp"
+#include "study/build/stage.hpp"
 
 namespace clod::study {
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/vec3.hpp"
-#include "study/params.hpp"
+#include "study/build/params.hpp"
 
 namespace clod::study {
 

@@ -1,4 +1,4 @@
-#include "study/disk.hpp"
+#include "study/build/disk.hpp"
 
 #include <fmt/format.h>
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "geometry/trimesh.hpp"
-#include "study/params.hpp"
+#include "study/build/params.hpp"
 
 namespace clod::study {
 

@@ -1,4 +1,4 @@
-#include "study/lab_soil.hpp"
+#include "study/build/lab_soil.hpp"
 
 #include <fmt/format.h>
 
@@ -7,9 +7,9 @@
 #include <map>
 
 #include "engine/simulation.hpp"
-#include "study/calibration_shapes.hpp"
-#include "study/soil.hpp"
-#include "study/stage.hpp"
+#include "study/build/calibration_shapes.hpp"
+#include "study/build/soil.hpp"
+#include "study/build/stage.hpp"
 
 namespace clod::study {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "study/params.hpp"
+#include "study/build/params.hpp"
 
 namespace clod {
 class Simulation;

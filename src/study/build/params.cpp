@@ -1,4 +1,4 @@
-#include "study/params.hpp"
+#include "study/build/params.hpp"
 
 #include <fmt/format.h>
 

@@ -1,4 +1,4 @@
-#include "study/soil.hpp"
+#include "study/build/soil.hpp"
 
 #include <fmt/format.h>
 
@@ -7,7 +7,7 @@
 #include <map>
 
 #include "engine/simulation.hpp"
-#include "study/stage.hpp"
+#include "study/build/stage.hpp"
 
 namespace clod::study {
 

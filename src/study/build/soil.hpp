@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "study/params.hpp"
+#include "study/build/params.hpp"
 
 namespace clod {
 class Simulation;

@@ -1,4 +1,4 @@
-#include "study/stage.hpp"
+#include "study/build/stage.hpp"
 
 #include <fcntl.h>
 #include <fmt/format.h>

@@ -1,4 +1,4 @@
-#include "study/calibrate.hpp"
+#include "study/calibrate/calibrate.hpp"
 
 #include <fmt/format.h>
 
@@ -7,8 +7,8 @@
 
 #include "clod/version.hpp"
 #include "io/results.hpp"
-#include "study/calibrate_runs.hpp"
-#include "study/sweep_state.hpp"
+#include "study/calibrate/calibrate_runs.hpp"
+#include "study/sweep/sweep_state.hpp"
 
 namespace clod::study {
 

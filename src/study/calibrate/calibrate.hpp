@@ -1,8 +1,8 @@
 #pragma once
 // `clod calibrate PLAN.yaml` (docs/calibration.md): fits parameters of a scenario (any key an
 // experiment takes with --set) to measured targets (headline figures of one experiment). Every
-// run is a case folder of the sweep's runner (study/sweep.hpp), so a rerun of the plan reuses the
-// runs that finished and the methods, being deterministic given the runs, take the same path.
+// run is a case folder of the sweep's runner (study/sweep/sweep.hpp), so a rerun of the plan reuses
+// the runs that finished and the methods, being deterministic given the runs, take the same path.
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>

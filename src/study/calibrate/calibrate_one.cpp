@@ -11,7 +11,7 @@
 #include <cmath>
 #include <optional>
 
-#include "study/calibrate_runs.hpp"
+#include "study/calibrate/calibrate_runs.hpp"
 
 namespace clod::study {
 

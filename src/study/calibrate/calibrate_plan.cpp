@@ -7,8 +7,8 @@
 
 #include "core/error.hpp"
 #include "io/yaml_reader.hpp"
-#include "study/calibrate.hpp"
-#include "study/experiment.hpp"
+#include "study/calibrate/calibrate.hpp"
+#include "study/experiment/experiment.hpp"
 
 namespace clod::study {
 

@@ -16,7 +16,7 @@
 #include "stats/distributions.hpp"
 #include "stats/response_surface.hpp"
 #include "stats/surface_optimum.hpp"
-#include "study/calibrate_runs.hpp"
+#include "study/calibrate/calibrate_runs.hpp"
 
 namespace clod::study {
 

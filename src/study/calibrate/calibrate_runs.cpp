@@ -1,4 +1,4 @@
-#include "study/calibrate_runs.hpp"
+#include "study/calibrate/calibrate_runs.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -12,7 +12,7 @@
 
 #include "io/yaml_reader.hpp"
 #include "stats/distributions.hpp"
-#include "study/sweep_state.hpp"
+#include "study/sweep/sweep_state.hpp"
 
 namespace clod::study {
 

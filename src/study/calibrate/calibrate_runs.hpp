@@ -1,5 +1,5 @@
 #pragma once
-// The runs of a calibration (study/calibrate.hpp): each point of the parameters, at each
+// The runs of a calibration (study/calibrate/calibrate.hpp): each point of the parameters, at each
 // replicate, is a case of the sweep's runner in DIR/cases/, named by the experiment and a digest
 // of the point, so a rerun of the plan finds it finished.
 #include <map>
@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "study/calibrate.hpp"
-#include "study/sweep.hpp"
+#include "study/calibrate/calibrate.hpp"
+#include "study/sweep/sweep.hpp"
 
 namespace clod::study {
 

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <filesystem>
 
-#include "study/calibrate_runs.hpp"
-#include "study/svg_chart.hpp"
-#include "study/sweep_state.hpp"
+#include "study/calibrate/calibrate_runs.hpp"
+#include "study/chart/svg_chart.hpp"
+#include "study/sweep/sweep_state.hpp"
 
 namespace clod::study {
 

@@ -1,4 +1,4 @@
-#include "study/svg_chart.hpp"
+#include "study/chart/svg_chart.hpp"
 
 #include <fmt/format.h>
 

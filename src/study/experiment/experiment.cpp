@@ -1,4 +1,4 @@
-#include "study/experiment.hpp"
+#include "study/experiment/experiment.hpp"
 
 #include <fmt/format.h>
 #include <omp.h>
@@ -10,7 +10,7 @@
 #include "clod/version.hpp"
 #include "core/error.hpp"
 #include "io/results.hpp"
-#include "study/experiment_context.hpp"
+#include "study/experiment/experiment_context.hpp"
 
 namespace clod::study {
 namespace fs = std::filesystem;

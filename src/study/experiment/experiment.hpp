@@ -1,13 +1,13 @@
 #pragma once
 // `clod experiment NAME`: the study's virtual experiments (STUDY.md section 5,
-// docs/experiments.md). Each one builds its stages (study/stage.hpp), reuses the prepared bed or
-// tube of its replicate from the cache, runs the cut into the results folder and writes
+// docs/experiments.md). Each one builds its stages (study/build/stage.hpp), reuses the prepared bed
+// or tube of its replicate from the cache, runs the cut into the results folder and writes
 // experiment.json with the headline figures.
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include "study/disk.hpp"
+#include "study/build/disk.hpp"
 
 namespace clod::study {
 

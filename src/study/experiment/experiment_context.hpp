@@ -1,6 +1,7 @@
 #pragma once
-// What one experiment's builder gets (study/experiment.cpp makes it): its options and keys, the
-// folders, the scenario overrides split by where they apply, and the experiment.json it fills.
+// What one experiment's builder gets (study/experiment/experiment.cpp makes it): its options and
+// keys, the folders, the scenario overrides split by where they apply, and the experiment.json it
+// fills.
 #include <yaml-cpp/yaml.h>
 
 #include <functional>
@@ -8,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "study/experiment.hpp"
-#include "study/params.hpp"
-#include "study/stage.hpp"
+#include "study/build/params.hpp"
+#include "study/build/stage.hpp"
+#include "study/experiment/experiment.hpp"
 
 namespace clod::study {
 

@@ -9,8 +9,8 @@
 #include <numbers>
 
 #include "engine/simulation.hpp"
-#include "study/calibration_shapes.hpp"
-#include "study/experiment_context.hpp"
+#include "study/build/calibration_shapes.hpp"
+#include "study/experiment/experiment_context.hpp"
 
 namespace clod::study {
 namespace {

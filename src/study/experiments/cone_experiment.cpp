@@ -12,9 +12,9 @@
 #include <stdexcept>
 
 #include "io/timeseries_csv.hpp"
-#include "study/experiment_context.hpp"
-#include "study/soil.hpp"
-#include "study/svg_chart.hpp"
+#include "study/build/soil.hpp"
+#include "study/chart/svg_chart.hpp"
+#include "study/experiment/experiment_context.hpp"
 
 namespace clod::study {
 namespace fs = std::filesystem;

@@ -1,4 +1,4 @@
-#include "study/cuts.hpp"
+#include "study/experiments/cuts.hpp"
 
 #include <fmt/format.h>
 

@@ -1,9 +1,9 @@
-#include "study/demo.hpp"
+#include "study/experiments/demo.hpp"
 
 #include <cmath>
 
 #include "core/rng.hpp"
-#include "study/experiment.hpp"
+#include "study/experiment/experiment.hpp"
 
 namespace clod {
 

@@ -1,4 +1,4 @@
-#include "study/heap_angle.hpp"
+#include "study/experiments/heap_angle.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -18,10 +18,10 @@
 
 #include "engine/simulation.hpp"
 #include "io/timeseries_csv.hpp"
-#include "study/calibration_shapes.hpp"
-#include "study/experiment_context.hpp"
-#include "study/lab_soil.hpp"
-#include "study/svg_chart.hpp"
+#include "study/build/calibration_shapes.hpp"
+#include "study/build/lab_soil.hpp"
+#include "study/chart/svg_chart.hpp"
+#include "study/experiment/experiment_context.hpp"
 
 namespace clod::study {
 namespace fs = std::filesystem;

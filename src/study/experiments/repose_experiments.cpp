@@ -2,16 +2,16 @@
 // calibration experiments of the bulk soil (STUDY.md section 3, docs/calibration.md).
 //
 // The heap stands on a steel plate at z = 0 around the vertical axis x = y = 0; its angle is
-// measured from the particles at the end (study/heap_angle.hpp).
+// measured from the particles at the end (study/experiments/heap_angle.hpp).
 #include <fmt/format.h>
 
 #include <cmath>
 #include <numbers>
 
 #include "engine/simulation.hpp"
-#include "study/calibration_shapes.hpp"
-#include "study/experiment_context.hpp"
-#include "study/heap_angle.hpp"
+#include "study/build/calibration_shapes.hpp"
+#include "study/experiment/experiment_context.hpp"
+#include "study/experiments/heap_angle.hpp"
 
 namespace clod::study {
 namespace {

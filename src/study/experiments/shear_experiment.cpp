@@ -20,8 +20,8 @@
 #include "engine/simulation.hpp"
 #include "io/timeseries_csv.hpp"
 #include "stats/distributions.hpp"
-#include "study/experiment_context.hpp"
-#include "study/lab_soil.hpp"
+#include "study/build/lab_soil.hpp"
+#include "study/experiment/experiment_context.hpp"
 
 namespace clod::study {
 namespace fs = std::filesystem;

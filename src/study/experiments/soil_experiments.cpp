@@ -8,10 +8,10 @@
 
 #include "core/error.hpp"
 #include "geometry/stl.hpp"
-#include "study/cuts.hpp"
-#include "study/disk.hpp"
-#include "study/experiment_context.hpp"
-#include "study/soil.hpp"
+#include "study/build/disk.hpp"
+#include "study/build/soil.hpp"
+#include "study/experiment/experiment_context.hpp"
+#include "study/experiments/cuts.hpp"
 
 namespace clod::study {
 namespace fs = std::filesystem;

@@ -1,4 +1,4 @@
-#include "study/paper_values.hpp"
+#include "study/report/paper_values.hpp"
 
 #include <array>
 #include <cmath>

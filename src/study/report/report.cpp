@@ -1,4 +1,4 @@
-#include "study/report.hpp"
+#include "study/report/report.hpp"
 
 #include <fmt/format.h>
 
@@ -10,11 +10,11 @@
 #include <stdexcept>
 
 #include "clod/version.hpp"
-#include "study/paper_values.hpp"
-#include "study/report_charts.hpp"
-#include "study/report_page.hpp"
-#include "study/svg_chart.hpp"
-#include "study/sweep_plan.hpp"
+#include "study/chart/svg_chart.hpp"
+#include "study/report/paper_values.hpp"
+#include "study/report/report_charts.hpp"
+#include "study/report/report_page.hpp"
+#include "study/sweep/sweep_plan.hpp"
 
 namespace clod::study {
 namespace fs = std::filesystem;

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "study/report_input.hpp"
+#include "study/report/report_input.hpp"
 
 namespace clod::study {
 

@@ -1,4 +1,4 @@
-#include "study/report_charts.hpp"
+#include "study/report/report_charts.hpp"
 
 #include <fmt/format.h>
 
@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <map>
 
-#include "study/paper_values.hpp"
+#include "study/report/paper_values.hpp"
 
 namespace clod::study {
 

@@ -1,12 +1,12 @@
 #pragma once
-// The report's charts built from a sweep's summary and time series (study/report.cpp draws the
-// page around them). Inside the study room only.
+// The report's charts built from a sweep's summary and time series (study/report/report.cpp draws
+// the page around them). Inside the study room only.
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "study/report.hpp"
-#include "study/svg_chart.hpp"
+#include "study/chart/svg_chart.hpp"
+#include "study/report/report.hpp"
 
 namespace clod::study {
 

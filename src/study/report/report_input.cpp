@@ -1,4 +1,4 @@
-#include "study/report_input.hpp"
+#include "study/report/report_input.hpp"
 
 #include <fmt/format.h>
 
@@ -12,7 +12,7 @@
 #include "core/error.hpp"
 #include "core/parse.hpp"
 #include "io/timeseries_csv.hpp"
-#include "study/cuts.hpp"
+#include "study/experiments/cuts.hpp"
 
 namespace clod::study {
 namespace fs = std::filesystem;
@@ -315,9 +315,9 @@ double intact_at_touch(const fs::path& case_dir) {
                                                                         : kNaN;
 }
 
-/// broken_share (study/cuts.hpp) per row, against the bonds intact at the touch (or, without
-/// that figure, the most bonds formed). NaN (not drawn) for rows before the bonds form: the cut's
-/// stage forms them again from bonds.csv.
+/// broken_share (study/experiments/cuts.hpp) per row, against the bonds intact at the touch (or,
+/// without that figure, the most bonds formed). NaN (not drawn) for rows before the bonds form: the
+/// cut's stage forms them again from bonds.csv.
 std::vector<double> broken_share_curve(const TimeseriesTable& t, double base) {
   const auto intact = t.values(t.column("bonds_intact"));
   const auto formed_at = t.find("bonds_formed");

@@ -1,4 +1,4 @@
-#include "study/report_page.hpp"
+#include "study/report/report_page.hpp"
 
 #include <fmt/format.h>
 
@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
-#include "study/svg_chart.hpp"
+#include "study/chart/svg_chart.hpp"
 
 namespace clod::study {
 namespace fs = std::filesystem;

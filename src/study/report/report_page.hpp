@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "study/report.hpp"
+#include "study/report/report.hpp"
 
 namespace clod::study {
 

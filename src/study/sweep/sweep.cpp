@@ -1,4 +1,4 @@
-#include "study/sweep.hpp"
+#include "study/sweep/sweep.hpp"
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -21,9 +21,9 @@
 #include "clod/version.hpp"
 #include "core/error.hpp"
 #include "io/results.hpp"
-#include "study/sweep_plan.hpp"
-#include "study/sweep_state.hpp"
-#include "study/sweep_summary.hpp"
+#include "study/sweep/sweep_plan.hpp"
+#include "study/sweep/sweep_state.hpp"
+#include "study/sweep/sweep_summary.hpp"
 
 namespace clod::study {
 

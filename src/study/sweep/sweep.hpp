@@ -1,15 +1,15 @@
 #pragma once
-// `clod sweep STUDY.yaml`: runs a study's cases (study/sweep_plan.hpp) as child `clod experiment`
-// processes, N at a time, each in its own folder under DIR/cases/, and aggregates what finished
-// (study/sweep_summary.hpp). A case holds an advisory lock on DIR/cases/NAME.lock while it runs,
-// so shards and concurrent sweeps on one folder never run a case twice, and a case whose folder
-// says "running" while nobody holds its lock was interrupted and is run again.
+// `clod sweep STUDY.yaml`: runs a study's cases (study/sweep/sweep_plan.hpp) as child `clod
+// experiment` processes, N at a time, each in its own folder under DIR/cases/, and aggregates what
+// finished (study/sweep/sweep_summary.hpp). A case holds an advisory lock on DIR/cases/NAME.lock
+// while it runs, so shards and concurrent sweeps on one folder never run a case twice, and a case
+// whose folder says "running" while nobody holds its lock was interrupted and is run again.
 #include <string>
 #include <vector>
 
-#include "study/sweep_plan.hpp"
-#include "study/sweep_state.hpp"
-#include "study/sweep_summary.hpp"
+#include "study/sweep/sweep_plan.hpp"
+#include "study/sweep/sweep_state.hpp"
+#include "study/sweep/sweep_summary.hpp"
 
 namespace clod::study {
 

@@ -1,4 +1,4 @@
-#include "study/sweep_plan.hpp"
+#include "study/sweep/sweep_plan.hpp"
 
 #include <fmt/format.h>
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "study/experiment.hpp"
+#include "study/experiment/experiment.hpp"
 
 namespace clod::study {
 

@@ -1,4 +1,4 @@
-#include "study/sweep_state.hpp"
+#include "study/sweep/sweep_state.hpp"
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -8,7 +8,7 @@
 #include <cmath>
 #include <fstream>
 
-#include "study/experiment.hpp"
+#include "study/experiment/experiment.hpp"
 
 namespace clod::study {
 

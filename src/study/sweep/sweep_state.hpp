@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "io/atomic_file.hpp"
-#include "study/sweep_plan.hpp"
+#include "study/sweep/sweep_plan.hpp"
 
 namespace clod::study {
 

@@ -1,4 +1,4 @@
-#include "study/sweep_summary.hpp"
+#include "study/sweep/sweep_summary.hpp"
 
 #include <fmt/format.h>
 #include <unistd.h>
@@ -11,7 +11,7 @@
 
 #include "stats/descriptive.hpp"
 #include "stats/distributions.hpp"
-#include "study/sweep_state.hpp"
+#include "study/sweep/sweep_state.hpp"
 
 namespace clod::study {
 

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "study/sweep_plan.hpp"
-#include "study/sweep_state.hpp"
+#include "study/sweep/sweep_plan.hpp"
+#include "study/sweep/sweep_state.hpp"
 
 namespace clod::study {
 

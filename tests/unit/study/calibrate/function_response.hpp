@@ -1,6 +1,7 @@
 #pragma once
-// A stand-in for a calibration's runs (study/calibrate_runs.hpp, PointSource) whose response is
-// a known function of the point and the seed: the methods are tested on answers known exactly.
+// A stand-in for a calibration's runs (study/calibrate/calibrate_runs.hpp, PointSource) whose
+// response is a known function of the point and the seed: the methods are tested on answers known
+// exactly.
 #include <fmt/format.h>
 
 #include <functional>
@@ -8,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "study/calibrate_runs.hpp"
+#include "study/calibrate/calibrate_runs.hpp"
 
 namespace clod::study::test {
 

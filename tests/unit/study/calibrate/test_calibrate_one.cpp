@@ -1,6 +1,6 @@
-// bisection and brent (study/calibrate_one.cpp) on a stand-in for the runs whose response is known
-// at every seed: the search stops where the target lies inside a point's 95 % interval, and the
-// confirmation at other seeds, judged with the search's, can refute that point and send the
+// bisection and brent (study/calibrate/calibrate_one.cpp) on a stand-in for the runs whose response
+// is known at every seed: the search stops where the target lies inside a point's 95 % interval,
+// and the confirmation at other seeds, judged with the search's, can refute that point and send the
 // search on inside the narrower bracket.
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <string>
 
 #include "function_response.hpp"
-#include "study/calibrate_runs.hpp"
+#include "study/calibrate/calibrate_runs.hpp"
 
 namespace clod::study {
 namespace {

@@ -1,5 +1,5 @@
-// The response-surface procedure (study/calibrate_rs.cpp) on a stand-in for the runs whose
-// response is a known quadratic of the two parameters, with a small noise per seed: the
+// The response-surface procedure (study/calibrate/calibrate_rs.cpp) on a stand-in for the runs
+// whose response is a known quadratic of the two parameters, with a small noise per seed: the
 // screening, steepest-ascent and Box-Behnken stages fit it, and the optimum they find must give
 // the target at its confirmation.
 #include <gtest/gtest.h>
@@ -8,8 +8,8 @@
 #include <string>
 
 #include "function_response.hpp"
-#include "study/calibrate.hpp"
-#include "study/calibrate_runs.hpp"
+#include "study/calibrate/calibrate.hpp"
+#include "study/calibrate/calibrate_runs.hpp"
 
 namespace clod::study {
 namespace {

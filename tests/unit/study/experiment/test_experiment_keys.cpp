@@ -11,12 +11,12 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "study/cuts.hpp"
-#include "study/disk.hpp"
-#include "study/experiment.hpp"
-#include "study/params.hpp"
-#include "study/sweep_plan.hpp"
-#include "study/sweep_state.hpp"
+#include "study/build/disk.hpp"
+#include "study/build/params.hpp"
+#include "study/experiment/experiment.hpp"
+#include "study/experiments/cuts.hpp"
+#include "study/sweep/sweep_plan.hpp"
+#include "study/sweep/sweep_state.hpp"
 
 namespace clod::study {
 namespace {

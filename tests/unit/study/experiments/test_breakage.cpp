@@ -6,7 +6,7 @@
 #include <fstream>
 
 #include "core/error.hpp"
-#include "study/cuts.hpp"
+#include "study/experiments/cuts.hpp"
 
 namespace clod::study {
 namespace {

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "core/rng.hpp"
-#include "study/heap_angle.hpp"
+#include "study/experiments/heap_angle.hpp"
 
 namespace clod::study {
 

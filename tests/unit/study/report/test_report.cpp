@@ -7,10 +7,10 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "study/paper_values.hpp"
-#include "study/report.hpp"
-#include "study/report_charts.hpp"
-#include "study/svg_chart.hpp"
+#include "study/chart/svg_chart.hpp"
+#include "study/report/paper_values.hpp"
+#include "study/report/report.hpp"
+#include "study/report/report_charts.hpp"
 
 namespace clod::study {
 namespace {

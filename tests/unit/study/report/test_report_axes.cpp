@@ -8,9 +8,9 @@
 #include <regex>
 #include <string>
 
-#include "study/report_charts.hpp"
-#include "study/svg_chart.hpp"
-#include "study/sweep_summary.hpp"
+#include "study/chart/svg_chart.hpp"
+#include "study/report/report_charts.hpp"
+#include "study/sweep/sweep_summary.hpp"
 
 namespace clod::study {
 namespace {

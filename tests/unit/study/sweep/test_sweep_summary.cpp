@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "study/sweep_summary.hpp"
+#include "study/sweep/sweep_summary.hpp"
 
 namespace clod::study {
 namespace {
