@@ -52,7 +52,7 @@ void add_experiment_command(CLI::App& app, CommandContext& ctx) {
       return;
     }
     if (!a->method.empty()) {
-      if (a->o.name != "repose") {
+      if (!study::experiment_traits(a->o.name).takes_method) {
         throw InputError(SourceLocation{"command line", 0, 0}, "--method",
                          "only the repose experiment has methods (funnel, cylinder)");
       }

@@ -7,7 +7,7 @@
 
 #include "core/error.hpp"
 #include "io/yaml_reader.hpp"
-#include "study/calibrate/calibrate.hpp"
+#include "study/calibrate/calibrate_plan.hpp"
 #include "study/experiment/experiment.hpp"
 
 namespace clod::study {

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "study/calibrate/calibrate.hpp"
+#include "study/calibrate/calibrate_plan.hpp"
 #include "study/sweep/sweep.hpp"
 
 namespace clod::study {

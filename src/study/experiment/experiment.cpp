@@ -59,7 +59,7 @@ void copy_results(const std::string& from, const std::string& to) {
 
 namespace {
 
-std::vector<ExperimentDef> registry() {
+std::vector<ExperimentDef> make_registry() {
   std::vector<ExperimentDef> all = soil_experiments();
   for (ExperimentDef& d : straw_experiments()) {
     all.push_back(std::move(d));
@@ -69,6 +69,12 @@ std::vector<ExperimentDef> registry() {
   }
   all.push_back(compress_experiment());
   all.push_back(shear_experiment());
+  return all;
+}
+
+/// Made once: the traits are looked up per case and per summary row.
+const std::vector<ExperimentDef>& registry() {
+  static const std::vector<ExperimentDef> all = make_registry();
   return all;
 }
 
@@ -85,7 +91,7 @@ const ExperimentDef& find(const std::vector<ExperimentDef>& all, const std::stri
       fmt::format("unknown experiment '{}' (one of: {})", name, fmt::join(names, ", ")));
 }
 
-bool seeding(const std::string& name) { return name.find("seeding") != std::string::npos; }
+bool seeding(const std::string& name) { return experiment_traits(name).takes_speed; }
 
 /// Scenario sections an override may name; the model's go to every stage.
 bool model_section(const std::string& key) {
@@ -113,17 +119,41 @@ std::vector<std::string> experiment_names() {
 }
 
 std::vector<ParamDef> experiment_keys(const std::string& name) {
-  const auto all = registry();
+  const auto& all = registry();
   ExperimentOptions o;
   o.name = name;
   o.speed_kmh = seeding(name) ? 5.0 : 0.0;
   return find(all, name).keys(o);
 }
 
-bool uses_disk(const std::string& name) {
-  return name == "soil-cutting" || name == "soil-seeding" || name == "straw-cutting" ||
-         name == "straw-seeding";
+const ExperimentTraits& experiment_traits(const std::string& name) {
+  static const ExperimentTraits none;
+  for (const ExperimentDef& d : registry()) {
+    if (d.name == name) {
+      return d.traits;
+    }
+  }
+  return none;
 }
+
+std::string preparing_experiment(Prepared p) {
+  switch (p) {
+    case Prepared::soil_bed:
+      return "soil-bin";
+    case Prepared::straw_tube:
+      return "straw-tube";
+    case Prepared::nothing:
+      break;
+  }
+  return {};
+}
+
+double estimated_wall(const ExperimentOptions& o) {
+  const ExperimentTraits& t = experiment_traits(o.name);
+  return t.takes_speed && o.speed_kmh > 0.0 ? t.wall_seconds * 5.0 / o.speed_kmh : t.wall_seconds;
+}
+
+bool uses_disk(const std::string& name) { return experiment_traits(name).takes_disk; }
 
 namespace {
 
@@ -217,7 +247,7 @@ Context make_context(const ExperimentOptions& o, Params& keys) {
 }  // namespace
 
 void check_experiment(const ExperimentOptions& o) {
-  const auto all = registry();
+  const auto& all = registry();
   const ExperimentDef& def = find(all, o.name);
   Params keys(o.name, def.keys(o));
   Context c = make_context(o, keys);
@@ -227,7 +257,7 @@ void check_experiment(const ExperimentOptions& o) {
 
 ExperimentOutcome run_experiment(const ExperimentOptions& o) {
   const double start = omp_get_wtime();
-  const auto all = registry();
+  const auto& all = registry();
   const ExperimentDef& def = find(all, o.name);
   Params keys(o.name, def.keys(o));
   Context c = make_context(o, keys);

@@ -7,35 +7,19 @@
 #include <string>
 #include <vector>
 
-#include "study/build/disk.hpp"
+#include "study/build/params.hpp"
+#include "study/experiment/experiment_options.hpp"
 
 namespace clod::study {
 
-struct ExperimentOptions {
-  std::string name;
-  DiskChoice disk;
-  double speed_kmh = 0.0;         ///< planter speed of the seeding experiments (0 = not given)
-  int replicate = 1;              ///< changes only the random packing (the seed of the bed or tube)
-  std::string out;                ///< results folder; empty = results/<case name>
-  std::string cache;              ///< prepared beds and tubes; empty = results/cache
-  std::vector<std::string> sets;  ///< KEY=VALUE: experiment keys and scenario keys
-  bool quiet = false;
-  std::string command_line;
-};
-
-struct Figure {
-  std::string key;
-  double value = 0.0;
-  std::string unit;
-  std::string what;
-};
-
-struct ExperimentOutcome {
-  std::string out;
-  std::vector<Figure> headline;
-  double wall_seconds = 0.0;
-};
-
+/// The traits of experiment `name` (the defaults, which take nothing, for a name that is not an
+/// experiment: a summary of another version may hold one).
+const ExperimentTraits& experiment_traits(const std::string& name);
+/// The experiment that makes a prepared state (soil-bin, straw-tube); empty for none.
+std::string preparing_experiment(Prepared p);
+/// Wall seconds of one case at full size on one core (ExperimentTraits::wall_seconds), at the
+/// case's speed; 0 when not measured.
+double estimated_wall(const ExperimentOptions& o);
 /// Whether experiment `name` runs an opener (takes --profile/--magnification or --opener).
 bool uses_disk(const std::string& name);
 /// The experiments, in the order `clod experiment --help` lists them.

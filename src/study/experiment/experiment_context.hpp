@@ -11,7 +11,7 @@
 
 #include "study/build/params.hpp"
 #include "study/build/stage.hpp"
-#include "study/experiment/experiment.hpp"
+#include "study/experiment/experiment_options.hpp"
 
 namespace clod::study {
 
@@ -45,6 +45,7 @@ struct ExperimentDef {
   /// Checks what can be checked before anything runs (throws InputError), then runs.
   std::function<void(Context&)> check;
   std::function<void(Context&)> run;
+  ExperimentTraits traits;
 };
 
 std::vector<ExperimentDef> soil_experiments();

@@ -242,11 +242,18 @@ void run_incline(Context& c) {
 
 std::vector<ExperimentDef> single_body_experiments() {
   std::vector<ExperimentDef> e;
-  e.push_back({"drop", "a particle dropped on a plate: restitution from the rebound height",
-               [](const ExperimentOptions&) { return drop_keys(); }, [](Context&) {}, run_drop});
-  e.push_back({"incline", "a block on a plate tilted slowly: the angle at which it slides",
-               [](const ExperimentOptions&) { return incline_keys(); }, check_incline,
-               run_incline});
+  e.push_back({"drop",
+               "a particle dropped on a plate: restitution from the rebound height",
+               [](const ExperimentOptions&) { return drop_keys(); },
+               [](Context&) {},
+               run_drop,
+               {}});
+  e.push_back({"incline",
+               "a block on a plate tilted slowly: the angle at which it slides",
+               [](const ExperimentOptions&) { return incline_keys(); },
+               check_incline,
+               run_incline,
+               {}});
   return e;
 }
 

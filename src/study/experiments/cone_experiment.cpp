@@ -217,8 +217,12 @@ void run_cone(Context& c) {
 }  // namespace
 
 ExperimentDef cone_experiment() {
-  return {"cone", "ASABE cone penetrometer into the prepared soil bed: force and cone index",
-          [](const ExperimentOptions&) { return cone_keys(); }, check_cone, run_cone};
+  return {"cone",
+          "ASABE cone penetrometer into the prepared soil bed: force and cone index",
+          [](const ExperimentOptions&) { return cone_keys(); },
+          check_cone,
+          run_cone,
+          {.prepares = Prepared::soil_bed}};
 }
 
 }  // namespace clod::study

@@ -249,7 +249,10 @@ ExperimentDef compress_experiment() {
   return {"compress",
           "confined uniaxial compression of the soil in a cylinder by a plate: density against "
           "pressure, and the density kept after unloading",
-          [](const ExperimentOptions&) { return compress_keys(); }, check_compress, run_compress};
+          [](const ExperimentOptions&) { return compress_keys(); },
+          check_compress,
+          run_compress,
+          {}};
 }
 
 }  // namespace clod::study

@@ -265,8 +265,12 @@ void run_repose(Context& c) {
 
 std::vector<ExperimentDef> calibration_experiments() {
   std::vector<ExperimentDef> e = single_body_experiments();
-  e.push_back({"repose", "angle of repose: a heap from a funnel (or a lifted cylinder)",
-               [](const ExperimentOptions&) { return repose_keys(); }, check_repose, run_repose});
+  e.push_back({"repose",
+               "angle of repose: a heap from a funnel (or a lifted cylinder)",
+               [](const ExperimentOptions&) { return repose_keys(); },
+               check_repose,
+               run_repose,
+               {.takes_method = true}});
   e.push_back(cone_experiment());
   return e;
 }

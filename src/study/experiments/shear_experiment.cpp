@@ -354,7 +354,10 @@ ExperimentDef shear_experiment() {
   return {"shear",
           "direct shear box at several normal stresses: peak and residual shear stress, "
           "Mohr-Coulomb c and phi with confidence intervals",
-          [](const ExperimentOptions&) { return shear_keys(); }, check_shear, run_shear};
+          [](const ExperimentOptions&) { return shear_keys(); },
+          check_shear,
+          run_shear,
+          {}};
 }
 
 }  // namespace clod::study

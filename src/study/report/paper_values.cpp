@@ -3,6 +3,9 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <string>
+
+#include "study/experiment/experiment.hpp"
 
 namespace clod::study {
 
@@ -66,19 +69,7 @@ const PaperValue* find_paper_value(std::string_view experiment, std::string_view
 }
 
 std::string_view paper_figure(std::string_view experiment) {
-  if (experiment == "soil-cutting") {
-    return "Figure 12";
-  }
-  if (experiment == "soil-seeding") {
-    return "Figure 13";
-  }
-  if (experiment == "straw-cutting") {
-    return "Figure 14";
-  }
-  if (experiment == "straw-seeding") {
-    return "Figure 15";
-  }
-  return {};
+  return experiment_traits(std::string(experiment)).paper_figure;  // the registry outlives it
 }
 
 }  // namespace clod::study

@@ -19,17 +19,6 @@
 namespace clod::study {
 namespace fs = std::filesystem;
 
-std::string chart_id(const std::string& experiment, std::optional<double> speed_kmh) {
-  return speed_kmh ? fmt::format("{}-{:g}kmh", experiment, *speed_kmh) : experiment;
-}
-
-std::string design_label(const std::string& profile, double magnification) {
-  if (profile == "original" || std::isnan(magnification)) {
-    return profile_label(profile);
-  }
-  return fmt::format("{} {:g}x", profile_label(profile), magnification);
-}
-
 namespace {
 
 using Out = std::back_insert_iterator<std::string>;

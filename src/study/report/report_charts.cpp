@@ -8,9 +8,21 @@
 #include <cstdint>
 #include <map>
 
+#include "study/experiment/experiment.hpp"
 #include "study/report/paper_values.hpp"
 
 namespace clod::study {
+
+std::string chart_id(const std::string& experiment, std::optional<double> speed_kmh) {
+  return speed_kmh ? fmt::format("{}-{:g}kmh", experiment, *speed_kmh) : experiment;
+}
+
+std::string design_label(const std::string& profile, double magnification) {
+  if (profile == "original" || std::isnan(magnification)) {
+    return profile_label(profile);
+  }
+  return fmt::format("{} {:g}x", profile_label(profile), magnification);
+}
 
 bool same_speed(std::optional<double> a, std::optional<double> b) {
   if (a.has_value() != b.has_value()) {
@@ -21,16 +33,7 @@ bool same_speed(std::optional<double> a, std::optional<double> b) {
 
 namespace {
 
-int experiment_order(const std::string& e) {
-  static const std::array<const char*, 4> kOrder{"soil-cutting", "soil-seeding", "straw-cutting",
-                                                 "straw-seeding"};
-  for (std::size_t k = 0; k < kOrder.size(); ++k) {
-    if (e == kOrder[k]) {
-      return static_cast<int>(k);
-    }
-  }
-  return static_cast<int>(kOrder.size());
-}
+int experiment_order(const std::string& e) { return experiment_traits(e).order; }
 
 bool chart_before(const ChartKey& a, const ChartKey& b) {
   const int oa = experiment_order(a.experiment);

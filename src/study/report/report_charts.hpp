@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "study/chart/svg_chart.hpp"
-#include "study/report/report.hpp"
+#include "study/report/report_input.hpp"
 
 namespace clod::study {
 
@@ -24,6 +24,11 @@ std::vector<ChartKey> chart_keys(const ReportSummary& s);
 
 /// The primary rows of one chart in bar order: the original, then by magnification and profile.
 std::vector<const ReportRow*> primary_rows(const ReportSummary& s, const ChartKey& k);
+
+/// The data-chart id of an experiment's bar chart: "soil-cutting", "soil-seeding-5kmh".
+std::string chart_id(const std::string& experiment, std::optional<double> speed_kmh);
+/// "original", "No. 1 1000x", "myprofile 500x".
+std::string design_label(const std::string& profile, double magnification);
 
 /// "soil seeding at 5 km/h".
 std::string chart_name(const ChartKey& k);

@@ -82,4 +82,23 @@ struct CaseSeries {
 /// empty result when the file is missing. Rows cut short (a running case) are skipped.
 CaseSeries read_case_series(const std::filesystem::path& case_dir);
 
+/// A `clod field` results folder as the report shows it.
+// NOLINTNEXTLINE(bugprone-exception-escape): nlohmann::json's moves are not noexcept-marked
+struct FieldResults {
+  std::string dir;         ///< as given
+  nlohmann::json summary;  ///< its summary.json
+  std::string figure_svg;  ///< histograms.svg made fit to inline; empty when there is none
+};
+
+/// Everything the page shows, read before anything is written.
+struct ReportInput {
+  std::string dir;  ///< the sweep folder, as given
+  ReportSummary summary;
+  std::vector<CaseEntry> cases;
+  std::map<std::string, CaseSeries> series;  ///< by case name (finished cases with a timeseries)
+  std::vector<FieldResults> fields;
+  /// A calibration folder's calibration.svg (clod calibrate, docs/calibration.md), or empty.
+  std::string calibration_svg;
+};
+
 }  // namespace clod::study

@@ -72,7 +72,7 @@ std::vector<std::string> child_args(const SweepCase& c, const std::string& dir,
                          fmt::format("{:.17g}", o.disk.magnification)});
     }
   }
-  if (o.name.find("seeding") != std::string::npos) {
+  if (experiment_traits(o.name).takes_speed) {
     a.insert(a.end(), {"--speed", fmt::format("{:.17g}", o.speed_kmh)});
   }
   a.insert(a.end(), {"--replicate", std::to_string(o.replicate), "--out", case_dir(dir, c).string(),
@@ -376,21 +376,6 @@ std::map<std::string, double> measured_walls(const SweepPlan& plan,
   return out;
 }
 
-/// Wall seconds of one case at the default (full) size on one core of the development machine
-/// (docs/sweep.md), its prepared bed or tube not included: the estimate before anything ran. A
-/// seeding case cuts a fixed length, so its time goes as 1 / speed (measured at 5 km/h).
-double default_wall(const SweepCase& c) {
-  static const std::map<std::string, double> table = {
-      {"soil-bin", 2610.0}, {"soil-cutting", 230.0},   {"soil-seeding", 230.0},
-      {"straw-tube", 90.0}, {"straw-cutting", 3200.0}, {"straw-seeding", 460.0}};
-  const auto it = table.find(c.options.name);
-  if (it == table.end()) {
-    return 0.0;
-  }
-  const bool seeding = c.options.name.find("seeding") != std::string::npos;
-  return seeding && c.options.speed_kmh > 0.0 ? it->second * 5.0 / c.options.speed_kmh : it->second;
-}
-
 int dry_run(const SweepPlan& plan, const std::vector<std::size_t>& mine, const std::string& dir,
             int jobs) {
   const std::vector<CaseState> states = read_states(dir, plan);
@@ -406,7 +391,7 @@ int dry_run(const SweepPlan& plan, const std::vector<std::size_t>& mine, const s
     } else {
       const auto it = measured.find(cost_key(c));
       const bool have = it != measured.end();
-      const double w = have ? it->second : default_wall(c);
+      const double w = have ? it->second : estimated_wall(c.options);
       total += w;
       est = fmt::format("{} ({})", duration_text(w),
                         have ? "measured here"
@@ -419,19 +404,19 @@ int dry_run(const SweepPlan& plan, const std::vector<std::size_t>& mine, const s
   // The prepared beds and tubes: one per replicate and kind, unless some case of it finished.
   std::map<std::string, bool> prepared;
   for (const std::size_t i : mine) {
-    const std::string& e = plan.cases[i].options.name;
-    if (!uses_disk(e)) {
+    const Prepared p = experiment_traits(plan.cases[i].options.name).prepares;
+    if (p == Prepared::nothing) {
       continue;
     }
-    const std::string kind = e.rfind("soil-", 0) == 0 ? "soil-bin" : "straw-tube";
+    const std::string kind = preparing_experiment(p);
     const std::string key = fmt::format("{} {}", kind, plan.cases[i].options.replicate);
     prepared[key] = prepared[key] || states[i].status == CaseStatus::finished;
   }
   double beds = 0.0;
   for (const auto& [key, made] : prepared) {
-    SweepCase bed;
-    bed.options.name = key.substr(0, key.find(' '));
-    beds += made ? 0.0 : default_wall(bed);
+    ExperimentOptions bed;
+    bed.name = key.substr(0, key.find(' '));
+    beds += made ? 0.0 : estimated_wall(bed);
   }
   std::printf(
       "%zu cases: %s of one-core work left, %s of it the %zu prepared beds and tubes; "
@@ -527,7 +512,7 @@ int sweep_status(const std::string& dir) {
   for (std::size_t i = 0; i < plan.cases.size(); ++i) {
     if (states[i].status != CaseStatus::finished) {
       const auto it = measured.find(cost_key(plan.cases[i]));
-      left += it != measured.end() ? it->second : default_wall(plan.cases[i]);
+      left += it != measured.end() ? it->second : estimated_wall(plan.cases[i].options);
     }
   }
   const std::size_t pending =

@@ -23,9 +23,7 @@ struct Design {
 
 bool compares_designs(const std::string& experiment) { return uses_disk(experiment); }
 
-bool is_seeding(const std::string& experiment) {
-  return experiment.find("seeding") != std::string::npos;
-}
+bool is_seeding(const std::string& experiment) { return experiment_traits(experiment).takes_speed; }
 
 /// A path of the study file, relative to the study file's folder.
 std::string beside(const std::string& study, const std::string& path) {
@@ -333,16 +331,7 @@ std::vector<SweepCase> shard_cases(const SweepPlan& plan, int shard_k, int shard
 }
 
 PrimaryFigure primary_figure(const std::string& experiment) {
-  // Highest first in both, as the paper reads them (docs/sweep.md): it calls No. 1 at 1000x,
-  // the design with the largest peak force in soil cutting (330.61 N against the plain disk's
-  // 224.57 N) and the most bonds broken in straw cutting, the best, and takes it to the field.
-  if (experiment == "soil-cutting" || experiment == "soil-seeding") {
-    return {"peak_force", true};
-  }
-  if (experiment == "straw-cutting" || experiment == "straw-seeding") {
-    return {"broken_percent", true};
-  }
-  return {};
+  return experiment_traits(experiment).primary;
 }
 
 bool ranks_highest_first(const SweepPlan& plan, const std::string& experiment) {

@@ -42,12 +42,7 @@ void finish_plan(SweepPlan& plan);
 /// Every shard_n-th case starting at shard_k (0-based), in plan order.
 std::vector<SweepCase> shard_cases(const SweepPlan& plan, int shard_k, int shard_n);
 
-/// The figure that ranks the designs of an experiment and whether larger is better by default
-/// (the paper's reading, docs/sweep.md); empty key for the experiments that do not compare designs.
-struct PrimaryFigure {
-  std::string key;
-  bool larger_is_better = false;
-};
+/// The figure that ranks the designs of an experiment (its traits' `primary`).
 PrimaryFigure primary_figure(const std::string& experiment);
 
 /// Whether the plan ranks the highest value of an experiment's primary figure first: its

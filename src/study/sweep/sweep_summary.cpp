@@ -159,7 +159,7 @@ SweepSummary summarize(const SweepPlan& plan, const std::vector<CaseState>& stat
       r.design = c.design;
       r.profile = c.options.disk.stl.empty() ? c.options.disk.profile : c.options.disk.stl;
       r.magnification = c.options.disk.magnification;
-      if (c.options.name.find("seeding") != std::string::npos) {
+      if (experiment_traits(c.options.name).takes_speed) {
         r.speed_kmh = c.options.speed_kmh;
       }
       r.figure = f;
@@ -225,7 +225,7 @@ std::string cases_csv(const SweepPlan& plan, const std::vector<CaseState>& state
   for (std::size_t i = 0; i < plan.cases.size(); ++i) {
     const SweepCase& c = plan.cases[i];
     const CaseState& st = states[i];
-    const bool seed = c.options.name.find("seeding") != std::string::npos;
+    const bool seed = experiment_traits(c.options.name).takes_speed;
     out +=
         fmt::format("{},{},{},{},{},{},{},{},{}", field(c.name), c.options.name, field(c.design),
                     field(c.options.disk.stl.empty() ? c.options.disk.profile : c.options.disk.stl),

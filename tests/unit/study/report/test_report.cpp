@@ -11,6 +11,7 @@
 #include "study/report/paper_values.hpp"
 #include "study/report/report.hpp"
 #include "study/report/report_charts.hpp"
+#include "study/report/report_page.hpp"
 
 namespace clod::study {
 namespace {
