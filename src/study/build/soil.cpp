@@ -12,8 +12,8 @@
 namespace clod::study {
 
 namespace {
-constexpr double kSoilDensity = 1300.0;       ///< kg/m^3, particle density (STUDY.md section 3)
-constexpr double kMaxSolidFraction = 0.7405;  ///< the densest packing of equal spheres
+constexpr double kSoilDensity = kStudySoil.density;  ///< kg/m^3, particle density
+constexpr double kMaxSolidFraction = 0.7405;         ///< the densest packing of equal spheres
 }  // namespace
 
 std::vector<ParamDef> soil_bin_keys() {
@@ -136,17 +136,17 @@ YAML::Node soil_model(const SoilModelValues& v, std::uint64_t seed) {
   sim["max_speed"] = num(v.max_speed);
   root["simulation"] = sim;
   // STUDY.md section 3; the steel of the bin, the plate and the opener (45 steel).
-  add_material(root, "soil", kSoilDensity, 0.37, 1.0e8);
-  add_material(root, "steel", 7850, 0.3, 7.9e10);
+  add_material(root, kStudySoil);
+  add_material(root, kSteel);
   const char* const limiter = v.rolling_limiter == 2   ? "body"
                               : v.rolling_limiter == 1 ? "contact"
                                                        : "none";
-  YAML::Node ss = interaction("soil", "soil", 0.336, 0.212, 0.417);
+  YAML::Node ss = interaction(kStudySoil, kStudySoil, kSoilSoil);
   ss["rolling_model"] = "standard";
   ss["rolling_limiter"] = limiter;
   ss["cohesion"]["model"] = "jkr";
   ss["cohesion"]["surface_energy"] = num(v.surface_energy);
-  YAML::Node sw = interaction("soil", "steel", 0.112, 0.252, 0.157);
+  YAML::Node sw = interaction(kStudySoil, kSteel, kSoilSteel);
   sw["rolling_model"] = "standard";
   sw["rolling_limiter"] = limiter;
   root["interactions"].push_back(ss);

@@ -53,6 +53,15 @@ YAML::Node interaction(const std::string& a, const std::string& b, double restit
   return row;
 }
 
+void add_material(YAML::Node& root, const MaterialValues& m) {
+  add_material(root, m.name, m.density, m.poisson, m.shear_modulus);
+}
+
+YAML::Node interaction(const MaterialValues& a, const MaterialValues& b,
+                       const InteractionValues& v) {
+  return interaction(a.name, b.name, v.restitution, v.friction, v.rolling_friction);
+}
+
 std::string final_checkpoint(const StageResult& stage) {
   const std::vector<std::string> found = list_checkpoints(stage.dir);
   if (found.empty()) {

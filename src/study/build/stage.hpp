@@ -19,6 +19,7 @@
 
 #include "core/vec3.hpp"
 #include "io/scenario_yaml.hpp"
+#include "study/build/materials.hpp"
 
 namespace clod {
 class Simulation;
@@ -39,6 +40,11 @@ void add_material(YAML::Node& root, const std::string& name, double density, dou
 /// An interaction row {pair: [a, b], restitution, friction, rolling_friction} (MODELS.md 0).
 YAML::Node interaction(const std::string& a, const std::string& b, double restitution,
                        double friction, double rolling_friction);
+
+/// The same from the study's values (study/build/materials.hpp).
+void add_material(YAML::Node& root, const MaterialValues& m);
+YAML::Node interaction(const MaterialValues& a, const MaterialValues& b,
+                       const InteractionValues& v);
 
 struct StageOptions {
   std::string label;                   ///< shown in the progress lines

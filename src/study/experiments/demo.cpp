@@ -3,11 +3,13 @@
 #include <cmath>
 
 #include "core/rng.hpp"
+#include "study/build/materials.hpp"
 #include "study/experiment/experiment.hpp"
 
 namespace clod {
 
 Scenario demo_scenario(const DemoOptions& o) {
+  using study::kSoilSoil, study::kSoilSteel, study::kSteel, study::kStudySoil;
   Scenario sc;
   sc.source_file = "<clod demo>";
   sc.digest = "demo";
@@ -18,23 +20,24 @@ Scenario demo_scenario(const DemoOptions& o) {
   sc.output.timeseries_every = o.duration / 200.0;
   sc.output.vtk_every = o.duration / 35.0;
 
-  MaterialSpec soil{"soil", 1300.0, 0.37, 2.0 * 1.0e8 * 1.37, 1.0e8, {}};
-  MaterialSpec steel{"steel", 7850.0, 0.3, 2.0 * 7.9e10 * 1.3, 7.9e10, {}};
-  sc.materials = {soil, steel};
+  auto material = [](const study::MaterialValues& m) {
+    return MaterialSpec{m.name, m.density, m.poisson, m.young_modulus(), m.shear_modulus, {}};
+  };
+  sc.materials = {material(kStudySoil), material(kSteel)};
   InteractionSpec ss;
   ss.material_a = 0;
   ss.material_b = 0;
-  ss.restitution = 0.336;
-  ss.friction = 0.212;
-  ss.rolling_friction = 0.417;
+  ss.restitution = kSoilSoil.restitution;
+  ss.friction = kSoilSoil.friction;
+  ss.rolling_friction = kSoilSoil.rolling_friction;
   // The standard (type A) rolling model makes resting spheres chatter (MODELS.md section 2); the
   // demo wants a bed at rest, so it turns on the optional limiter |tau| <= I |w| / dt.
   ss.rolling_limiter = RollingLimiter::contact;
   InteractionSpec sw = ss;
   sw.material_b = 1;
-  sw.restitution = 0.112;
-  sw.friction = 0.252;
-  sw.rolling_friction = 0.157;
+  sw.restitution = kSoilSteel.restitution;
+  sw.friction = kSoilSteel.friction;
+  sw.rolling_friction = kSoilSteel.rolling_friction;
   sc.interactions = {ss, sw};
   const double r = 0.002;
   sc.templates = {TemplateSpec{"soil_sphere", 0, {SphereSpec{{0, 0, 0}, r}}, {}}};

@@ -49,10 +49,9 @@ YAML::Node straw_model(const Params& p, std::uint64_t seed) {
   root["simulation"]["time_step"]["rayleigh_fraction"] = num(p["rayleigh_fraction"]);
   root["simulation"]["gravity"] = vec({0, 0, -9.81});
   root["simulation"]["seed"] = seed;
-  add_material(root, "straw", 470, 0.4, 1.7e6);
-  add_material(root, "steel", 7850, 0.3, 7.9e10);
-  // Straw-straw coefficients are not given: the straw-steel values (STUDY.md section 4).
-  YAML::Node ss = interaction("straw", "straw", 0.663, 0.226, 0.119);
+  add_material(root, kStraw);
+  add_material(root, kSteel);
+  YAML::Node ss = interaction(kStraw, kStraw, kStrawStraw);
   YAML::Node b;
   b["normal_stiffness"] = num(9.361e7);
   b["shear_stiffness"] = num(9.845e7);
@@ -62,7 +61,7 @@ YAML::Node straw_model(const Params& p, std::uint64_t seed) {
   b["contact_radius"] = num(p["contact_radius"]);
   b["form_at"] = num(p["form_at"]);
   ss["bond"] = b;
-  YAML::Node sw = interaction("straw", "steel", 0.663, 0.226, 0.119);
+  YAML::Node sw = interaction(kStraw, kSteel, kStrawSteel);
   root["interactions"].push_back(ss);
   root["interactions"].push_back(sw);
   YAML::Node sphere;
