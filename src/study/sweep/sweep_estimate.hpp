@@ -1,0 +1,21 @@
+#pragma once
+// The sweep's estimates of the work left (`clod sweep --dry-run`, `--status`): measured wall
+// times of the folder's finished cases where there are some, else each experiment's cost model
+// (ExperimentTraits::wall_seconds). Inside the sweep room only.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "study/sweep/sweep_plan.hpp"
+
+namespace clod::study {
+
+/// "1h05m" or "3m07s"; "?" for a time that is negative or not a number.
+std::string duration_text(double seconds);
+
+/// `clod sweep --dry-run`: the cases of the shard (`mine`) with their status and estimate, and
+/// the total with the prepared beds and tubes still to make. Returns the exit code, 0.
+int dry_run(const SweepPlan& plan, const std::vector<std::size_t>& mine, const std::string& dir,
+            int jobs);
+
+}  // namespace clod::study
