@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "study/sweep/sweep_estimate.hpp"
 #include "study/sweep/sweep_plan.hpp"
 #include "study/sweep/sweep_state.hpp"
 #include "study/sweep/sweep_summary.hpp"
@@ -37,8 +38,5 @@ int run_sweep(const SweepOptions& options);
 /// folder `options.out`: the runner of every many-run command (a calibration, say), so each run
 /// is a case folder that a rerun reuses. `options.study` is not read.
 int run_plan(const SweepPlan& plan, const SweepOptions& options);
-
-/// `clod sweep --status DIR`: done, running, failed (with the reason), pending, and an ETA.
-int sweep_status(const std::string& dir);
 
 }  // namespace clod::study

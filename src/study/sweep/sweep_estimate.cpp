@@ -12,7 +12,6 @@
 
 #include "core/error.hpp"
 #include "io/results.hpp"
-#include "study/sweep/sweep.hpp"
 #include "study/sweep/sweep_state.hpp"
 
 namespace clod::study {

@@ -1,7 +1,7 @@
 #pragma once
 // The sweep's estimates of the work left (`clod sweep --dry-run`, `--status`): measured wall
 // times of the folder's finished cases where there are some, else each experiment's cost model
-// (ExperimentTraits::wall_seconds). Inside the sweep room only.
+// (ExperimentTraits::wall_seconds). sweep_status is public (study/sweep/sweep.hpp includes it).
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -17,5 +17,8 @@ std::string duration_text(double seconds);
 /// the total with the prepared beds and tubes still to make. Returns the exit code, 0.
 int dry_run(const SweepPlan& plan, const std::vector<std::size_t>& mine, const std::string& dir,
             int jobs);
+
+/// `clod sweep --status DIR`: done, running, failed (with the reason), pending, and an ETA.
+int sweep_status(const std::string& dir);
 
 }  // namespace clod::study
