@@ -14,8 +14,8 @@
 #include <numeric>
 #include <stdexcept>
 
-#include "clod/version.hpp"
 #include "io/atomic_file.hpp"
+#include "io/provenance.hpp"
 
 namespace clod {
 namespace fs = std::filesystem;
@@ -267,9 +267,8 @@ void ResultsWriter::write_run_json(const Simulation& sim, const RunInfo& info) c
   const bool finished = info.status == "finished";
   using nlohmann::json;
   const Scenario& sc = sim.scenario();
-  json j;
-  j["clod_version"] = kVersion;
-  j["git_revision"] = kGitRevision;
+  json j;  // sorted keys: the provenance's place in the code does not move it in the file
+  add_provenance(j, info.command_line);
   j["status"] = info.status;
   if (!info.reason.empty()) {
     j["reason"] = info.reason;
@@ -277,7 +276,6 @@ void ResultsWriter::write_run_json(const Simulation& sim, const RunInfo& info) c
   if (!info.restarted_from.empty()) {
     j["restarted_from"] = info.restarted_from;
   }
-  j["command_line"] = info.command_line;
   j["scenario"] = sc.source_file;
   j["scenario_digest"] = sc.digest;
   j["seed"] = sc.simulation.seed;

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "clod/version.hpp"
+#include "io/provenance.hpp"
 #include "io/results.hpp"
 #include "study/calibrate/calibrate_runs.hpp"
 #include "study/sweep/sweep_state.hpp"
@@ -21,9 +21,7 @@ int run_calibration(const CalibrateOptions& o) {
   fs::create_directories(dir);
   Evaluator ev(plan, o, dir);
   nlohmann::ordered_json j;
-  j["clod_version"] = kVersion;
-  j["git_revision"] = kGitRevision;
-  j["command_line"] = o.command_line;
+  add_provenance(j, o.command_line);
   j["plan"] = plan_json(plan);
   nlohmann::ordered_json result;
   bool ok = false;

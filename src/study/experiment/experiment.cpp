@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "clod/version.hpp"
 #include "core/error.hpp"
+#include "io/provenance.hpp"
 #include "io/results.hpp"
 #include "study/experiment/experiment_context.hpp"
 
@@ -273,9 +273,7 @@ ExperimentOutcome run_experiment(const ExperimentOptions& o) {
 
   nlohmann::ordered_json j;
   j["experiment"] = o.name;
-  j["clod_version"] = kVersion;
-  j["git_revision"] = kGitRevision;
-  j["command_line"] = o.command_line;
+  add_provenance(j, o.command_line);
   if (uses_disk(o.name)) {
     j["design"] = {{"profile", o.disk.stl.empty() ? o.disk.profile : ""},
                    {"magnification", o.disk.stl.empty() ? o.disk.magnification : 0.0},

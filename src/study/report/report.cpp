@@ -9,7 +9,7 @@
 #include <iterator>
 #include <stdexcept>
 
-#include "clod/version.hpp"
+#include "io/provenance.hpp"
 #include "study/chart/svg_chart.hpp"
 #include "study/report/paper_values.hpp"
 #include "study/report/report_charts.hpp"
@@ -57,10 +57,10 @@ void header_section(Out o, const ReportInput& in) {
   std::tm utc{};
   gmtime_r(&now, &utc);
   fmt::format_to(o,
-                 "<tr><th>report</th><td>clod {} ({}), {:04}-{:02}-{:02}T{:02}:{:02}:{:02}Z"
+                 "<tr><th>report</th><td>{}, {:04}-{:02}-{:02}T{:02}:{:02}:{:02}Z"
                  "</td></tr>\n</table>\n</header>\n",
-                 kVersion, kGitRevision, utc.tm_year + 1900, utc.tm_mon + 1, utc.tm_mday,
-                 utc.tm_hour, utc.tm_min, utc.tm_sec);
+                 version_label(), utc.tm_year + 1900, utc.tm_mon + 1, utc.tm_mday, utc.tm_hour,
+                 utc.tm_min, utc.tm_sec);
 }
 
 /// Our row of the design the paper value `p` is about, or nullptr.

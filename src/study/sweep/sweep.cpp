@@ -18,8 +18,8 @@
 #include <sstream>
 #include <thread>
 
-#include "clod/version.hpp"
 #include "core/error.hpp"
+#include "io/provenance.hpp"
 #include "io/results.hpp"
 #include "study/sweep/sweep_estimate.hpp"
 #include "study/sweep/sweep_plan.hpp"
@@ -42,12 +42,6 @@ std::string last_line(const fs::path& log) {
     }
   }
   return last;
-}
-
-std::string host_name() {
-  char buf[256] = {0};
-  ::gethostname(buf, sizeof buf - 1);
-  return buf;
 }
 
 // ---- the child process -----------------------------------------------------------------------
@@ -294,9 +288,7 @@ Json plan_json(const SweepPlan& plan, const SweepOptions& o) {
   j["study"] = fs::absolute(plan.file).lexically_normal().string();
   j["name"] = plan.name;
   j["digest"] = plan.digest;
-  j["clod_version"] = kVersion;
-  j["git_revision"] = kGitRevision;
-  j["command_line"] = o.command_line;
+  add_provenance(j, o.command_line);
   j["cases"] = Json::array();
   for (const SweepCase& c : plan.cases) {
     j["cases"].push_back({{"name", c.name},
@@ -317,11 +309,10 @@ Json provenance(const SweepPlan& plan, const std::vector<CaseState>& states, int
     wall += s.status == CaseStatus::finished ? s.wall_seconds : 0.0;
   }
   Json j;
-  j["clod_version"] = kVersion;
-  j["git_revision"] = kGitRevision;
+  add_version(j);
   j["study"] = fs::absolute(plan.file).lexically_normal().string();
   j["plan_digest"] = plan.digest;
-  j["machine"] = fmt::format("{}, {} cores", host_name(), std::thread::hardware_concurrency());
+  j["machine"] = machine_description();
   j["jobs"] = jobs;
   j["threads"] = threads;
   j["wall_seconds_total"] = wall;
