@@ -17,6 +17,7 @@
 #include "io/particle_csv.hpp"
 #include "io/saved_state.hpp"
 #include "model/specimen.hpp"
+#include "model/validate.hpp"
 
 namespace clod {
 namespace {
@@ -157,68 +158,36 @@ void parse_particle_source(const YamlValue& p, Scenario& sc,
   check_new_ids(sc, first, seen, p.path() + ".id");
 }
 
+/// `size:`: the keys each distribution takes (their ranges are model/validate's).
 void parse_size(const YamlValue& v, SizeSpec& size) {
   v.expect_map({"distribution", "value", "mean", "std", "min", "max", "basis"});
   auto dist = v["distribution"];
   const std::string d = dist.as_string();
-  auto need = [&](const char* key) {
-    auto x = v[key];
-    return x.as_double();
-  };
-  auto positive = [&](const char* key, double value) {
-    if (!(value > 0.0)) {
-      v[key].fail("must be > 0");
-    }
-  };
   if (d == "fixed") {
     v.expect_map({"distribution", "value", "basis"});
     size.distribution = SizeDistribution::fixed;
-    size.value = need("value");
-    positive("value", size.value);
+    size.value = v["value"].as_double();
   } else if (d == "uniform") {
     v.expect_map({"distribution", "min", "max", "basis"});
     size.distribution = SizeDistribution::uniform;
-    size.min = need("min");
-    size.max = need("max");
-    positive("min", size.min);
+    size.min = v["min"].as_double();
+    size.max = v["max"].as_double();
   } else if (d == "normal" || d == "lognormal") {
     size.distribution = d == "normal" ? SizeDistribution::normal : SizeDistribution::lognormal;
-    size.mean = need("mean");
-    size.std = need("std");
-    positive("mean", size.mean);
-    if (size.std < 0.0) {
-      v["std"].fail("must be >= 0");
-    }
+    size.mean = v["mean"].as_double();
+    size.std = v["std"].as_double();
     if (size.distribution == SizeDistribution::normal) {
-      // Re-drawing needs a positive lower cap and a window that holds probability.
-      size.min = need("min");
-      size.max = need("max");
-      positive("min", size.min);
+      // Re-drawing needs a lower and an upper cap.
+      size.min = v["min"].as_double();
+      size.max = v["max"].as_double();
     } else {
       size.min = v.get_double("min", 0.0);
       size.max = v.get_double("max", 0.0);
-      if (size.min < 0.0) {
-        v["min"].fail("must be >= 0 (0 = no lower cap)");
-      }
-      if (size.max < 0.0) {
-        v["max"].fail("must be >= 0 (0 = no upper cap)");
-      }
     }
   } else {
     const std::string near = nearest_key(d, {"fixed", "uniform", "normal", "lognormal"});
     dist.fail(fmt::format("unknown distribution '{}' (known: fixed, uniform, normal, lognormal){}",
                           d, near.empty() ? "" : fmt::format("; did you mean '{}'?", near)));
-  }
-  if (size.max > 0.0 && size.min > size.max) {
-    v["min"].fail(fmt::format("min {} is greater than max {}", size.min, size.max));
-  }
-  if (size.distribution == SizeDistribution::normal && size.std > 0.0) {
-    // A window many standard deviations from the mean would make re-drawing endless.
-    const double lo = (size.min - size.mean) / size.std, hi = (size.max - size.mean) / size.std;
-    const double p = 0.5 * (std::erfc(-hi / std::sqrt(2.0)) - std::erfc(-lo / std::sqrt(2.0)));
-    if (p < 1e-3) {
-      v["min"].fail("the window [min, max] holds less than 0.1 % of the normal");
-    }
   }
   if (auto b = v.optional("basis")) {
     const std::string basis = b->as_string();
@@ -226,9 +195,6 @@ void parse_size(const YamlValue& v, SizeSpec& size) {
       size.by_mass = true;
     } else if (basis != "number") {
       b->fail(fmt::format("unknown basis '{}' (known: number, mass)", basis));
-    }
-    if (size.by_mass && size.distribution == SizeDistribution::normal && size.min <= 0.0) {
-      b->fail("a mass basis needs min > 0");
     }
   }
 }
@@ -272,22 +238,7 @@ void parse_factories(const YamlValue& v, Scenario& sc) {
           fmt::format("unknown geometry '{}'{}", rname,
                       near.empty() ? std::string() : fmt::format("; did you mean '{}'?", near)));
     }
-    const ShapeSpec& shape = sc.geometries[static_cast<std::size_t>(spec.region)].shape;
-    if (std::holds_alternative<PlaneSpec>(shape)) {
-      region.fail("a factory region must be a box, a cylinder or a rectangle, not a plane");
-    }
-    if (std::holds_alternative<MeshSpec>(shape)) {
-      region.fail("a factory region must be an analytic box, cylinder or rectangle, not a mesh");
-    }
-    if (const auto* c = std::get_if<CylinderSpec>(&shape); c && c->length <= 0.0) {
-      region.fail("a cylinder region needs a finite length");
-    }
-    if (const auto* c = std::get_if<CylinderSpec>(&shape); c && c->outside) {
-      region.fail(
-          "a solid rod (side: outside) cannot be a factory region: particles stay outside it");
-    }
     auto templates = f["templates"];
-    double sum = 0.0;
     for (auto& [name, frac] : templates.entries()) {
       int t = -1;
       std::vector<std::string> tnames;
@@ -304,60 +255,29 @@ void parse_factories(const YamlValue& v, Scenario& sc) {
                         near.empty() ? std::string() : fmt::format("; did you mean '{}'?", near)));
       }
       spec.templates.push_back(t);
-      const double x = frac.as_double();
-      if (x < 0.0) {
-        frac.fail("a number fraction must be >= 0");
+      spec.fractions.push_back(frac.as_double());
+    }
+    // In the model 0 means "no limit" or "all at once"; a file that names the key gives a value,
+    // so 0 is wrong there (the other ranges are model/validate's).
+    auto given = [&](const char* key, const char* message) {
+      auto x = f.optional(key);
+      if (x && x->as_double() == 0.0) {
+        x->fail(message);
       }
-      spec.fractions.push_back(x);
-      sum += x;
+      return x ? x->as_double() : 0.0;
+    };
+    spec.total_mass = given("total_mass", "must be > 0 (kg)");
+    if (given("count", "must be >= 1") != 0.0) {
+      spec.count = f["count"].as_int();
     }
-    if (spec.templates.empty()) {
-      templates.fail("give at least one template: {name: fraction}");
+    spec.mass_rate = given("rate", "must be > 0 (kg/s)");
+    if (spec.mass_rate > 0.0 && f.has("count_rate")) {
+      f["count_rate"].fail("give rate (kg/s) or count_rate (1/s), not both");
     }
-    if (std::fabs(sum - 1.0) > 1e-6) {
-      templates.fail(fmt::format("the number fractions sum to {:.9g}, not 1", sum));
-    }
-    if (auto m = f.optional("total_mass")) {
-      spec.total_mass = m->as_double();
-      if (spec.total_mass <= 0.0) {
-        m->fail("must be > 0 (kg)");
-      }
-    }
-    if (auto c = f.optional("count")) {
-      spec.count = c->as_int();
-      if (spec.count <= 0) {
-        c->fail("must be >= 1");
-      }
-    }
-    if (spec.total_mass <= 0.0 && spec.count <= 0) {
-      f.fail("give total_mass (kg) or count");
-    }
-    if (auto r = f.optional("rate")) {
-      spec.mass_rate = r->as_double();
-      if (spec.mass_rate <= 0.0) {
-        r->fail("must be > 0 (kg/s)");
-      }
-    }
-    if (auto r = f.optional("count_rate")) {
-      if (spec.mass_rate > 0.0) {
-        r->fail("give rate (kg/s) or count_rate (1/s), not both");
-      }
-      spec.count_rate = r->as_double();
-      if (spec.count_rate <= 0.0) {
-        r->fail("must be > 0 (1/s)");
-      }
-    }
-    if (auto st = f.optional("start")) {
-      spec.start = st->as_double();
-      if (spec.start < 0.0) {
-        st->fail("must be >= 0 (s)");
-      }
-    }
+    spec.count_rate = given("count_rate", "must be > 0 (1/s)");
+    spec.start = f.get_double("start", 0.0);
     spec.velocity = f.get_vec3("velocity", Vec3{});
     spec.velocity_spread = f.get_vec3("velocity_spread", Vec3{});
-    if (spec.velocity_spread.x < 0 || spec.velocity_spread.y < 0 || spec.velocity_spread.z < 0) {
-      f["velocity_spread"].fail("components must be >= 0 (m/s)");
-    }
     if (auto o = f.optional("orientation")) {
       const std::string s = o->as_string();
       if (s == "fixed") {
@@ -370,119 +290,51 @@ void parse_factories(const YamlValue& v, Scenario& sc) {
       parse_size(*size, spec.size);
     }
     if (auto a = f.optional("max_attempts")) {
-      const std::int64_t n = a->as_int();
-      if (n < 1 || n > 1000000) {
-        a->fail("must lie in [1, 1000000]");
-      }
-      spec.max_attempts = static_cast<int>(n);
+      spec.max_attempts = clamped_int(*a, 1, 1000000);
     }
     sc.factories.push_back(spec);
   }
 }
 
+namespace {
+
+/// One entry of `specimens:` as the model's spec (the ranges are model/validate's validate_tube).
+TubeSpecimenSpec parse_tube(const YamlValue& s, const Scenario& sc, std::size_t index) {
+  s.expect_map({"name", "tube", "template", "material", "base", "packing", "press_speed",
+                "release_at", "max_attempts"});
+  TubeSpecimenSpec spec;
+  spec.where = s.where();
+  spec.name = s.get_string("name", fmt::format("specimen{}", index));
+  auto tube = s["tube"];
+  tube.expect_map({"outer_diameter", "inner_diameter", "length"});
+  spec.outer_diameter = tube["outer_diameter"].as_double();
+  spec.inner_diameter = tube["inner_diameter"].as_double();
+  spec.length = tube["length"].as_double();
+  spec.template_index = template_index(sc, s["template"]);
+  spec.material = material_index(sc, s["material"]);
+  spec.base = s.get_vec3("base", Vec3{});
+  spec.packing = s.get_double("packing", spec.packing);
+  spec.press_speed = s.get_double("press_speed", spec.press_speed);
+  if (auto a = s.optional("max_attempts")) {
+    spec.max_attempts = clamped_int(*a, 1, 1000000);
+  }
+  const TemplateSpec& t = sc.templates[static_cast<std::size_t>(spec.template_index)];
+  if (const BondSpec* bond = self_bond(sc, t.material)) {
+    spec.release_at = bond->form_at;
+  }
+  spec.release_at = s.get_double("release_at", spec.release_at);
+  return spec;
+}
+
+}  // namespace
+
 /// `specimens`: building blocks expanded into geometries and a factory (model/specimen.hpp).
 void parse_specimens(const YamlValue& v, Scenario& sc) {
   std::size_t index = 0;
   for (const YamlValue& s : v.items()) {
-    s.expect_map({"name", "tube", "template", "material", "base", "packing", "press_speed",
-                  "release_at", "max_attempts"});
-    TubeSpecimenSpec spec;
-    spec.where = s.where();
-    spec.name = s.get_string("name", fmt::format("specimen{}", index++));
-    auto tube = s["tube"];
-    tube.expect_map({"outer_diameter", "inner_diameter", "length"});
-    auto length = [&](const char* key) {
-      auto x = tube[key];
-      const double d = x.as_double();
-      if (!(d > 0.0)) {
-        x.fail("must be > 0 (m)");
-      }
-      return d;
-    };
-    spec.outer_diameter = length("outer_diameter");
-    spec.inner_diameter = length("inner_diameter");
-    spec.length = length("length");
-    auto tmpl = s["template"];
-    spec.template_index = template_index(sc, tmpl);
-    const TemplateSpec& t = sc.templates[static_cast<std::size_t>(spec.template_index)];
-    if (t.spheres.size() != 1) {
-      tmpl.fail("a tube is made of one-sphere particles; this template has " +
-                std::to_string(t.spheres.size()) + " spheres");
-    }
-    const double r = t.spheres.front().radius;
-    if (spec.inner_diameter >= spec.outer_diameter) {
-      tube["inner_diameter"].fail(
-          fmt::format("must be less than outer_diameter ({} m)", spec.outer_diameter));
-    }
-    if (0.5 * (spec.outer_diameter - spec.inner_diameter) < 2.0 * r) {
-      tube["inner_diameter"].fail(
-          fmt::format("the wall ({} m) is thinner than one particle (diameter {} m)",
-                      0.5 * (spec.outer_diameter - spec.inner_diameter), 2.0 * r));
-    }
-    if (spec.length < 2.0 * r) {
-      tube["length"].fail(fmt::format("is shorter than one particle (diameter {} m)", 2.0 * r));
-    }
-    spec.material = material_index(sc, s["material"]);
-    spec.base = s.get_vec3("base", Vec3{});
-    if (auto p = s.optional("packing")) {
-      spec.packing = p->as_double();
-      if (!(spec.packing > 0.0 && spec.packing <= 0.74)) {
-        p->fail("must be in (0, 0.74] (solid fraction)");
-      }
-    }
-    if (auto p = s.optional("press_speed")) {
-      spec.press_speed = p->as_double();
-      if (!(spec.press_speed > 0.0)) {
-        p->fail("must be > 0 (m/s)");
-      }
-    }
-    if (auto a = s.optional("max_attempts")) {
-      const std::int64_t n = a->as_int();
-      if (n < 1 || n > 1000000) {
-        a->fail("must be in 1 .. 1000000");
-      }
-      spec.max_attempts = static_cast<int>(n);
-    }
-    if (norm(sc.simulation.gravity) == 0.0) {
-      s.fail("a tube is made standing against gravity: simulation.gravity must not be zero");
-    }
-    // The tube is bonded: the particles' material needs a bond with itself.
-    const BondSpec* bond = self_bond(sc, t.material);
-    if (bond == nullptr) {
-      tmpl.fail(
-          fmt::format("material '{}' has no bond with itself in the interaction table (a "
-                      "tube is bonded: add bond: {{...}} to its pair)",
-                      sc.materials[static_cast<std::size_t>(t.material)].name));
-    }
-    spec.release_at = bond->form_at;
-    if (auto a = s.optional("release_at")) {
-      spec.release_at = a->as_double();
-      if (spec.release_at < bond->form_at) {
-        a->fail(fmt::format("is before the bonds form (form_at = {} s): the tube would fall apart",
-                            bond->form_at));
-      }
-    }
-    const TubePlan plan = plan_tube(spec, sc);
-    if (plan.press_arrival > bond->form_at) {
-      (s.has("press_speed") ? s["press_speed"] : s)
-          .fail(fmt::format(
-              "the press reaches the tube's length at {:.4g} s, after the bonds form (form_at = {} "
-              "s): raise press_speed or form_at",
-              plan.press_arrival, bond->form_at));
-    }
-    for (const char* suffix : {"floor", "mould", "core", "press", "fill"}) {
-      const std::string g = spec.name + "_" + suffix;
-      for (const GeometrySpec& other : sc.geometries) {
-        if (other.name == g) {
-          s.fail(fmt::format("its geometry '{}' is already defined", g));
-        }
-      }
-    }
-    for (const FactorySpec& f : sc.factories) {
-      if (f.name == spec.name) {
-        s.fail(fmt::format("a factory is already named '{}'", spec.name));
-      }
-    }
+    const TubeSpecimenSpec spec = parse_tube(s, sc, index++);
+    sc.locations = s.document().locations();
+    require_none(validate_tube(spec, sc, s.path()), sc);
     expand_tube(spec, sc);
   }
 }

@@ -366,22 +366,6 @@ constexpr ShapeRow kShapes[] = {
     {"mesh", parse_mesh_file, false},
 };
 
-/// The activity window's keys (s).
-void parse_activity(const YamlValue& g, GeometrySpec& spec) {
-  if (auto a = g.optional("active_from")) {
-    spec.active_from = a->as_double();
-    if (spec.active_from < 0.0) {
-      a->fail("must be >= 0 (s)");
-    }
-  }
-  if (auto a = g.optional("active_until")) {
-    spec.active_until = a->as_double();
-    if (!(spec.active_until > spec.active_from)) {
-      a->fail(fmt::format("must be greater than active_from ({} s)", spec.active_from));
-    }
-  }
-}
-
 }  // namespace
 
 void parse_geometries(const YamlValue& v, Scenario& sc) {
@@ -428,7 +412,8 @@ void parse_geometries(const YamlValue& v, Scenario& sc) {
       g.fail("a geometry that particles touch needs a material (or virtual: true)");
     }
     spec.torque_point = g.get_vec3("torque_point", spec.torque_point);
-    parse_activity(g, spec);
+    spec.active_from = g.get_double("active_from", spec.active_from);
+    spec.active_until = g.get_double("active_until", spec.active_until);
     sc.geometries.push_back(std::move(spec));
   }
 }

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <fstream>
-#include <set>
 #include <sstream>
 
 #include "io/body_yaml.hpp"
@@ -15,57 +14,40 @@
 namespace clod {
 namespace {
 
+/// `simulation:`. In the model a time step, skin or max_speed of 0 means "derived"; a file that
+/// names the key gives a value, so 0 is wrong there (the other ranges are model/validate's).
 void parse_simulation(const YamlValue& v, Scenario& sc) {
   v.expect_map({"duration", "time_step", "gravity", "seed", "skin", "max_speed", "parallel_min",
                 "allow_unstable_time_step"});
-  sc.simulation.allow_unstable_time_step = v.get_bool("allow_unstable_time_step", false);
-  auto duration = v["duration"];
-  sc.simulation.duration = duration.as_double();
-  if (sc.simulation.duration <= 0.0) {
-    duration.fail("must be > 0 (s)");
-  }
-  if (auto ts = v.optional("time_step")) {
-    if (ts->is_map()) {
-      ts->expect_map({"rayleigh_fraction"});
-      auto f = (*ts)["rayleigh_fraction"];
-      sc.simulation.rayleigh_fraction = f.as_double();
-      sc.simulation.time_step = 0.0;
-      if (sc.simulation.rayleigh_fraction <= 0.0) {
-        f.fail("must be > 0");
-      }
-    } else {
-      sc.simulation.time_step = ts->as_double();
-      if (sc.simulation.time_step <= 0.0) {
-        ts->fail("must be > 0 (s), or {rayleigh_fraction: f}");
-      }
+  SimulationSpec& s = sc.simulation;
+  s.allow_unstable_time_step = v.get_bool("allow_unstable_time_step", false);
+  s.duration = v["duration"].as_double();
+  auto given = [&](const char* key, const char* message) {
+    auto x = v.optional(key);
+    if (x && x->as_double() == 0.0) {
+      x->fail(message);
     }
+    return x ? x->as_double() : 0.0;
+  };
+  if (auto ts = v.optional("time_step"); ts && ts->is_map()) {
+    ts->expect_map({"rayleigh_fraction"});
+    s.rayleigh_fraction = (*ts)["rayleigh_fraction"].as_double();
+  } else {
+    s.time_step = given("time_step", "must be > 0 (s), or {rayleigh_fraction: f}");
   }
-  sc.simulation.gravity = v.get_vec3("gravity", sc.simulation.gravity);
+  s.gravity = v.get_vec3("gravity", s.gravity);
   if (auto seed = v.optional("seed")) {
-    const std::int64_t s = seed->as_int();
-    if (s < 0) {
-      seed->fail("must be >= 0");
+    const std::int64_t n = seed->as_int();
+    if (n < 0) {
+      seed->fail("must be >= 0");  // the seed is unsigned
     }
-    sc.simulation.seed = static_cast<std::uint64_t>(s);
+    s.seed = static_cast<std::uint64_t>(n);
   }
-  if (auto skin = v.optional("skin")) {
-    sc.simulation.skin = skin->as_double();
-    if (sc.simulation.skin <= 0.0) {
-      skin->fail("must be > 0 (m)");
-    }
-  }
+  s.skin = given("skin", "must be > 0 (m)");
   if (auto pm = v.optional("parallel_min")) {
-    sc.simulation.parallel_min = pm->as_int();
-    if (sc.simulation.parallel_min < 1) {
-      pm->fail("must be >= 1 (spheres)");
-    }
+    s.parallel_min = pm->as_int();
   }
-  if (auto speed = v.optional("max_speed")) {
-    sc.simulation.max_speed = speed->as_double();
-    if (sc.simulation.max_speed <= 0.0) {
-      speed->fail("must be > 0 (m/s)");
-    }
-  }
+  s.max_speed = given("max_speed", "must be > 0 (m/s)");
 }
 
 void parse_materials(const YamlValue& v, Scenario& sc) {
@@ -87,15 +69,9 @@ void parse_materials(const YamlValue& v, Scenario& sc) {
     }
     if (e) {
       spec.youngs_modulus = e->as_double();
-      if (spec.youngs_modulus <= 0.0) {
-        e->fail("must be > 0 (Pa)");
-      }
       spec.shear_modulus = spec.youngs_modulus / (2.0 * (1.0 + spec.poisson));
     } else {
       spec.shear_modulus = g->as_double();
-      if (spec.shear_modulus <= 0.0) {
-        g->fail("must be > 0 (Pa)");
-      }
       spec.youngs_modulus = 2.0 * spec.shear_modulus * (1.0 + spec.poisson);
     }
     sc.materials.push_back(spec);
@@ -108,35 +84,32 @@ BondSpec parse_bond(const YamlValue& b, const Scenario& sc, std::vector<std::str
                 "critical_shear_stress", "radius", "radius_scale", "contact_radius", "form_at",
                 "break_on_separation"});
   BondSpec spec;
-  auto positive = [&](const char* key, const char* unit) {
-    auto v = b[key];
-    const double x = v.as_double();
-    if (!(x > 0.0)) {
-      v.fail(fmt::format("must be > 0 ({})", unit));
-    }
-    return x;
-  };
-  spec.normal_stiffness = positive("normal_stiffness", "N/m^3");
-  spec.shear_stiffness = positive("shear_stiffness", "N/m^3");
-  spec.critical_normal_stress = positive("critical_normal_stress", "Pa");
-  spec.critical_shear_stress = positive("critical_shear_stress", "Pa");
+  spec.normal_stiffness = b["normal_stiffness"].as_double();
+  spec.shear_stiffness = b["shear_stiffness"].as_double();
+  spec.critical_normal_stress = b["critical_normal_stress"].as_double();
+  spec.critical_shear_stress = b["critical_shear_stress"].as_double();
   if (b.has("radius") && b.has("radius_scale")) {
     b["radius_scale"].fail("give either radius (m) or radius_scale, not both");
   }
+  // In the model a radius of 0 means "derived from the spheres"; a file that names the key gives
+  // a radius, so 0 is wrong there (the other ranges are model/validate's).
+  auto given_radius = [&](const char* key) {
+    auto v = b[key];
+    const double x = v.as_double();
+    if (x == 0.0) {
+      v.fail("must be > 0 (m)");
+    }
+    return x;
+  };
   if (b.has("radius")) {
-    spec.radius = positive("radius", "m");
+    spec.radius = given_radius("radius");
   }
-  if (b.has("radius_scale")) {
-    spec.radius_scale = positive("radius_scale", "of the smaller sphere");
-  }
+  spec.radius_scale = b.get_double("radius_scale", spec.radius_scale);
   if (b.has("contact_radius")) {
-    spec.contact_radius = positive("contact_radius", "m");
+    spec.contact_radius = given_radius("contact_radius");
   }
   if (auto f = b.optional("form_at")) {
     spec.form_at = f->as_double();
-    if (spec.form_at < 0.0) {
-      f->fail("must be >= 0 (s)");
-    }
     if (spec.form_at > sc.simulation.duration) {
       warnings.push_back(format_input_error(
           f->where(), f->path(),
@@ -164,9 +137,6 @@ void parse_cohesion(const YamlValue& c, InteractionSpec& spec) {
   }
   if (auto g = c.optional("surface_energy")) {
     spec.surface_energy = g->as_double();
-    if (spec.surface_energy < 0.0) {
-      g->fail("must be >= 0 (J/m^2)");
-    }
   } else if (spec.cohesion == CohesionModel::jkr) {
     c.fail("the jkr model needs surface_energy (J/m^2)");
   }
@@ -210,7 +180,6 @@ void parse_normal_model(const YamlValue& row, InteractionSpec& spec) {
 }
 
 void parse_interactions(const YamlValue& v, Scenario& sc, std::vector<std::string>& warnings) {
-  std::set<std::pair<int, int>> seen;
   for (const YamlValue& row : v.items()) {
     row.expect_map({"pair", "restitution", "friction", "rolling_friction", "rolling_model",
                     "rolling_damping", "clamp_tension", "rolling_limiter", "cohesion", "bond",
@@ -224,10 +193,6 @@ void parse_interactions(const YamlValue& v, Scenario& sc, std::vector<std::strin
     }
     spec.material_a = material_index(sc, names[0]);
     spec.material_b = material_index(sc, names[1]);
-    const auto key = std::minmax(spec.material_a, spec.material_b);
-    if (!seen.insert(key).second) {
-      pair.fail("this pair is given twice");
-    }
     spec.restitution = row["restitution"].as_double();
     spec.friction = row.get_double("friction", spec.friction);
     spec.rolling_friction = row.get_double("rolling_friction", spec.rolling_friction);
@@ -245,12 +210,7 @@ void parse_interactions(const YamlValue& v, Scenario& sc, std::vector<std::strin
                             near.empty() ? "" : fmt::format("; did you mean '{}'?", near)));
       }
     }
-    if (auto d = row.optional("rolling_damping")) {
-      spec.rolling_damping = d->as_double();
-      if (spec.rolling_damping < 0.0) {
-        d->fail("must be >= 0");
-      }
-    }
+    spec.rolling_damping = row.get_double("rolling_damping", spec.rolling_damping);
     if (auto c = row.optional("cohesion")) {
       parse_cohesion(*c, spec);
     }
@@ -288,19 +248,11 @@ void parse_templates(const YamlValue& v, Scenario& sc) {
     spec.where = t.where();
     spec.material = material_index(sc, t["material"]);
     auto spheres = t["spheres"];
-    const auto list = spheres.items();
-    if (list.empty()) {
-      spheres.fail("a template needs at least one sphere");
-    }
-    for (const YamlValue& s : list) {
+    for (const YamlValue& s : spheres.items()) {
       s.expect_map({"center", "radius"});
       SphereSpec sp;
       sp.center = s.get_vec3("center", Vec3{});
-      auto r = s["radius"];
-      sp.radius = r.as_double();
-      if (sp.radius <= 0.0) {
-        r.fail("must be > 0 (m)");
-      }
+      sp.radius = s["radius"].as_double();
       spec.spheres.push_back(sp);
     }
     sc.templates.push_back(spec);
@@ -310,24 +262,13 @@ void parse_templates(const YamlValue& v, Scenario& sc) {
 void parse_output(const YamlValue& v, Scenario& sc) {
   v.expect_map(
       {"timeseries_every", "vtk_every", "checkpoint_every", "checkpoint_keep", "final_checkpoint"});
-  sc.output.final_checkpoint = v.get_bool("final_checkpoint", false);
-  auto nonneg = [&](const char* key, double& out, const char* zero) {
-    if (auto x = v.optional(key)) {
-      out = x->as_double();
-      if (out < 0.0) {
-        x->fail(fmt::format("must be >= 0 (s; 0 = {})", zero));
-      }
-    }
-  };
-  nonneg("timeseries_every", sc.output.timeseries_every, "a hundredth of the duration");
-  nonneg("vtk_every", sc.output.vtk_every, "no VTK");
-  nonneg("checkpoint_every", sc.output.checkpoint_every, "no checkpoints");
+  OutputSpec& o = sc.output;
+  o.final_checkpoint = v.get_bool("final_checkpoint", false);
+  o.timeseries_every = v.get_double("timeseries_every", o.timeseries_every);
+  o.vtk_every = v.get_double("vtk_every", o.vtk_every);
+  o.checkpoint_every = v.get_double("checkpoint_every", o.checkpoint_every);
   if (auto k = v.optional("checkpoint_keep")) {
-    const std::int64_t keep = k->as_int();
-    if (keep < 1 || keep > 1000) {
-      k->fail("must be from 1 to 1000 (the newest checkpoints kept)");
-    }
-    sc.output.checkpoint_keep = static_cast<int>(keep);
+    o.checkpoint_keep = clamped_int(*k, 1, 1000);
   }
 }
 
@@ -372,6 +313,10 @@ ScenarioLoad load_scenario_text(const std::string& text, const std::string& name
   if (auto v = root.optional("templates")) {
     parse_templates(*v, sc);
   }
+  // The sections below build on these values (a particle file's bonds on the templates' spheres,
+  // a specimen on its template's radius): their ranges are checked first.
+  sc.locations = doc.locations();
+  require_valid_values(sc);
   if (auto v = root.optional("particles")) {
     parse_particles(*v, sc);
   }

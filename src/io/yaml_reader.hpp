@@ -31,6 +31,7 @@ class YamlValue {
 
   const std::string& path() const { return path_; }
   const YAML::Node& node() const { return node_; }
+  const YamlDocument& document() const { return *doc_; }
   SourceLocation where() const;
   [[noreturn]] void fail(const std::string& message) const;
 
@@ -92,6 +93,10 @@ class YamlDocument {
   std::map<std::string, std::string> created_;
   mutable std::map<std::string, SourceLocation> locations_;
 };
+
+/// A whole number read into an int: one outside int's range is kept just outside [least, most],
+/// so that model/validate's range check still sees it (instead of a wrapped value).
+int clamped_int(const YamlValue& v, std::int64_t least, std::int64_t most);
 
 /// 64-bit FNV-1a digest as 16 hex digits.
 std::string fnv1a_hex(const std::string& text);

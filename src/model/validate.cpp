@@ -8,6 +8,9 @@
 #include <cmath>
 #include <limits>
 #include <set>
+#include <tuple>
+
+#include "model/validate_parts.hpp"
 
 namespace clod {
 namespace {
@@ -49,6 +52,44 @@ void check_pairs(const Scenario& sc, std::vector<Problem>& out) {
   }
 }
 
+/// The time step, the skin and max_speed are 0 when derived ("from the Rayleigh step", "a tenth
+/// of the smallest diameter", "from the initial state"): only a negative one is wrong here.
+void check_simulation(const SimulationSpec& s, std::vector<Problem>& out) {
+  if (!checks::positive(s.duration)) {
+    out.push_back({"simulation.duration", "must be > 0 (s)"});
+  }
+  if (!checks::non_negative(s.time_step)) {
+    out.push_back({"simulation.time_step", "must be > 0 (s), or {rayleigh_fraction: f}"});
+  }
+  if (s.time_step == 0.0 && !checks::positive(s.rayleigh_fraction)) {
+    out.push_back({"simulation.time_step.rayleigh_fraction", "must be > 0"});
+  }
+  if (!checks::non_negative(s.skin)) {
+    out.push_back({"simulation.skin", "must be > 0 (m)"});
+  }
+  if (s.parallel_min < 1) {
+    out.push_back({"simulation.parallel_min", "must be >= 1 (spheres)"});
+  }
+  if (!checks::non_negative(s.max_speed)) {
+    out.push_back({"simulation.max_speed", "must be > 0 (m/s)"});
+  }
+}
+
+void check_output(const OutputSpec& o, std::vector<Problem>& out) {
+  for (const auto& [key, value, zero] :
+       {std::tuple{"timeseries_every", o.timeseries_every, "a hundredth of the duration"},
+        std::tuple{"vtk_every", o.vtk_every, "no VTK"},
+        std::tuple{"checkpoint_every", o.checkpoint_every, "no checkpoints"}}) {
+    if (!checks::non_negative(value)) {
+      out.push_back({std::string("output.") + key, fmt::format("must be >= 0 (s; 0 = {})", zero)});
+    }
+  }
+  if (o.checkpoint_keep < 1 || o.checkpoint_keep > 1000) {
+    out.push_back(
+        {"output.checkpoint_keep", "must be from 1 to 1000 (the newest checkpoints kept)"});
+  }
+}
+
 void check_materials(const Scenario& sc, std::vector<Problem>& out) {
   for (const MaterialSpec& m : sc.materials) {
     const std::string k = "materials." + m.name + ".";
@@ -58,74 +99,12 @@ void check_materials(const Scenario& sc, std::vector<Problem>& out) {
     if (!(m.poisson > -1.0 && m.poisson < 0.5)) {
       out.push_back({k + "poisson", "must lie in (-1, 0.5)"});
     }
-    if (!(m.shear_modulus > 0.0) || !std::isfinite(m.shear_modulus)) {
-      out.push_back(
-          {k + (m.youngs_modulus > 0.0 && std::isfinite(m.youngs_modulus) ? "shear_modulus"
-                                                                          : "youngs_modulus"),
-           "must be > 0 (Pa)"});
-    }
-  }
-}
-
-/// The EEPA keys' ranges (docs/contact-models.md): lambda_p in [0, 1) (k2 = k1/(1 - lambda_p) is
-/// finite), n in [1, 2] and chi in [1, 3] (below 1 a branch's stiffness is infinite at zero
-/// overlap, so no time step resolves it), forces and energies >= 0.
-void check_eepa(const InteractionSpec& i, const std::string& key, std::vector<Problem>& out) {
-  const EepaSpec& e = i.eepa;
-  const std::string k = key + "eepa.";
-  if (!(e.plasticity_ratio >= 0.0 && e.plasticity_ratio < 1.0)) {
-    out.push_back(
-        {k + "plasticity_ratio",
-         fmt::format("{:g} must lie in [0, 1) (lambda_p = 1 - k1/k2)", e.plasticity_ratio)});
-  }
-  if (!(e.slope_exponent >= 1.0 && e.slope_exponent <= 2.0)) {
-    out.push_back({k + "slope_exponent", fmt::format("{:g} must lie in [1, 2]", e.slope_exponent)});
-  }
-  if (!(e.adhesion_exponent >= 1.0 && e.adhesion_exponent <= 3.0)) {
-    out.push_back(
-        {k + "adhesion_exponent", fmt::format("{:g} must lie in [1, 3]", e.adhesion_exponent)});
-  }
-  if (!(e.pull_off_force >= 0.0) || !std::isfinite(e.pull_off_force)) {
-    out.push_back(
-        {k + "pull_off_force",
-         fmt::format("{:g} must be >= 0 (N; the attraction f0 it names)", e.pull_off_force)});
-  }
-  if (!(e.surface_energy >= 0.0) || !std::isfinite(e.surface_energy)) {
-    out.push_back(
-        {k + "surface_energy", fmt::format("{:g} must be >= 0 (J/m^2)", e.surface_energy)});
-  }
-  if (!(e.tangential_stiffness_multiplier > 0.0) ||
-      !std::isfinite(e.tangential_stiffness_multiplier)) {
-    out.push_back({k + "tangential_stiffness_multiplier",
-                   fmt::format("{:g} must be > 0", e.tangential_stiffness_multiplier)});
-  }
-  if (i.cohesion == CohesionModel::jkr) {
-    out.push_back({key + "cohesion",
-                   "JKR cohesion and the EEPA normal model exclude each other: EEPA has its own "
-                   "adhesion (eepa.surface_energy, eepa.pull_off_force)"});
-  }
-}
-
-void check_interactions(const Scenario& sc, std::vector<Problem>& out) {
-  const auto n = static_cast<int>(sc.materials.size());
-  for (std::size_t k = 0; k < sc.interactions.size(); ++k) {
-    const InteractionSpec& i = sc.interactions[k];
-    const std::string key = fmt::format("interactions.{}.", k);
-    if (i.material_a < 0 || i.material_a >= n || i.material_b < 0 || i.material_b >= n) {
-      out.push_back({key + "pair", "names a material that does not exist"});
-      continue;
-    }
-    if (!(i.restitution > 0.0 && i.restitution <= 1.0)) {
-      out.push_back({key + "restitution", "must lie in (0, 1]"});
-    }
-    if (!(i.friction >= 0.0) || !std::isfinite(i.friction)) {
-      out.push_back({key + "friction", "must be >= 0"});
-    }
-    if (!(i.rolling_friction >= 0.0) || !std::isfinite(i.rolling_friction)) {
-      out.push_back({key + "rolling_friction", "must be >= 0"});
-    }
-    if (i.normal_model == NormalModel::eepa) {
-      check_eepa(i, key, out);
+    if (!checks::positive(m.shear_modulus)) {
+      // The model holds both moduli, a file gives one of them: name that one.
+      const bool shear =
+          sc.locations.count(k + "shear_modulus") > 0 ||
+          (checks::positive(m.youngs_modulus) && sc.locations.count(k + "youngs_modulus") == 0);
+      out.push_back({k + (shear ? "shear_modulus" : "youngs_modulus"), "must be > 0 (Pa)"});
     }
   }
 }
@@ -245,14 +224,20 @@ double physical_memory_bytes() {
   return pages > 0 && size > 0 ? static_cast<double>(pages) * static_cast<double>(size) : 0.0;
 }
 
-std::vector<Problem> validate(const Scenario& sc) {
+std::vector<Problem> validate_values(const Scenario& sc) {
   std::vector<Problem> out;
-  if (!(sc.simulation.duration > 0.0) || !std::isfinite(sc.simulation.duration)) {
-    out.push_back({"simulation.duration", "must be > 0 (s)"});
-  }
+  check_simulation(sc.simulation, out);
   check_materials(sc, out);
-  check_interactions(sc, out);
+  checks::interactions(sc, out);
   check_templates(sc, out);
+  checks::geometries(sc, out);
+  checks::factories(sc, out);
+  check_output(sc.output, out);
+  return out;
+}
+
+std::vector<Problem> validate(const Scenario& sc) {
+  std::vector<Problem> out = validate_values(sc);
   if (out.empty()) {
     check_pairs(sc, out);
     check_magnitudes(sc, out);
@@ -261,12 +246,15 @@ std::vector<Problem> validate(const Scenario& sc) {
   return out;
 }
 
-void require_valid(const Scenario& sc) {
-  const std::vector<Problem> problems = validate(sc);
+void require_none(const std::vector<Problem>& problems, const Scenario& sc) {
   if (!problems.empty()) {
     throw InputError(sc.where(problems.front().key), problems.front().key,
                      problems.front().message);
   }
 }
+
+void require_valid(const Scenario& sc) { require_none(validate(sc), sc); }
+
+void require_valid_values(const Scenario& sc) { require_none(validate_values(sc), sc); }
 
 }  // namespace clod
