@@ -2,7 +2,8 @@
 // The checks of a scenario as a model, whoever built it (a YAML file, `clod experiment`, a test,
 // `clod demo`): each problem names its dotted key path ("materials.soil.density",
 // "interactions.1.restitution"); the YAML edge maps the path to the file and line it came from
-// (Scenario::where). The reader keeps only what is about the text: types, unknown keys, syntax.
+// (Scenario::where). The readers keep only what is about the text: types, unknown and required
+// keys, names, and an explicit 0 where the model's 0 means "derived" (io/*_yaml.cpp).
 #include <string>
 #include <vector>
 
@@ -16,8 +17,9 @@ struct Problem {
 };
 
 /// Every problem found, in the order of the sections (simulation, materials, interactions,
-/// templates, the interaction table as a whole).
+/// templates, geometries, factories, output, then the scenario as a whole).
 std::vector<Problem> validate(const Scenario& sc);
+
 struct TubeSpecimenSpec;
 /// The checks of a straw tube before model/specimen's expand_tube, by key path under `key`
 /// ("specimens.0"): its sizes against its particle, its bond and the press's timing (which the

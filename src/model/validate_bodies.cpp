@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <set>
+#include <utility>
 
 #include "model/validate_parts.hpp"
 
@@ -104,12 +105,48 @@ void mix(const Scenario& sc, const FactorySpec& f, const std::string& key,
   }
 }
 
+/// An analytic shape's sizes (a shape tessellated at set-up is a mesh in the model, and its
+/// reader checks its sizes before it tessellates them): the problem's key and message, or null.
+std::pair<const char*, const char*> shape_problem(const ShapeSpec& shape) {
+  const auto unit = [](const Vec3& n) { return std::fabs(norm(n) - 1.0) < 1e-9; };
+  if (const auto* p = std::get_if<PlaneSpec>(&shape); p && !unit(p->normal)) {
+    return {"plane.normal", "must be a unit vector"};
+  }
+  if (const auto* b = std::get_if<BoxSpec>(&shape);
+      b && !(b->max.x > b->min.x && b->max.y > b->min.y && b->max.z > b->min.z)) {
+    return {"box.max", "every component of max must exceed min"};
+  }
+  if (const auto* c = std::get_if<CylinderSpec>(&shape)) {
+    if (!unit(c->axis)) {
+      return {"cylinder.axis", "must be a unit vector"};
+    }
+    if (!positive(c->radius)) {
+      return {"cylinder.radius", "must be > 0 (m)"};
+    }
+    if (!(c->length >= 0.0)) {
+      return {"cylinder.length", "must be >= 0 (0 = infinite)"};
+    }
+  }
+  if (const auto* r = std::get_if<RectangleSpec>(&shape)) {
+    if (!unit(r->normal)) {
+      return {"rectangle.normal", "must be a unit vector"};
+    }
+    if (!(positive(r->size_u) && positive(r->size_v))) {
+      return {"rectangle.size", "side lengths must be > 0 (m)"};
+    }
+  }
+  return {nullptr, nullptr};
+}
+
 }  // namespace
 
 void geometries(const Scenario& sc, std::vector<Problem>& out) {
   const auto n = static_cast<int>(sc.materials.size());
   for (const GeometrySpec& g : sc.geometries) {
     const std::string key = "geometries." + g.name + ".";
+    if (const auto [part, why] = shape_problem(g.shape); part != nullptr) {
+      out.push_back({key + part, why});
+    }
     if (!g.is_virtual && (g.material < 0 || g.material >= n)) {
       out.push_back({key + "material", "names a material that does not exist"});
     }

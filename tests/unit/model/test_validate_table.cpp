@@ -151,6 +151,34 @@ std::vector<Case> cases() {
       {"output.checkpoint_keep", [](Scenario& s) { s.output.checkpoint_keep = 1001; }},
       // geometries
       {"geometries.floor.material", [](Scenario& s) { s.geometries[0].material = -1; }},
+      {"geometries.floor.plane.normal",
+       [](Scenario& s) {
+         s.geometries[0].shape = PlaneSpec{{0, 0, 0}, {0, 0, 2}};
+       }},
+      {"geometries.fill.box.max",
+       [](Scenario& s) {
+         s.geometries[1].shape = BoxSpec{{0, 0, 0}, {0.1, 0.1, 0.0}, false};
+       }},
+      {"geometries.floor.cylinder.axis",
+       [](Scenario& s) {
+         s.geometries[0].shape = CylinderSpec{{0, 0, 0}, {0, 0, 0}, 0.1, 0.1};
+       }},
+      {"geometries.floor.cylinder.radius",
+       [](Scenario& s) {
+         s.geometries[0].shape = CylinderSpec{{0, 0, 0}, {0, 0, 1}, 0.0, 0.1};
+       }},
+      {"geometries.floor.cylinder.length",
+       [](Scenario& s) {
+         s.geometries[0].shape = CylinderSpec{{0, 0, 0}, {0, 0, 1}, 0.1, -1.0};
+       }},
+      {"geometries.floor.rectangle.normal",
+       [](Scenario& s) {
+         s.geometries[0].shape = RectangleSpec{{0, 0, 0}, 1, 1, {0, 0, 0}};
+       }},
+      {"geometries.floor.rectangle.size",
+       [](Scenario& s) {
+         s.geometries[0].shape = RectangleSpec{{0, 0, 0}, 1, 0, {0, 0, 1}};
+       }},
       {"geometries.floor.active_from", [](Scenario& s) { s.geometries[0].active_from = -1.0; }},
       {"geometries.floor.active_until",
        [](Scenario& s) {
