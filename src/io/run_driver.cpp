@@ -156,6 +156,27 @@ std::string describe(const HealthIssue& h, const Simulation& sim) {
   return "?";
 }
 
+/// The blow-up checks after step `s`: motion and meshes every step, the overlaps every
+/// kOverlapEvery steps (a deep one stops the run, a lesser one is warned of once).
+HealthIssue check_health(const Simulation& sim, std::int64_t s, bool& warned_overlap) {
+  HealthIssue issue = sim.check_motion();
+  if (!issue) {
+    issue = sim.check_meshes(kMeshStep);
+  }
+  if (!issue && s % kOverlapEvery == 0) {
+    const HealthIssue deep = sim.check_overlaps(kOverlapWarn);
+    if (deep && deep.value > kOverlapStop) {
+      issue = deep;
+      issue.limit = kOverlapStop;
+    } else if (deep && !warned_overlap) {
+      warned_overlap = true;
+      std::fprintf(stderr, "clod: warning: step %lld, t = %.6g s: %s\n", static_cast<long long>(s),
+                   sim.time(), describe(deep, sim).c_str());
+    }
+  }
+  return issue;
+}
+
 }  // namespace
 
 RunReport run_to_end(Simulation& sim, const RunOptions& opt) {
@@ -201,21 +222,7 @@ RunReport run_to_end(Simulation& sim, const RunOptions& opt) {
       opt.on_step(sim);
     }
     const std::int64_t s = sim.step_count();
-    HealthIssue issue = sim.check_motion();
-    if (!issue) {
-      issue = sim.check_meshes(kMeshStep);
-    }
-    if (!issue && s % kOverlapEvery == 0) {
-      const HealthIssue deep = sim.check_overlaps(kOverlapWarn);
-      if (deep && deep.value > kOverlapStop) {
-        issue = deep;
-        issue.limit = kOverlapStop;
-      } else if (deep && !warned_overlap) {
-        warned_overlap = true;
-        std::fprintf(stderr, "clod: warning: step %lld, t = %.6g s: %s\n",
-                     static_cast<long long>(s), sim.time(), describe(deep, sim).c_str());
-      }
-    }
+    const HealthIssue issue = check_health(sim, s, warned_overlap);
     if (issue) {
       // The state that blew up, for inspection (not in checkpoints/: a resume must not take it).
       const std::string stem = fmt::format("{}/blowup_{:06d}", opt.out_dir, s);
