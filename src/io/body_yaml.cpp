@@ -8,7 +8,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <set>
 #include <sstream>
 #include <unordered_set>
 
@@ -31,8 +30,8 @@ std::string resolve_path(const std::string& scenario_file, const std::string& pa
   return (fs::path(scenario_file).parent_path() / path).string();
 }
 
-int template_index(const Scenario& sc, const YamlValue& v) {
-  const std::string name = v.as_string();
+/// The index of the template `name`; `at` (its key or value) fails when there is none.
+int template_named(const Scenario& sc, const std::string& name, const YamlValue& at) {
   std::vector<std::string> names;
   for (std::size_t k = 0; k < sc.templates.size(); ++k) {
     if (sc.templates[k].name == name) {
@@ -41,7 +40,26 @@ int template_index(const Scenario& sc, const YamlValue& v) {
     names.push_back(sc.templates[k].name);
   }
   const std::string near = nearest_key(name, names);
-  v.fail(fmt::format("unknown template '{}'{}", name,
+  at.fail(fmt::format("unknown template '{}'{}", name,
+                      near.empty() ? std::string() : fmt::format("; did you mean '{}'?", near)));
+}
+
+int template_index(const Scenario& sc, const YamlValue& v) {
+  return template_named(sc, v.as_string(), v);
+}
+
+/// The index of the geometry that `v` names.
+int geometry_index(const Scenario& sc, const YamlValue& v) {
+  const std::string name = v.as_string();
+  std::vector<std::string> names;
+  for (std::size_t g = 0; g < sc.geometries.size(); ++g) {
+    if (sc.geometries[g].name == name) {
+      return static_cast<int>(g);
+    }
+    names.push_back(sc.geometries[g].name);
+  }
+  const std::string near = nearest_key(name, names);
+  v.fail(fmt::format("unknown geometry '{}'{}", name,
                      near.empty() ? std::string() : fmt::format("; did you mean '{}'?", near)));
 }
 
@@ -213,68 +231,27 @@ void parse_particles(const YamlValue& v, Scenario& sc) {
 }
 
 void parse_factories(const YamlValue& v, Scenario& sc) {
-  std::set<std::string> names;
   for (const YamlValue& f : v.items()) {
     f.expect_map({"name", "region", "templates", "total_mass", "count", "rate", "count_rate",
                   "start", "velocity", "velocity_spread", "orientation", "size", "max_attempts"});
     FactorySpec spec;
     spec.where = f.where();
     spec.name = f.get_string("name", fmt::format("factory{}", sc.factories.size()));
-    if (!names.insert(spec.name).second) {
-      f["name"].fail("two factories have this name");
-    }
-    auto region = f["region"];
-    const std::string rname = region.as_string();
-    std::vector<std::string> gnames;
-    for (std::size_t g = 0; g < sc.geometries.size(); ++g) {
-      if (sc.geometries[g].name == rname) {
-        spec.region = static_cast<int>(g);
-      }
-      gnames.push_back(sc.geometries[g].name);
-    }
-    if (spec.region < 0) {
-      const std::string near = nearest_key(rname, gnames);
-      region.fail(
-          fmt::format("unknown geometry '{}'{}", rname,
-                      near.empty() ? std::string() : fmt::format("; did you mean '{}'?", near)));
-    }
-    auto templates = f["templates"];
-    for (auto& [name, frac] : templates.entries()) {
-      int t = -1;
-      std::vector<std::string> tnames;
-      for (std::size_t k = 0; k < sc.templates.size(); ++k) {
-        if (sc.templates[k].name == name) {
-          t = static_cast<int>(k);
-        }
-        tnames.push_back(sc.templates[k].name);
-      }
-      if (t < 0) {
-        const std::string near = nearest_key(name, tnames);
-        frac.fail(
-            fmt::format("unknown template '{}'{}", name,
-                        near.empty() ? std::string() : fmt::format("; did you mean '{}'?", near)));
-      }
-      spec.templates.push_back(t);
+    spec.region = geometry_index(sc, f["region"]);
+    for (auto& [name, frac] : f["templates"].entries()) {
+      spec.templates.push_back(template_named(sc, name, frac));
       spec.fractions.push_back(frac.as_double());
     }
-    // In the model 0 means "no limit" or "all at once"; a file that names the key gives a value,
-    // so 0 is wrong there (the other ranges are model/validate's).
-    auto given = [&](const char* key, const char* message) {
-      auto x = f.optional(key);
-      if (x && x->as_double() == 0.0) {
-        x->fail(message);
-      }
-      return x ? x->as_double() : 0.0;
-    };
-    spec.total_mass = given("total_mass", "must be > 0 (kg)");
-    if (given("count", "must be >= 1") != 0.0) {
+    // 0 is "no limit" or "all at once" (the other ranges are model/validate's).
+    spec.total_mass = given_nonzero(f, "total_mass", "must be > 0 (kg)");
+    if (given_nonzero(f, "count", "must be >= 1") != 0.0) {
       spec.count = f["count"].as_int();
     }
-    spec.mass_rate = given("rate", "must be > 0 (kg/s)");
+    spec.mass_rate = given_nonzero(f, "rate", "must be > 0 (kg/s)");
     if (spec.mass_rate > 0.0 && f.has("count_rate")) {
       f["count_rate"].fail("give rate (kg/s) or count_rate (1/s), not both");
     }
-    spec.count_rate = given("count_rate", "must be > 0 (1/s)");
+    spec.count_rate = given_nonzero(f, "count_rate", "must be > 0 (1/s)");
     spec.start = f.get_double("start", 0.0);
     spec.velocity = f.get_vec3("velocity", Vec3{});
     spec.velocity_spread = f.get_vec3("velocity_spread", Vec3{});

@@ -22,18 +22,11 @@ void parse_simulation(const YamlValue& v, Scenario& sc) {
   SimulationSpec& s = sc.simulation;
   s.allow_unstable_time_step = v.get_bool("allow_unstable_time_step", false);
   s.duration = v["duration"].as_double();
-  auto given = [&](const char* key, const char* message) {
-    auto x = v.optional(key);
-    if (x && x->as_double() == 0.0) {
-      x->fail(message);
-    }
-    return x ? x->as_double() : 0.0;
-  };
   if (auto ts = v.optional("time_step"); ts && ts->is_map()) {
     ts->expect_map({"rayleigh_fraction"});
     s.rayleigh_fraction = (*ts)["rayleigh_fraction"].as_double();
   } else {
-    s.time_step = given("time_step", "must be > 0 (s), or {rayleigh_fraction: f}");
+    s.time_step = given_nonzero(v, "time_step", "must be > 0 (s), or {rayleigh_fraction: f}");
   }
   s.gravity = v.get_vec3("gravity", s.gravity);
   if (auto seed = v.optional("seed")) {
@@ -43,11 +36,11 @@ void parse_simulation(const YamlValue& v, Scenario& sc) {
     }
     s.seed = static_cast<std::uint64_t>(n);
   }
-  s.skin = given("skin", "must be > 0 (m)");
+  s.skin = given_nonzero(v, "skin", "must be > 0 (m)");
   if (auto pm = v.optional("parallel_min")) {
     s.parallel_min = pm->as_int();
   }
-  s.max_speed = given("max_speed", "must be > 0 (m/s)");
+  s.max_speed = given_nonzero(v, "max_speed", "must be > 0 (m/s)");
 }
 
 void parse_materials(const YamlValue& v, Scenario& sc) {
@@ -91,23 +84,10 @@ BondSpec parse_bond(const YamlValue& b, const Scenario& sc, std::vector<std::str
   if (b.has("radius") && b.has("radius_scale")) {
     b["radius_scale"].fail("give either radius (m) or radius_scale, not both");
   }
-  // In the model a radius of 0 means "derived from the spheres"; a file that names the key gives
-  // a radius, so 0 is wrong there (the other ranges are model/validate's).
-  auto given_radius = [&](const char* key) {
-    auto v = b[key];
-    const double x = v.as_double();
-    if (x == 0.0) {
-      v.fail("must be > 0 (m)");
-    }
-    return x;
-  };
-  if (b.has("radius")) {
-    spec.radius = given_radius("radius");
-  }
+  // A radius of 0 is "derived from the spheres" (the other ranges are model/validate's).
+  spec.radius = given_nonzero(b, "radius", "must be > 0 (m)");
   spec.radius_scale = b.get_double("radius_scale", spec.radius_scale);
-  if (b.has("contact_radius")) {
-    spec.contact_radius = given_radius("contact_radius");
-  }
+  spec.contact_radius = given_nonzero(b, "contact_radius", "must be > 0 (m)");
   if (auto f = b.optional("form_at")) {
     spec.form_at = f->as_double();
     if (spec.form_at > sc.simulation.duration) {

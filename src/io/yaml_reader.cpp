@@ -215,6 +215,15 @@ Vec3 YamlValue::as_vec3() const {
   return {v[0].as_double(), v[1].as_double(), v[2].as_double()};
 }
 
+double given_nonzero(const YamlValue& v, const std::string& key, const std::string& message) {
+  const auto x = v.optional(key);
+  const double value = x ? x->as_double() : 0.0;
+  if (x && value == 0.0) {
+    x->fail(message);
+  }
+  return value;
+}
+
 int clamped_int(const YamlValue& v, std::int64_t least, std::int64_t most) {
   return static_cast<int>(std::clamp<std::int64_t>(v.as_int(), least - 1, most + 1));
 }

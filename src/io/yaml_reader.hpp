@@ -98,6 +98,10 @@ class YamlDocument {
 /// so that model/validate's range check still sees it (instead of a wrapped value).
 int clamped_int(const YamlValue& v, std::int64_t least, std::int64_t most);
 
+/// An optional number whose 0 in the model means "not given" (derived, no limit): 0 when the key
+/// is absent; a file that names the key gives a value, so an explicit 0 fails with `message`.
+double given_nonzero(const YamlValue& v, const std::string& key, const std::string& message);
+
 /// 64-bit FNV-1a digest as 16 hex digits.
 std::string fnv1a_hex(const std::string& text);
 
