@@ -22,6 +22,7 @@
 #include <cmath>
 
 #include "contact/hertz_mindlin.hpp"
+#include "model/scenario.hpp"
 
 namespace clod {
 
@@ -35,6 +36,27 @@ struct EepaParams {
   double surface_energy = 0.0;         ///< J/m^2, gamma of the f_min term
   double tangential_multiplier = 1.0;  ///< S_t = multiplier x Mindlin's 8 G* a
 };
+
+/// The EEPA normal sub-model (contact/submodel.hpp): it owns the largest overlap (its one history
+/// value, kEepaMax in and out) and takes the extended arithmetic and the EEPA columns.
+struct EepaNormal {
+  using Params = EepaParams;
+  static constexpr SubmodelTraits traits{kHistoryMaxOverlap, 1, kColumnsExtended | kColumnsEepa};
+};
+
+/// The constants of one EEPA pair from its input keys (EepaSpec, docs/scenario.md `eepa:`) and
+/// the pair's E* (PairTable::build): a new key is read here and nowhere else in the engine.
+inline EepaParams eepa_params(const EepaSpec& spec, double e_star) {
+  EepaParams e;
+  e.k1_factor = 4.0 / 3.0 * e_star;
+  e.plasticity = spec.plasticity_ratio;
+  e.exponent = spec.slope_exponent;
+  e.adhesion_exponent = spec.adhesion_exponent;
+  e.pull_off = spec.pull_off_force;
+  e.surface_energy = spec.surface_energy;
+  e.tangential_multiplier = spec.tangential_stiffness_multiplier;
+  return e;
+}
 
 /// The normal state of one EEPA contact (before damping).
 struct EepaContact {

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <limits>
 
+#include "contact/submodel.hpp"
 #include "core/vec3.hpp"
 
 namespace clod {
@@ -24,6 +25,22 @@ struct HertzMindlinParams {
       0.0;                ///< sqrt(S_t / S_n) = sqrt(4 G* / E*), so sqrt(S_t m*) is one multiply
   double friction = 0.0;  ///< mu_s
   bool clamp_tension = false;  ///< forbid F_n < 0
+};
+
+/// The sub-models HertzMindlinParams holds, declared (contact/submodel.hpp): the Hertz normal
+/// force with its viscoelastic damping keeps no history and needs only the plain columns; the
+/// Mindlin tangential spring with its Coulomb cap owns the tangential history (kXix.. in and out).
+struct HertzNormal {
+  using Params = HertzMindlinParams;
+  static constexpr SubmodelTraits traits{};
+};
+struct ViscoelasticDamping {
+  using Params = HertzMindlinParams;
+  static constexpr SubmodelTraits traits{};
+};
+struct MindlinTangential {
+  using Params = HertzMindlinParams;
+  static constexpr SubmodelTraits traits{kHistoryTangential, 3, 0};
 };
 
 /// The kinematics of one contact, as the law sees it.

@@ -12,6 +12,7 @@
 #include <cmath>
 
 #include "contact/hertz_mindlin.hpp"
+#include "model/scenario.hpp"
 
 namespace clod {
 
@@ -29,6 +30,13 @@ struct JkrParams {
   double start_factor = 0.0;
 };
 
+/// The JKR normal sub-model (contact/submodel.hpp): no history of its own; its rows take the
+/// extended arithmetic (kActive out: nothing beyond the cut-off) and the JKR columns.
+struct JkrNormal {
+  using Params = JkrParams;
+  static constexpr SubmodelTraits traits{0, 0, kColumnsExtended | kColumnsJkr};
+};
+
 inline JkrParams jkr_params(double e_star, double surface_energy) {
   JkrParams p;
   p.e_star = e_star;
@@ -41,6 +49,12 @@ inline JkrParams jkr_params(double e_star, double surface_energy) {
   p.cutoff_factor = std::cbrt(k) * std::cbrt(k) - p.c * std::sqrt(std::cbrt(k));
   p.start_factor = std::cbrt(2.0 * p.c);
   return p;
+}
+
+/// The constants of one JKR pair from its interaction's keys (`cohesion:`, docs/scenario.md) and
+/// the pair's E* (PairTable::build): a new key is read here and nowhere else in the engine.
+inline JkrParams jkr_params(const InteractionSpec& row, double e_star) {
+  return jkr_params(e_star, row.surface_energy);
 }
 
 /// EDEM's cut-off contact radius a_c (m), on the unstable branch.

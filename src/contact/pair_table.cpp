@@ -68,32 +68,20 @@ PairTable PairTable::build(const Scenario& scenario) {
     law.hertz.tangential_ratio = std::sqrt(4.0 * law.hertz.g_star / law.hertz.e_star);
     law.hertz.friction = row.friction;
     law.hertz.clamp_tension = row.clamp_tension;
-    law.rolling = row.rolling_friction > 0.0 ? row.rolling_model : RollingModel::none;
-    law.rolling_friction = row.rolling_friction;
-    law.rolling_limiter = row.rolling_limiter == RollingLimiter::contact;
-    law.body_rolling_limiter =
-        row.rolling_limiter == RollingLimiter::body && law.rolling == RollingModel::standard;
-    law.rolling_damping = row.rolling_damping;
+    law.rolling = rolling_params(row);
     law.cohesive = row.cohesion == CohesionModel::jkr;
     law.range = 0.0;
     if (law.cohesive) {
-      law.jkr = jkr_params(law.hertz.e_star, row.surface_energy);
+      law.jkr = jkr_params(row, law.hertz.e_star);
       const double r = std::max(r_max[static_cast<std::size_t>(row.material_a)],
                                 r_max[static_cast<std::size_t>(row.material_b)]);
       law.range = -jkr_cutoff_overlap(law.jkr, r);
     }
     law.eepa = row.normal_model == NormalModel::eepa;
     if (law.eepa) {
-      EepaParams& e = law.eepa_params;
-      e.k1_factor = 4.0 / 3.0 * law.hertz.e_star;
-      e.plasticity = row.eepa.plasticity_ratio;
-      e.exponent = row.eepa.slope_exponent;
-      e.adhesion_exponent = row.eepa.adhesion_exponent;
-      e.pull_off = row.eepa.pull_off_force;
-      e.surface_energy = row.eepa.surface_energy;
-      e.tangential_multiplier = row.eepa.tangential_stiffness_multiplier;
+      law.eepa_params = eepa_params(row.eepa, law.hertz.e_star);
     }
-    law.extended = law.cohesive || law.rolling == RollingModel::epsd || law.eepa;
+    derive_pair_law(law);
     law.defined = true;
     table.laws_[static_cast<std::size_t>(row.material_a) * static_cast<std::size_t>(table.count_) +
                 static_cast<std::size_t>(row.material_b)] = law;
@@ -141,10 +129,9 @@ std::vector<CohesionScale> cohesion_scales(const Scenario& scenario) {
       on_wall = on_wall || (!geo.is_virtual && ((geo.material == spec.material_a && has_b) ||
                                                 (geo.material == spec.material_b && has_a)));
     }
-    const JkrParams jkr =
-        jkr_params(effective_youngs(scenario.materials[static_cast<std::size_t>(spec.material_a)],
-                                    scenario.materials[static_cast<std::size_t>(spec.material_b)]),
-                   spec.surface_energy);
+    const JkrParams jkr = jkr_params(
+        spec, effective_youngs(scenario.materials[static_cast<std::size_t>(spec.material_a)],
+                               scenario.materials[static_cast<std::size_t>(spec.material_b)]));
     auto size = [&](double r, int material, bool wall) {
       CohesionScale::Size s;
       s.radius = r;

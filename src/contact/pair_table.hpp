@@ -6,26 +6,47 @@
 #include "contact/eepa.hpp"
 #include "contact/hertz_mindlin.hpp"
 #include "contact/jkr.hpp"
+#include "contact/rolling.hpp"
+#include "contact/submodel.hpp"
 #include "model/scenario.hpp"
 
 namespace clod {
 
 struct PairLaw {
   HertzMindlinParams hertz;
-  RollingModel rolling = RollingModel::none;
-  double rolling_friction = 0.0;      ///< mu_r
-  bool rolling_limiter = false;       ///< each standard rolling torque capped at I |w| / dt
-  bool body_rolling_limiter = false;  ///< a body's standard rolling torques capped together
-  double rolling_damping = 0.0;       ///< eta of the type C dashpot
-  bool cohesive = false;              ///< JKR cohesion (gamma may be 0: then exactly Hertz-Mindlin)
+  RollingParams rolling;
+  bool cohesive = false;  ///< JKR cohesion (gamma may be 0: then exactly Hertz-Mindlin)
   JkrParams jkr;
   bool eepa = false;  ///< the EEPA normal model (history: the largest overlap)
   EepaParams eepa_params;
-  /// JKR, type C or EEPA: the pair's rows take the extended arithmetic of the force stage.
+  /// The declarations of the sub-models above, combined (derive_pair_law): the history the pair
+  /// carries and the batch columns its rows fill.
+  SubmodelTraits traits;
+  /// JKR, type C or EEPA: the pair's rows take the extended arithmetic of the force stage (derived
+  /// from `traits`).
   bool extended = false;
   double range = 0.0;  ///< m: the pair interacts while the gap is below this (0 = when touching)
   bool defined = false;
 };
+
+/// The declarations of a law's sub-models combined: the Hertz normal force (with JKR cohesion on
+/// it, or EEPA instead), its damping, the Mindlin tangential spring, and the rolling model with
+/// its limiter.
+constexpr SubmodelTraits pair_law_traits(const PairLaw& law) {
+  return HertzNormal::traits | ViscoelasticDamping::traits | MindlinTangential::traits |
+         when(law.cohesive, JkrNormal::traits) | when(law.eepa, EepaNormal::traits) |
+         when(law.rolling.model == RollingModel::standard, RollingStandard::traits) |
+         when(law.rolling.model == RollingModel::epsd, RollingEpsd::traits) |
+         when(law.rolling.limiter, RollingContactLimiter::traits) |
+         when(law.rolling.body_limiter, RollingBodyLimiter::traits);
+}
+
+/// Sets what a law derives from its sub-models (`traits`, `extended`), once its sub-models and
+/// their parameters are chosen.
+constexpr void derive_pair_law(PairLaw& law) {
+  law.traits = pair_law_traits(law);
+  law.extended = law.traits.needs(kColumnsExtended);
+}
 
 class PairTable {
  public:

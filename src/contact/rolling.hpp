@@ -8,6 +8,7 @@
 
 #include "contact/hertz_mindlin.hpp"
 #include "core/vec3.hpp"
+#include "model/scenario.hpp"
 
 namespace clod {
 
@@ -15,6 +16,52 @@ namespace clod {
 struct Spin {
   Vec3 direction;     ///< w / |w|, zero when w = 0
   double rate = 0.0;  ///< |w|, rad/s
+};
+
+/// The parameters of a pair's rolling sub-model (PairLaw::rolling).
+struct RollingParams {
+  RollingModel model = RollingModel::none;  ///< none when mu_r = 0, whatever the input says
+  double friction = 0.0;                    ///< mu_r
+  bool limiter = false;                     ///< each standard rolling torque capped at I |w| / dt
+  bool body_limiter = false;                ///< a body's standard rolling torques capped together
+  double damping = 0.0;                     ///< eta of the type C dashpot
+};
+
+/// A pair's rolling parameters from its interaction's keys (docs/scenario.md `rolling_*`,
+/// PairTable::build): a new key is read here and nowhere else in the engine.
+inline RollingParams rolling_params(const InteractionSpec& row) {
+  RollingParams r;
+  r.model = row.rolling_friction > 0.0 ? row.rolling_model : RollingModel::none;
+  r.friction = row.rolling_friction;
+  r.limiter = row.rolling_limiter == RollingLimiter::contact;
+  r.body_limiter = row.rolling_limiter == RollingLimiter::body && r.model == RollingModel::standard;
+  r.damping = row.rolling_damping;
+  return r;
+}
+
+/// The rolling sub-models (contact/submodel.hpp), with RollingParams. None and type A (standard, a
+/// torque capped by mu_r R F_ne) keep no history and need only the plain columns; type C (EPSD)
+/// owns the rolling spring (kMkx.. in and out) and takes the extended arithmetic. The limiter caps
+/// each torque (kLimitI/J) or sums them per body (kRollMi/J).
+struct RollingNone {
+  using Params = RollingParams;
+  static constexpr SubmodelTraits traits{};
+};
+struct RollingStandard {
+  using Params = RollingParams;
+  static constexpr SubmodelTraits traits{};
+};
+struct RollingEpsd {
+  using Params = RollingParams;
+  static constexpr SubmodelTraits traits{kHistoryRolling, 3, kColumnsExtended | kColumnsRollingC};
+};
+struct RollingContactLimiter {
+  using Params = RollingParams;
+  static constexpr SubmodelTraits traits{0, 0, kColumnsLimiter};
+};
+struct RollingBodyLimiter {
+  using Params = RollingParams;
+  static constexpr SubmodelTraits traits{0, 0, kColumnsBodyLimit};
 };
 
 /// w / |w|, zero when w = 0 (the division guarded in the lanes the select drops).

@@ -27,8 +27,8 @@ void fill_laws(ContactBatch& b) {
     b.f[F::kTanRatio][k] = law.hertz.tangential_ratio;
     b.f[F::kFriction][k] = law.hertz.friction;
     b.f[F::kClamp][k] = tension_floor(law.hertz.clamp_tension);
-    b.f[F::kMuRoll][k] = law.rolling == RollingModel::standard ? law.rolling_friction : 0.0;
-    if (b.limiter && !law.rolling_limiter) {
+    b.f[F::kMuRoll][k] = law.rolling.model == RollingModel::standard ? law.rolling.friction : 0.0;
+    if (b.limiter && !law.rolling.limiter) {
       b.f[F::kLimitI][k] = kNoLimit;
       b.f[F::kLimitJ][k] = kNoLimit;
     }
@@ -42,8 +42,8 @@ void fill_laws(ContactBatch& b) {
     b.f[F::kJkrAtt][k] = law.jkr.attraction;
     b.f[F::kJkrCut][k] = law.jkr.cutoff_factor;
     b.f[F::kJkrStart][k] = law.jkr.start_factor;
-    b.f[F::kMuRollC][k] = law.rolling == RollingModel::epsd ? law.rolling_friction : 0.0;
-    b.f[F::kRollDamp][k] = law.rolling_damping;
+    b.f[F::kMuRollC][k] = law.rolling.model == RollingModel::epsd ? law.rolling.friction : 0.0;
+    b.f[F::kRollDamp][k] = law.rolling.damping;
   }
 }
 
@@ -199,7 +199,7 @@ void prepare_extended(ContactBatch& b) {
     if (b.cohesive && !b.law[k]->cohesive) {
       b.f[ContactBatch::kCbrtR][k] = 0.0;
     }
-    if (b.law[k]->rolling != RollingModel::epsd) {
+    if (b.law[k]->rolling.model != RollingModel::epsd) {
       b.f[ContactBatch::kMkx][k] = b.f[ContactBatch::kMky][k] = b.f[ContactBatch::kMkz][k] = 0.0;
       b.f[ContactBatch::kInvIi][k] = b.f[ContactBatch::kInvIj][k] = 0.0;
     }
@@ -325,13 +325,13 @@ CLOD_MULTIVERSION void batch_hertz_mindlin(ContactBatch& b, double history_dt) {
   u.tan_ratio = law.hertz.tangential_ratio;
   u.friction = law.hertz.friction;
   u.clamp = tension_floor(law.hertz.clamp_tension);
-  u.mu_roll = law.rolling == RollingModel::standard ? law.rolling_friction : 0.0;
+  u.mu_roll = law.rolling.model == RollingModel::standard ? law.rolling.friction : 0.0;
   u.jkr_c = law.cohesive ? law.jkr.c : 0.0;
   u.jkr_att = law.jkr.attraction;
   u.jkr_cut = law.jkr.cutoff_factor;
   u.jkr_start = law.jkr.start_factor;
-  u.mu_roll_c = law.rolling == RollingModel::epsd ? law.rolling_friction : 0.0;
-  u.roll_damp = law.rolling_damping;
+  u.mu_roll_c = law.rolling.model == RollingModel::epsd ? law.rolling.friction : 0.0;
+  u.roll_damp = law.rolling.damping;
   dispatch<false>(b, history_dt, u);
 }
 

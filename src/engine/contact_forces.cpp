@@ -16,7 +16,7 @@ namespace contact_rows {
 void add_rolling_moments(const ContactBatch& b, const std::int32_t* pair_j, double* roll_out,
                          bool pairs) {
   for (std::size_t k = 0; k < b.size; ++k) {
-    if (!b.law[k]->body_rolling_limiter) {
+    if (!b.law[k]->rolling.body_limiter) {
       continue;
     }
     roll_out[b.owner[k]] += b.f[ContactBatch::kRollMi][k];
@@ -27,26 +27,22 @@ void add_rolling_moments(const ContactBatch& b, const std::int32_t* pair_j, doub
 }
 
 void set_flags(ContactBatch& b) {
-  bool mixed = false, limiter = false, extended = false, cohesive = false, epsd = false;
-  bool body_limit = false, eepa = false;
+  bool mixed = false;
+  unsigned columns = 0;  // the union of the rows' laws' column groups
   const PairLaw* first = b.law[0];
   for (std::size_t k = 0; k < b.size; ++k) {
     const PairLaw* law = b.law[k];
     mixed = mixed || law != first;
-    limiter = limiter || law->rolling_limiter;
-    body_limit = body_limit || law->body_rolling_limiter;
-    extended = extended || law->extended;
-    cohesive = cohesive || law->cohesive;
-    epsd = epsd || law->rolling == RollingModel::epsd;
-    eepa = eepa || law->eepa;
+    columns |= law->traits.columns;
   }
+  const SubmodelTraits rows{0, 0, columns};
   b.mixed = mixed;
-  b.limiter = limiter;
-  b.extended = extended;
-  b.cohesive = cohesive;
-  b.epsd = epsd;
-  b.body_limit = body_limit;
-  b.eepa = eepa;
+  b.limiter = rows.needs(kColumnsLimiter);
+  b.extended = rows.needs(kColumnsExtended);
+  b.cohesive = rows.needs(kColumnsJkr);
+  b.epsd = rows.needs(kColumnsRollingC);
+  b.body_limit = rows.needs(kColumnsBodyLimit);
+  b.eepa = rows.needs(kColumnsEepa);
 }
 
 }  // namespace contact_rows
@@ -150,7 +146,7 @@ void fill_pair_rows(const ContactViews& v, ContactBatch& b, const std::int32_t* 
     put3(b, F::kDvx, k, hi.velocity - hj.velocity);
     put3(b, F::kWix, k, wi.angular_velocity);
     put3(b, F::kWjx, k, wj.angular_velocity);
-    if (law.rolling_limiter) {  // the other rows of a limiter batch: fill_laws
+    if (law.rolling.limiter) {  // the other rows of a limiter batch: fill_laws
       b.f[F::kLimitI][k] = v.limit_of(hi.body);
       b.f[F::kLimitJ][k] = v.limit_of(hj.body);
     }
@@ -158,7 +154,7 @@ void fill_pair_rows(const ContactViews& v, ContactBatch& b, const std::int32_t* 
     if (law.cohesive) {
       b.f[F::kCbrtR][k] = cbrt_r[p];
     }
-    if (law.rolling == RollingModel::epsd) {
+    if (law.rolling.model == RollingModel::epsd) {
       put3(b, F::kMkx, k, h.rolling[p]);
       b.f[F::kInvIi][k] = inv_i[hi.body].x;
       b.f[F::kInvIj][k] = inv_i[hj.body].x;

@@ -16,6 +16,14 @@
 namespace clod::contact_rows {
 
 inline constexpr double kNoLimit = std::numeric_limits<double>::infinity();
+
+// The history the sub-models declare (contact/submodel.hpp) is ContactHistoryRow, member for
+// member: a history member added there without the sub-model that owns it fails here.
+inline constexpr SubmodelTraits kAllHistory =
+    MindlinTangential::traits | RollingEpsd::traits | EepaNormal::traits;
+static_assert(kAllHistory.history == (kHistoryTangential | kHistoryRolling | kHistoryMaxOverlap));
+static_assert(sizeof(ContactHistoryRow) ==
+              sizeof(double) * static_cast<std::size_t>(kAllHistory.history_width));
 using F = ContactBatch::Field;
 
 inline void put3(ContactBatch& b, F field, std::size_t k, const Vec3& v) {

@@ -142,7 +142,7 @@ Simulation::Simulation(const Scenario& scenario)
       ranges_.range[static_cast<std::size_t>(a) * static_cast<std::size_t>(ranges_.count) +
                     static_cast<std::size_t>(b)] = laws_(a, b).range;
       ranges_.cohesive = ranges_.cohesive || laws_(a, b).cohesive;
-      body_rolling_limit_ = body_rolling_limit_ || laws_(a, b).body_rolling_limiter;
+      body_rolling_limit_ = body_rolling_limit_ || laws_(a, b).rolling.body_limiter;
     }
   }
   bond_table_ = BondTable::build(scenario);

@@ -42,7 +42,7 @@ inline void put_wall_row(ContactBatch& b, std::int32_t q, std::int32_t i, const 
   if (law.eepa) {
     b.f[F::kEepaMax][k] = max_overlap;
   }
-  if (law.rolling == RollingModel::epsd) {
+  if (law.rolling.model == RollingModel::epsd) {
     put3(b, F::kMkx, k, rolling_spring);
     b.f[F::kInvMi][k] = wi.inv_mass;
     b.f[F::kInvMj][k] = 0.0;
@@ -106,7 +106,7 @@ inline void wall_row(const ContactViews& v, ContactBatch& bw, std::int32_t q, st
   put_wall_row(bw, q, static_cast<std::int32_t>(i), law, hi, v.spin[i], v.inv_i[hi.body].x, v.d[i],
                v.single, normal, gap, wall_velocity, v.wall_history.tangential[uq],
                v.wall_history.rolling[uq], v.wall_history.max_overlap[uq],
-               law.rolling_limiter ? v.limit_of(hi.body) : kNoLimit);
+               law.rolling.limiter ? v.limit_of(hi.body) : kNoLimit);
 }
 
 /// Sphere i's analytic walls: the distance depends on the primitive's kind, so it is computed

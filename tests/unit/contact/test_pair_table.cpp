@@ -65,8 +65,8 @@ TEST(PairTable, BindsEveryGivenPairSymmetrically) {
   EXPECT_EQ(ab.hertz.g_star, ba.hertz.g_star);
   EXPECT_EQ(ab.hertz.damping, ba.hertz.damping);
   EXPECT_EQ(ab.hertz.friction, ba.hertz.friction);
-  EXPECT_EQ(ab.rolling, ba.rolling);
-  EXPECT_EQ(ab.rolling_limiter, ba.rolling_limiter);
+  EXPECT_EQ(ab.rolling.model, ba.rolling.model);
+  EXPECT_EQ(ab.rolling.limiter, ba.rolling.limiter);
 
   EXPECT_EQ(ab.hertz.e_star, effective_youngs(sc.materials[0], sc.materials[1]));
   EXPECT_EQ(ab.hertz.g_star, effective_shear(sc.materials[0], sc.materials[1]));
@@ -74,15 +74,15 @@ TEST(PairTable, BindsEveryGivenPairSymmetrically) {
   EXPECT_NEAR(ab.hertz.tangential_ratio, std::sqrt(4.0 * ab.hertz.g_star / ab.hertz.e_star), 1e-15);
   EXPECT_EQ(ab.hertz.friction, 0.5);
   EXPECT_FALSE(ab.hertz.clamp_tension);
-  EXPECT_EQ(ab.rolling, RollingModel::standard);
-  EXPECT_EQ(ab.rolling_friction, 0.05);
-  EXPECT_TRUE(ab.rolling_limiter);
+  EXPECT_EQ(ab.rolling.model, RollingModel::standard);
+  EXPECT_EQ(ab.rolling.friction, 0.05);
+  EXPECT_TRUE(ab.rolling.limiter);
 
   const PairLaw& aa = t(0, 0);
   ASSERT_TRUE(aa.defined);
   EXPECT_TRUE(aa.hertz.clamp_tension);
   EXPECT_EQ(aa.hertz.friction, 0.212);
-  EXPECT_EQ(aa.rolling, RollingModel::none);  // mu_r = 0 switches rolling resistance off
+  EXPECT_EQ(aa.rolling.model, RollingModel::none);  // mu_r = 0 switches rolling resistance off
   EXPECT_EQ(t.max_range(), 0.0);
 }
 
@@ -98,6 +98,40 @@ TEST(PairTable, PairsNotGivenStayUndefined) {
   EXPECT_EQ(t(2, 2).hertz.e_star, 0.0);
   const PairTable empty = PairTable::build(Scenario{});
   EXPECT_EQ(empty.material_count(), 0);
+}
+
+TEST(PairTable, LawsCombineTheirSubModelsDeclarations) {
+  // Hertz-Mindlin alone carries the tangential spring (3 doubles) and no extra columns; type A
+  // rolling with the contact limiter adds the limiter's columns only.
+  Scenario sc = three_materials();
+  {
+    const PairTable t = PairTable::build(sc);
+    const SubmodelTraits plain = t(0, 0).traits;
+    EXPECT_EQ(plain.history, unsigned{kHistoryTangential});
+    EXPECT_EQ(plain.history_width, 3);
+    EXPECT_EQ(plain.columns, 0u);
+    EXPECT_FALSE(t(0, 0).extended);
+    EXPECT_EQ(t(0, 1).traits.columns, unsigned{kColumnsLimiter});
+    EXPECT_FALSE(t(0, 1).extended);
+  }
+  // JKR with type C: the rolling spring too (6 doubles), the extended arithmetic, the JKR and
+  // type C columns; EEPA: the largest overlap (4 doubles) and its columns.
+  sc.interactions[0].cohesion = CohesionModel::jkr;
+  sc.interactions[0].surface_energy = 0.1;
+  sc.interactions[0].rolling_model = RollingModel::epsd;
+  sc.interactions[0].rolling_limiter = RollingLimiter::none;
+  sc.interactions[1].normal_model = NormalModel::eepa;
+  const PairTable t = PairTable::build(sc);
+  const PairLaw& c = t(1, 0);
+  EXPECT_EQ(c.traits.history, unsigned{kHistoryTangential | kHistoryRolling});
+  EXPECT_EQ(c.traits.history_width, 6);
+  EXPECT_EQ(c.traits.columns, unsigned{kColumnsExtended | kColumnsJkr | kColumnsRollingC});
+  EXPECT_TRUE(c.extended);
+  const PairLaw& e = t(0, 0);
+  EXPECT_EQ(e.traits.history, unsigned{kHistoryTangential | kHistoryMaxOverlap});
+  EXPECT_EQ(e.traits.history_width, 4);
+  EXPECT_EQ(e.traits.columns, unsigned{kColumnsExtended | kColumnsEepa});
+  EXPECT_TRUE(e.extended);
 }
 
 }  // namespace

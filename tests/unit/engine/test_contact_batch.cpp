@@ -21,12 +21,12 @@ PairLaw make_law(double gamma, bool cohesive, RollingModel rolling) {
   law.hertz.damping = hertz_mindlin_damping(0.4);
   law.hertz.tangential_ratio = std::sqrt(4.0 * law.hertz.g_star / law.hertz.e_star);
   law.hertz.friction = 0.4;
-  law.rolling = rolling;
-  law.rolling_friction = 0.2;
-  law.rolling_damping = 0.3;
+  law.rolling.model = rolling;
+  law.rolling.friction = 0.2;
+  law.rolling.damping = 0.3;
   law.cohesive = cohesive;
   law.jkr = jkr_params(law.hertz.e_star, gamma);
-  law.extended = cohesive || rolling == RollingModel::epsd;
+  derive_pair_law(law);
   law.defined = true;
   return law;
 }
@@ -45,7 +45,7 @@ void fill(ContactBatch& b, const PairLaw* const* laws, std::size_t n, unsigned s
     b.mixed = b.mixed || law != laws[0];
     b.extended = b.extended || law->extended;
     b.cohesive = b.cohesive || law->cohesive;
-    b.epsd = b.epsd || law->rolling == RollingModel::epsd;
+    b.epsd = b.epsd || law->rolling.model == RollingModel::epsd;
     const double ri = 2.5e-3 + 5e-4 * u(rng), rj = 2.5e-3 + 5e-4 * u(rng);
     double nx = u(rng), ny = u(rng), nz = u(rng);
     const double len = std::sqrt(nx * nx + ny * ny + nz * nz);
@@ -151,7 +151,8 @@ TEST(ContactBatch, LimiterRowsInAMixedBatch) {
   // batch of its own law alone, whatever a previous batch left in the cap fields.
   const PairLaw plain = make_law(0.0, false, RollingModel::standard);
   PairLaw capped = plain;
-  capped.rolling_limiter = true;
+  capped.rolling.limiter = true;
+  derive_pair_law(capped);
   const std::size_t n = ContactBatch::kCapacity;
   std::vector<const PairLaw*> only_plain(n, &plain), only_capped(n, &capped), mixed(n, &plain);
   for (std::size_t k = 0; k < n; k += 2) mixed[k] = &capped;
