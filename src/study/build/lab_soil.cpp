@@ -15,13 +15,10 @@ namespace clod::study {
 
 std::vector<ParamDef> lab_soil_keys() {
   std::vector<ParamDef> k = calibration_model_keys();
+  const std::vector<ParamDef> clumps = soil_clump_keys();
+  k.insert(k.end(), clumps.begin(), clumps.end());
   // clang-format off
   const std::vector<ParamDef> own = {
-    {"long_fraction", 0.5, "-", "number fraction of 2-sphere clumps (the rest 3-sphere)", 0, 1, true},
-    {"scale_mean", 0.98, "-", "size factor, truncated normal: mean", 0.01, 100},
-    {"scale_std", 0.379, "-", "size factor: standard deviation", 0, 100},
-    {"scale_min", 0.827, "-", "size factor: lower cap", 0.01, 100},
-    {"scale_max", 1.25, "-", "size factor: upper cap", 0.01, 100},
     {"eepa", 0, "0/1", "soil-soil contact: 0 Hertz-Mindlin with JKR (the paper), 1 EEPA (docs/contact-models.md)", 0, 1, true},
     {"plasticity_ratio", 0.8, "-", "EEPA lambda_p = 1 - k1/k2 (eepa: 1)", 0, 0.99, true},
     {"pull_off_force", 0, "N", "EEPA constant pull-off force f0 (eepa: 1)", 0, 1, true},

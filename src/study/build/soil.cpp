@@ -16,9 +16,21 @@ constexpr double kSoilDensity = kStudySoil.density;  ///< kg/m^3, particle densi
 constexpr double kMaxSolidFraction = 0.7405;         ///< the densest packing of equal spheres
 }  // namespace
 
-std::vector<ParamDef> soil_bin_keys() {
+std::vector<ParamDef> soil_clump_keys() {
   // clang-format off
   return {
+    {"long_fraction", 0.5, "-", "number fraction of 2-sphere clumps (the rest 3-sphere)", 0, 1, true},
+    {"scale_mean", 0.98, "-", "size factor, truncated normal: mean", 0.01, 100},
+    {"scale_std", 0.379, "-", "size factor: standard deviation", 0, 100},
+    {"scale_min", 0.827, "-", "size factor: lower cap", 0.01, 100},
+    {"scale_max", 1.25, "-", "size factor: upper cap", 0.01, 100},
+  };
+  // clang-format on
+}
+
+std::vector<ParamDef> soil_bin_keys() {
+  // clang-format off
+  std::vector<ParamDef> k = {
     {"bin_length", 0.300, "m", "inside length of the bin (x)", 0.01, 10},
     {"bin_width", 0.050, "m", "inside width of the bin (y)", 0.01, 10},
     {"fill_length", 0.295, "m", "factory rectangle along x", 0.001, 10},
@@ -27,11 +39,8 @@ std::vector<ParamDef> soil_bin_keys() {
     {"mass", 0.55, "kg", "soil poured", 1e-6, 1e3},
     {"pour_rate", 1.1, "kg/s", "factory rate (0.55 kg in 0.5 s)", 1e-6, 1e6, true},
     {"pour_speed", 2.0, "m/s", "downward speed of the poured particles", 0, 100},
-    {"long_fraction", 0.5, "-", "number fraction of 2-sphere clumps (the rest 3-sphere)", 0, 1, true},
-    {"scale_mean", 0.98, "-", "size factor, truncated normal: mean", 0.01, 100},
-    {"scale_std", 0.379, "-", "size factor: standard deviation", 0, 100},
-    {"scale_min", 0.827, "-", "size factor: lower cap", 0.01, 100},
-    {"scale_max", 1.25, "-", "size factor: upper cap", 0.01, 100},
+  };
+  const std::vector<ParamDef> rest = {
     {"surface_energy", 0.74, "J/m^2", "JKR surface energy soil-soil", 0, 1e3},
     {"rolling_limiter", 1, "0/1/2", "standard rolling torque capped: 0 never, 1 per contact at I|w|/dt, 2 per body, sticking (docs/experiments.md)", 0, 2, true},
     {"plate_start", 0.200, "m", "height of the plate's lower face at t = 0", 0.001, 10, true},
@@ -49,6 +58,10 @@ std::vector<ParamDef> soil_bin_keys() {
     {"vtk_every", 0.1, "s", "VTK frames of the bed's making (0: none)", 0, 100},
   };
   // clang-format on
+  const std::vector<ParamDef> clumps = soil_clump_keys();
+  k.insert(k.end(), clumps.begin(), clumps.end());
+  k.insert(k.end(), rest.begin(), rest.end());
+  return k;
 }
 
 double particle_size(const Params& p) {

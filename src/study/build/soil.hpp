@@ -16,6 +16,9 @@ class Simulation;
 namespace clod::study {
 
 /// The keys of the soil model and the bin (every soil experiment has them).
+/// The study's clump shapes and sizes (the 2- and 3-sphere clumps, their size factor): the soil
+/// bin's keys and the lab tests' (lab_soil_keys) share them.
+std::vector<ParamDef> soil_clump_keys();
 std::vector<ParamDef> soil_bin_keys();
 
 /// simulation (without duration), materials, interactions and templates of the soil runs.
