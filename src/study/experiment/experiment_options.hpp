@@ -64,4 +64,29 @@ struct ExperimentTraits {
   std::string paper_figure{};  ///< the paper's figure of its results ("Figure 12"), or empty
 };
 
+/// The traits of an opener experiment, a cut (without rotation) or a seeding run (rolling at
+/// --speed) through a prepared specimen: the soil's and the straw's pairs differ only in these
+/// values. The seeding run comes right after its cut in the paper's order.
+struct OpenerPair {
+  Prepared prepares = Prepared::nothing;
+  double cut_seconds = 0.0;   ///< wall_seconds of the cut
+  double seed_seconds = 0.0;  ///< wall_seconds of the seeding run (at 5 km/h)
+  int cut_order = kUnordered;
+  PrimaryFigure primary{};
+  const char* cut_figure = "";
+  const char* seed_figure = "";
+};
+
+inline ExperimentTraits opener_traits(const OpenerPair& pair, bool seeding) {
+  ExperimentTraits t;
+  t.takes_disk = true;
+  t.takes_speed = seeding;
+  t.prepares = pair.prepares;
+  t.wall_seconds = seeding ? pair.seed_seconds : pair.cut_seconds;
+  t.order = seeding ? pair.cut_order + 1 : pair.cut_order;
+  t.primary = pair.primary;
+  t.paper_figure = seeding ? pair.seed_figure : pair.cut_figure;
+  return t;
+}
+
 }  // namespace clod::study

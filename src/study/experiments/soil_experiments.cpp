@@ -240,19 +240,10 @@ std::vector<ParamDef> soil_keys(const ExperimentOptions& o, bool cut, bool seedi
   return k;
 }
 
-/// soil-cutting and soil-seeding: an opener in the prepared bed, its designs ranked by the peak
-/// force (the paper's reading); the costs: docs/sweep.md.
-ExperimentTraits soil_cut_traits(bool seeding) {
-  ExperimentTraits t;
-  t.takes_disk = true;
-  t.takes_speed = seeding;
-  t.prepares = Prepared::soil_bed;
-  t.wall_seconds = seeding ? 230.0 : 230.0;
-  t.order = seeding ? 1 : 0;
-  t.primary = {"peak_force", true};
-  t.paper_figure = seeding ? "Figure 13" : "Figure 12";
-  return t;
-}
+/// soil-cutting and soil-seeding: ranked by the peak force (the paper's reading); the costs:
+/// docs/sweep.md.
+const OpenerPair kSoilCuts{Prepared::soil_bed,   230.0,       230.0,      0,
+                           {"peak_force", true}, "Figure 12", "Figure 13"};
 
 }  // namespace
 
@@ -267,11 +258,11 @@ std::vector<ExperimentDef> soil_experiments() {
   e.push_back({"soil-cutting", "the opener enters the bed without rotation, slowing to rest",
                [](const ExperimentOptions& o) { return soil_keys(o, true, false); },
                [](Context& c) { check_cut(c, false); }, [](Context& c) { run_cut(c, false); },
-               soil_cut_traits(false)});
+               opener_traits(kSoilCuts, false)});
   e.push_back({"soil-seeding", "the opener rolls through the bed at --speed 1|3|5 km/h",
                [](const ExperimentOptions& o) { return soil_keys(o, true, true); },
                [](Context& c) { check_cut(c, true); }, [](Context& c) { run_cut(c, true); },
-               soil_cut_traits(true)});
+               opener_traits(kSoilCuts, true)});
   return e;
 }
 

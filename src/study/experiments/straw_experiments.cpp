@@ -424,17 +424,8 @@ void check_straw_cut(Context& c, bool seeding) {
 
 /// straw-cutting and straw-seeding: an opener through the laid tube, its designs ranked by the
 /// bonds broken (the paper's reading); the costs: docs/sweep.md.
-ExperimentTraits straw_cut_traits(bool seeding) {
-  ExperimentTraits t;
-  t.takes_disk = true;
-  t.takes_speed = seeding;
-  t.prepares = Prepared::straw_tube;
-  t.wall_seconds = seeding ? 460.0 : 3200.0;
-  t.order = seeding ? 3 : 2;
-  t.primary = {"broken_percent", true};
-  t.paper_figure = seeding ? "Figure 15" : "Figure 14";
-  return t;
-}
+const OpenerPair kStrawCuts{Prepared::straw_tube,     3200.0,      460.0,      2,
+                            {"broken_percent", true}, "Figure 14", "Figure 15"};
 
 }  // namespace
 
@@ -449,11 +440,11 @@ std::vector<ExperimentDef> straw_experiments() {
   e.push_back({"straw-cutting", "the opener cuts the laid tube at 0.2 m/s without rotation",
                [](const ExperimentOptions& o) { return straw_keys(o, true, false); },
                [](Context& c) { check_straw_cut(c, false); },
-               [](Context& c) { run_straw_cut(c, false); }, straw_cut_traits(false)});
+               [](Context& c) { run_straw_cut(c, false); }, opener_traits(kStrawCuts, false)});
   e.push_back({"straw-seeding", "the opener rolls through the laid tube at --speed 1|3|5 km/h",
                [](const ExperimentOptions& o) { return straw_keys(o, true, true); },
                [](Context& c) { check_straw_cut(c, true); },
-               [](Context& c) { run_straw_cut(c, true); }, straw_cut_traits(true)});
+               [](Context& c) { run_straw_cut(c, true); }, opener_traits(kStrawCuts, true)});
   return e;
 }
 
