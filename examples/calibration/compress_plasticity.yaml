@@ -5,7 +5,7 @@
 # which the plasticity ratio sets. Not yet run to its end (each point takes minutes on 2 cores).
 name: compress-plasticity
 experiment: compress
-set: {eepa: 1, press_density: 1040}
+set: {soil_model: eepa, press_density: 1040}
 replicates: 1
 method: bisection
 targets:

@@ -44,7 +44,7 @@ def head(j, key):
     return j["headline"][key]["value"]
 
 
-runs = {"jkr": experiment("jkr"), "eepa": experiment("eepa", ["eepa=1", "plasticity_ratio=0.9"])}
+runs = {"jkr": experiment("jkr"), "eepa": experiment("eepa", ["soil_model=eepa", "plasticity_ratio=0.9"])}
 for name, j in runs.items():
     for f in ("compress.csv", "compress.svg", "scenario.yaml", "timeseries.csv"):
         t.check(os.path.exists(t.path(name, f)), "%s: %s written" % (name, f))

@@ -17,34 +17,14 @@ std::vector<ParamDef> lab_soil_keys() {
   std::vector<ParamDef> k = calibration_model_keys();
   const std::vector<ParamDef> clumps = soil_clump_keys();
   k.insert(k.end(), clumps.begin(), clumps.end());
-  // clang-format off
-  const std::vector<ParamDef> own = {
-    {"eepa", 0, "0/1", "soil-soil contact: 0 Hertz-Mindlin with JKR (the paper), 1 EEPA (docs/contact-models.md)", 0, 1, true},
-    {"plasticity_ratio", 0.8, "-", "EEPA lambda_p = 1 - k1/k2 (eepa: 1)", 0, 0.99, true},
-    {"pull_off_force", 0, "N", "EEPA constant pull-off force f0 (eepa: 1)", 0, 1, true},
-    {"eepa_surface_energy", 0, "J/m^2", "EEPA surface energy of the adhesive branch (eepa: 1)", 0, 1e3, true},
-    {"slope_exponent", 1.5, "-", "EEPA slope exponent n (eepa: 1)", 1, 2, true},
-  };
-  // clang-format on
+  const std::vector<ParamDef> own = soil_contact_keys();
   k.insert(k.end(), own.begin(), own.end());
   return k;
 }
 
 YAML::Node lab_soil_model(const Params& p, std::uint64_t seed, double max_speed) {
   YAML::Node root = calibration_model(p, seed, max_speed);
-  if (p["eepa"] != 0.0 && p["eepa"] != 1.0) {
-    option_error("--set eepa", fmt::format("{} is not 0 (JKR) or 1 (EEPA)", p["eepa"]));
-  }
-  if (p["eepa"] == 1.0) {
-    // interactions[0] is soil-soil (soil_model): EEPA in place of JKR; soil-steel stays Hertz.
-    YAML::Node ss = root["interactions"][0];
-    ss.remove("cohesion");
-    ss["normal_model"] = "eepa";
-    ss["eepa"]["plasticity_ratio"] = num(p["plasticity_ratio"]);
-    ss["eepa"]["slope_exponent"] = num(p["slope_exponent"]);
-    ss["eepa"]["pull_off_force"] = num(p["pull_off_force"]);
-    ss["eepa"]["surface_energy"] = num(p["eepa_surface_energy"]);
-  }
+  apply_soil_contact(root, p);
   return root;
 }
 

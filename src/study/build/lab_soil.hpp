@@ -16,9 +16,8 @@ class Simulation;
 
 namespace clod::study {
 
-/// The soil model's keys (calibration_model_keys), the clumps' mix and sizes, and the EEPA keys
-/// (`eepa` 0: the paper's JKR soil, 1: EEPA soil-soil; its plasticity ratio, pull-off force,
-/// surface energy and slope exponent).
+/// The soil model's keys (calibration_model_keys), the clumps' mix and sizes, and the soil-soil
+/// contact's (soil_contact_keys: `soil_model` jkr, the paper's, or eepa, with its constants).
 std::vector<ParamDef> lab_soil_keys();
 /// The model (simulation without duration, materials, interactions, templates).
 YAML::Node lab_soil_model(const Params& p, std::uint64_t seed, double max_speed);

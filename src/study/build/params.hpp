@@ -17,6 +17,9 @@ struct ParamDef {
   double min = -1e300;  ///< admissible range, inclusive
   double max = 1e300;
   bool ours = false;  ///< the default is our reading of the paper (STUDY.md), not its value
+  /// A key that takes a word (`soil_model: jkr | eepa`): its value is the word's index, `--set`
+  /// takes the word (or its index) and experiment.json writes the word. Empty: a number.
+  std::vector<std::string> words = {};
 };
 
 class Params {
@@ -30,6 +33,8 @@ class Params {
   /// given with --set wins.
   void set_default(const std::string& key, double value);
   double operator[](const std::string& key) const;
+  /// The word of a word-valued key (ParamDef::words).
+  const std::string& word(const std::string& key) const;
   bool given(const std::string& key) const;
   /// The nearest key to `key`, for "did you mean".
   std::string nearest(const std::string& key) const;
@@ -39,6 +44,7 @@ class Params {
 
  private:
   std::size_t index(const std::string& key) const;
+  bool set_word(std::size_t k, const std::string& text);
   std::string experiment_;
   std::vector<ParamDef> defs_;
   std::vector<bool> given_;

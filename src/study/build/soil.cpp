@@ -14,6 +14,7 @@ namespace clod::study {
 namespace {
 constexpr double kSoilDensity = kStudySoil.density;  ///< kg/m^3, particle density
 constexpr double kMaxSolidFraction = 0.7405;         ///< the densest packing of equal spheres
+constexpr double kPaperBulkDensity = 1028.0;         ///< kg/m^3, STUDY.md section 3
 }  // namespace
 
 std::vector<ParamDef> soil_clump_keys() {
@@ -26,6 +27,34 @@ std::vector<ParamDef> soil_clump_keys() {
     {"scale_max", 1.25, "-", "size factor: upper cap", 0.01, 100},
   };
   // clang-format on
+}
+
+std::vector<ParamDef> soil_contact_keys() {
+  // clang-format off
+  return {
+    {"soil_model", 0, "-", "soil-soil contact: jkr (Hertz-Mindlin with JKR, the paper) or eepa (Edinburgh elasto-plastic adhesion, docs/contact-models.md)", 0, 1, true, {"jkr", "eepa"}},
+    {"plasticity_ratio", 0.8, "-", "EEPA lambda_p = 1 - k1/k2 (soil_model: eepa)", 0, 0.99, true},
+    {"pull_off_force", 0, "N", "EEPA constant pull-off force f0 (soil_model: eepa)", 0, 1, true},
+    {"eepa_surface_energy", 0.74, "J/m^2", "EEPA surface energy of the adhesive branch (soil_model: eepa; the paper's JKR value)", 0, 1e3, true},
+    {"slope_exponent", 1.5, "-", "EEPA slope exponent n (soil_model: eepa)", 1, 2, true},
+  };
+  // clang-format on
+}
+
+bool eepa_soil(const Params& p) { return p.word("soil_model") == "eepa"; }
+
+void apply_soil_contact(YAML::Node& root, const Params& p) {
+  if (!eepa_soil(p)) {
+    return;
+  }
+  // interactions[0] is soil-soil (soil_model): EEPA in place of JKR; soil-steel stays Hertz.
+  YAML::Node ss = root["interactions"][0];
+  ss.remove("cohesion");
+  ss["normal_model"] = "eepa";
+  ss["eepa"]["plasticity_ratio"] = num(p["plasticity_ratio"]);
+  ss["eepa"]["slope_exponent"] = num(p["slope_exponent"]);
+  ss["eepa"]["pull_off_force"] = num(p["pull_off_force"]);
+  ss["eepa"]["surface_energy"] = num(p["eepa_surface_energy"]);
 }
 
 std::vector<ParamDef> soil_bin_keys() {
@@ -51,7 +80,7 @@ std::vector<ParamDef> soil_bin_keys() {
     {"lift_speed", 1.0, "m/s", "the plate leaves upwards at this speed", 1e-3, 100, true},
     {"lift_time", 0.1, "s", "then it is removed", 1e-4, 10, true},
     {"settle_time", 0.4, "s", "the bed settles after the plate is gone", 0, 100, true},
-    {"target_bulk_density", 650, "kg/m^3", "the plate's lowest height fills the bin at this density", 1, 1e5},
+    {"target_bulk_density", 650, "kg/m^3", "the plate's lowest height fills the bin at this density (soil_model eepa: 1028 by default, the paper's)", 1, 1e5},
     {"plate_height", 0, "m", "the plate's lowest height above the floor; 0: from target_bulk_density", 0, 10},
     {"rayleigh_fraction", 0.2, "-", "time step as a fraction of the Rayleigh step", 0.001, 1},
     {"column_size", 0.010, "m", "column width of the bed-height measure", 0.001, 1, true},
@@ -61,6 +90,8 @@ std::vector<ParamDef> soil_bin_keys() {
   const std::vector<ParamDef> clumps = soil_clump_keys();
   k.insert(k.end(), clumps.begin(), clumps.end());
   k.insert(k.end(), rest.begin(), rest.end());
+  const std::vector<ParamDef> contact = soil_contact_keys();
+  k.insert(k.end(), contact.begin(), contact.end());
   return k;
 }
 
@@ -76,15 +107,25 @@ double plate_height(const Params& p) {
   return p["mass"] / (p["target_bulk_density"] * p["bin_length"] * p["bin_width"]);
 }
 
+void soil_bin_defaults(Params& p) {
+  // The elasto-plastic soil keeps what the plate presses, so its bed can be the paper's.
+  if (eepa_soil(p)) {
+    p.set_default("target_bulk_density", kPaperBulkDensity);
+  }
+}
+
 void check_soil_bin(const Params& p) {
   // No packing of equal spheres is denser than 0.7405 (Kepler; Hales 2005), and these clumps'
-  // random packings stay well below it: a denser target would press the bed for the whole run
-  // and spring back, which is a wrong input, not a result.
-  if (!p.given("plate_height") && p["target_bulk_density"] > kMaxSolidFraction * kSoilDensity) {
+  // random packings stay well below it: a denser target would press the elastic (JKR) bed for the
+  // whole run and spring back, which is a wrong input, not a result. EEPA's contacts keep a
+  // plastic overlap, so its solid fraction (counted from the particles' volumes) may pass it.
+  if (!eepa_soil(p) && !p.given("plate_height") &&
+      p["target_bulk_density"] > kMaxSolidFraction * kSoilDensity) {
     option_error("--set target_bulk_density",
                  fmt::format("{:.4g} kg/m^3 is a solid fraction of {:.2f} for particles of {:.4g} "
                              "kg/m^3, above any packing of spheres ({:.2f}); the study's measured "
-                             "1028 cannot be held at rest (docs/experiments.md)",
+                             "1028 cannot be held at rest by the elastic soil (--set "
+                             "soil_model=eepa keeps it: docs/experiments.md)",
                              p["target_bulk_density"], p["target_bulk_density"] / kSoilDensity,
                              kSoilDensity, kMaxSolidFraction));
   }
@@ -137,7 +178,9 @@ YAML::Node soil_model(const Params& p, std::uint64_t seed) {
   v.rolling_limiter = rolling_limiter_key(p);
   v.rayleigh_fraction = p["rayleigh_fraction"];
   v.max_speed = std::max(3.0, p["pour_speed"] + 1.0);
-  return soil_model(v, seed);
+  YAML::Node root = soil_model(v, seed);
+  apply_soil_contact(root, p);
+  return root;
 }
 
 YAML::Node soil_model(const SoilModelValues& v, std::uint64_t seed) {

@@ -20,6 +20,15 @@ namespace clod::study {
 /// bin's keys and the lab tests' (lab_soil_keys) share them.
 std::vector<ParamDef> soil_clump_keys();
 std::vector<ParamDef> soil_bin_keys();
+/// The soil-soil contact's keys, shared by every soil experiment (the bin's and the lab tests'):
+/// `soil_model` (jkr: the paper's Hertz-Mindlin with JKR; eepa: the elasto-plastic EEPA) and the
+/// EEPA constants (plasticity ratio, pull-off force, surface energy, slope exponent).
+std::vector<ParamDef> soil_contact_keys();
+/// Whether the keys ask for the EEPA soil (`soil_model: eepa`).
+bool eepa_soil(const Params& p);
+/// The soil-soil interaction (interactions[0] of soil_model) as the keys' soil model: unchanged
+/// for jkr, EEPA in place of JKR for eepa (soil-steel stays Hertz-Mindlin).
+void apply_soil_contact(YAML::Node& root, const Params& p);
 
 /// simulation (without duration), materials, interactions and templates of the soil runs.
 YAML::Node soil_model(const Params& p, std::uint64_t seed);
@@ -57,6 +66,9 @@ double plate_height(const Params& p);
 /// The largest extent of one soil particle (m): the 2-sphere clump at the largest scale.
 double particle_size(const Params& p);
 
+/// The defaults that follow another key: the EEPA soil's target is the paper's 1028 kg/m^3 (a
+/// value given with --set wins). Every experiment on the bin calls it before check_soil_bin.
+void soil_bin_defaults(Params& p);
 /// Checks the keys that go together (pour over before the plate comes, the plate above the floor,
 /// ...); throws InputError naming the key.
 void check_soil_bin(const Params& p);

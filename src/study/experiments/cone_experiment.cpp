@@ -56,6 +56,7 @@ void check_depth(const Params& p, double surface) {
 }
 
 void check_cone(Context& c) {
+  soil_bin_defaults(c.keys);
   const Params& p = c.keys;
   check_soil_bin(p);
   if (p["shaft_diameter"] > p["cone_diameter"]) {

@@ -4,7 +4,7 @@
 // speed down to the height of `press_density`, holds, and goes back up at the same speed until it
 // has left the bed, which settles. Written: compress.csv (time, phase, plate height, pressure,
 // density under the plate), compress.svg, experiment.json's figures (the density kept after the
-// plate has left, the peak pressure, the springback). With `eepa: 1` the soil-soil contact is the
+// plate has left, the peak pressure, the springback). With `soil_model: eepa` the soil-soil contact is the
 // EEPA model (docs/contact-models.md), so that `clod calibrate` can fit its plasticity ratio to a
 // density measured after unloading.
 #include <fmt/format.h>

@@ -150,6 +150,7 @@ void write_stl_file(const Disk& disk, const std::string& path) {
 }
 
 void check_cut(Context& c, bool seeding) {
+  soil_bin_defaults(c.keys);
   check_soil_bin(c.keys);
   check_disk_choice(c.options.disk);
   if (seeding && c.keys["rpm"] == 0.0 && !c.keys.given("rpm")) {
@@ -252,7 +253,10 @@ std::vector<ExperimentDef> soil_experiments() {
   e.push_back({"soil-bin",
                "the study's soil bed: pour, compact, lift the plate, settle",
                [](const ExperimentOptions& o) { return soil_keys(o, false, false); },
-               [](Context& c) { check_soil_bin(c.keys); },
+               [](Context& c) {
+                 soil_bin_defaults(c.keys);
+                 check_soil_bin(c.keys);
+               },
                run_soil_bin,
                {.wall_seconds = 2610.0}});
   e.push_back({"soil-cutting", "the opener enters the bed without rotation, slowing to rest",
