@@ -140,6 +140,8 @@ class Simulation {
 
   // Diagnostics, computed on demand from the current state (deterministic sums).
   double kinetic_energy() const;
+  /// m/s, the fastest body's translational speed (0 without bodies).
+  double max_body_speed() const;
   /// Elastic energy of the normal Hertz springs (J).
   double elastic_energy() const;
   std::int64_t contact_count() const;

@@ -22,6 +22,14 @@ double Simulation::kinetic_energy() const {
       light_min_);
 }
 
+double Simulation::max_body_speed() const {
+  double v2 = 0.0;
+  for (const Vec3& v : bodies_.velocity) {
+    v2 = std::max(v2, norm2(v));
+  }
+  return std::sqrt(v2);
+}
+
 template <typename F>
 void Simulation::for_each_contact(F&& f) const {
   for (std::size_t i = 0; i + 1 < pairs_.begin.size(); ++i) {

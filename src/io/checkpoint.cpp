@@ -86,6 +86,7 @@ void visit_observers(A& a, ObserverState& o) {
   a.field("output.series_frames", counts);
   a.field("output.frame_times", times);
   a.strings("output.frame_files", files);
+  a.optional_field("output.quiet_watch", o.quiet, 0);  // absent before the quiet stop existed
   if constexpr (A::kReading) {
     if (times.size() != files.size()) {
       throw StateMismatch("the VTK frames' times and files differ in number");

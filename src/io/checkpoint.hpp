@@ -28,6 +28,9 @@ struct ObserverState {
   int vtk_index = 0;                   ///< next VTK frame number
   /// Per VTK series (in the writer's order): the frames written, time and file.
   std::vector<std::vector<std::pair<double, std::string>>> series;
+  /// The quiet stop's watch (run_driver.cpp, simulation.stop_when_quiet): {since when it has been
+  /// quiet (s, -1: not), bonds broken at the last check}; empty before its first check.
+  std::vector<double> quiet;
 };
 
 struct CheckpointInfo {

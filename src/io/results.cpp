@@ -291,6 +291,7 @@ void ResultsWriter::write_run_json(const Simulation& sim, const RunInfo& info) c
     j["finished"] = info.finished;
     j["steps"] = info.steps;
     j["simulated_time"] = sim.time();
+    j["ended_by"] = info.ended_by;
     j["wall_seconds"] = info.wall_seconds;
     j["body_steps_per_second"] = info.wall_seconds > 0.0
                                      ? static_cast<double>(sim.bodies().size()) *

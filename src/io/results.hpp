@@ -27,6 +27,8 @@ struct RunInfo {
   double wall_seconds = 0.0;
   std::int64_t steps = 0;
   std::size_t peak_memory_bytes = 0;
+  /// What ended a finished run: the duration, or the quiet stop (simulation.stop_when_quiet).
+  std::string ended_by = "duration";
 };
 
 class ResultsWriter {

@@ -10,6 +10,7 @@
 #include <cstdio>
 
 #include "core/error.hpp"
+#include "io/quiet_stop.hpp"
 #include "io/results.hpp"
 #include "io/vtk.hpp"
 
@@ -203,9 +204,15 @@ RunReport run_to_end(Simulation& sim, const RunOptions& opt) {
     }
   }
   RunReport rep;
+  QuietWatch quiet(sc.simulation.stop_when_quiet);
+  if (opt.resume != nullptr) {
+    quiet.restore(opt.resume->quiet);
+  }
   auto checkpoint = [&](const std::string& path) {
     const double t0 = omp_get_wtime();
-    rep.checkpoint_bytes = write_checkpoint(path, sim, writer.observer_state());
+    ObserverState o = writer.observer_state();
+    o.quiet = quiet.state();
+    rep.checkpoint_bytes = write_checkpoint(path, sim, o);
     rep.checkpoint_seconds += omp_get_wtime() - t0;
     ++rep.checkpoints;
   };
@@ -236,7 +243,13 @@ RunReport run_to_end(Simulation& sim, const RunOptions& opt) {
       writer.set_status(sim, info);
       throw RunAborted("blow-up at " + info.reason);
     }
-    const bool last = s == total;
+    const bool ended_quiet = quiet.done(sim);
+    const bool last = s == total || ended_quiet;
+    if (ended_quiet) {
+      info.ended_by = fmt::format("quiet: nothing changed since t = {:.6g} s "
+                                  "(simulation.stop_when_quiet)",
+                                  quiet.quiet_since());
+    }
     if ((sample_every > 0 && s % sample_every == 0) || last) {
       writer.sample(sim);
     }
@@ -270,6 +283,9 @@ RunReport run_to_end(Simulation& sim, const RunOptions& opt) {
     }
     if ((s & 63) == 0 || last) {
       progress.update(sim, total, start, last);
+    }
+    if (ended_quiet) {
+      break;
     }
   }
   rep.wall_seconds = omp_get_wtime() - start;

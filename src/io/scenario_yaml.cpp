@@ -18,7 +18,7 @@ namespace {
 /// names the key gives a value, so 0 is wrong there (the other ranges are model/validate's).
 void parse_simulation(const YamlValue& v, Scenario& sc) {
   v.expect_map({"duration", "time_step", "gravity", "seed", "skin", "max_speed", "parallel_min",
-                "allow_unstable_time_step", "overlap_warning"});
+                "allow_unstable_time_step", "overlap_warning", "stop_when_quiet"});
   SimulationSpec& s = sc.simulation;
   s.allow_unstable_time_step = v.get_bool("allow_unstable_time_step", false);
   s.overlap_warning = v.get_double("overlap_warning", s.overlap_warning);
@@ -42,6 +42,14 @@ void parse_simulation(const YamlValue& v, Scenario& sc) {
     s.parallel_min = pm->as_int();
   }
   s.max_speed = given_nonzero(v, "max_speed", "must be > 0 (m/s)");
+  if (auto q = v.optional("stop_when_quiet")) {
+    q->expect_map({"after", "quiet_for", "speed"});
+    QuietStop& stop = s.stop_when_quiet;
+    stop.on = true;
+    stop.after = (*q)["after"].as_double();
+    stop.quiet_for = q->get_double("quiet_for", stop.quiet_for);
+    stop.speed = q->get_double("speed", stop.speed);
+  }
 }
 
 void parse_materials(const YamlValue& v, Scenario& sc) {
@@ -281,7 +289,8 @@ ScenarioLoad load_scenario_text(const std::string& text, const std::string& name
   sc.source_file = name;
   sc.digest = fnv1a_hex(doc.resolved_text());
   sc.state_digest =
-      fnv1a_hex(doc.resolved_text_without({"simulation.duration", "output.checkpoint_every",
+      fnv1a_hex(doc.resolved_text_without({"simulation.duration", "simulation.stop_when_quiet",
+                                           "output.checkpoint_every",
                                            "output.checkpoint_keep", "output.final_checkpoint"}));
   const YamlValue root = doc.root();
   root.expect_map({"simulation", "materials", "interactions", "templates", "particles",

@@ -236,8 +236,18 @@ struct FactorySpec {
   bool dynamic() const { return mass_rate > 0.0 || count_rate > 0.0; }
 };
 
+/// `simulation.stop_when_quiet`: the run ends before `duration` once nothing changes any more
+/// (docs/scenario.md): from `after` on, at the quiet checks (every kQuietEvery steps), no bond
+/// has broken since the check before and no body moves faster than `speed`, for `quiet_for`.
+struct QuietStop {
+  bool on = false;
+  double after = 0.0;       ///< s, not before (e.g. an opener clear of the specimen)
+  double quiet_for = 0.05;  ///< s
+  double speed = 0.05;      ///< m/s, every body's translational speed below it
+};
+
 struct SimulationSpec {
-  double duration = 0.0;           ///< s
+  double duration = 0.0;           ///< s, the longest the run goes (QuietStop may end it sooner)
   double time_step = 0.0;          ///< s; 0 = use rayleigh_fraction
   double rayleigh_fraction = 0.2;  ///< dt = f T_R when time_step == 0
   /// A step above the Rayleigh limit is a warning instead of an error (to see a blow-up stopped).
@@ -249,6 +259,7 @@ struct SimulationSpec {
   std::int64_t parallel_min = kDefaultParallelMin;  ///< fewest spheres for an OpenMP team
   /// The deepest overlap / smaller radius that draws a warning (once per run; the stop is at 1).
   double overlap_warning = 0.25;
+  QuietStop stop_when_quiet;
 };
 
 struct OutputSpec {

@@ -77,6 +77,20 @@ void check_simulation(const SimulationSpec& s, std::vector<Problem>& out) {
     out.push_back({"simulation.overlap_warning",
                    "must be in (0, 1] (a fraction of the smaller radius; the stop is at 1)"});
   }
+  if (const QuietStop& q = s.stop_when_quiet; q.on) {
+    if (!(q.after >= 0.0 && q.after < s.duration)) {
+      out.push_back({"simulation.stop_when_quiet.after",
+                     fmt::format("must be in [0, duration) ({:g} s): the rule starts before the "
+                                 "longest the run goes",
+                                 s.duration)});
+    }
+    if (!checks::positive(q.quiet_for)) {
+      out.push_back({"simulation.stop_when_quiet.quiet_for", "must be > 0 (s)"});
+    }
+    if (!checks::positive(q.speed)) {
+      out.push_back({"simulation.stop_when_quiet.speed", "must be > 0 (m/s)"});
+    }
+  }
 }
 
 void check_output(const OutputSpec& o, std::vector<Problem>& out) {

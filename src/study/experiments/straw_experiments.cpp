@@ -155,6 +155,10 @@ StageResult prepare_tube(Context& c, bool last) {
 struct StrawPath {
   DiskPath disk;
   double touch = 0.0;  ///< s, the disk's circle first reaches the tube's outside
+  double clear = 0.0;  ///< s, the disk's circle is stop_margin past the tube's outside
+  /// The cut ends by the quiet rule (straw-cutting's stop_rule quiet); seeding ends by its path,
+  /// when the disk is clear of the tube again.
+  bool quiet = false;
 };
 
 StrawPath straw_path(const Params& p, double radius, bool seeding) {
@@ -181,6 +185,13 @@ StrawPath straw_path(const Params& p, double radius, bool seeding) {
   d.travel = d.start_speed * (d.duration - p["settle_time"]);
   d.window_start = s.touch;
   d.window_end = d.duration;
+  if (!seeding) {
+    const double gone = radius + ro + p["stop_margin"];
+    s.clear = p["settle_time"] + (std::sqrt(gone * gone - dz * dz) - x0) / d.start_speed;
+    // A duration that ends before the disk is clear leaves the rule nothing to do: the cut runs
+    // it whole (experiment.json's `end` says what ended it).
+    s.quiet = p.word("stop_rule") == "quiet" && s.clear < d.duration;
+  }
   return s;
 }
 
@@ -215,6 +226,15 @@ YAML::Node straw_cut_scenario(const Context& c, const std::string& tube_state,
   root["simulation"]["duration"] = num(d.duration);
   root["simulation"]["max_speed"] =
       num(std::max(1.0, d.start_speed + std::abs(d.rpm) * std::numbers::pi / 30.0 * 0.2));
+  if (s.quiet) {
+    // The cut is over once the disk is clear of the tube and nothing breaks or flies any more
+    // (docs/experiments.md, "When a straw cut ends"); `duration` stays the longest it may run.
+    YAML::Node q;
+    q["after"] = num(s.clear);
+    q["quiet_for"] = num(p["quiet_time"]);
+    q["speed"] = num(p["quiet_speed"]);
+    root["simulation"]["stop_when_quiet"] = q;
+  }
   const double ro = 0.5 * p["outer_diameter"], ri = 0.5 * p["inner_diameter"];
   const double za = ro + 0.0001;
   // The bonds form again once the tube lies in its mould (relay_at): bonds formed standing
@@ -335,7 +355,16 @@ std::vector<ParamDef> straw_keys(const ExperimentOptions& o, bool cut, bool seed
         {"duration", 0.0, "s", "0: until the disk is clear of the tube again", 0, 1e3, true});
   } else {
     k.push_back({"speed", 0.2, "m/s", "cutting speed", 1e-4, 100});
-    k.push_back({"duration", 3.0, "s", "simulated time", 1e-4, 1e3});
+    k.push_back({"duration", 3.0, "s", "the longest simulated time (the paper's 3 s)", 1e-4, 1e3});
+    // clang-format off
+    k.push_back({"stop_rule", 0, "-", "quiet: the cut ends once the disk is clear of the tube and nothing changes any more; fixed: it runs the whole duration", 0, 1, true, {"quiet", "fixed"}});
+    // clang-format on
+    k.push_back({"stop_margin", 0.005, "m",
+                 "the disk is clear when its circle is this far past the tube's outside", 0, 1,
+                 true});
+    k.push_back({"quiet_time", 0.05, "s", "no bond broken and every body slower than quiet_speed "
+                 "for this long", 1e-4, 100, true});
+    k.push_back({"quiet_speed", 0.05, "m/s", "the quiet rule's speed", 1e-6, 100, true});
   }
   k.push_back({"timeseries_every", 0.001, "s", "timeseries rows", 1e-6, 10});
   k.push_back({"cut_vtk_every", 0.0, "s", "VTK frames of the cut (0: none)", 0, 100});
@@ -400,6 +429,14 @@ void run_straw_cut(Context& c, bool seeding) {
       {"speed", s.disk.start_speed},
       {"rpm", s.disk.rpm},
       {"duration", s.disk.duration}};
+  std::ifstream run(c.out + "/run.json");
+  const auto r = nlohmann::json::parse(run);
+  c.json["end"] = {{"stop_rule", seeding ? "path" : c.keys.word("stop_rule")},
+                   {"clear_time", s.quiet ? nlohmann::json(s.clear) : nlohmann::json(nullptr)},
+                   {"ended_by", r["ended_by"]},
+                   {"simulated_time", r["simulated_time"]}};
+  c.figure("simulated_time", r["simulated_time"], "s",
+           "the cut's end: the quiet rule, the disk clear of the tube (seeding), or duration");
   c.json["cut_wall_seconds"] = cut.wall_seconds;
 }
 
