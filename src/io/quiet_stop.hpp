@@ -2,8 +2,9 @@
 // The quiet stop (simulation.stop_when_quiet, docs/scenario.md): a run that may end before its
 // duration once nothing changes any more. A DEM user's "the experiment is over" made a rule that
 // the input states and a restart keeps: every kQuietEvery steps from the start, a check compares
-// the bonds broken so far with the check before and the fastest body with `speed`; the run ends at
-// the first check at or after `after` that closes `quiet_for` seconds of such checks.
+// the bonds broken so far with the check before and (with a `speed`) the fastest body with it;
+// the run ends at the first check at or after `after` that closes `quiet_for` seconds of such
+// checks.
 #include <cstdint>
 #include <vector>
 

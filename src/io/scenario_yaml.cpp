@@ -48,7 +48,7 @@ void parse_simulation(const YamlValue& v, Scenario& sc) {
     stop.on = true;
     stop.after = (*q)["after"].as_double();
     stop.quiet_for = q->get_double("quiet_for", stop.quiet_for);
-    stop.speed = q->get_double("speed", stop.speed);
+    stop.speed = given_nonzero(*q, "speed", "must be > 0 (m/s); leave it out to watch the bonds alone");
   }
 }
 

@@ -238,12 +238,12 @@ struct FactorySpec {
 
 /// `simulation.stop_when_quiet`: the run ends before `duration` once nothing changes any more
 /// (docs/scenario.md): from `after` on, at the quiet checks (every kQuietEvery steps), no bond
-/// has broken since the check before and no body moves faster than `speed`, for `quiet_for`.
+/// has broken since the check before (and, with a `speed`, no body moves faster), for `quiet_for`.
 struct QuietStop {
   bool on = false;
   double after = 0.0;       ///< s, not before (e.g. an opener clear of the specimen)
   double quiet_for = 0.05;  ///< s
-  double speed = 0.05;      ///< m/s, every body's translational speed below it
+  double speed = 0.0;       ///< m/s, every body's translational speed below it; 0: not checked
 };
 
 struct SimulationSpec {

@@ -87,8 +87,9 @@ void check_simulation(const SimulationSpec& s, std::vector<Problem>& out) {
     if (!checks::positive(q.quiet_for)) {
       out.push_back({"simulation.stop_when_quiet.quiet_for", "must be > 0 (s)"});
     }
-    if (!checks::positive(q.speed)) {
-      out.push_back({"simulation.stop_when_quiet.speed", "must be > 0 (m/s)"});
+    if (!checks::non_negative(q.speed)) {
+      out.push_back({"simulation.stop_when_quiet.speed",
+                     "must be > 0 (m/s); leave it out to watch the bonds alone"});
     }
   }
 }

@@ -13,7 +13,7 @@ the rule from 0.08 s on, quiet for 0.02 s at 0.05 m/s (RULE).
    step with the same bits (the watch's state is in the checkpoint); so does a resume from before
    the stretch.
 4. Bad rules get one line naming the key, exit 2: `after` not before the duration, a quiet_for
-   or speed of 0, an unknown key.
+   or speed of 0, an unknown key, no `after`. Without a `speed` the rule watches the bonds alone.
 """
 import csv
 import filecmp
@@ -65,6 +65,12 @@ t.check(len(stretch) == 1, "no bond broke over the quiet stretch (broken %s)" % 
 ke = [float(x["kinetic_energy"]) for x in rows]
 t.check(max(ke) > 1e3 * ke[-1], "the tube moved before it came to rest (peak KE %.3g J, end %.3g J)"
         % (max(ke), ke[-1]))
+
+p = run(["run", SCENARIO, "--out", "bonds_only", "--quiet", "--threads", 1,
+         "--set", "simulation.stop_when_quiet={after: 0.08, quiet_for: 0.02}"])
+b = info("bonds_only")
+t.check(p.returncode == 0 and b["ended_by"].startswith("quiet") and b["simulated_time"] <= end,
+        "watching the bonds alone ends no later (%.4f s <= %.4f s)" % (b.get("simulated_time", -1), end))
 
 # 2. The rule only reads; threads.
 p = run(["run", SCENARIO, "--out", "fixed", "--quiet", "--threads", 1,

@@ -232,7 +232,9 @@ YAML::Node straw_cut_scenario(const Context& c, const std::string& tube_state,
     YAML::Node q;
     q["after"] = num(s.clear);
     q["quiet_for"] = num(p["quiet_time"]);
-    q["speed"] = num(p["quiet_speed"]);
+    if (p["quiet_speed"] > 0.0) {
+      q["speed"] = num(p["quiet_speed"]);
+    }
     root["simulation"]["stop_when_quiet"] = q;
   }
   const double ro = 0.5 * p["outer_diameter"], ri = 0.5 * p["inner_diameter"];
@@ -362,9 +364,11 @@ std::vector<ParamDef> straw_keys(const ExperimentOptions& o, bool cut, bool seed
     k.push_back({"stop_margin", 0.005, "m",
                  "the disk is clear when its circle is this far past the tube's outside", 0, 1,
                  true});
-    k.push_back({"quiet_time", 0.05, "s", "no bond broken and every body slower than quiet_speed "
-                 "for this long", 1e-4, 100, true});
-    k.push_back({"quiet_speed", 0.05, "m/s", "the quiet rule's speed", 1e-6, 100, true});
+    k.push_back({"quiet_time", 0.1, "s", "the cut ends when no bond has broken for this long",
+                 1e-4, 100, true});
+    k.push_back({"quiet_speed", 0.0, "m/s",
+                 "and every body is slower than this (0: not checked: chips ride with the disk)", 0,
+                 100, true});
   }
   k.push_back({"timeseries_every", 0.001, "s", "timeseries rows", 1e-6, 10});
   k.push_back({"cut_vtk_every", 0.0, "s", "VTK frames of the cut (0: none)", 0, 100});
