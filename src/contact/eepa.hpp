@@ -35,6 +35,10 @@ struct EepaParams {
   double pull_off = 0.0;               ///< N, f0 >= 0 (acts as an attraction)
   double surface_energy = 0.0;         ///< J/m^2, gamma of the f_min term
   double tangential_multiplier = 1.0;  ///< S_t = multiplier x Mindlin's 8 G* a
+  /// n = chi = 3/2 (the usual EEPA soil, and Hertz's shape): the powers are square roots, which
+  /// cost a tenth of std::pow and vectorise (eepa_contact); plastic_root = lambda_p^{2/3}.
+  bool three_halves = false;
+  double plastic_root = 0.0;
 };
 
 /// The EEPA normal sub-model (contact/submodel.hpp): it owns the largest overlap (its one history
@@ -55,6 +59,8 @@ inline EepaParams eepa_params(const EepaSpec& spec, double e_star) {
   e.pull_off = spec.pull_off_force;
   e.surface_energy = spec.surface_energy;
   e.tangential_multiplier = spec.tangential_stiffness_multiplier;
+  e.three_halves = e.exponent == 1.5 && e.adhesion_exponent == 1.5;
+  e.plastic_root = std::pow(e.plasticity, 1.0 / e.exponent);
   return e;
 }
 
@@ -89,8 +95,29 @@ struct EepaAdhesion {
 
 /// F_h and the new delta_max at overlap `overlap` (> 0) of a contact whose largest overlap so
 /// far was `max_overlap`. Idempotent: evaluating the same state twice gives the same result.
+/// eepa_contact at n = chi = 3/2: x^{3/2} = x sqrt(x), delta_p = lambda_p^{2/3} delta_max and
+/// delta_min^{chi/n} = delta_min, the same law in square roots (within a few ulps of the powers).
+[[gnu::always_inline]] inline EepaContact eepa_contact_three_halves(const EepaParams& p,
+                                                                    double r_eff, double overlap,
+                                                                    double max_overlap) {
+  const double d_max = std::max(max_overlap, overlap);
+  const double k1 = p.k1_factor * std::sqrt(r_eff);
+  const double k2 = k1 / (1.0 - p.plasticity);
+  const double dn = overlap * std::sqrt(overlap);
+  const double delta_pn = p.plasticity * (d_max * std::sqrt(d_max));
+  const double a_p = std::sqrt(2.0 * r_eff * (p.plastic_root * d_max));
+  const double f_min = std::min(1.5 * M_PI * p.surface_energy * a_p, 0.5 * k2 * delta_pn);
+  const double min_n = delta_pn - f_min / k2;
+  const double k_adh = min_n > 0.0 ? f_min / min_n : 0.0;
+  const double branch = std::min(k1 * dn, k2 * (dn - delta_pn));
+  return {-p.pull_off + std::max(branch, -k_adh * dn), std::max(branch, 0.0), d_max};
+}
+
 [[gnu::always_inline]] inline EepaContact eepa_contact(const EepaParams& p, double r_eff,
                                                        double overlap, double max_overlap) {
+  if (p.three_halves) {
+    return eepa_contact_three_halves(p, r_eff, overlap, max_overlap);
+  }
   const double d_max = std::max(max_overlap, overlap);
   const double k1 = eepa_k1(p, r_eff);
   const double k2 = k1 / (1.0 - p.plasticity);

@@ -22,18 +22,44 @@ const std::vector<Case> kCases = {{1.6e8, 1.0e-3, 0.5, 1.5, 1.5, 0.0, 0.0},
                                   {3.0e9, 5.0e-4, 0.95, 1.8, 2.5, 0.0, 0.05},
                                   {1.6e8, 1.0e-3, 0.0, 1.5, 1.5, 0.0, 0.0}};
 
+double k1_of(const Case& c) { return 4.0 / 3.0 * c.e_star * std::pow(c.r_eff, 2.0 - c.n); }
+
+/// The pair's constants as the pair table makes them (eepa_params: n = chi = 3/2 takes the
+/// square-root path, the others std::pow).
 EepaParams params(const Case& c) {
-  EepaParams p;
-  p.k1_factor = 4.0 / 3.0 * c.e_star;
-  p.plasticity = c.plasticity;
-  p.exponent = c.n;
-  p.adhesion_exponent = c.chi;
-  p.pull_off = c.f0;
-  p.surface_energy = c.gamma;
-  return p;
+  EepaSpec spec;
+  spec.plasticity_ratio = c.plasticity;
+  spec.slope_exponent = c.n;
+  spec.adhesion_exponent = c.chi;
+  spec.pull_off_force = c.f0;
+  spec.surface_energy = c.gamma;
+  return eepa_params(spec, c.e_star);
 }
 
-double k1_of(const Case& c) { return 4.0 / 3.0 * c.e_star * std::pow(c.r_eff, 2.0 - c.n); }
+/// The square-root path at n = chi = 3/2 is the same law as the powers: over loading, unloading
+/// into the adhesive branch and reloading, with and without adhesion, within 1e-14 of the force
+/// scale k1 delta_max^n (a few ulps).
+TEST(Eepa, ThreeHalvesPathIsThePowers) {
+  for (const Case& c : kCases) {
+    const EepaParams fast = params(c);
+    if (!fast.three_halves) {
+      continue;
+    }
+    EepaParams slow = fast;
+    slow.three_halves = false;
+    const double d_max = 0.01 * c.r_eff, scale = k1_of(c) * std::pow(d_max, c.n);
+    for (int s = 1; s <= 400; ++s) {
+      const double d = d_max * (s <= 200 ? s / 200.0 : 2.0 - s / 200.0 + 1e-3);
+      for (const double hist : {0.0, 0.5 * d_max, d_max, 1.5 * d_max}) {
+        const EepaContact a = eepa_contact(fast, c.r_eff, d, hist);
+        const EepaContact b = eepa_contact(slow, c.r_eff, d, hist);
+        EXPECT_NEAR(a.force, b.force, 1e-14 * scale) << "overlap " << d << ", history " << hist;
+        EXPECT_NEAR(a.repulsive, b.repulsive, 1e-14 * scale);
+        EXPECT_EQ(a.max_overlap, b.max_overlap);
+      }
+    }
+  }
+}
 
 /// A cycle: load to `d_max` (the loading branch), unload to zero overlap, reload to `d_max` and
 /// beyond; the force at each point against the branch it must be on, from the formulas of the
