@@ -1,5 +1,7 @@
 #include "engine/bond_forces.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -7,6 +9,7 @@
 #include <tuple>
 #include <utility>
 
+#include "core/parallel.hpp"
 #include "engine/bond_batch.hpp"
 #include "state/key_index.hpp"
 
@@ -209,36 +212,73 @@ void index_bonds(BondStore& bonds, const SphereStore& spheres) {
     bonds.slot_j[b] = fill[static_cast<std::size_t>(bonds.j[b])]++;
   }
   bonds.slots.assign(static_cast<std::size_t>(bonds.sphere_begin[ns]), BondSlot{});
+  bonds.sum_team = 0;  // evaluate_bonds plans its sums anew
 }
 
 namespace {
 
-/// Ends bond b by `end`: it no longer acts (its slots hold zeros until the next reindexing).
+/// Ends bond b by `end`: it no longer acts (its slots hold zeros until the next reindexing, for a
+/// sphere that sums through them).
 void end_bond(BondStore& bonds, std::size_t b, BondEnd end) {
   bonds.end[b] = static_cast<std::uint8_t>(end);
   bonds.slots[static_cast<std::size_t>(bonds.slot_i[b])] = BondSlot{};
   bonds.slots[static_cast<std::size_t>(bonds.slot_j[b])] = BondSlot{};
 }
 
-/// Stores bond b's evaluation: its stress, and when the step advances (dt > 0) its new loads and
-/// `end`, the verdict of the breakage criteria on them; an intact bond puts its force and torques
-/// in its two spheres' slots.
-void store_bond(BondStore& bonds, std::size_t b, BondEnd end, double dt, const BondLoads& loads,
-                const BondResult& r) {
-  bonds.sigma[b] = r.sigma;
-  if (dt > 0.0) {
-    bonds.fn[b] = loads.fn;
-    bonds.ft[b] = loads.ft;
-    bonds.mn[b] = loads.mn;
-    bonds.mt[b] = loads.mt;
-    bonds.normal[b] = loads.normal;
-    if (end != BondEnd::intact) {
-      end_bond(bonds, b, end);
-      return;
+/// Plans the sums for a team of `team` threads, thread t taking the bond blocks
+/// [share_begin(blocks, t, team), share_begin(blocks, t + 1, team)): a sphere whose bonds lie in
+/// one share takes its loads into `sums` from that thread alone; a sphere touched by two shares
+/// is marked and takes them through its slots. Either way its loads are added in bond order from
+/// zero, as the slots' sum does, so the plan changes no bit. O(bonds), once per reindexing.
+void plan_sums(BondStore& bonds, std::size_t ns, int team, std::int64_t blocks) {
+  const auto nb = static_cast<std::int64_t>(bonds.intact_count);
+  constexpr auto kRows = static_cast<std::int64_t>(BondBatch::kCapacity);
+  bonds.sums.assign(ns, BondSlot{});
+  bonds.shared_sphere.assign(ns, 0);
+  bonds.route.assign(static_cast<std::size_t>(nb), 0);
+  bonds.sum_team = team;
+  if (team == 1) {
+    return;
+  }
+  std::vector<std::int32_t> owner(ns, -1);
+  for (std::int32_t t = 0; t < team; ++t) {
+    const std::int64_t b0 = std::min(nb, share_begin(blocks, t, team) * kRows);
+    const std::int64_t b1 = std::min(nb, share_begin(blocks, t + 1, team) * kRows);
+    for (std::int64_t b = b0; b < b1; ++b) {
+      for (const std::int32_t s : {bonds.i[b], bonds.j[b]}) {
+        std::int32_t& o = owner[static_cast<std::size_t>(s)];
+        if (o >= 0 && o != t) {
+          bonds.shared_sphere[static_cast<std::size_t>(s)] = 1;
+        }
+        o = t;
+      }
     }
   }
-  bonds.slots[static_cast<std::size_t>(bonds.slot_i[b])] = BondSlot{r.force, r.torque_i};
-  bonds.slots[static_cast<std::size_t>(bonds.slot_j[b])] = BondSlot{-r.force, r.torque_j};
+  for (std::int64_t b = 0; b < nb; ++b) {
+    bonds.route[b] = static_cast<std::uint8_t>(bonds.shared_sphere[bonds.i[b]] |
+                                               (bonds.shared_sphere[bonds.j[b]] << 1));
+  }
+}
+
+/// Adds bond b's load on i and on j to their spheres' sums, or puts it in their slots for a sphere
+/// that two threads' shares touch.
+inline void add_bond_load(BondStore& bonds, std::size_t b, const Vec3& force, const Vec3& torque_i,
+                          const Vec3& torque_j) {
+  const std::uint8_t route = bonds.sum_team > 1 ? bonds.route[b] : 0;
+  if (route & 1) {
+    bonds.slots[static_cast<std::size_t>(bonds.slot_i[b])] = BondSlot{force, torque_i};
+  } else {
+    BondSlot& s = bonds.sums[static_cast<std::size_t>(bonds.i[b])];
+    s.force += force;
+    s.torque += torque_i;
+  }
+  if (route & 2) {
+    bonds.slots[static_cast<std::size_t>(bonds.slot_j[b])] = BondSlot{-force, torque_j};
+  } else {
+    BondSlot& s = bonds.sums[static_cast<std::size_t>(bonds.j[b])];
+    s.force += -force;
+    s.torque += torque_j;
+  }
 }
 
 /// One bond with the scalar law (the reference the batch reproduces bit for bit; used for the
@@ -269,14 +309,115 @@ void update_bond_scalar(BondStore& bonds, const SphereHot* hot, const SphereSpin
   k.wj = spin[bonds.j[b]].angular_velocity;
   BondLoads loads{bonds.fn[b], bonds.ft[b], bonds.mn[b], bonds.mt[b], bonds.normal[b]};
   const BondResult r = bond_update(p, section, k, dt, loads);
-  store_bond(bonds, b, dt > 0.0 ? bond_breakage(p, r) : BondEnd::intact, dt, loads, r);
+  bonds.sigma[b] = r.sigma;
+  if (dt > 0.0) {
+    bonds.fn[b] = loads.fn;
+    bonds.ft[b] = loads.ft;
+    bonds.mn[b] = loads.mn;
+    bonds.mt[b] = loads.mt;
+    bonds.normal[b] = loads.normal;
+    const BondEnd end = bond_breakage(p, r);
+    if (end != BondEnd::intact) {
+      end_bond(bonds, b, end);
+      return;
+    }
+  }
+  add_bond_load(bonds, b, r.force, r.torque_i, r.torque_j);
+}
+
+using F = BondBatch::Field;
+constexpr std::int64_t kPrefetch = 16;  ///< bonds ahead (measured: 8-32 alike)
+
+/// Fills the batch with the intact bonds of [b0, b1): the pair, its motion, the law's constants
+/// and the stored loads, one column a field.
+void gather_bonds(BondBatch& B, const BondStore& bonds, const SphereHot* hot,
+                  const SphereSpin* spin, const std::vector<BondLaw>& laws, std::int64_t b0,
+                  std::int64_t b1, double dt) {
+  auto& f = B.f;
+  B.size = 0;
+  const auto nb = static_cast<std::int64_t>(bonds.intact_count);
+  for (std::int64_t b = b0; b < b1; ++b) {
+    // The second sphere of a bond is rarely the previous bond's: ask for its lines well ahead
+    // (the bond store streams through the cache and pushes the spheres' out of it).
+    if (b + kPrefetch < nb) {
+      const std::int32_t pi = bonds.i[b + kPrefetch], pj = bonds.j[b + kPrefetch];
+      __builtin_prefetch(hot + pi);
+      __builtin_prefetch(hot + pj);
+      __builtin_prefetch(spin + pi);
+      __builtin_prefetch(spin + pj);
+    }
+    if (bonds.end[b] != 0) {
+      continue;  // broken earlier in this stretch between reindexings
+    }
+    const SphereHot& si = hot[bonds.i[b]];
+    const SphereHot& sj = hot[bonds.j[b]];
+    const BondParams& p = laws[static_cast<std::size_t>(bonds.law[b])].params;
+    const std::size_t k = B.size++;
+    B.index[k] = static_cast<std::int32_t>(b);
+    auto put = [&](int x, const Vec3& v) {
+      f[x][k] = v.x;
+      f[x + 1][k] = v.y;
+      f[x + 2][k] = v.z;
+    };
+    put(F::kDx, si.position - sj.position);
+    f[F::kRi][k] = si.radius;
+    f[F::kRj][k] = sj.radius;
+    put(F::kVix, si.velocity);
+    put(F::kVjx, sj.velocity);
+    put(F::kWix, spin[bonds.i[b]].angular_velocity);
+    put(F::kWjx, spin[bonds.j[b]].angular_velocity);
+    f[F::kRadius][k] = bonds.radius[b];
+    f[F::kSn][k] = p.normal_stiffness;
+    f[F::kSt][k] = p.shear_stiffness;
+    f[F::kReach][k] = p.break_on_separation && dt > 0.0
+                          ? contact_radius(p, si.radius) + contact_radius(p, sj.radius)
+                          : std::numeric_limits<double>::infinity();
+    f[F::kCritN][k] = p.critical_normal_stress;
+    f[F::kCritS][k] = p.critical_shear_stress;
+    f[F::kFn][k] = bonds.fn[b];
+    put(F::kFtx, bonds.ft[b]);
+    f[F::kMn][k] = bonds.mn[b];
+    put(F::kMtx, bonds.mt[b]);
+    put(F::kNx, bonds.normal[b]);
+  }
+}
+
+/// Stores the batch's rows in bond order: each bond's stress and, when the step advances, its new
+/// loads straight from the columns (no intermediate copy), its end, and its load on its spheres.
+void store_batch(const BondBatch& B, BondStore& bonds, const SphereHot* hot, const SphereSpin* spin,
+                 const std::vector<BondLaw>& laws, double dt) {
+  const auto& f = B.f;
+  auto get = [&](int x, std::size_t k) { return Vec3{f[x][k], f[x + 1][k], f[x + 2][k]}; };
+  for (std::size_t k = 0; k < B.size; ++k) {
+    const auto b = static_cast<std::size_t>(B.index[k]);
+    if (f[F::kBigTwist][k] != 0.0) {
+      update_bond_scalar(bonds, hot, spin, laws, b, dt);  // the store still holds the old loads
+      continue;
+    }
+    if (f[F::kApart][k] != 0.0) {
+      end_bond(bonds, b, BondEnd::separation);
+      continue;
+    }
+    bonds.sigma[b] = f[F::kSigma][k];
+    if (dt > 0.0) {
+      bonds.fn[b] = f[F::kFn][k];
+      bonds.ft[b] = get(F::kFtx, k);
+      bonds.mn[b] = f[F::kMn][k];
+      bonds.mt[b] = get(F::kMtx, k);
+      bonds.normal[b] = get(F::kNx, k);
+      if (f[F::kEnd][k] != 0.0) {
+        end_bond(bonds, b, static_cast<BondEnd>(static_cast<int>(f[F::kEnd][k])));
+        continue;
+      }
+    }
+    add_bond_load(bonds, b, get(F::kForceX, k), get(F::kTix, k), get(F::kTjx, k));
+  }
 }
 
 }  // namespace
 
 void evaluate_bonds(BondStore& bonds, SphereStore& spheres, const BondTable& table, double dt,
                     std::int64_t parallel_min) {
-  using F = BondBatch::Field;
   const auto nb = static_cast<std::int64_t>(bonds.intact_count);
   if (nb == 0) {
     return;
@@ -284,92 +425,53 @@ void evaluate_bonds(BondStore& bonds, SphereStore& spheres, const BondTable& tab
   const std::vector<BondLaw>& laws = table.laws();
   const SphereHot* hot = spheres.hot.data();
   const SphereSpin* spin = spheres.spin.data();
+  const auto ns = static_cast<std::int64_t>(spheres.size());
   constexpr auto kRows = static_cast<std::int64_t>(BondBatch::kCapacity);
   const std::int64_t blocks = (nb + kRows - 1) / kRows;
-  // Blocks of bonds: gather the intact ones into a batch (struct of arrays), run the law over it
-  // vectorised, then store the new loads and each bond's load on its two spheres, in bond order.
-#pragma omp parallel for schedule(static) if (nb >= parallel_min)
-  for (std::int64_t blk = 0; blk < blocks; ++blk) {
+  // Each thread takes a share of the bond blocks: gathers the intact ones into a batch (struct of
+  // arrays), runs the law over it vectorised, stores the new loads and adds each bond's load on
+  // its two spheres, in bond order; then a share of the spheres adds its sums to their loads.
+#pragma omp parallel if (nb >= parallel_min)
+  {
+    const int team = omp_get_num_threads();
+    const int t = omp_get_thread_num();
+#pragma omp single
+    if (bonds.sum_team != team) {
+      plan_sums(bonds, spheres.size(), team, blocks);
+    }  // (the single's barrier: every thread sees the plan)
     static thread_local BondBatch batch;
-    BondBatch& B = batch;
-    auto& f = B.f;
-    B.size = 0;
-    const std::int64_t b1 = std::min(nb, (blk + 1) * kRows);
-    for (std::int64_t b = blk * kRows; b < b1; ++b) {
-      if (bonds.end[b] != 0) {
-        continue;  // broken earlier in this stretch between reindexings
-      }
-      const SphereHot& si = hot[bonds.i[b]];
-      const SphereHot& sj = hot[bonds.j[b]];
-      const BondParams& p = laws[static_cast<std::size_t>(bonds.law[b])].params;
-      const std::size_t k = B.size++;
-      B.index[k] = static_cast<std::int32_t>(b);
-      auto put = [&](int x, const Vec3& v) {
-        f[x][k] = v.x;
-        f[x + 1][k] = v.y;
-        f[x + 2][k] = v.z;
-      };
-      put(F::kDx, si.position - sj.position);
-      f[F::kRi][k] = si.radius;
-      f[F::kRj][k] = sj.radius;
-      put(F::kVix, si.velocity);
-      put(F::kVjx, sj.velocity);
-      put(F::kWix, spin[bonds.i[b]].angular_velocity);
-      put(F::kWjx, spin[bonds.j[b]].angular_velocity);
-      f[F::kRadius][k] = bonds.radius[b];
-      f[F::kSn][k] = p.normal_stiffness;
-      f[F::kSt][k] = p.shear_stiffness;
-      f[F::kReach][k] = p.break_on_separation && dt > 0.0
-                            ? contact_radius(p, si.radius) + contact_radius(p, sj.radius)
-                            : std::numeric_limits<double>::infinity();
-      f[F::kCritN][k] = p.critical_normal_stress;
-      f[F::kCritS][k] = p.critical_shear_stress;
-      f[F::kFn][k] = bonds.fn[b];
-      put(F::kFtx, bonds.ft[b]);
-      f[F::kMn][k] = bonds.mn[b];
-      put(F::kMtx, bonds.mt[b]);
-      put(F::kNx, bonds.normal[b]);
+    const std::int64_t blk1 = share_begin(blocks, t + 1, team);
+    for (std::int64_t blk = share_begin(blocks, t, team); blk < blk1; ++blk) {
+      const std::int64_t b0 = blk * kRows;
+      gather_bonds(batch, bonds, hot, spin, laws, b0, std::min(nb, b0 + kRows), dt);
+      batch_bond_update(batch, dt);
+      store_batch(batch, bonds, hot, spin, laws, dt);
     }
-    batch_bond_update(B, dt);
-    auto get = [&](int x, std::size_t k) { return Vec3{f[x][k], f[x + 1][k], f[x + 2][k]}; };
-    for (std::size_t k = 0; k < B.size; ++k) {
-      const auto b = static_cast<std::size_t>(B.index[k]);
-      if (f[F::kBigTwist][k] != 0.0) {
-        update_bond_scalar(bonds, hot, spin, laws, b, dt);  // the store still holds the old loads
+#pragma omp barrier
+    // A bond broken this step added nothing (or left zeros in its slots) until the next
+    // reindexing drops it; a sphere with no intact bond at that reindexing gets nothing.
+    const std::int32_t* begin = bonds.sphere_begin.data();
+    const BondSlot* slots = bonds.slots.data();
+    const std::int64_t s1 = share_begin(ns, t + 1, team);
+    for (std::int64_t s = share_begin(ns, t, team); s < s1; ++s) {
+      if (begin[s] == begin[s + 1]) {
         continue;
       }
-      if (f[F::kApart][k] != 0.0) {
-        end_bond(bonds, b, BondEnd::separation);
-        continue;
+      Vec3 f, tq;
+      if (team > 1 && bonds.shared_sphere[s] != 0) {
+        for (std::int32_t k = begin[s]; k < begin[s + 1]; ++k) {
+          f += slots[k].force;
+          tq += slots[k].torque;
+        }
+      } else {
+        BondSlot& sum = bonds.sums[s];
+        f = sum.force;
+        tq = sum.torque;
+        sum = BondSlot{};
       }
-      const BondLoads loads{f[F::kFn][k], get(F::kFtx, k), f[F::kMn][k], get(F::kMtx, k),
-                            get(F::kNx, k)};
-      BondResult r;
-      r.force = get(F::kForceX, k);
-      r.torque_i = get(F::kTix, k);
-      r.torque_j = get(F::kTjx, k);
-      r.sigma = f[F::kSigma][k];
-      r.tau = f[F::kTau][k];
-      store_bond(bonds, b, static_cast<BondEnd>(static_cast<int>(f[F::kEnd][k])), dt, loads, r);
+      spheres.force[s] += f;
+      spheres.torque[s] += tq;
     }
-  }
-  // Sum per sphere over its slots, in bond order. A bond broken this step left zeros in its slots
-  // until the next reindexing drops it.
-  const auto ns = static_cast<std::int64_t>(spheres.size());
-  const std::int32_t* begin = bonds.sphere_begin.data();
-  const BondSlot* slots = bonds.slots.data();
-#pragma omp parallel for schedule(static) if (ns >= parallel_min)
-  for (std::int64_t s = 0; s < ns; ++s) {
-    if (begin[s] == begin[s + 1]) {
-      continue;
-    }
-    Vec3 f, t;
-    for (std::int32_t k = begin[s]; k < begin[s + 1]; ++k) {
-      f += slots[k].force;
-      t += slots[k].torque;
-    }
-    spheres.force[s] += f;
-    spheres.torque[s] += t;
   }
 }
 

@@ -40,6 +40,14 @@ struct BondStore {
   std::vector<BondSlot> slots;
   /// Bonds [0, intact_count) were intact at the last reindexing (the store keeps them first).
   std::size_t intact_count = 0;
+  // Derived, not in the checkpoint: how evaluate_bonds sums the loads for the team it runs on,
+  // rebuilt after every reindexing and on a change of team (`sum_team` 0: stale). A sphere whose
+  // bonds all lie in one thread's share of the bonds takes its loads straight into `sums`, in bond
+  // order; a sphere that two shares touch (`shared_sphere`) takes them through its slots.
+  std::vector<BondSlot> sums;               ///< per sphere, zero between steps
+  std::vector<std::uint8_t> shared_sphere;  ///< per sphere, 1: summed through its slots
+  std::vector<std::uint8_t> route;          ///< per bond: bit 0 i, bit 1 j through the slots
+  int sum_team = 0;
 
   std::size_t size() const { return key_i.size(); }
 };
@@ -64,6 +72,9 @@ void visit_state(A& a, BondStore& b) {
   a.field("bond.slot_j", b.slot_j);
   a.field("bond.slots", b.slots);
   a.scalar("bond.intact_count", b.intact_count);
+  if constexpr (A::kReading) {
+    b.sum_team = 0;  // the derived sums are rebuilt for the restored bonds
+  }
 }
 
 /// Counts kept by the engine for timeseries.csv and summary.json.
