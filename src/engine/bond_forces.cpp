@@ -328,15 +328,17 @@ void update_bond_scalar(BondStore& bonds, const SphereHot* hot, const SphereSpin
 using F = BondBatch::Field;
 constexpr std::int64_t kPrefetch = 16;  ///< bonds ahead (measured: 8-32 alike)
 
-/// Fills the batch with the intact bonds of [b0, b1): the pair, its motion, the law's constants
-/// and the stored loads, one column a field.
+/// Fills the batch's rows with bonds [b0, b1): the pair and its motion, the law's constants and
+/// whether the bond is still intact (a bond broken earlier in this stretch between reindexings is
+/// computed with the others and its results dropped).
 void gather_bonds(BondBatch& B, const BondStore& bonds, const SphereHot* hot,
                   const SphereSpin* spin, const std::vector<BondLaw>& laws, std::int64_t b0,
                   std::int64_t b1, double dt) {
   auto& f = B.f;
-  B.size = 0;
   const auto nb = static_cast<std::int64_t>(bonds.intact_count);
-  for (std::int64_t b = b0; b < b1; ++b) {
+  B.size = static_cast<std::size_t>(b1 - b0);
+  for (std::size_t k = 0; k < B.size; ++k) {
+    const auto b = b0 + static_cast<std::int64_t>(k);
     // The second sphere of a bond is rarely the previous bond's: ask for its lines well ahead
     // (the bond store streams through the cache and pushes the spheres' out of it).
     if (b + kPrefetch < nb) {
@@ -346,14 +348,9 @@ void gather_bonds(BondBatch& B, const BondStore& bonds, const SphereHot* hot,
       __builtin_prefetch(spin + pi);
       __builtin_prefetch(spin + pj);
     }
-    if (bonds.end[b] != 0) {
-      continue;  // broken earlier in this stretch between reindexings
-    }
     const SphereHot& si = hot[bonds.i[b]];
     const SphereHot& sj = hot[bonds.j[b]];
     const BondParams& p = laws[static_cast<std::size_t>(bonds.law[b])].params;
-    const std::size_t k = B.size++;
-    B.index[k] = static_cast<std::int32_t>(b);
     auto put = [&](int x, const Vec3& v) {
       f[x][k] = v.x;
       f[x + 1][k] = v.y;
@@ -366,7 +363,6 @@ void gather_bonds(BondBatch& B, const BondStore& bonds, const SphereHot* hot,
     put(F::kVjx, sj.velocity);
     put(F::kWix, spin[bonds.i[b]].angular_velocity);
     put(F::kWjx, spin[bonds.j[b]].angular_velocity);
-    f[F::kRadius][k] = bonds.radius[b];
     f[F::kSn][k] = p.normal_stiffness;
     f[F::kSt][k] = p.shear_stiffness;
     f[F::kReach][k] = p.break_on_separation && dt > 0.0
@@ -374,22 +370,23 @@ void gather_bonds(BondBatch& B, const BondStore& bonds, const SphereHot* hot,
                           : std::numeric_limits<double>::infinity();
     f[F::kCritN][k] = p.critical_normal_stress;
     f[F::kCritS][k] = p.critical_shear_stress;
-    f[F::kFn][k] = bonds.fn[b];
-    put(F::kFtx, bonds.ft[b]);
-    f[F::kMn][k] = bonds.mn[b];
-    put(F::kMtx, bonds.mt[b]);
-    put(F::kNx, bonds.normal[b]);
+    f[F::kLive][k] = bonds.end[b] == 0 ? 1.0 : 0.0;
   }
 }
 
-/// Stores the batch's rows in bond order: each bond's stress and, when the step advances, its new
-/// loads straight from the columns (no intermediate copy), its end, and its load on its spheres.
-void store_batch(const BondBatch& B, BondStore& bonds, const SphereHot* hot, const SphereSpin* spin,
-                 const std::vector<BondLaw>& laws, double dt) {
+/// Takes the batch's rows in bond order (the batch has stored the loads and stresses of the
+/// plain rows): redoes the big-twist rows with the scalar law, ends the bonds that part or break,
+/// and adds each other bond's load to its spheres.
+void finish_batch(const BondBatch& B, BondStore& bonds, const SphereHot* hot,
+                  const SphereSpin* spin, const std::vector<BondLaw>& laws, std::int64_t b0,
+                  double dt) {
   const auto& f = B.f;
   auto get = [&](int x, std::size_t k) { return Vec3{f[x][k], f[x + 1][k], f[x + 2][k]}; };
   for (std::size_t k = 0; k < B.size; ++k) {
-    const auto b = static_cast<std::size_t>(B.index[k]);
+    const auto b = static_cast<std::size_t>(b0) + k;
+    if (f[F::kLive][k] == 0.0) {
+      continue;
+    }
     if (f[F::kBigTwist][k] != 0.0) {
       update_bond_scalar(bonds, hot, spin, laws, b, dt);  // the store still holds the old loads
       continue;
@@ -398,17 +395,9 @@ void store_batch(const BondBatch& B, BondStore& bonds, const SphereHot* hot, con
       end_bond(bonds, b, BondEnd::separation);
       continue;
     }
-    bonds.sigma[b] = f[F::kSigma][k];
-    if (dt > 0.0) {
-      bonds.fn[b] = f[F::kFn][k];
-      bonds.ft[b] = get(F::kFtx, k);
-      bonds.mn[b] = f[F::kMn][k];
-      bonds.mt[b] = get(F::kMtx, k);
-      bonds.normal[b] = get(F::kNx, k);
-      if (f[F::kEnd][k] != 0.0) {
-        end_bond(bonds, b, static_cast<BondEnd>(static_cast<int>(f[F::kEnd][k])));
-        continue;
-      }
+    if (f[F::kEnd][k] != 0.0) {
+      end_bond(bonds, b, static_cast<BondEnd>(static_cast<int>(f[F::kEnd][k])));
+      continue;
     }
     add_bond_load(bonds, b, get(F::kForceX, k), get(F::kTix, k), get(F::kTjx, k));
   }
@@ -444,8 +433,13 @@ void evaluate_bonds(BondStore& bonds, SphereStore& spheres, const BondTable& tab
     for (std::int64_t blk = share_begin(blocks, t, team); blk < blk1; ++blk) {
       const std::int64_t b0 = blk * kRows;
       gather_bonds(batch, bonds, hot, spin, laws, b0, std::min(nb, b0 + kRows), dt);
-      batch_bond_update(batch, dt);
-      store_batch(batch, bonds, hot, spin, laws, dt);
+      const auto o = static_cast<std::size_t>(b0);
+      batch_bond_update(batch,
+                        BondRows{bonds.radius.data() + o, bonds.fn.data() + o, bonds.ft.data() + o,
+                                 bonds.mn.data() + o, bonds.mt.data() + o, bonds.normal.data() + o,
+                                 bonds.sigma.data() + o},
+                        dt);
+      finish_batch(batch, bonds, hot, spin, laws, b0, dt);
     }
 #pragma omp barrier
     // A bond broken this step added nothing (or left zeros in its slots) until the next
