@@ -59,6 +59,8 @@ CLOD_MULTIVERSION void batch_bond_update(BondBatch& b, const BondRows& rows, dou
     // What the caller does not take from this row keeps its value (a select, not a branch).
     // (`|`, not `||`: no branch in the loop, or GCC does not vectorise it)
     const bool skip = (f[F::kLive][k] == 0.0) | apart | big_twist;
+    const double acts = skip ? 0.0 : 1.0;
+    f[F::kPlain][k] = end * static_cast<double>(advance) == 0.0 ? acts : 0.0;
     const bool keep = skip | !advance;
     const double old_sigma = rows.sigma[k];
     rows.sigma[k] = skip ? old_sigma : r.sigma;

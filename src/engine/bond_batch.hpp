@@ -54,6 +54,7 @@ struct BondBatch {
     kApart,     ///< 1 when the contact spheres no longer overlap (dist >= reach)
     kBigTwist,  ///< 1 when |twist| >= 1e-2: the row must be redone with the scalar law
     kEnd,       ///< the breakage criteria of the new loads (dt > 0): a BondEnd, 0 = intact
+    kPlain,     ///< 1 when the row is live, holds together and is not redone: its load acts
     kFieldCount
   };
   alignas(64) double f[kFieldCount][kCapacity];

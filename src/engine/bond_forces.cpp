@@ -261,10 +261,11 @@ void plan_sums(BondStore& bonds, std::size_t ns, int team, std::int64_t blocks) 
 }
 
 /// Adds bond b's load on i and on j to their spheres' sums, or puts it in their slots for a sphere
-/// that two threads' shares touch.
+/// that two threads' shares touch (kRouted: the team has more than one thread).
+template <bool kRouted>
 inline void add_bond_load(BondStore& bonds, std::size_t b, const Vec3& force, const Vec3& torque_i,
                           const Vec3& torque_j) {
-  const std::uint8_t route = bonds.sum_team > 1 ? bonds.route[b] : 0;
+  const std::uint8_t route = kRouted ? bonds.route[b] : 0;
   if (route & 1) {
     bonds.slots[static_cast<std::size_t>(bonds.slot_i[b])] = BondSlot{force, torque_i};
   } else {
@@ -322,7 +323,11 @@ void update_bond_scalar(BondStore& bonds, const SphereHot* hot, const SphereSpin
       return;
     }
   }
-  add_bond_load(bonds, b, r.force, r.torque_i, r.torque_j);
+  if (bonds.sum_team > 1) {
+    add_bond_load<true>(bonds, b, r.force, r.torque_i, r.torque_j);
+  } else {
+    add_bond_load<false>(bonds, b, r.force, r.torque_i, r.torque_j);
+  }
 }
 
 using F = BondBatch::Field;
@@ -330,27 +335,32 @@ constexpr std::int64_t kPrefetch = 16;  ///< bonds ahead (measured: 8-32 alike)
 
 /// Fills the batch's rows with bonds [b0, b1): the pair and its motion, the law's constants and
 /// whether the bond is still intact (a bond broken earlier in this stretch between reindexings is
-/// computed with the others and its results dropped).
+/// computed with the others and its results dropped). A batch of one law (the usual case) takes
+/// the law's constants as whole columns.
 void gather_bonds(BondBatch& B, const BondStore& bonds, const SphereHot* hot,
                   const SphereSpin* spin, const std::vector<BondLaw>& laws, std::int64_t b0,
                   std::int64_t b1, double dt) {
   auto& f = B.f;
   const auto nb = static_cast<std::int64_t>(bonds.intact_count);
-  B.size = static_cast<std::size_t>(b1 - b0);
-  for (std::size_t k = 0; k < B.size; ++k) {
+  const std::int32_t* bi = bonds.i.data();
+  const std::int32_t* bj = bonds.j.data();
+  const std::int32_t* law = bonds.law.data() + b0;
+  const std::uint8_t* end = bonds.end.data() + b0;
+  const std::size_t n = static_cast<std::size_t>(b1 - b0);
+  B.size = n;
+  for (std::size_t k = 0; k < n; ++k) {
     const auto b = b0 + static_cast<std::int64_t>(k);
     // The second sphere of a bond is rarely the previous bond's: ask for its lines well ahead
     // (the bond store streams through the cache and pushes the spheres' out of it).
     if (b + kPrefetch < nb) {
-      const std::int32_t pi = bonds.i[b + kPrefetch], pj = bonds.j[b + kPrefetch];
+      const std::int32_t pi = bi[b + kPrefetch], pj = bj[b + kPrefetch];
       __builtin_prefetch(hot + pi);
       __builtin_prefetch(hot + pj);
       __builtin_prefetch(spin + pi);
       __builtin_prefetch(spin + pj);
     }
-    const SphereHot& si = hot[bonds.i[b]];
-    const SphereHot& sj = hot[bonds.j[b]];
-    const BondParams& p = laws[static_cast<std::size_t>(bonds.law[b])].params;
+    const SphereHot& si = hot[bi[b]];
+    const SphereHot& sj = hot[bj[b]];
     auto put = [&](int x, const Vec3& v) {
       f[x][k] = v.x;
       f[x + 1][k] = v.y;
@@ -361,22 +371,51 @@ void gather_bonds(BondBatch& B, const BondStore& bonds, const SphereHot* hot,
     f[F::kRj][k] = sj.radius;
     put(F::kVix, si.velocity);
     put(F::kVjx, sj.velocity);
-    put(F::kWix, spin[bonds.i[b]].angular_velocity);
-    put(F::kWjx, spin[bonds.j[b]].angular_velocity);
+    put(F::kWix, spin[bi[b]].angular_velocity);
+    put(F::kWjx, spin[bj[b]].angular_velocity);
+  }
+  bool one_law = true;
+  for (std::size_t k = 1; k < n; ++k) {
+    one_law &= law[k] == law[0];
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    f[F::kLive][k] = end[k] == 0 ? 1.0 : 0.0;
+  }
+  auto column = [&](int x, double v) { std::fill(f[x], f[x] + n, v); };
+  const double kApartNever = std::numeric_limits<double>::infinity();
+  if (one_law) {
+    const BondParams& p = laws[static_cast<std::size_t>(law[0])].params;
+    column(F::kSn, p.normal_stiffness);
+    column(F::kSt, p.shear_stiffness);
+    column(F::kCritN, p.critical_normal_stress);
+    column(F::kCritS, p.critical_shear_stress);
+    if (!(p.break_on_separation && dt > 0.0)) {
+      column(F::kReach, kApartNever);
+    } else if (p.contact_radius > 0.0) {
+      column(F::kReach, p.contact_radius + p.contact_radius);  // = contact_radius(p, r) twice
+    } else {
+      for (std::size_t k = 0; k < n; ++k) {
+        f[F::kReach][k] = f[F::kRi][k] + f[F::kRj][k];
+      }
+    }
+    return;
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    const BondParams& p = laws[static_cast<std::size_t>(law[k])].params;
     f[F::kSn][k] = p.normal_stiffness;
     f[F::kSt][k] = p.shear_stiffness;
     f[F::kReach][k] = p.break_on_separation && dt > 0.0
-                          ? contact_radius(p, si.radius) + contact_radius(p, sj.radius)
-                          : std::numeric_limits<double>::infinity();
+                          ? contact_radius(p, f[F::kRi][k]) + contact_radius(p, f[F::kRj][k])
+                          : kApartNever;
     f[F::kCritN][k] = p.critical_normal_stress;
     f[F::kCritS][k] = p.critical_shear_stress;
-    f[F::kLive][k] = bonds.end[b] == 0 ? 1.0 : 0.0;
   }
 }
 
 /// Takes the batch's rows in bond order (the batch has stored the loads and stresses of the
 /// plain rows): redoes the big-twist rows with the scalar law, ends the bonds that part or break,
 /// and adds each other bond's load to its spheres.
+template <bool kRouted>
 void finish_batch(const BondBatch& B, BondStore& bonds, const SphereHot* hot,
                   const SphereSpin* spin, const std::vector<BondLaw>& laws, std::int64_t b0,
                   double dt) {
@@ -384,6 +423,10 @@ void finish_batch(const BondBatch& B, BondStore& bonds, const SphereHot* hot,
   auto get = [&](int x, std::size_t k) { return Vec3{f[x][k], f[x + 1][k], f[x + 2][k]}; };
   for (std::size_t k = 0; k < B.size; ++k) {
     const auto b = static_cast<std::size_t>(b0) + k;
+    if (f[F::kPlain][k] != 0.0) {
+      add_bond_load<kRouted>(bonds, b, get(F::kForceX, k), get(F::kTix, k), get(F::kTjx, k));
+      continue;
+    }
     if (f[F::kLive][k] == 0.0) {
       continue;
     }
@@ -395,11 +438,7 @@ void finish_batch(const BondBatch& B, BondStore& bonds, const SphereHot* hot,
       end_bond(bonds, b, BondEnd::separation);
       continue;
     }
-    if (f[F::kEnd][k] != 0.0) {
-      end_bond(bonds, b, static_cast<BondEnd>(static_cast<int>(f[F::kEnd][k])));
-      continue;
-    }
-    add_bond_load(bonds, b, get(F::kForceX, k), get(F::kTix, k), get(F::kTjx, k));
+    end_bond(bonds, b, static_cast<BondEnd>(static_cast<int>(f[F::kEnd][k])));
   }
 }
 
@@ -439,7 +478,11 @@ void evaluate_bonds(BondStore& bonds, SphereStore& spheres, const BondTable& tab
                                  bonds.mn.data() + o, bonds.mt.data() + o, bonds.normal.data() + o,
                                  bonds.sigma.data() + o},
                         dt);
-      finish_batch(batch, bonds, hot, spin, laws, b0, dt);
+      if (team > 1) {
+        finish_batch<true>(batch, bonds, hot, spin, laws, b0, dt);
+      } else {
+        finish_batch<false>(batch, bonds, hot, spin, laws, b0, dt);
+      }
     }
 #pragma omp barrier
     // A bond broken this step added nothing (or left zeros in its slots) until the next
