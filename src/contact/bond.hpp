@@ -40,6 +40,12 @@ inline BondSection bond_section(double radius) {
   return {radius, M_PI * r2, 0.25 * M_PI * r2 * r2, 0.5 * M_PI * r2 * r2};
 }
 
+/// The radius of a sphere's contact sphere, which must overlap its partner's for a bond to form
+/// and to last (break_on_separation).
+inline double bond_contact_radius(const BondParams& p, double radius) {
+  return p.contact_radius > 0.0 ? p.contact_radius : radius;
+}
+
 inline double bond_radius(const BondParams& p, double ri, double rj) {
   return p.radius > 0.0 ? p.radius : p.radius_scale * std::fmin(ri, rj);
 }
