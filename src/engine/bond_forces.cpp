@@ -255,17 +255,23 @@ void evaluate_bonds(BondStore& bonds, SphereStore& spheres, const BondTable& tab
   // Each thread takes a share of the bond blocks: gathers the intact ones into a batch (struct of
   // arrays), runs the law over it vectorised, stores the new loads and adds each bond's load on
   // its two spheres, in bond order; then a share of the spheres adds its sums to their loads.
-#pragma omp parallel if (nb >= parallel_min)
+  // The plan is made for the team asked for, before the team starts: a barrier less per step
+  // (on shared cores one barrier can wait a scheduler slice).
+  const int want = nb >= parallel_min ? omp_get_max_threads() : 1;
+  if (bonds.sum_team != want) {
+    plan_sums(bonds, spheres.size(), want, blocks);
+  }
+  const bool routed = want > 1;
+#pragma omp parallel num_threads(want) if (want > 1)
   {
-    const int team = omp_get_num_threads();
-    const int t = omp_get_thread_num();
-#pragma omp single
-    if (bonds.sum_team != team) {
-      plan_sums(bonds, spheres.size(), team, blocks);
-    }  // (the single's barrier: every thread sees the plan)
+    // A team smaller than asked for runs on its first thread alone: the plan keeps every sphere's
+    // sum with one thread for that split too (the spheres it marks still sum through the slots).
+    const bool whole = omp_get_num_threads() == want;
+    const int team = whole ? want : 1;
+    const int t = whole ? omp_get_thread_num() : (omp_get_thread_num() == 0 ? 0 : team);
     static thread_local BondBatch batch;
     const std::int64_t blk1 = share_begin(blocks, t + 1, team);
-    for (std::int64_t blk = share_begin(blocks, t, team); blk < blk1; ++blk) {
+    for (std::int64_t blk = share_begin(blocks, t, team); t < team && blk < blk1; ++blk) {
       const std::int64_t b0 = blk * kRows;
       gather_bonds(batch, bonds, hot, spin, laws, b0, std::min(nb, b0 + kRows), dt);
       const auto o = static_cast<std::size_t>(b0);
@@ -274,7 +280,7 @@ void evaluate_bonds(BondStore& bonds, SphereStore& spheres, const BondTable& tab
                                  bonds.mn.data() + o, bonds.mt.data() + o, bonds.normal.data() + o,
                                  bonds.sigma.data() + o},
                         dt);
-      if (team > 1) {
+      if (routed) {
         finish_batch<true>(batch, bonds, hot, spin, laws, b0, dt);
       } else {
         finish_batch<false>(batch, bonds, hot, spin, laws, b0, dt);
@@ -286,12 +292,12 @@ void evaluate_bonds(BondStore& bonds, SphereStore& spheres, const BondTable& tab
     const std::int32_t* begin = bonds.sphere_begin.data();
     const BondSlot* slots = bonds.slots.data();
     const std::int64_t s1 = share_begin(ns, t + 1, team);
-    for (std::int64_t s = share_begin(ns, t, team); s < s1; ++s) {
+    for (std::int64_t s = share_begin(ns, t, team); t < team && s < s1; ++s) {
       if (begin[s] == begin[s + 1]) {
         continue;
       }
       Vec3 f, tq;
-      if (team > 1 && bonds.shared_sphere[s] != 0) {
+      if (routed && bonds.shared_sphere[s] != 0) {
         for (std::int32_t k = begin[s]; k < begin[s + 1]; ++k) {
           f += slots[k].force;
           tq += slots[k].torque;
