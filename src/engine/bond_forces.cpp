@@ -1,244 +1,81 @@
 #include "engine/bond_forces.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
-#include <tuple>
-#include <utility>
 
+#include "core/parallel.hpp"
 #include "engine/bond_batch.hpp"
-#include "state/key_index.hpp"
 
 namespace clod {
-namespace {
-
-double contact_radius(const BondParams& p, double radius) {
-  return p.contact_radius > 0.0 ? p.contact_radius : radius;
-}
-
-/// Cell of a point on a grid of spacing h, packed in 64 bits (21 bits a coordinate).
-std::uint64_t cell_key(const Vec3& x, const Vec3& origin, double h) {
-  const auto c = [&](double v, double o) {
-    return static_cast<std::uint64_t>(std::floor((v - o) / h)) & 0x1FFFFFu;
-  };
-  return (c(x.x, origin.x) << 42) | (c(x.y, origin.y) << 21) | c(x.z, origin.z);
-}
-
-}  // namespace
-
-std::int64_t form_bonds(BondStore& bonds, const SphereStore& spheres, const BondTable& table,
-                        int law_index) {
-  const BondLaw& law = table.laws()[static_cast<std::size_t>(law_index)];
-  const int count = table.material_count();
-  const int mat_a = law_index / count, mat_b = law_index % count;
-  // The spheres that can take part, and the largest contact radius among them.
-  std::vector<std::int32_t> members;
-  double r_max = 0.0;
-  Vec3 lo{1e300, 1e300, 1e300};
-  for (std::size_t s = 0; s < spheres.size(); ++s) {
-    const int m = spheres.material[s];
-    if (m != mat_a && m != mat_b) {
-      continue;
-    }
-    members.push_back(static_cast<std::int32_t>(s));
-    r_max = std::max(r_max, contact_radius(law.params, spheres.radius[s]));
-    lo = {std::min(lo.x, spheres.position[s].x), std::min(lo.y, spheres.position[s].y),
-          std::min(lo.z, spheres.position[s].z)};
-  }
-  if (members.empty()) {
-    return 0;
-  }
-  // Sort the members by cell of size 2 r_max: overlapping contact spheres are in neighbouring
-  // cells. Once per formation, so a sort is simple and fast enough.
-  const double h = 2.0 * r_max;
-  std::vector<std::pair<std::uint64_t, std::int32_t>> cells;
-  cells.reserve(members.size());
-  for (std::int32_t s : members) {
-    cells.emplace_back(cell_key(spheres.position[s], lo, h), s);
-  }
-  std::sort(cells.begin(), cells.end());
-  auto range_of = [&](std::uint64_t key) {
-    const auto first = std::lower_bound(cells.begin(), cells.end(),
-                                        std::pair<std::uint64_t, std::int32_t>{key, -1});
-    auto last = first;
-    while (last != cells.end() && last->first == key) {
-      ++last;
-    }
-    return std::pair{first, last};
-  };
-  std::vector<std::tuple<std::uint64_t, std::uint64_t, std::int32_t, std::int32_t>> found;
-  for (const auto& [key, s] : cells) {
-    const std::int64_t cx = static_cast<std::int64_t>(key >> 42), cy = (key >> 21) & 0x1FFFFF,
-                       cz = key & 0x1FFFFF;
-    for (std::int64_t dx = -1; dx <= 1; ++dx) {
-      for (std::int64_t dy = -1; dy <= 1; ++dy) {
-        for (std::int64_t dz = -1; dz <= 1; ++dz) {
-          if (cx + dx < 0 || cy + dy < 0 || cz + dz < 0) {
-            continue;
-          }
-          const std::uint64_t other = (static_cast<std::uint64_t>(cx + dx) << 42) |
-                                      (static_cast<std::uint64_t>(cy + dy) << 21) |
-                                      static_cast<std::uint64_t>(cz + dz);
-          const auto [first, last] = range_of(other);
-          for (auto it = first; it != last; ++it) {
-            const std::int32_t t = it->second;
-            if (spheres.key[static_cast<std::size_t>(t)] <=
-                spheres.key[static_cast<std::size_t>(s)]) {
-              continue;  // each pair once, from its smaller key
-            }
-            const auto su = static_cast<std::size_t>(s), tu = static_cast<std::size_t>(t);
-            if (spheres.body[su] == spheres.body[tu]) {
-              continue;
-            }
-            const int ms = spheres.material[su], mt = spheres.material[tu];
-            if (!((ms == mat_a && mt == mat_b) || (ms == mat_b && mt == mat_a))) {
-              continue;
-            }
-            const double reach = contact_radius(law.params, spheres.radius[su]) +
-                                 contact_radius(law.params, spheres.radius[tu]);
-            if (norm2(spheres.position[su] - spheres.position[tu]) < reach * reach) {
-              found.emplace_back(spheres.key[su], spheres.key[tu], s, t);
-            }
-          }
-        }
-      }
-    }
-  }
-  std::sort(found.begin(), found.end());  // by (key_i, key_j): independent of sphere order
-  for (const auto& [ki, kj, i, j] : found) {
-    const auto iu = static_cast<std::size_t>(i), ju = static_cast<std::size_t>(j);
-    bonds.key_i.push_back(ki);
-    bonds.key_j.push_back(kj);
-    bonds.i.push_back(i);
-    bonds.j.push_back(j);
-    bonds.law.push_back(law_index);
-    bonds.radius.push_back(bond_radius(law.params, spheres.radius[iu], spheres.radius[ju]));
-    bonds.fn.push_back(0.0);
-    bonds.ft.emplace_back();
-    bonds.mn.push_back(0.0);
-    bonds.mt.emplace_back();
-    bonds.normal.push_back(normalized(spheres.position[iu] - spheres.position[ju]));
-    bonds.end.push_back(static_cast<std::uint8_t>(BondEnd::intact));
-    bonds.sigma.push_back(0.0);
-  }
-  return static_cast<std::int64_t>(found.size());
-}
 
 namespace {
 
-template <class T>
-void permute(std::vector<T>& v, const std::vector<std::int32_t>& order) {
-  std::vector<T> out(v.size());
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    out[k] = v[static_cast<std::size_t>(order[k])];
-  }
-  v.swap(out);
-}
-
-}  // namespace
-
-void index_bonds(BondStore& bonds, const SphereStore& spheres) {
-  const std::size_t ns = spheres.size();
-  const std::size_t nb = bonds.size();
-  const KeyIndex local(spheres);
-  for (std::size_t b = 0; b < nb; ++b) {
-    bonds.i[b] = local(bonds.key_i[b]);
-    bonds.j[b] = local(bonds.key_j[b]);
-  }
-  // Bonds in the spheres' memory order (the engine sorts spheres for locality), intact first:
-  // the update streams through them and the broken ones stay out of the loop. The order depends
-  // only on the state, so the per-sphere sums below keep the same bits for any thread count.
-  // Sorted by (broken, min(i, j), max(i, j)) with three stable counting passes, last key first
-  // (two bonds never join the same two spheres: a pair bonds once).
-  std::vector<std::int32_t> order(nb), next(nb);
-  std::iota(order.begin(), order.end(), 0);
-  std::vector<std::int32_t> count;
-  auto pass = [&](std::size_t buckets, auto key_of) {
-    count.assign(buckets + 1, 0);
-    for (std::size_t k = 0; k < nb; ++k) {
-      ++count[key_of(static_cast<std::size_t>(order[k])) + 1];
-    }
-    std::partial_sum(count.begin(), count.end(), count.begin());
-    for (std::size_t k = 0; k < nb; ++k) {
-      next[static_cast<std::size_t>(count[key_of(static_cast<std::size_t>(order[k]))]++)] =
-          order[k];
-    }
-    order.swap(next);
-  };
-  auto lo = [&](std::size_t b) {
-    return static_cast<std::size_t>(std::min(bonds.i[b], bonds.j[b]));
-  };
-  auto hi = [&](std::size_t b) {
-    return static_cast<std::size_t>(std::max(bonds.i[b], bonds.j[b]));
-  };
-  pass(ns, hi);
-  pass(ns, lo);
-  pass(2, [&](std::size_t b) -> std::size_t { return bonds.end[b] != 0 ? 1 : 0; });
-  permute(bonds.key_i, order);
-  permute(bonds.key_j, order);
-  permute(bonds.i, order);
-  permute(bonds.j, order);
-  permute(bonds.law, order);
-  permute(bonds.radius, order);
-  permute(bonds.fn, order);
-  permute(bonds.ft, order);
-  permute(bonds.mn, order);
-  permute(bonds.mt, order);
-  permute(bonds.normal, order);
-  permute(bonds.end, order);
-  permute(bonds.sigma, order);
-  bonds.intact_count = 0;
-  while (bonds.intact_count < nb && bonds.end[bonds.intact_count] == 0) {
-    ++bonds.intact_count;
-  }
-  // Per-sphere slots of the intact bonds, in increasing bond order.
-  bonds.sphere_begin.assign(ns + 1, 0);
-  const std::size_t live = bonds.intact_count;
-  for (std::size_t b = 0; b < live; ++b) {
-    ++bonds.sphere_begin[static_cast<std::size_t>(bonds.i[b]) + 1];
-    ++bonds.sphere_begin[static_cast<std::size_t>(bonds.j[b]) + 1];
-  }
-  std::partial_sum(bonds.sphere_begin.begin(), bonds.sphere_begin.end(),
-                   bonds.sphere_begin.begin());
-  std::vector<std::int32_t> fill(bonds.sphere_begin.begin(), bonds.sphere_begin.end() - 1);
-  bonds.slot_i.assign(nb, -1);
-  bonds.slot_j.assign(nb, -1);
-  for (std::size_t b = 0; b < live; ++b) {
-    bonds.slot_i[b] = fill[static_cast<std::size_t>(bonds.i[b])]++;
-    bonds.slot_j[b] = fill[static_cast<std::size_t>(bonds.j[b])]++;
-  }
-  bonds.slots.assign(static_cast<std::size_t>(bonds.sphere_begin[ns]), BondSlot{});
-}
-
-namespace {
-
-/// Ends bond b by `end`: it no longer acts (its slots hold zeros until the next reindexing).
+/// Ends bond b by `end`: it no longer acts (its slots hold zeros until the next reindexing, for a
+/// sphere that sums through them).
 void end_bond(BondStore& bonds, std::size_t b, BondEnd end) {
   bonds.end[b] = static_cast<std::uint8_t>(end);
   bonds.slots[static_cast<std::size_t>(bonds.slot_i[b])] = BondSlot{};
   bonds.slots[static_cast<std::size_t>(bonds.slot_j[b])] = BondSlot{};
 }
 
-/// Stores bond b's evaluation: its stress, and when the step advances (dt > 0) its new loads and
-/// `end`, the verdict of the breakage criteria on them; an intact bond puts its force and torques
-/// in its two spheres' slots.
-void store_bond(BondStore& bonds, std::size_t b, BondEnd end, double dt, const BondLoads& loads,
-                const BondResult& r) {
-  bonds.sigma[b] = r.sigma;
-  if (dt > 0.0) {
-    bonds.fn[b] = loads.fn;
-    bonds.ft[b] = loads.ft;
-    bonds.mn[b] = loads.mn;
-    bonds.mt[b] = loads.mt;
-    bonds.normal[b] = loads.normal;
-    if (end != BondEnd::intact) {
-      end_bond(bonds, b, end);
-      return;
+/// Plans the sums for a team of `team` threads, thread t taking the bond blocks
+/// [share_begin(blocks, t, team), share_begin(blocks, t + 1, team)): a sphere whose bonds lie in
+/// one share takes its loads into `sums` from that thread alone; a sphere touched by two shares
+/// is marked and takes them through its slots. Either way its loads are added in bond order from
+/// zero, as the slots' sum does, so the plan changes no bit. O(bonds), once per reindexing.
+void plan_sums(BondStore& bonds, std::size_t ns, int team, std::int64_t blocks) {
+  const auto nb = static_cast<std::int64_t>(bonds.intact_count);
+  constexpr auto kRows = static_cast<std::int64_t>(BondBatch::kCapacity);
+  bonds.sums.assign(ns, BondSlot{});
+  bonds.shared_sphere.assign(ns, 0);
+  bonds.route.assign(static_cast<std::size_t>(nb), 0);
+  bonds.sum_team = team;
+  if (team == 1) {
+    return;
+  }
+  std::vector<std::int32_t> owner(ns, -1);
+  for (std::int32_t t = 0; t < team; ++t) {
+    const std::int64_t b0 = std::min(nb, share_begin(blocks, t, team) * kRows);
+    const std::int64_t b1 = std::min(nb, share_begin(blocks, t + 1, team) * kRows);
+    for (std::int64_t b = b0; b < b1; ++b) {
+      for (const std::int32_t s : {bonds.i[b], bonds.j[b]}) {
+        std::int32_t& o = owner[static_cast<std::size_t>(s)];
+        if (o >= 0 && o != t) {
+          bonds.shared_sphere[static_cast<std::size_t>(s)] = 1;
+        }
+        o = t;
+      }
     }
   }
-  bonds.slots[static_cast<std::size_t>(bonds.slot_i[b])] = BondSlot{r.force, r.torque_i};
-  bonds.slots[static_cast<std::size_t>(bonds.slot_j[b])] = BondSlot{-r.force, r.torque_j};
+  for (std::int64_t b = 0; b < nb; ++b) {
+    bonds.route[b] = static_cast<std::uint8_t>(bonds.shared_sphere[bonds.i[b]] |
+                                               (bonds.shared_sphere[bonds.j[b]] << 1));
+  }
+}
+
+/// Adds bond b's load on i and on j to their spheres' sums, or puts it in their slots for a sphere
+/// that two threads' shares touch (kRouted: the team has more than one thread).
+template <bool kRouted>
+inline void add_bond_load(BondStore& bonds, std::size_t b, const Vec3& force, const Vec3& torque_i,
+                          const Vec3& torque_j) {
+  const std::uint8_t route = kRouted ? bonds.route[b] : 0;
+  if (route & 1) {
+    bonds.slots[static_cast<std::size_t>(bonds.slot_i[b])] = BondSlot{force, torque_i};
+  } else {
+    BondSlot& s = bonds.sums[static_cast<std::size_t>(bonds.i[b])];
+    s.force += force;
+    s.torque += torque_i;
+  }
+  if (route & 2) {
+    bonds.slots[static_cast<std::size_t>(bonds.slot_j[b])] = BondSlot{-force, torque_j};
+  } else {
+    BondSlot& s = bonds.sums[static_cast<std::size_t>(bonds.j[b])];
+    s.force += -force;
+    s.torque += torque_j;
+  }
 }
 
 /// One bond with the scalar law (the reference the batch reproduces bit for bit; used for the
@@ -251,7 +88,7 @@ void update_bond_scalar(BondStore& bonds, const SphereHot* hot, const SphereSpin
   const Vec3 d = si.position - sj.position;
   const double dist = std::sqrt(norm2(d));
   if (p.break_on_separation && dt > 0.0) {
-    const double reach = contact_radius(p, si.radius) + contact_radius(p, sj.radius);
+    const double reach = bond_contact_radius(p, si.radius) + bond_contact_radius(p, sj.radius);
     if (dist >= reach) {
       end_bond(bonds, b, BondEnd::separation);
       return;
@@ -269,14 +106,142 @@ void update_bond_scalar(BondStore& bonds, const SphereHot* hot, const SphereSpin
   k.wj = spin[bonds.j[b]].angular_velocity;
   BondLoads loads{bonds.fn[b], bonds.ft[b], bonds.mn[b], bonds.mt[b], bonds.normal[b]};
   const BondResult r = bond_update(p, section, k, dt, loads);
-  store_bond(bonds, b, dt > 0.0 ? bond_breakage(p, r) : BondEnd::intact, dt, loads, r);
+  bonds.sigma[b] = r.sigma;
+  if (dt > 0.0) {
+    bonds.fn[b] = loads.fn;
+    bonds.ft[b] = loads.ft;
+    bonds.mn[b] = loads.mn;
+    bonds.mt[b] = loads.mt;
+    bonds.normal[b] = loads.normal;
+    const BondEnd end = bond_breakage(p, r);
+    if (end != BondEnd::intact) {
+      end_bond(bonds, b, end);
+      return;
+    }
+  }
+  if (bonds.sum_team > 1) {
+    add_bond_load<true>(bonds, b, r.force, r.torque_i, r.torque_j);
+  } else {
+    add_bond_load<false>(bonds, b, r.force, r.torque_i, r.torque_j);
+  }
+}
+
+using F = BondBatch::Field;
+constexpr std::int64_t kPrefetch = 16;  ///< bonds ahead (measured: 8-32 alike)
+
+/// Fills the batch's rows with bonds [b0, b1): the pair and its motion, the law's constants and
+/// whether the bond is still intact (a bond broken earlier in this stretch between reindexings is
+/// computed with the others and its results dropped). A batch of one law (the usual case) takes
+/// the law's constants as whole columns.
+void gather_bonds(BondBatch& B, const BondStore& bonds, const SphereHot* hot,
+                  const SphereSpin* spin, const std::vector<BondLaw>& laws, std::int64_t b0,
+                  std::int64_t b1, double dt) {
+  auto& f = B.f;
+  const auto nb = static_cast<std::int64_t>(bonds.intact_count);
+  const std::int32_t* bi = bonds.i.data();
+  const std::int32_t* bj = bonds.j.data();
+  const std::int32_t* law = bonds.law.data() + b0;
+  const std::uint8_t* end = bonds.end.data() + b0;
+  const std::size_t n = static_cast<std::size_t>(b1 - b0);
+  B.size = n;
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto b = b0 + static_cast<std::int64_t>(k);
+    // The second sphere of a bond is rarely the previous bond's: ask for its lines well ahead
+    // (the bond store streams through the cache and pushes the spheres' out of it).
+    if (b + kPrefetch < nb) {
+      const std::int32_t pi = bi[b + kPrefetch], pj = bj[b + kPrefetch];
+      __builtin_prefetch(hot + pi);
+      __builtin_prefetch(hot + pj);
+      __builtin_prefetch(spin + pi);
+      __builtin_prefetch(spin + pj);
+    }
+    const SphereHot& si = hot[bi[b]];
+    const SphereHot& sj = hot[bj[b]];
+    auto put = [&](int x, const Vec3& v) {
+      f[x][k] = v.x;
+      f[x + 1][k] = v.y;
+      f[x + 2][k] = v.z;
+    };
+    put(F::kDx, si.position - sj.position);
+    f[F::kRi][k] = si.radius;
+    f[F::kRj][k] = sj.radius;
+    put(F::kVix, si.velocity);
+    put(F::kVjx, sj.velocity);
+    put(F::kWix, spin[bi[b]].angular_velocity);
+    put(F::kWjx, spin[bj[b]].angular_velocity);
+  }
+  bool one_law = true;
+  for (std::size_t k = 1; k < n; ++k) {
+    one_law &= law[k] == law[0];
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    f[F::kLive][k] = end[k] == 0 ? 1.0 : 0.0;
+  }
+  auto column = [&](int x, double v) { std::fill(f[x], f[x] + n, v); };
+  const double kApartNever = std::numeric_limits<double>::infinity();
+  if (one_law) {
+    const BondParams& p = laws[static_cast<std::size_t>(law[0])].params;
+    column(F::kSn, p.normal_stiffness);
+    column(F::kSt, p.shear_stiffness);
+    column(F::kCritN, p.critical_normal_stress);
+    column(F::kCritS, p.critical_shear_stress);
+    if (!(p.break_on_separation && dt > 0.0)) {
+      column(F::kReach, kApartNever);
+    } else if (p.contact_radius > 0.0) {
+      column(F::kReach, p.contact_radius + p.contact_radius);  // = bond_contact_radius(p, r) twice
+    } else {
+      for (std::size_t k = 0; k < n; ++k) {
+        f[F::kReach][k] = f[F::kRi][k] + f[F::kRj][k];
+      }
+    }
+    return;
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    const BondParams& p = laws[static_cast<std::size_t>(law[k])].params;
+    f[F::kSn][k] = p.normal_stiffness;
+    f[F::kSt][k] = p.shear_stiffness;
+    f[F::kReach][k] = p.break_on_separation && dt > 0.0 ? bond_contact_radius(p, f[F::kRi][k]) +
+                                                              bond_contact_radius(p, f[F::kRj][k])
+                                                        : kApartNever;
+    f[F::kCritN][k] = p.critical_normal_stress;
+    f[F::kCritS][k] = p.critical_shear_stress;
+  }
+}
+
+/// Takes the batch's rows in bond order (the batch has stored the loads and stresses of the
+/// plain rows): redoes the big-twist rows with the scalar law, ends the bonds that part or break,
+/// and adds each other bond's load to its spheres.
+template <bool kRouted>
+void finish_batch(const BondBatch& B, BondStore& bonds, const SphereHot* hot,
+                  const SphereSpin* spin, const std::vector<BondLaw>& laws, std::int64_t b0,
+                  double dt) {
+  const auto& f = B.f;
+  auto get = [&](int x, std::size_t k) { return Vec3{f[x][k], f[x + 1][k], f[x + 2][k]}; };
+  for (std::size_t k = 0; k < B.size; ++k) {
+    const auto b = static_cast<std::size_t>(b0) + k;
+    if (f[F::kPlain][k] != 0.0) {
+      add_bond_load<kRouted>(bonds, b, get(F::kForceX, k), get(F::kTix, k), get(F::kTjx, k));
+      continue;
+    }
+    if (f[F::kLive][k] == 0.0) {
+      continue;
+    }
+    if (f[F::kBigTwist][k] != 0.0) {
+      update_bond_scalar(bonds, hot, spin, laws, b, dt);  // the store still holds the old loads
+      continue;
+    }
+    if (f[F::kApart][k] != 0.0) {
+      end_bond(bonds, b, BondEnd::separation);
+      continue;
+    }
+    end_bond(bonds, b, static_cast<BondEnd>(static_cast<int>(f[F::kEnd][k])));
+  }
 }
 
 }  // namespace
 
 void evaluate_bonds(BondStore& bonds, SphereStore& spheres, const BondTable& table, double dt,
                     std::int64_t parallel_min) {
-  using F = BondBatch::Field;
   const auto nb = static_cast<std::int64_t>(bonds.intact_count);
   if (nb == 0) {
     return;
@@ -284,92 +249,68 @@ void evaluate_bonds(BondStore& bonds, SphereStore& spheres, const BondTable& tab
   const std::vector<BondLaw>& laws = table.laws();
   const SphereHot* hot = spheres.hot.data();
   const SphereSpin* spin = spheres.spin.data();
+  const auto ns = static_cast<std::int64_t>(spheres.size());
   constexpr auto kRows = static_cast<std::int64_t>(BondBatch::kCapacity);
   const std::int64_t blocks = (nb + kRows - 1) / kRows;
-  // Blocks of bonds: gather the intact ones into a batch (struct of arrays), run the law over it
-  // vectorised, then store the new loads and each bond's load on its two spheres, in bond order.
-#pragma omp parallel for schedule(static) if (nb >= parallel_min)
-  for (std::int64_t blk = 0; blk < blocks; ++blk) {
-    static thread_local BondBatch batch;
-    BondBatch& B = batch;
-    auto& f = B.f;
-    B.size = 0;
-    const std::int64_t b1 = std::min(nb, (blk + 1) * kRows);
-    for (std::int64_t b = blk * kRows; b < b1; ++b) {
-      if (bonds.end[b] != 0) {
-        continue;  // broken earlier in this stretch between reindexings
-      }
-      const SphereHot& si = hot[bonds.i[b]];
-      const SphereHot& sj = hot[bonds.j[b]];
-      const BondParams& p = laws[static_cast<std::size_t>(bonds.law[b])].params;
-      const std::size_t k = B.size++;
-      B.index[k] = static_cast<std::int32_t>(b);
-      auto put = [&](int x, const Vec3& v) {
-        f[x][k] = v.x;
-        f[x + 1][k] = v.y;
-        f[x + 2][k] = v.z;
-      };
-      put(F::kDx, si.position - sj.position);
-      f[F::kRi][k] = si.radius;
-      f[F::kRj][k] = sj.radius;
-      put(F::kVix, si.velocity);
-      put(F::kVjx, sj.velocity);
-      put(F::kWix, spin[bonds.i[b]].angular_velocity);
-      put(F::kWjx, spin[bonds.j[b]].angular_velocity);
-      f[F::kRadius][k] = bonds.radius[b];
-      f[F::kSn][k] = p.normal_stiffness;
-      f[F::kSt][k] = p.shear_stiffness;
-      f[F::kReach][k] = p.break_on_separation && dt > 0.0
-                            ? contact_radius(p, si.radius) + contact_radius(p, sj.radius)
-                            : std::numeric_limits<double>::infinity();
-      f[F::kCritN][k] = p.critical_normal_stress;
-      f[F::kCritS][k] = p.critical_shear_stress;
-      f[F::kFn][k] = bonds.fn[b];
-      put(F::kFtx, bonds.ft[b]);
-      f[F::kMn][k] = bonds.mn[b];
-      put(F::kMtx, bonds.mt[b]);
-      put(F::kNx, bonds.normal[b]);
-    }
-    batch_bond_update(B, dt);
-    auto get = [&](int x, std::size_t k) { return Vec3{f[x][k], f[x + 1][k], f[x + 2][k]}; };
-    for (std::size_t k = 0; k < B.size; ++k) {
-      const auto b = static_cast<std::size_t>(B.index[k]);
-      if (f[F::kBigTwist][k] != 0.0) {
-        update_bond_scalar(bonds, hot, spin, laws, b, dt);  // the store still holds the old loads
-        continue;
-      }
-      if (f[F::kApart][k] != 0.0) {
-        end_bond(bonds, b, BondEnd::separation);
-        continue;
-      }
-      const BondLoads loads{f[F::kFn][k], get(F::kFtx, k), f[F::kMn][k], get(F::kMtx, k),
-                            get(F::kNx, k)};
-      BondResult r;
-      r.force = get(F::kForceX, k);
-      r.torque_i = get(F::kTix, k);
-      r.torque_j = get(F::kTjx, k);
-      r.sigma = f[F::kSigma][k];
-      r.tau = f[F::kTau][k];
-      store_bond(bonds, b, static_cast<BondEnd>(static_cast<int>(f[F::kEnd][k])), dt, loads, r);
-    }
+  // Each thread takes a share of the bond blocks: gathers the intact ones into a batch (struct of
+  // arrays), runs the law over it vectorised, stores the new loads and adds each bond's load on
+  // its two spheres, in bond order; then a share of the spheres adds its sums to their loads.
+  // The plan is made for the team asked for, before the team starts: a barrier less per step
+  // (on shared cores one barrier can wait a scheduler slice).
+  const int want = nb >= parallel_min ? omp_get_max_threads() : 1;
+  if (bonds.sum_team != want) {
+    plan_sums(bonds, spheres.size(), want, blocks);
   }
-  // Sum per sphere over its slots, in bond order. A bond broken this step left zeros in its slots
-  // until the next reindexing drops it.
-  const auto ns = static_cast<std::int64_t>(spheres.size());
-  const std::int32_t* begin = bonds.sphere_begin.data();
-  const BondSlot* slots = bonds.slots.data();
-#pragma omp parallel for schedule(static) if (ns >= parallel_min)
-  for (std::int64_t s = 0; s < ns; ++s) {
-    if (begin[s] == begin[s + 1]) {
-      continue;
+  const bool routed = want > 1;
+#pragma omp parallel num_threads(want) if (want > 1)
+  {
+    // A team smaller than asked for runs on its first thread alone: the plan keeps every sphere's
+    // sum with one thread for that split too (the spheres it marks still sum through the slots).
+    const bool whole = omp_get_num_threads() == want;
+    const int team = whole ? want : 1;
+    const int t = whole ? omp_get_thread_num() : (omp_get_thread_num() == 0 ? 0 : team);
+    static thread_local BondBatch batch;
+    const std::int64_t blk1 = share_begin(blocks, t + 1, team);
+    for (std::int64_t blk = share_begin(blocks, t, team); t < team && blk < blk1; ++blk) {
+      const std::int64_t b0 = blk * kRows;
+      gather_bonds(batch, bonds, hot, spin, laws, b0, std::min(nb, b0 + kRows), dt);
+      const auto o = static_cast<std::size_t>(b0);
+      batch_bond_update(batch,
+                        BondRows{bonds.radius.data() + o, bonds.fn.data() + o, bonds.ft.data() + o,
+                                 bonds.mn.data() + o, bonds.mt.data() + o, bonds.normal.data() + o,
+                                 bonds.sigma.data() + o},
+                        dt);
+      if (routed) {
+        finish_batch<true>(batch, bonds, hot, spin, laws, b0, dt);
+      } else {
+        finish_batch<false>(batch, bonds, hot, spin, laws, b0, dt);
+      }
     }
-    Vec3 f, t;
-    for (std::int32_t k = begin[s]; k < begin[s + 1]; ++k) {
-      f += slots[k].force;
-      t += slots[k].torque;
+#pragma omp barrier
+    // A bond broken this step added nothing (or left zeros in its slots) until the next
+    // reindexing drops it; a sphere with no intact bond at that reindexing gets nothing.
+    const std::int32_t* begin = bonds.sphere_begin.data();
+    const BondSlot* slots = bonds.slots.data();
+    const std::int64_t s1 = share_begin(ns, t + 1, team);
+    for (std::int64_t s = share_begin(ns, t, team); t < team && s < s1; ++s) {
+      if (begin[s] == begin[s + 1]) {
+        continue;
+      }
+      Vec3 f, tq;
+      if (routed && bonds.shared_sphere[s] != 0) {
+        for (std::int32_t k = begin[s]; k < begin[s + 1]; ++k) {
+          f += slots[k].force;
+          tq += slots[k].torque;
+        }
+      } else {
+        BondSlot& sum = bonds.sums[s];
+        f = sum.force;
+        tq = sum.torque;
+        sum = BondSlot{};
+      }
+      spheres.force[s] += f;
+      spheres.torque[s] += tq;
     }
-    spheres.force[s] += f;
-    spheres.torque[s] += t;
   }
 }
 
