@@ -3,11 +3,13 @@
 #include <exception>
 
 #include "cli/commands.hpp"
+#include "cli/openmp_wait.hpp"
 #include "clod/version.hpp"
 #include "core/error.hpp"
 
 // NOLINTNEXTLINE(bugprone-exception-escape): every clod error is caught below
 int main(int argc, char** argv) {
+  clod::cli::bound_openmp_spin(argv);  // may start clod again, with GOMP_SPINCOUNT set
   CLI::App app{"clod: an open discrete element method engine for soil-tool interaction"};
   app.set_version_flag("--version",
                        std::string("clod ") + clod::kVersion + " (" + clod::kGitRevision + ")");

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -189,6 +190,18 @@ void ResultsWriter::vtk_frame(const Simulation& sim) {
 
 namespace {
 
+/// How the OpenMP threads wait at barriers: the wall times of 2 threads depend on it on a busy
+/// machine (src/cli/openmp_wait.cpp sets GOMP_SPINCOUNT when neither variable is given).
+std::string openmp_wait() {
+  std::string out;
+  for (const char* name : {"OMP_WAIT_POLICY", "GOMP_SPINCOUNT"}) {
+    if (const char* v = std::getenv(name)) {
+      out += fmt::format("{}{}={}", out.empty() ? "" : " ", name, v);
+    }
+  }
+  return out.empty() ? "libgomp default" : out;
+}
+
 /// Appends ",x" for each value, with 17 significant digits (round-trip exact): the numbers of
 /// final.csv and bonds.csv.
 void append_exact(std::string& row, std::initializer_list<double> values) {
@@ -280,6 +293,7 @@ void ResultsWriter::write_run_json(const Simulation& sim, const RunInfo& info) c
   j["scenario_digest"] = sc.digest;
   j["seed"] = sc.simulation.seed;
   j["threads"] = info.threads;
+  j["openmp_wait"] = openmp_wait();
   j["dt"] = sim.dt();
   j["rayleigh_time_step"] = sim.time_step_report().rayleigh;
   j["duration"] = sc.simulation.duration;
