@@ -53,6 +53,11 @@ bench-clumps: build
 bench-opener: build
 	scripts/bench-opener $(BUILD)/bin/clod
 
+# clod beside LIGGGHTS 3.8 on 1 and 2 cores, interleaved (docs/crosscheck.md "Speed"); BASELINE as above.
+.PHONY: bench-liggghts
+bench-liggghts: build
+	scripts/bench-liggghts $(BUILD)/bin/clod $(BASELINE)
+
 # The default suite (-LE slow) under AddressSanitizer + UndefinedBehaviorSanitizer, in its own build
 # folder; any report fails its test. Time limits are scaled in tests/CMakeLists.txt. docs/robustness.md.
 sanitize: deps
