@@ -323,7 +323,9 @@ void evaluate_contacts(const ForceStage& st) {
       for (std::int64_t r = r0 + ((r0 % 2) != phase ? 1 : 0); r < r1; r += 2) {
         run_range(v, scratch, r, max_fn);
       }
+      if (phase == 0) {  // after the odd phase the region's own join is the barrier: one wait less
 #pragma omp barrier
+      }
     }
   }
   st.pairs->max_normal_force = max_fn;
