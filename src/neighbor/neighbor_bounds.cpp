@@ -21,8 +21,9 @@
 namespace clod {
 namespace {
 
-/// The most fast spheres a build widens: each costs a pass over all spheres; more than this many
-/// fast spheres is collective motion (a pour, a fall), where clearances are small anyway.
+/// The most fast spheres a build widens: one alone in its block costs a pass over all spheres;
+/// more than this many fast spheres is collective motion (a pour, a fall), where clearances are
+/// small anyway.
 constexpr std::size_t kMaxWide = 64;
 /// m: the largest bound (a sphere alone in an empty world never needs a rebuild; this keeps the
 /// square finite).
@@ -52,28 +53,19 @@ double surface_distance(const Primitive& p, const Vec3& x) {
   return 0.0;
 }
 
-/// m: the smallest gap (centre distance less both radii and the pair's range) from sphere s to a
-/// sphere of another body not in its list (at least the skin apart at the build).
-double pair_clearance(const SphereStore& spheres, const RangeTable& ranges, std::size_t s,
-                      double skin) {
-  const std::size_t n = spheres.size();
-  const Vec3 xs = spheres.position[s];
-  const double rs = spheres.radius[s];
-  const std::int32_t ms = spheres.material[s], bs = spheres.body[s];
-  double c = kFarAway;
-  for (std::size_t b = 0; b < n; ++b) {
-    if (b == s || spheres.body[b] == bs) {
-      continue;
-    }
-    const double reach = rs + spheres.radius[b] + ranges(ms, spheres.material[b]);
-    const double cut = reach + skin;
-    const double d2 = norm2(xs - spheres.position[b]);
-    if (d2 < cut * cut) {
-      continue;  // in the list (the test of build_pairs): checked at every step
-    }
-    c = std::min(c, std::sqrt(d2) - reach);
+/// m: the gap (centre distance less both radii and the pair's range) from sphere s to sphere b
+/// when they are of different bodies and not in the list (at least the skin apart at the build).
+double unlisted_gap(const SphereStore& spheres, const RangeTable& ranges, std::size_t s,
+                    std::size_t b, double skin) {
+  if (b == s || spheres.body[b] == spheres.body[s]) {
+    return kFarAway;
   }
-  return c;
+  const double reach =
+      spheres.radius[s] + spheres.radius[b] + ranges(spheres.material[s], spheres.material[b]);
+  const double cut = reach + skin;
+  const double d2 = norm2(spheres.position[s] - spheres.position[b]);
+  // In the list (the test of build_pairs): checked at every step.
+  return d2 < cut * cut ? kFarAway : std::sqrt(d2) - reach;
 }
 
 /// m: the smallest gap from sphere s to an active primitive not among its candidates.
@@ -95,6 +87,37 @@ double wall_clearance(const SphereStore& spheres, const std::vector<Primitive>& 
 }
 
 }  // namespace
+
+double NeighborList::pair_clearance(const SphereStore& spheres, const RangeTable& ranges,
+                                    const Grid& grid, double r_max, std::size_t s) const {
+  // A sphere outside the block is at least a cell away (the clamp of Grid::index is monotone).
+  const double outside = grid.cell - spheres.radius[s] - r_max - ranges.max();
+  const std::int32_t c = cell_of_[s];
+  const std::int32_t cx = c % grid.nx, cy = (c / grid.nx) % grid.ny, cz = c / (grid.nx * grid.ny);
+  double near = kFarAway;
+  for (std::int32_t z = std::max(0, cz - 1); z <= std::min(grid.nz - 1, cz + 1); ++z) {
+    for (std::int32_t y = std::max(0, cy - 1); y <= std::min(grid.ny - 1, cy + 1); ++y) {
+      for (std::int32_t x = std::max(0, cx - 1); x <= std::min(grid.nx - 1, cx + 1); ++x) {
+        const auto k = (static_cast<std::size_t>(z) * static_cast<std::size_t>(grid.ny) +
+                        static_cast<std::size_t>(y)) *
+                           static_cast<std::size_t>(grid.nx) +
+                       static_cast<std::size_t>(x);
+        for (std::int32_t q = cell_start_[k]; q < cell_start_[k + 1]; ++q) {
+          const auto b = static_cast<std::size_t>(cell_items_[static_cast<std::size_t>(q)]);
+          near = std::min(near, unlisted_gap(spheres, ranges, s, b, skin_));
+        }
+      }
+    }
+  }
+  if (near <= outside) {
+    return near;  // no sphere outside the block can be nearer
+  }
+  // Alone in its block (a fragment flung away, perhaps clamped into a border cell): every sphere.
+  for (std::size_t b = 0; b < spheres.size(); ++b) {
+    near = std::min(near, unlisted_gap(spheres, ranges, s, b, skin_));
+  }
+  return near;
+}
 
 std::vector<std::uint64_t> NeighborList::fast_keys(const SphereStore& spheres) const {
   const std::size_t n = spheres.size();
@@ -124,7 +147,7 @@ std::vector<std::uint64_t> NeighborList::fast_keys(const SphereStore& spheres) c
 
 void NeighborList::widen(const SphereStore& spheres, const std::vector<Primitive>& primitives,
                          const std::vector<MeshWall>& meshes, const RangeTable& ranges,
-                         const std::vector<std::uint64_t>& fast) {
+                         const Grid& grid, double r_max, const std::vector<std::uint64_t>& fast) {
   const std::size_t n = spheres.size();
   const double half = 0.5 * skin_;
   allow2_.assign(n, 0.25 * skin_ * skin_);  // the expression of the plain bound, bit for bit
@@ -143,7 +166,7 @@ void NeighborList::widen(const SphereStore& spheres, const std::vector<Primitive
 #pragma omp parallel for schedule(static) if (static_cast <std::int64_t>(n) >= parallel_min_)
   for (std::int64_t k = 0; k < count; ++k) {
     const auto s = static_cast<std::size_t>(wide_[static_cast<std::size_t>(k)]);
-    const double pairs = pair_clearance(spheres, ranges, s, skin_);
+    const double pairs = pair_clearance(spheres, ranges, grid, r_max, s);
     const double walls = wall_clearance(spheres, primitives, ranges, s, skin_);
     // Never below half the skin: the plain bound, which the gaps of the lists already allow.
     const double a = std::min(kFarAway, std::max(half, std::min(0.5 * pairs, walls)));

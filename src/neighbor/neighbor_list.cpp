@@ -468,7 +468,7 @@ void NeighborList::build(BodyStore& bodies, SphereStore& spheres, SpherePairs& p
 
   reference_ = spheres.position;
   mesh_reference_ = spheres.position;
-  widen(spheres, primitives, meshes, ranges, fast);
+  widen(spheres, primitives, meshes, ranges, grid, r_max, fast);
   ++stats_.builds;
   stats_.pairs = pairs.size();
   stats_.wall_pairs = walls.size();

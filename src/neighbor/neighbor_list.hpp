@@ -104,8 +104,12 @@ class NeighborList {
   /// The bounds of a full build: half the skin for every sphere, and for the fast spheres (by
   /// key) half their clearance to every sphere and wall not in their lists (neighbor_bounds.cpp).
   void widen(const SphereStore& spheres, const std::vector<Primitive>& primitives,
-             const std::vector<MeshWall>& meshes, const RangeTable& ranges,
-             const std::vector<std::uint64_t>& fast);
+             const std::vector<MeshWall>& meshes, const RangeTable& ranges, const Grid& grid,
+             double r_max, const std::vector<std::uint64_t>& fast);
+  /// m: sphere s's clearance (see widen): exact from its block of 3 x 3 x 3 cells when a sphere
+  /// there is nearer than any outside can be, else from every sphere.
+  double pair_clearance(const SphereStore& spheres, const RangeTable& ranges, const Grid& grid,
+                        double r_max, std::size_t s) const;
   /// The fast spheres' mesh bounds: their clearance from each active mesh's box, at least the skin.
   void widen_meshes(const SphereStore& spheres, const std::vector<MeshWall>& meshes,
                     const RangeTable& ranges);
