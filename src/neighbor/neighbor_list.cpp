@@ -55,13 +55,24 @@ NeighborList::Due NeighborList::due(const SphereStore& spheres, double mesh_trav
   // that has travelled its bound makes the candidates stale whatever the spheres did (the limit
   // is then negative and every sphere passes); the pairs are still checked. Bit 2: pairs stale;
   // bit 1: mesh candidates stale.
-#pragma omp parallel for schedule(static) \
-    reduction(|                           \
-              : exceeded) if (static_cast <std::int64_t>(n) >= kLightLoopFactor * parallel_min_)
-  for (std::size_t s = 0; s < n; ++s) {
-    const double mesh_limit = mesh_allow[s] - mesh_travel;
+  const bool parallel = static_cast<std::int64_t>(n) >= kLightLoopFactor * parallel_min_;
+  if (wide_.empty()) {
+    // No fast sphere since the last full build: every bound is the plain one, so the loop reads
+    // no bound arrays (the reference bed's check costs what it did before the per-sphere bounds).
+    const double half2 = 0.25 * skin_ * skin_;
+    const double mesh_limit = skin_ - mesh_travel;
     const double mesh2 = mesh_limit > 0.0 ? mesh_limit * mesh_limit : -1.0;
-    exceeded |= (norm2(x[s] - x0[s]) > allow2[s] ? 2 : 0) | (norm2(x[s] - xm[s]) > mesh2 ? 1 : 0);
+#pragma omp parallel for schedule(static) reduction(| : exceeded) if (parallel)
+    for (std::size_t s = 0; s < n; ++s) {
+      exceeded |= (norm2(x[s] - x0[s]) > half2 ? 2 : 0) | (norm2(x[s] - xm[s]) > mesh2 ? 1 : 0);
+    }
+  } else {
+#pragma omp parallel for schedule(static) reduction(| : exceeded) if (parallel)
+    for (std::size_t s = 0; s < n; ++s) {
+      const double mesh_limit = mesh_allow[s] - mesh_travel;
+      const double mesh2 = mesh_limit > 0.0 ? mesh_limit * mesh_limit : -1.0;
+      exceeded |= (norm2(x[s] - x0[s]) > allow2[s] ? 2 : 0) | (norm2(x[s] - xm[s]) > mesh2 ? 1 : 0);
+    }
   }
   return (exceeded & 2) != 0 ? Due::all : (exceeded & 1) != 0 ? Due::meshes : Due::nothing;
 }
