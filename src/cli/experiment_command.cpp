@@ -46,9 +46,8 @@ void add_experiment_command(CLI::App& app, CommandContext& ctx) {
   cmd->callback([a, &ctx] {
     if (a->list_keys) {
       for (const study::ParamDef& d : study::experiment_keys(a->o.name)) {
-        const std::string value = d.words.empty()
-                                      ? fmt::format("{:g}", d.value)
-                                      : d.words.at(static_cast<std::size_t>(d.value));
+        const std::string value = d.words.empty() ? fmt::format("{:g}", d.value)
+                                                  : d.words.at(static_cast<std::size_t>(d.value));
         fmt::print("{:<22} {:>10} {:<8} {}{}\n", d.key, value, d.unit, d.help,
                    d.ours ? " (our reading)" : "");
       }

@@ -9,8 +9,8 @@ bool QuietWatch::done(const Simulation& sim) {
     return false;
   }
   const auto broken = static_cast<double>(sim.bond_counts().broken());
-  const bool quiet = checked_ && broken == broken_ &&
-                     (rule_.speed == 0.0 || sim.max_body_speed() < rule_.speed);
+  const bool quiet =
+      checked_ && broken == broken_ && (rule_.speed == 0.0 || sim.max_body_speed() < rule_.speed);
   checked_ = true;
   broken_ = broken;
   const double t = sim.time();

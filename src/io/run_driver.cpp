@@ -246,9 +246,10 @@ RunReport run_to_end(Simulation& sim, const RunOptions& opt) {
     const bool ended_quiet = quiet.done(sim);
     const bool last = s == total || ended_quiet;
     if (ended_quiet) {
-      info.ended_by = fmt::format("quiet: nothing changed since t = {:.6g} s "
-                                  "(simulation.stop_when_quiet)",
-                                  quiet.quiet_since());
+      info.ended_by = fmt::format(
+          "quiet: nothing changed since t = {:.6g} s "
+          "(simulation.stop_when_quiet)",
+          quiet.quiet_since());
     }
     if ((sample_every > 0 && s % sample_every == 0) || last) {
       writer.sample(sim);

@@ -48,7 +48,8 @@ void parse_simulation(const YamlValue& v, Scenario& sc) {
     stop.on = true;
     stop.after = (*q)["after"].as_double();
     stop.quiet_for = q->get_double("quiet_for", stop.quiet_for);
-    stop.speed = given_nonzero(*q, "speed", "must be > 0 (m/s); leave it out to watch the bonds alone");
+    stop.speed =
+        given_nonzero(*q, "speed", "must be > 0 (m/s); leave it out to watch the bonds alone");
   }
 }
 
@@ -288,10 +289,9 @@ ScenarioLoad load_scenario_text(const std::string& text, const std::string& name
   Scenario& sc = out.scenario;
   sc.source_file = name;
   sc.digest = fnv1a_hex(doc.resolved_text());
-  sc.state_digest =
-      fnv1a_hex(doc.resolved_text_without({"simulation.duration", "simulation.stop_when_quiet",
-                                           "output.checkpoint_every",
-                                           "output.checkpoint_keep", "output.final_checkpoint"}));
+  sc.state_digest = fnv1a_hex(doc.resolved_text_without(
+      {"simulation.duration", "simulation.stop_when_quiet", "output.checkpoint_every",
+       "output.checkpoint_keep", "output.final_checkpoint"}));
   const YamlValue root = doc.root();
   root.expect_map({"simulation", "materials", "interactions", "templates", "particles",
                    "geometries", "factories", "specimens", "output"});
