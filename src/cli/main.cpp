@@ -35,6 +35,9 @@ int main(int argc, char** argv) {
   } catch (const clod::InputError& e) {
     std::fprintf(stderr, "clod: error: %s\n", e.what());
     return 2;
+  } catch (const clod::RunInterrupted& e) {
+    std::fprintf(stderr, "clod: %s\n", e.what());
+    return 128 + e.signal();
   } catch (const clod::RunAborted& e) {
     std::fprintf(stderr, "clod: error: %s\n", e.what());
     return 3;

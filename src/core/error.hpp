@@ -33,6 +33,18 @@ class RunAborted : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A run stopped by SIGINT or SIGTERM inside a command that cannot go on without it (an
+/// experiment's stage): its checkpoint is written, `clod` prints the line and exits with
+/// 128 + the signal, as a shell reports a process killed by it.
+class RunInterrupted : public std::runtime_error {
+ public:
+  RunInterrupted(const std::string& what, int signal) : std::runtime_error(what), signal_(signal) {}
+  int signal() const { return signal_; }
+
+ private:
+  int signal_;
+};
+
 /// "file:line: key: message" (line omitted when unknown, key omitted when empty).
 std::string format_input_error(const SourceLocation& where, const std::string& key,
                                const std::string& message);

@@ -224,6 +224,7 @@ RunReport run_to_end(Simulation& sim, const RunOptions& opt) {
   const std::int64_t first = sim.step_count();
   bool warned_overlap = false;
   double polled = start;
+  double saved = start;  // wall time of the last checkpoint_wall_every checkpoint
   while (sim.step_count() < total) {
     sim.step();
     if (opt.on_step) {
@@ -260,9 +261,13 @@ RunReport run_to_end(Simulation& sim, const RunOptions& opt) {
     if (last && sc.output.final_checkpoint) {
       checkpoint(checkpoint_path(opt.out_dir, s));  // the state another scenario starts from
     }
-    if (checkpoint_every > 0 && s % checkpoint_every == 0 && !last) {
+    const bool by_steps = checkpoint_every > 0 && s % checkpoint_every == 0;
+    const bool by_wall = opt.checkpoint_wall_every > 0.0 && (s & 63) == 0 &&
+                         omp_get_wtime() - saved >= opt.checkpoint_wall_every;
+    if ((by_steps || by_wall) && !last) {
       checkpoint(checkpoint_path(opt.out_dir, s));
       prune_checkpoints(opt.out_dir, sc.output.checkpoint_keep);
+      saved = omp_get_wtime();
     }
     if (!last && opt.poll && omp_get_wtime() - polled >= opt.poll_every) {
       polled = omp_get_wtime();

@@ -27,6 +27,10 @@ struct RunOptions {
   /// the answer as its reason). The Python package's KeyboardInterrupt and progress callback.
   std::function<std::string(const Simulation&)> poll;
   double poll_every = 0.05;  ///< s of wall time
+  /// Also a checkpoint every so many seconds of wall time (0: none), pruned to
+  /// output.checkpoint_keep: what lets a cached stage of hours (a bed) outlive its process
+  /// (study/build/stage.cpp). The bits do not depend on where the checkpoints fall.
+  double checkpoint_wall_every = 0.0;
 };
 
 struct RunReport {

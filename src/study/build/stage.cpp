@@ -5,10 +5,14 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <memory>
+#include <optional>
 
 #include "core/error.hpp"
 #include "engine/simulation.hpp"
@@ -18,6 +22,13 @@
 
 namespace clod::study {
 namespace fs = std::filesystem;
+
+/// Wall seconds between the checkpoints of a cached stage (a full-size bed is 1-2 h on one core);
+/// the test hook CLOD_STAGE_CHECKPOINT_SECONDS sets another (test_stage_resume.py).
+double stage_checkpoint_wall() {
+  const char* e = std::getenv("CLOD_STAGE_CHECKPOINT_SECONDS");
+  return e != nullptr ? std::strtod(e, nullptr) : 300.0;
+}
 
 YAML::Node num(double x) { return YAML::Node(fmt::format("{}", x)); }
 
@@ -103,35 +114,86 @@ void write_text(const std::string& path, const std::string& text) {
   fs::rename(tmp, path);
 }
 
+void print_stage_start(const Resolved& r, const Simulation& sim, const StageOptions& o,
+                       const std::string& dir) {
+  for (const std::string& w : r.load.warnings) {
+    std::fprintf(stderr, "clod: warning: %s: %s\n", o.label.c_str(), w.c_str());
+  }
+  for (const std::string& w : sim.warnings()) {
+    std::fprintf(stderr, "clod: warning: %s: %s\n", o.label.c_str(), w.c_str());
+  }
+  std::fprintf(stderr, "clod experiment: %s: %zu bodies, dt %.4g s, %.4g s simulated -> %s\n",
+               o.label.c_str(), sim.bodies().size(), sim.dt(), r.load.scenario.simulation.duration,
+               dir.c_str());
+}
+
+/// Restores `sim` and `observers` from the newest valid checkpoint of `dir` (a stage a killed
+/// process left). Returns its path, or empty (and a fresh `sim`) when there is none that fits.
+std::string resume_point(const std::string& dir, const Resolved& r,
+                         std::unique_ptr<Simulation>& sim, ObserverState& observers,
+                         const StageOptions& o) {
+  std::vector<std::string> skipped;
+  const std::string from = newest_valid_checkpoint(dir, skipped);
+  if (from.empty()) {
+    return {};
+  }
+  try {
+    const CheckpointInfo h = read_checkpoint(from, *sim, observers);
+    if (!o.quiet) {
+      std::fprintf(stderr, "clod experiment: %s: resumed from %s (t = %.6g s)\n", o.label.c_str(),
+                   from.c_str(), h.time);
+    }
+    return from;
+  } catch (const std::exception& e) {
+    // Another build's checkpoint, say: the stage starts over (its folder is cleared).
+    std::fprintf(stderr, "clod: warning: %s: cannot resume (%s); starting it again\n",
+                 o.label.c_str(), e.what());
+    sim = std::make_unique<Simulation>(r.load.scenario);
+    observers = ObserverState{};
+    return {};
+  }
+}
+
+/// Runs the resolved scenario in `dir`; with `resume`, from the newest checkpoint there (else
+/// `dir` is cleared first). A stage stopped by SIGINT/SIGTERM throws RunInterrupted, its
+/// checkpoint written: nothing may be measured on half a stage.
 StageResult run_resolved(const std::string& dir, const Resolved& r, const StageOptions& o,
-                         const Measure& measure) {
+                         const Measure& measure, bool resume = false,
+                         double checkpoint_wall_every = 0.0) {
+  auto sim = std::make_unique<Simulation>(r.load.scenario);
+  ObserverState observers;
+  const std::string from = resume ? resume_point(dir, r, sim, observers, o) : std::string{};
+  if (resume && from.empty()) {
+    fs::remove_all(dir);  // a partial folder with nothing to resume from
+  }
   fs::create_directories(dir);
   write_text((fs::path(dir) / "scenario.yaml").string(), r.text);
-  Simulation sim(r.load.scenario);
   if (!o.quiet) {
-    for (const std::string& w : r.load.warnings) {
-      std::fprintf(stderr, "clod: warning: %s: %s\n", o.label.c_str(), w.c_str());
-    }
-    for (const std::string& w : sim.warnings()) {
-      std::fprintf(stderr, "clod: warning: %s: %s\n", o.label.c_str(), w.c_str());
-    }
-    std::fprintf(stderr, "clod experiment: %s: %zu bodies, dt %.4g s, %.4g s simulated -> %s\n",
-                 o.label.c_str(), sim.bodies().size(), sim.dt(),
-                 r.load.scenario.simulation.duration, dir.c_str());
+    print_stage_start(r, *sim, o, dir);
   }
   RunOptions ro;
   ro.out_dir = dir;
   ro.quiet = o.quiet;
   ro.command_line = o.command_line;
   ro.on_step = o.watch;
-  const RunReport rep = run_to_end(sim, ro);
+  ro.resume = from.empty() ? nullptr : &observers;
+  ro.restarted_from = from;
+  ro.checkpoint_wall_every = checkpoint_wall_every;
+  const RunReport rep = run_to_end(*sim, ro);
+  if (rep.signal != 0 || !rep.stopped_by.empty()) {
+    throw RunInterrupted(
+        fmt::format("{}: stopped at t = {:.6g} s; its checkpoint is in {} (the stage resumes "
+                    "from it when run again)",
+                    o.label, sim->time(), dir),
+        rep.signal != 0 ? rep.signal : SIGINT);
+  }
   StageResult s;
   s.dir = dir;
   s.digest = r.load.scenario.digest;
   s.wall_seconds = rep.wall_seconds;
   s.steps = rep.steps;
   if (measure) {
-    s.measures = measure(sim);
+    s.measures = measure(*sim);
   }
   return s;
 }
@@ -166,6 +228,45 @@ StageResult run_stage(const std::string& dir, const YAML::Node& tree, const Stag
   return run_resolved(dir, r, options, measure);
 }
 
+namespace {
+
+/// The finished stage in `dir`, if its stage.json says so for this digest.
+std::optional<StageResult> finished_stage(const fs::path& dir, const std::string& digest) {
+  std::ifstream in(dir / "stage.json");
+  if (!in) {
+    return std::nullopt;
+  }
+  const auto j = nlohmann::ordered_json::parse(in, nullptr, false);
+  if (j.is_discarded() || j.value("status", "") != "finished" || j.value("digest", "") != digest) {
+    return std::nullopt;
+  }
+  StageResult s;
+  s.dir = dir.string();
+  s.digest = digest;
+  s.cached = true;
+  s.wall_seconds = j.value("wall_seconds", 0.0);
+  s.steps = j.value("steps", std::int64_t{0});
+  s.measures = j.value("measures", nlohmann::ordered_json::object());
+  return s;
+}
+
+/// Moves a killed process's folder (clod before resumable stages: NAME-DIGEST.tmpPID) to the
+/// partial folder, so its checkpoints, if any, are not lost.
+void adopt_old_partial(const fs::path& cache, const std::string& stem, const fs::path& partial) {
+  for (const auto& e : fs::directory_iterator(cache)) {
+    const std::string f = e.path().filename().string();
+    if (e.is_directory() && f.rfind(stem + ".tmp", 0) == 0) {
+      if (fs::exists(partial)) {
+        fs::remove_all(e.path());
+      } else {
+        fs::rename(e.path(), partial);
+      }
+    }
+  }
+}
+
+}  // namespace
+
 StageResult cached_stage(const std::string& cache, const std::string& name, const YAML::Node& tree,
                          const StageOptions& options, const Measure& measure) {
   fs::create_directories(cache);
@@ -175,31 +276,23 @@ StageResult cached_stage(const std::string& cache, const std::string& name, cons
   const Resolved r =
       resolve_scenario(tree, options.overrides, (pending / "scenario.yaml").string());
   const std::string digest = r.load.scenario.digest;
-  const fs::path dir = fs::path(cache) / (name + "-" + digest);
-  const fs::path marker = dir / "stage.json";
-  FileLock lock((fs::path(cache) / (name + "-" + digest + ".lock")).string());
-  if (fs::exists(marker)) {
-    std::ifstream in(marker);
-    const auto j = nlohmann::ordered_json::parse(in, nullptr, false);
-    if (!j.is_discarded() && j.value("status", "") == "finished" &&
-        j.value("digest", "") == digest) {
-      StageResult s;
-      s.dir = dir.string();
-      s.digest = digest;
-      s.cached = true;
-      s.wall_seconds = j.value("wall_seconds", 0.0);
-      s.steps = j.value("steps", std::int64_t{0});
-      s.measures = j.value("measures", nlohmann::ordered_json::object());
-      if (!options.quiet) {
-        std::fprintf(stderr, "clod experiment: %s: reused %s\n", options.label.c_str(),
-                     dir.c_str());
-      }
-      return s;
+  const std::string stem = name + "-" + digest;
+  const fs::path dir = fs::path(cache) / stem;
+  FileLock lock((fs::path(cache) / (stem + ".lock")).string());
+  if (auto done = finished_stage(dir, digest)) {
+    if (!options.quiet) {
+      std::fprintf(stderr, "clod experiment: %s: reused %s\n", options.label.c_str(), dir.c_str());
     }
+    return *done;
   }
-  const fs::path tmp = fs::path(cache) / fmt::format("{}-{}.tmp{}", name, digest, ::getpid());
-  fs::remove_all(tmp);
-  StageResult s = run_resolved(tmp.string(), r, options, measure);
+  // Built in NAME-DIGEST.partial (renamed when finished, so a killed build never looks finished)
+  // with a checkpoint every stage_checkpoint_wall() s of wall time: a killed build (a session that
+  // ended, a sweep's job) resumes from its newest one, to the same bits.
+  const fs::path partial = fs::path(cache) / (stem + ".partial");
+  adopt_old_partial(cache, stem, partial);
+  StageResult s =
+      run_resolved(partial.string(), r, options, measure, true, stage_checkpoint_wall());
+  prune_checkpoints(partial.string(), 1);  // the final one: what the experiments start from
   nlohmann::ordered_json j;
   j["status"] = "finished";
   j["stage"] = name;
@@ -207,9 +300,9 @@ StageResult cached_stage(const std::string& cache, const std::string& name, cons
   j["wall_seconds"] = s.wall_seconds;
   j["steps"] = s.steps;
   j["measures"] = s.measures;
-  write_text((tmp / "stage.json").string(), j.dump(2) + "\n");
+  write_text((partial / "stage.json").string(), j.dump(2) + "\n");
   fs::remove_all(dir);
-  fs::rename(tmp, dir);
+  fs::rename(partial, dir);
   s.dir = dir.string();
   return s;
 }
