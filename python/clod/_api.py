@@ -276,6 +276,13 @@ class Simulation:
         """m, the largest overlap of any contact."""
         return self._sim.max_overlap()
 
+    def audit_neighbors(self):
+        """The neighbour lists checked by brute force against every touching sphere pair,
+        sphere-primitive and sphere-triangle pair: a dict of counts (``touching_pairs``,
+        ``missed_pairs``, ``touching_walls``, ``missed_walls``, ``touching_triangles``,
+        ``missed_triangles``); any missed one is a bug. O(spheres^2): for debugging."""
+        return self._sim.audit_neighbors()
+
     def checkpoint(self, path):
         """Writes a checkpoint (``clod run --restart`` and ``Simulation(restart=)`` read it);
         returns its size in bytes."""

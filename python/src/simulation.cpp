@@ -366,6 +366,20 @@ void bind_simulation(py::module_& m) {
       .def("kinetic_energy", [](S& s) { return s.sim().kinetic_energy(); })
       .def("contact_count", [](S& s) { return s.sim().contact_count(); })
       .def("max_overlap", [](S& s) { return s.sim().max_overlap(); })
+      // The lists checked by brute force (Simulation::audit_neighbors): for a suspected missed
+      // contact, every Nth step of a real case.
+      .def("audit_neighbors",
+           [](S& s) {
+             const NeighborAudit a = s.sim().audit_neighbors();
+             py::dict d;
+             d["touching_pairs"] = a.touching_pairs;
+             d["missed_pairs"] = a.missed_pairs;
+             d["touching_walls"] = a.touching_walls;
+             d["missed_walls"] = a.missed_walls;
+             d["touching_triangles"] = a.touching_triangles;
+             d["missed_triangles"] = a.missed_triangles;
+             return d;
+           })
       .def("checkpoint",
            [](S& s, const std::string& path) {
              return write_checkpoint(path, s.sim(), ObserverState{});

@@ -20,6 +20,7 @@
 #include "geometry/primitives.hpp"
 #include "model/mass_properties.hpp"
 #include "model/scenario.hpp"
+#include "neighbor/neighbor_audit.hpp"
 #include "neighbor/neighbor_list.hpp"
 #include "state/bond_store.hpp"
 #include "state/contact_store.hpp"
@@ -144,6 +145,8 @@ class Simulation {
   double max_body_speed() const;
   /// Elastic energy of the normal Hertz springs (J).
   double elastic_energy() const;
+  /// The lists of the last step checked by brute force against every touching pair (tests).
+  NeighborAudit audit_neighbors() const;
   std::int64_t contact_count() const;
   double max_overlap() const;
   /// Largest normal force of any contact, sphere or wall (N).

@@ -11,6 +11,10 @@
 
 namespace clod {
 
+NeighborAudit Simulation::audit_neighbors() const {
+  return audit_lists(spheres_, pairs_, walls_, primitives_, meshes_, ranges_);
+}
+
 double Simulation::kinetic_energy() const {
   const BodyStore& b = bodies_;
   return deterministic_sum(

@@ -313,6 +313,7 @@ void ResultsWriter::write_run_json(const Simulation& sim, const RunInfo& info) c
                                      : 0.0;
     j["neighbor_builds"] = sim.neighbors().stats().builds;
     j["mesh_neighbor_builds"] = sim.neighbors().stats().mesh_builds;
+    j["neighbor_widened"] = sim.neighbors().stats().widened;
     json stages;
     for (int s = 0; s < static_cast<int>(Stage::count); ++s) {
       stages[stage_name(static_cast<Stage>(s))] = sim.stage_seconds()[static_cast<std::size_t>(s)];

@@ -38,27 +38,41 @@ std::int32_t NeighborList::Grid::index(const Vec3& x) const {
 
 NeighborList::Due NeighborList::due(const SphereStore& spheres, double mesh_travel) const {
   const std::size_t n = spheres.size();
-  if (reference_.size() != n || mesh_reference_.size() != n) {
+  if (reference_.size() != n || mesh_reference_.size() != n || allow2_.size() != n ||
+      mesh_allow_.size() != n) {
     return Due::all;
   }
-  const double half2 = 0.25 * skin_ * skin_;
-  // A mesh that has travelled the whole skin makes its candidates stale whatever the spheres did
-  // (every sphere then passes the test below); the pairs are still checked.
-  const double mesh_limit = skin_ - mesh_travel;
-  const double mesh2 = mesh_limit > 0.0 ? mesh_limit * mesh_limit : -1.0;
   const Vec3* x = spheres.position.data();
   const Vec3* x0 = reference_.data();
   const Vec3* xm = mesh_reference_.data();
+  const double* allow2 = allow2_.data();
+  const double* mesh_allow = mesh_allow_.data();
   int exceeded = 0;
   // A pair of spheres missing from the list was more than the skin apart at the build and both
-  // may have moved: half the skin each. A sphere and a moving mesh's triangle missing from it
-  // were more than the skin apart too, but only the sphere's displacement and the mesh's travel
-  // add up: the whole skin. Bit 2: pairs stale; bit 1: mesh candidates stale.
-#pragma omp parallel for schedule(static) \
-    reduction(|                           \
-              : exceeded) if (static_cast <std::int64_t>(n) >= kLightLoopFactor * parallel_min_)
-  for (std::size_t s = 0; s < n; ++s) {
-    exceeded |= (norm2(x[s] - x0[s]) > half2 ? 2 : 0) | (norm2(x[s] - xm[s]) > mesh2 ? 1 : 0);
+  // may have moved: half the skin each (or half a fast sphere's clearance, see `widen`). A sphere
+  // and a moving mesh's triangle missing from it were more than the skin apart too, but only the
+  // sphere's displacement and the mesh's travel add up: the whole skin (or the clearance). A mesh
+  // that has travelled its bound makes the candidates stale whatever the spheres did (the limit
+  // is then negative and every sphere passes); the pairs are still checked. Bit 2: pairs stale;
+  // bit 1: mesh candidates stale.
+  const bool parallel = static_cast<std::int64_t>(n) >= kLightLoopFactor * parallel_min_;
+  if (wide_.empty()) {
+    // No fast sphere since the last full build: every bound is the plain one, so the loop reads
+    // no bound arrays (the reference bed's check costs what it did before the per-sphere bounds).
+    const double half2 = 0.25 * skin_ * skin_;
+    const double mesh_limit = skin_ - mesh_travel;
+    const double mesh2 = mesh_limit > 0.0 ? mesh_limit * mesh_limit : -1.0;
+#pragma omp parallel for schedule(static) reduction(| : exceeded) if (parallel)
+    for (std::size_t s = 0; s < n; ++s) {
+      exceeded |= (norm2(x[s] - x0[s]) > half2 ? 2 : 0) | (norm2(x[s] - xm[s]) > mesh2 ? 1 : 0);
+    }
+  } else {
+#pragma omp parallel for schedule(static) reduction(| : exceeded) if (parallel)
+    for (std::size_t s = 0; s < n; ++s) {
+      const double mesh_limit = mesh_allow[s] - mesh_travel;
+      const double mesh2 = mesh_limit > 0.0 ? mesh_limit * mesh_limit : -1.0;
+      exceeded |= (norm2(x[s] - x0[s]) > allow2[s] ? 2 : 0) | (norm2(x[s] - xm[s]) > mesh2 ? 1 : 0);
+    }
   }
   return (exceeded & 2) != 0 ? Due::all : (exceeded & 1) != 0 ? Due::meshes : Due::nothing;
 }
@@ -434,6 +448,7 @@ void NeighborList::rebuild_meshes(const SphereStore& spheres, WallPairs& walls,
   build_mesh_walls(spheres, walls, meshes, ranges);
   old.restore(spheres, nullptr, walls);
   mesh_reference_ = spheres.position;
+  widen_meshes(spheres, meshes, ranges);  // no reorder since the full build: wide_ still holds
   ++stats_.mesh_builds;
 }
 
@@ -443,6 +458,7 @@ void NeighborList::build(BodyStore& bodies, SphereStore& spheres, SpherePairs& p
                          const std::vector<MeshWall>& meshes) {
   // 1. Save the histories of the contacts alive now, keyed by stable sphere keys.
   const ContactHistory old = ContactHistory::save(spheres, pairs, walls);
+  const std::vector<std::uint64_t> fast = fast_keys(spheres);  // by key: the sort renumbers
 
   // 2. Grid, locality sort, lists.
   double r_max = 0.0;
@@ -463,6 +479,7 @@ void NeighborList::build(BodyStore& bodies, SphereStore& spheres, SpherePairs& p
 
   reference_ = spheres.position;
   mesh_reference_ = spheres.position;
+  widen(spheres, primitives, meshes, ranges, grid, r_max, fast);
   ++stats_.builds;
   stats_.pairs = pairs.size();
   stats_.wall_pairs = walls.size();

@@ -33,6 +33,9 @@ struct NeighborStats {
   std::size_t mesh_entries = 0;     ///< (sphere, mesh) entries
   std::size_t mesh_candidates = 0;  ///< candidate triangles over all entries
   std::size_t cells = 0;
+  /// Over all full builds: spheres given a displacement bound wider than half the skin (the
+  /// fast ones, `NeighborList::widen`).
+  std::int64_t widened = 0;
 };
 
 /// Sets `pairs.range_begin` from `begin` and `j` (the pairs of a sphere in increasing j):
@@ -49,10 +52,12 @@ class NeighborList {
   double skin() const { return skin_; }
   /// Which lists the spheres' and the meshes' motion since the last builds has made stale.
   enum class Due { nothing, meshes, all };
-  /// `all` once any sphere has moved more than half the skin since the last full build (a pair
-  /// of spheres may close the skin between them); else `meshes` once the largest sphere
-  /// displacement since the last mesh build plus `mesh_travel` (m, how far any moving mesh has
-  /// moved since then) reaches the skin (a sphere and a triangle may close it).
+  /// `all` once any sphere has moved more than its bound since the last full build: half the
+  /// skin (a pair of spheres may close the skin between them), or for a fast sphere half its
+  /// clearance (`widen`); else `meshes` once a sphere's displacement since the last mesh build
+  /// plus `mesh_travel` (m, how far any moving mesh has moved since then) reaches its mesh bound:
+  /// the skin, or a fast sphere's clearance from the meshes' boxes (a sphere and a triangle may
+  /// close it).
   Due due(const SphereStore& spheres, double mesh_travel = 0.0) const;
   /// Rebuilds pairs and wall pairs; with `reorder` it first sorts the bodies by cell (which
   /// renumbers bodies and spheres). Histories of pairs still in the list are kept. Mesh
@@ -71,6 +76,9 @@ class NeighborList {
   void visit_state(A& a) {
     a.field("neighbor.reference", reference_);
     a.field("neighbor.mesh_reference", mesh_reference_);
+    a.field("neighbor.allow2", allow2_);
+    a.field("neighbor.mesh_allow", mesh_allow_);
+    a.field("neighbor.wide", wide_);
     a.scalar("neighbor.stats", stats_);
   }
   const NeighborStats& stats() const { return stats_; }
@@ -90,11 +98,32 @@ class NeighborList {
                    const std::vector<Primitive>& primitives, const RangeTable& ranges) const;
   void build_mesh_walls(const SphereStore& spheres, WallPairs& walls,
                         const std::vector<MeshWall>& meshes, const RangeTable& ranges);
+  /// Keys of the spheres that moved more than a quarter of the skin since the last full build
+  /// (the fast ones; at most kMaxWide, the farthest first), in increasing key order.
+  std::vector<std::uint64_t> fast_keys(const SphereStore& spheres) const;
+  /// The bounds of a full build: half the skin for every sphere, and for the fast spheres (by
+  /// key) half their clearance to every sphere and wall not in their lists (neighbor_bounds.cpp).
+  void widen(const SphereStore& spheres, const std::vector<Primitive>& primitives,
+             const std::vector<MeshWall>& meshes, const RangeTable& ranges, const Grid& grid,
+             double r_max, const std::vector<std::uint64_t>& fast);
+  /// m: sphere s's clearance (see widen): exact from its block of 3 x 3 x 3 cells when a sphere
+  /// there is nearer than any outside can be, else from every sphere.
+  double pair_clearance(const SphereStore& spheres, const RangeTable& ranges, const Grid& grid,
+                        double r_max, std::size_t s) const;
+  /// The fast spheres' mesh bounds: their clearance from each active mesh's box, at least the skin.
+  void widen_meshes(const SphereStore& spheres, const std::vector<MeshWall>& meshes,
+                    const RangeTable& ranges);
 
   double skin_;
   std::int64_t parallel_min_;
   std::vector<Vec3> reference_;       ///< sphere positions at the last full build
   std::vector<Vec3> mesh_reference_;  ///< sphere positions at the last build of mesh candidates
+  /// m^2, per sphere: the squared displacement since the last full build that makes it stale
+  std::vector<double> allow2_;
+  /// m, per sphere: the displacement since the last mesh build plus the mesh travel that makes
+  /// its mesh candidates stale
+  std::vector<double> mesh_allow_;
+  std::vector<std::int32_t> wide_;  ///< the fast spheres (increasing), until the next full build
   std::vector<std::int32_t> cell_start_, cell_items_, cell_of_;
   std::vector<std::int32_t> tree_hits_;  ///< scratch: one sphere's triangles from a mesh tree
   std::vector<std::vector<std::int32_t>> thread_j_, thread_count_;

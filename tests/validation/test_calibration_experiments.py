@@ -8,7 +8,8 @@
 - repose: a shortened, small funnel test (20 g; an 80 mm outlet and a 70 degree funnel, as the cohesive
   soil arches over the study's 40 mm outlet, and over 50 mm, at this size) gives a larger angle of repose with the
   study's surface energy 0.74 J/m^2 than without cohesion;
-- cone: on a small bed, the force on the cone grows with depth, and cone.csv and cone.svg are written;
+- cone: on a small bed, the force on the cone grows with depth (the mean of three insertions at
+  different places in the bin), and cone.csv and cone.svg are written;
 - bad input: one line naming the key, exit 2, nothing written.
 """
 import csv
@@ -78,14 +79,35 @@ t.check(mean[0.74] > mean[0.0] + 1.0,
 # cone, on a small bed (as test_experiments.py's, 45 g: 24 mm deep)
 BED = ("bin_length=0.1 bin_width=0.03 fill_length=0.095 fill_width=0.025 mass=0.045 compaction_time=0.5 "
        "hold_until=0.6 settle_time=0.15 lift_time=0.05 pour_rate=1 target_bulk_density=620 vtk_every=0").split()
+# The cone (12.8 mm) is a few clumps wide, so one insertion's force is a run of jams and releases
+# (rows of 0.4-1.3 N against a plateau of 0.02-0.4 N) wherever it meets a locked clump, and which
+# half of the path a jam falls in moves with the particles' paths (the rebuild schedule, the seed):
+# over 10 insertions (two builds, seeds 1-3, and two more places in seed 1's bed) the deeper half's
+# mean was 1.04-37x the shallower half's at 9 and 0.80x at one. As ASABE S313.3 does with a field's
+# readings, the check averages insertions: three, at x = 30, 50 and 70 mm in the same bed (20 mm
+# apart, more than the cone's diameter, so each meets its own packing); their means were 0.159 and
+# 0.008 N, and 0.248 and 0.133 N, on the two builds.
+def cone_halves(out):
+    with open(t.path(out, "cone.csv")) as f:
+        rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
+    half = len(rows) // 2
+    shallow = sum(r["force"] for r in rows[:half]) / half
+    deep = sum(r["force"] for r in rows[half:]) / (len(rows) - half)
+    print("        cone in %s: mean %.4g N in the deeper half, %.4g N above" % (out, deep, shallow))
+    return rows, shallow, deep
+
+
 j = experiment("cone", "cone", BED + ["max_depth=0.01", "speed=0.1"])
-with open(t.path("cone", "cone.csv")) as f:
-    rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
+rows, shallow, deep = cone_halves("cone")
 t.check(len(rows) > 10 and os.path.exists(t.path("cone", "cone.svg")), "cone: cone.csv (%d rows) and cone.svg" % len(rows))
-half = len(rows) // 2
-shallow = sum(r["force"] for r in rows[:half]) / half
-deep = sum(r["force"] for r in rows[half:]) / (len(rows) - half)
-t.check(deep > shallow > -1e-9, "cone: the force grows with depth (mean %.4g N in the deeper half, %.4g N above)" % (deep, shallow))
+halves = [(shallow, deep)]
+for x in (0.03, 0.07):
+    experiment("cone", "cone_x%g" % x, BED + ["max_depth=0.01", "speed=0.1", "cone_x=%g" % x])
+    halves.append(cone_halves("cone_x%g" % x)[1:])
+shallow = sum(h[0] for h in halves) / len(halves)
+deep = sum(h[1] for h in halves) / len(halves)
+t.check(deep > shallow > -1e-9,
+        "cone: the force grows with depth (means of 3 insertions: %.4g N in the deeper half, %.4g N above)" % (deep, shallow))
 area = math.pi * 0.25 * 0.01283 ** 2
 t.check(all(abs(r["cone_index"] - r["force"] / area) <= 1e-6 * max(1.0, abs(r["cone_index"])) for r in rows),
         "cone: the cone index is the force over the base area")
