@@ -171,8 +171,10 @@ def blade_states(test, scenario, n, radius, length, width, keep_out, seeds, moti
 
 def blade_rows(test, table, case, states, steady, tol, columns=None):
     """The blade figures: mean and standard deviation of blade.fx and blade.fz over t >= steady,
-    each averaged over the start states; the tolerance is tol or the spread of clod's start states
-    (the largest minus the smallest of a figure, over its mean), whichever is wider. Writes the
+    each averaged over the start states; the tolerance is tol or the spread of the start states
+    (the largest minus the smallest of a figure, over its mean, in clod or in LIGGGHTS: each code's
+    three states are a sample of three of the same spread, and the range of three is itself noisy;
+    docs/crosscheck.md, "The blade's tolerance"), whichever is wider. Writes the
     per-state figures and the force series of the first state (the docs' figure) to the work
     folder."""
     columns = columns or (("blade.fx", "horizontal force (N)"), ("blade.fz", "vertical force (N)"))
@@ -187,7 +189,8 @@ def blade_rows(test, table, case, states, steady, tol, columns=None):
                         per[code].append(v.mean() if stat == "mean" else v.std())
                         f.write("%d,%s,%s %s,%.9g\n" % (k, code, stat, name, per[code][-1]))
                 c, l = np.array(per["clod"]), np.array(per["LIGGGHTS"])
-                spread = (c.max() - c.min()) / abs(c.mean()) if len(c) > 1 else 0.0
+                spread = max((c.max() - c.min()) / abs(c.mean()), (l.max() - l.min()) / abs(l.mean())) \
+                    if len(c) > 1 else 0.0
                 row(table, case, "%s %s" % (stat, name), c.mean(), l.mean(), max(tol, spread))
     cs, ls, _ = states[0]
     np.savetxt(test.path("blade_force.csv"), np.column_stack([cs["time"], cs["blade.fx"], cs["blade.fz"]]),
