@@ -8,6 +8,7 @@
 
 #include "engine/bond_forces.hpp"
 #include "state/key_index.hpp"
+#include "state/permute.hpp"
 
 namespace clod {
 namespace {
@@ -120,19 +121,6 @@ std::int64_t form_bonds(BondStore& bonds, const SphereStore& spheres, const Bond
   return static_cast<std::int64_t>(found.size());
 }
 
-namespace {
-
-template <class T>
-void permute(std::vector<T>& v, const std::vector<std::int32_t>& order) {
-  std::vector<T> out(v.size());
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    out[k] = v[static_cast<std::size_t>(order[k])];
-  }
-  v.swap(out);
-}
-
-}  // namespace
-
 void index_bonds(BondStore& bonds, const SphereStore& spheres) {
   const std::size_t ns = spheres.size();
   const std::size_t nb = bonds.size();
@@ -170,19 +158,7 @@ void index_bonds(BondStore& bonds, const SphereStore& spheres) {
   pass(ns, hi);
   pass(ns, lo);
   pass(2, [&](std::size_t b) -> std::size_t { return bonds.end[b] != 0 ? 1 : 0; });
-  permute(bonds.key_i, order);
-  permute(bonds.key_j, order);
-  permute(bonds.i, order);
-  permute(bonds.j, order);
-  permute(bonds.law, order);
-  permute(bonds.radius, order);
-  permute(bonds.fn, order);
-  permute(bonds.ft, order);
-  permute(bonds.mn, order);
-  permute(bonds.mt, order);
-  permute(bonds.normal, order);
-  permute(bonds.end, order);
-  permute(bonds.sigma, order);
+  for_each_bond_field(bonds, [&](const char*, auto& v) { permute(v, order); });
   bonds.intact_count = 0;
   while (bonds.intact_count < nb && bonds.end[bonds.intact_count] == 0) {
     ++bonds.intact_count;

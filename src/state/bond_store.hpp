@@ -52,21 +52,28 @@ struct BondStore {
   std::size_t size() const { return key_i.size(); }
 };
 
+/// Calls f(name, array) for each per-bond array (one row per bond, in this order): what a reorder
+/// permutes and the checkpoint's first fields.
+template <class Store, class F>
+void for_each_bond_field(Store& b, F&& f) {
+  f("bond.key_i", b.key_i);
+  f("bond.key_j", b.key_j);
+  f("bond.i", b.i);
+  f("bond.j", b.j);
+  f("bond.law", b.law);
+  f("bond.radius", b.radius);
+  f("bond.fn", b.fn);
+  f("bond.ft", b.ft);
+  f("bond.mn", b.mn);
+  f("bond.mt", b.mt);
+  f("bond.normal", b.normal);
+  f("bond.end", b.end);
+  f("bond.sigma", b.sigma);
+}
+
 template <typename A>
 void visit_state(A& a, BondStore& b) {
-  a.field("bond.key_i", b.key_i);
-  a.field("bond.key_j", b.key_j);
-  a.field("bond.i", b.i);
-  a.field("bond.j", b.j);
-  a.field("bond.law", b.law);
-  a.field("bond.radius", b.radius);
-  a.field("bond.fn", b.fn);
-  a.field("bond.ft", b.ft);
-  a.field("bond.mn", b.mn);
-  a.field("bond.mt", b.mt);
-  a.field("bond.normal", b.normal);
-  a.field("bond.end", b.end);
-  a.field("bond.sigma", b.sigma);
+  for_each_bond_field(b, [&](const char* name, auto& v) { a.field(name, v); });
   a.field("bond.sphere_begin", b.sphere_begin);
   a.field("bond.slot_i", b.slot_i);
   a.field("bond.slot_j", b.slot_j);

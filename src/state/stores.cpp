@@ -1,18 +1,8 @@
 #include "state/stores.hpp"
 
+#include "state/permute.hpp"
+
 namespace clod {
-namespace {
-
-template <typename T>
-void permute(std::vector<T>& values, const std::vector<std::int32_t>& order) {
-  std::vector<T> out(values.size());
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    out[k] = values[static_cast<std::size_t>(order[k])];
-  }
-  values.swap(out);
-}
-
-}  // namespace
 
 void reorder_bodies(BodyStore& bodies, SphereStore& spheres,
                     const std::vector<std::int32_t>& order) {
