@@ -97,15 +97,19 @@ while time.time() < deadline and p.poll() is None:
 p.send_signal(signal.SIGKILL)
 p.wait()
 T.check(seen_running, "the sweep was killed with a case finished and another running")
-time.sleep(0.5)
-orphans = []
-for pid in os.listdir("/proc"):
-    if pid.isdigit():
-        try:
-            if killed.encode() in read("/proc/%s/cmdline" % pid):
-                orphans.append(pid)
-        except OSError:
-            pass
+# The cases get SIGTERM as the sweep dies: each ends its step, writes its checkpoint and exits.
+for _ in range(200):
+    time.sleep(0.05)
+    orphans = []
+    for pid in os.listdir("/proc"):
+        if pid.isdigit():
+            try:
+                if killed.encode() in read("/proc/%s/cmdline" % pid):
+                    orphans.append(pid)
+            except OSError:
+                pass
+    if not orphans:
+        break
 T.check(not orphans, "no case outlives the killed sweep (processes: %s)" % orphans)
 status = T.run(["sweep", "--status", killed])
 T.check(status.returncode == 0 and "interrupted" in status.stdout,

@@ -133,7 +133,7 @@ std::string resume_point(const std::string& dir, const Resolved& r,
                          std::unique_ptr<Simulation>& sim, ObserverState& observers,
                          const StageOptions& o) {
   std::vector<std::string> skipped;
-  const std::string from = newest_valid_checkpoint(dir, skipped);
+  std::string from = newest_valid_checkpoint(dir, skipped);
   if (from.empty()) {
     return {};
   }

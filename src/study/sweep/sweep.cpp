@@ -70,8 +70,9 @@ std::vector<std::string> child_args(const SweepCase& c, const std::string& dir,
   return a;
 }
 
-/// Starts `clod experiment` for the case with its output in the case's log.txt. The child dies
-/// with the sweep (PR_SET_PDEATHSIG), so a killed sweep leaves no orphan holding a case.
+/// Starts `clod experiment` for the case with its output in the case's log.txt. The child gets
+/// SIGTERM when the sweep dies (PR_SET_PDEATHSIG), so a killed sweep leaves no orphan holding a
+/// case, and a bed or tube being built writes its checkpoint first (it resumes from it).
 pid_t spawn(const std::vector<std::string>& args, const fs::path& log, std::string exe) {
   std::vector<char*> argv;
   for (const std::string& s : args) {
@@ -87,7 +88,7 @@ pid_t spawn(const std::vector<std::string>& args, const fs::path& log, std::stri
     throw std::runtime_error("fork failed");
   }
   if (pid == 0) {
-    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (::getppid() != parent) {
       ::_exit(127);
     }
