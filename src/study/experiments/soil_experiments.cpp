@@ -241,9 +241,10 @@ std::vector<ParamDef> soil_keys(const ExperimentOptions& o, bool cut, bool seedi
   return k;
 }
 
-/// soil-cutting and soil-seeding: ranked by the peak force (the paper's reading); the costs:
-/// docs/sweep.md.
-const OpenerPair kSoilCuts{Prepared::soil_bed,   230.0,       230.0,      0,
+/// soil-cutting and soil-seeding: ranked by the peak force (the paper's reading); the costs
+/// (docs/sweep.md) are the medians of the core study's 12 cuts and 12 seeding runs at 5 km/h
+/// (full size, one thread, the bed made beforehand: 140 and 86 s, 2026-12-24).
+const OpenerPair kSoilCuts{Prepared::soil_bed,   140.0,       86.0,       0,
                            {"peak_force", true}, "Figure 12", "Figure 13"};
 
 }  // namespace
