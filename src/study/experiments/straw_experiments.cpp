@@ -464,8 +464,10 @@ void check_straw_cut(Context& c, bool seeding) {
 }
 
 /// straw-cutting and straw-seeding: an opener through the laid tube, its designs ranked by the
-/// bonds broken (the paper's reading); the costs: docs/sweep.md.
-const OpenerPair kStrawCuts{Prepared::straw_tube,     3200.0,      460.0,      2,
+/// bonds broken (the paper's reading); the costs (docs/sweep.md), measured at full size on one
+/// thread (clod 4d59840, 2026-12-24, the tube made beforehand): No. 1 1000x's cut 412 s (ended
+/// quiet at 1.59 s), the plain disk's seeding run at 5 km/h 107 s.
+const OpenerPair kStrawCuts{Prepared::straw_tube,     412.0,       107.0,      2,
                             {"broken_percent", true}, "Figure 14", "Figure 15"};
 
 }  // namespace
