@@ -10,7 +10,9 @@ NAME-DIGEST when finished. The small compress bed of test_lab_experiments.py:
   experiment's headline figures are the reference's, bit for bit;
 - stopped with SIGTERM: the experiment exits 143 with one line that names the stage's folder and
   measures nothing; the rerun resumes and again gives the same bits;
-- a folder an older clod left (NAME-DIGEST.tmpPID) is taken over and resumed.
+- a folder an older clod left (NAME-DIGEST.tmpPID) is taken over and resumed;
+- a partial folder whose checkpoint this build cannot continue (here another bed's) is not thrown
+  away: one line names it and the way out, exit 1, the checkpoint still there.
 """
 import glob
 import json
@@ -117,4 +119,25 @@ t.check("resumed from" in p.stderr, "SIGTERM, run again (from a .tmpPID folder):
 same_bits("SIGTERM", "term-cache")
 t.check(headline("term") == ref, "SIGTERM, run again: the headline figures are the reference's")
 t.check(not glob.glob(t.path("term-cache", "*.tmp*")), "SIGTERM: the old folder was taken over")
+# Another bed's checkpoint in this bed's partial folder (as a checkpoint of another build would be).
+foreign = "foreign-cache"
+os.makedirs(t.path(foreign))
+digest = os.path.basename(bed("ref-cache")).split("-")[-1]
+p = subprocess.run(args("foreign", foreign) + ["mass=0.0125"], capture_output=True, text=True,
+                   env=env(), timeout=600)
+other = bed(foreign)
+t.check(p.returncode == 0 and other is not None, "another bed (mass 12.5 g) is made")
+part = other + ".partial"
+os.rename(other, part)
+for f in glob.glob(os.path.join(part, "stage.json")):
+    os.remove(f)
+mine = t.path(foreign, "compress-bed-%s.partial" % digest)
+os.rename(part, mine)
+kept = glob.glob(os.path.join(mine, "checkpoints", "*.clod"))
+p = subprocess.run(args("foreign2", foreign), capture_output=True, text=True, env=env(), timeout=600)
+last = p.stderr.strip().splitlines()[-1] if p.stderr.strip() else ""
+t.check(p.returncode == 1, "a checkpoint this build cannot continue: exit %d (expected 1)" % p.returncode)
+t.check("cannot resume" in last and "remove" in last and mine in last,
+        "one line names the folder and the way out: " + last)
+t.check(kept and all(os.path.exists(k) for k in kept), "the checkpoint is kept")
 t.finish()

@@ -11,7 +11,6 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
-#include <memory>
 #include <optional>
 
 #include "core/error.hpp"
@@ -128,9 +127,10 @@ void print_stage_start(const Resolved& r, const Simulation& sim, const StageOpti
 }
 
 /// Restores `sim` and `observers` from the newest valid checkpoint of `dir` (a stage a killed
-/// process left). Returns its path, or empty (and a fresh `sim`) when there is none that fits.
-std::string resume_point(const std::string& dir, const Resolved& r,
-                         std::unique_ptr<Simulation>& sim, ObserverState& observers,
+/// process left). Returns its path, or empty when there is none. A checkpoint that this build
+/// cannot continue (another build's fields, another scenario) stops the stage with one line: it
+/// may be hours of work that the build that wrote it can resume, so it is never thrown away.
+std::string resume_point(const std::string& dir, Simulation& sim, ObserverState& observers,
                          const StageOptions& o) {
   std::vector<std::string> skipped;
   std::string from = newest_valid_checkpoint(dir, skipped);
@@ -138,20 +138,18 @@ std::string resume_point(const std::string& dir, const Resolved& r,
     return {};
   }
   try {
-    const CheckpointInfo h = read_checkpoint(from, *sim, observers);
+    const CheckpointInfo h = read_checkpoint(from, sim, observers);
     if (!o.quiet) {
       std::fprintf(stderr, "clod experiment: %s: resumed from %s (t = %.6g s)\n", o.label.c_str(),
                    from.c_str(), h.time);
     }
-    return from;
   } catch (const std::exception& e) {
-    // Another build's checkpoint, say: the stage starts over (its folder is cleared).
-    std::fprintf(stderr, "clod: warning: %s: cannot resume (%s); starting it again\n",
-                 o.label.c_str(), e.what());
-    sim = std::make_unique<Simulation>(r.load.scenario);
-    observers = ObserverState{};
-    return {};
+    throw std::runtime_error(
+        fmt::format("{}: cannot resume from {} ({}); run the clod that wrote it, or remove {} "
+                    "to make the stage again",
+                    o.label, from, e.what(), dir));
   }
+  return from;
 }
 
 /// Runs the resolved scenario in `dir`; with `resume`, from the newest checkpoint there (else
@@ -160,16 +158,16 @@ std::string resume_point(const std::string& dir, const Resolved& r,
 StageResult run_resolved(const std::string& dir, const Resolved& r, const StageOptions& o,
                          const Measure& measure, bool resume = false,
                          double checkpoint_wall_every = 0.0) {
-  auto sim = std::make_unique<Simulation>(r.load.scenario);
+  Simulation sim(r.load.scenario);
   ObserverState observers;
-  const std::string from = resume ? resume_point(dir, r, sim, observers, o) : std::string{};
+  const std::string from = resume ? resume_point(dir, sim, observers, o) : std::string{};
   if (resume && from.empty()) {
     fs::remove_all(dir);  // a partial folder with nothing to resume from
   }
   fs::create_directories(dir);
   write_text((fs::path(dir) / "scenario.yaml").string(), r.text);
   if (!o.quiet) {
-    print_stage_start(r, *sim, o, dir);
+    print_stage_start(r, sim, o, dir);
   }
   RunOptions ro;
   ro.out_dir = dir;
@@ -179,12 +177,12 @@ StageResult run_resolved(const std::string& dir, const Resolved& r, const StageO
   ro.resume = from.empty() ? nullptr : &observers;
   ro.restarted_from = from;
   ro.checkpoint_wall_every = checkpoint_wall_every;
-  const RunReport rep = run_to_end(*sim, ro);
+  const RunReport rep = run_to_end(sim, ro);
   if (rep.signal != 0 || !rep.stopped_by.empty()) {
     throw RunInterrupted(
         fmt::format("{}: stopped at t = {:.6g} s; its checkpoint is in {} (the stage resumes "
                     "from it when run again)",
-                    o.label, sim->time(), dir),
+                    o.label, sim.time(), dir),
         rep.signal != 0 ? rep.signal : SIGINT);
   }
   StageResult s;
@@ -193,7 +191,7 @@ StageResult run_resolved(const std::string& dir, const Resolved& r, const StageO
   s.wall_seconds = rep.wall_seconds;
   s.steps = rep.steps;
   if (measure) {
-    s.measures = measure(*sim);
+    s.measures = measure(sim);
   }
   return s;
 }
