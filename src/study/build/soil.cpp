@@ -82,7 +82,7 @@ std::vector<ParamDef> soil_bin_keys() {
     {"settle_time", 0.4, "s", "the bed settles after the plate is gone", 0, 100, true},
     {"target_bulk_density", 650, "kg/m^3", "the plate's lowest height fills the bin at this density (soil_model eepa: 1028 by default, the paper's)", 1, 1e5},
     {"plate_height", 0, "m", "the plate's lowest height above the floor; 0: from target_bulk_density", 0, 10},
-    {"rayleigh_fraction", 0.2, "-", "time step as a fraction of the Rayleigh step", 0.001, 1},
+    {"rayleigh_fraction", 0.2, "-", "time step as a fraction of the Rayleigh step (soil_model eepa: 0.05 by default at plasticity ratio 0.8, times sqrt((1 - ratio) / 0.2) at another)", 0.001, 1},
     {"column_size", 0.010, "m", "column width of the bed-height measure", 0.001, 1, true},
     {"vtk_every", 0.1, "s", "VTK frames of the bed's making (0: none)", 0, 100},
   };
@@ -107,7 +107,21 @@ double plate_height(const Params& p) {
   return p["mass"] / (p["target_bulk_density"] * p["bin_length"] * p["bin_width"]);
 }
 
+void soil_model_defaults(Params& p) {
+  // The EEPA soil pressed to the paper's density holds overlaps of half a radius on its reloading
+  // branch, 1 / (1 - lambda_p) times stiffer than Hertz's loading branch: at 0.2 of the Rayleigh
+  // step such a bed gains energy (it boils, then blows up), at 0.09 it still does; at 0.05 (with
+  // lambda_p 0.8) it comes to rest as the JKR bed does (docs/experiments.md, "The soil model": the
+  // compression test to 1028 kg/m^3 at several steps). A contact's period goes with
+  // sqrt(1 - lambda_p), so the step does too.
+  if (eepa_soil(p)) {
+    p.set_default("rayleigh_fraction",
+                  kEepaRayleighFraction * std::sqrt((1.0 - p["plasticity_ratio"]) / 0.2));
+  }
+}
+
 void soil_bin_defaults(Params& p) {
+  soil_model_defaults(p);
   // The elasto-plastic soil keeps what the plate presses, so its bed can be the paper's.
   if (eepa_soil(p)) {
     p.set_default("target_bulk_density", kPaperBulkDensity);

@@ -69,6 +69,12 @@ double particle_size(const Params& p);
 /// The defaults that follow another key: the EEPA soil's target is the paper's 1028 kg/m^3 (a
 /// value given with --set wins). Every experiment on the bin calls it before check_soil_bin.
 void soil_bin_defaults(Params& p);
+/// The defaults that follow `soil_model` in every soil experiment (the lab tests' too): the EEPA
+/// soil's shorter time step (`rayleigh_fraction` kEepaRayleighFraction unless given).
+void soil_model_defaults(Params& p);
+/// The EEPA soil's time step at plasticity ratio 0.8, as a fraction of the Rayleigh step
+/// (soil_model_defaults scales it with sqrt(1 - ratio)).
+constexpr double kEepaRayleighFraction = 0.05;
 /// Checks the keys that go together (pour over before the plate comes, the plate above the floor,
 /// ...); throws InputError naming the key.
 void check_soil_bin(const Params& p);

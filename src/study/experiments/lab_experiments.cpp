@@ -4,9 +4,9 @@
 // speed down to the height of `press_density`, holds, and goes back up at the same speed until it
 // has left the bed, which settles. Written: compress.csv (time, phase, plate height, pressure,
 // density under the plate), compress.svg, experiment.json's figures (the density kept after the
-// plate has left, the peak pressure, the springback). With `soil_model: eepa` the soil-soil contact is the
-// EEPA model (docs/contact-models.md), so that `clod calibrate` can fit its plasticity ratio to a
-// density measured after unloading.
+// plate has left, the peak pressure, the springback). With `soil_model: eepa` the soil-soil contact
+// is the EEPA model (docs/contact-models.md), so that `clod calibrate` can fit its plasticity ratio
+// to a density measured after unloading.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -20,6 +20,7 @@
 #include "io/timeseries_csv.hpp"
 #include "study/build/calibration_shapes.hpp"
 #include "study/build/lab_soil.hpp"
+#include "study/build/soil.hpp"
 #include "study/chart/svg_chart.hpp"
 #include "study/experiment/experiment_context.hpp"
 
@@ -88,12 +89,19 @@ YAML::Node bed_scenario(const Context& c) {
   return root;
 }
 
-/// The press: the bed's bodies, the cylinder, the plate (a mesh disk) down, hold, up.
-YAML::Node press_scenario(const Context& c, const std::string& bed_checkpoint, double surface) {
+/// Where the plate starts: `start_gap` above the top of the highest sphere, not above the bed's
+/// (median) surface: a particle standing above the surface would start inside the plate (an EEPA
+/// bed's did, and was shot out at 119 m/s in the third step).
+double plate_start(const StageResult& bed, const Params& p) {
+  const double surface = bed.measures["bed_height"];
+  return std::max(surface, bed.measures.value("bed_top", surface)) + p["start_gap"];
+}
+
+/// The press: the bed's bodies, the cylinder, the plate (a mesh disk) from z0 down, hold, up.
+YAML::Node press_scenario(const Context& c, const std::string& bed_checkpoint, double z0) {
   const Params& p = c.keys;
   const double v = p["plate_speed"];
   const double h_min = p["mass"] / (p["press_density"] * area(p));
-  const double z0 = surface + p["start_gap"];
   const double t_down = (z0 - h_min) / v;
   const double t_up = t_down + p["hold_time"];
   const double t_gone = t_up + (z0 - h_min) / v;
@@ -177,6 +185,7 @@ void write_curve(const Curve& c, const std::string& dir) {
 }
 
 void check_compress(Context& c) {
+  soil_model_defaults(c.keys);
   const Params& p = c.keys;
   check_lab_soil(p);
   const double h_min = p["mass"] / (p["press_density"] * area(p));
@@ -208,12 +217,12 @@ void run_compress(Context& c) {
                              "{:.4g} m: press to a higher density",
                              surface, h_min));
   }
-  (void)resolve_scenario(press_scenario(c, relative_to(final_checkpoint(bed), c.cache), surface),
+  const double z0 = plate_start(bed, p);
+  (void)resolve_scenario(press_scenario(c, relative_to(final_checkpoint(bed), c.cache), z0),
                          c.run_overrides, (fs::path(c.cache) / "probe.yaml").string());
   fs::create_directories(c.out);
-  const YAML::Node root = press_scenario(c, relative_to(final_checkpoint(bed), c.out), surface);
+  const YAML::Node root = press_scenario(c, relative_to(final_checkpoint(bed), c.out), z0);
   const StageResult press = run_stage(c.out, root, c.stage("compress", true), bed_measure);
-  const double z0 = surface + p["start_gap"];
   const Curve curve = read_curve(c.out + "/timeseries.csv", p, z0, mass);
   write_curve(curve, c.out);
   double peak = 0.0, release = h_min;

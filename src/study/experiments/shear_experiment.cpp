@@ -21,6 +21,7 @@
 #include "io/timeseries_csv.hpp"
 #include "stats/distributions.hpp"
 #include "study/build/lab_soil.hpp"
+#include "study/build/soil.hpp"
 #include "study/experiment/experiment_context.hpp"
 
 namespace clod::study {
@@ -272,6 +273,7 @@ MohrCoulomb fit(const std::vector<double>& x, const std::vector<double>& y) {
 }
 
 void check_shear(Context& c) {
+  soil_model_defaults(c.keys);
   const Params& p = c.keys;
   check_lab_soil(p);
   if (p["split_height"] < 2.0 * lab_particle_size(p)) {
