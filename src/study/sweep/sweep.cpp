@@ -75,6 +75,7 @@ std::vector<std::string> child_args(const SweepCase& c, const std::string& dir,
 /// case, and a bed or tube being built writes its checkpoint first (it resumes from it).
 pid_t spawn(const std::vector<std::string>& args, const fs::path& log, std::string exe) {
   std::vector<char*> argv;
+  argv.reserve(args.size() + 1);
   for (const std::string& s : args) {
     argv.push_back(const_cast<char*>(s.c_str()));
   }
@@ -329,7 +330,7 @@ SweepSummary aggregate(const std::string& dir, const SweepPlan& plan, int jobs, 
     ::flock(fd, LOCK_EX);
   }
   const std::vector<CaseState> states = read_states(dir, plan);
-  const SweepSummary s = summarize(plan, states);
+  SweepSummary s = summarize(plan, states);
   write_summary(dir, plan, states, s, provenance(plan, states, jobs, threads));
   if (fd >= 0) {
     ::close(fd);
