@@ -323,9 +323,14 @@ void evaluate_contacts(const ForceStage& st) {
       for (std::int64_t r = r0 + ((r0 % 2) != phase ? 1 : 0); r < r1; r += 2) {
         run_range(v, scratch, r, max_fn);
       }
-      if (phase == 0) {  // after the odd phase the region's own join is the barrier: one wait less
+      // After the odd phase the region's own join is the barrier (one wait less), unless a tail
+      // runs in the region: it reads every sphere's loads.
+      if (phase == 0 || (st.tail.run != nullptr && team > 1)) {
 #pragma omp barrier
       }
+    }
+    if (st.tail.run != nullptr) {
+      st.tail.run(st.tail.context, t, team);
     }
   }
   st.pairs->max_normal_force = max_fn;
@@ -341,8 +346,17 @@ void reduce_to_bodies(SphereStore& spheres, BodyStore& bodies, bool single_spher
     bodies.torque.swap(spheres.torque);
     return;
   }
-#pragma omp parallel for schedule(static) if (n >= parallel_min)
-  for (std::int64_t b = 0; b < n; ++b) {
+#pragma omp parallel if (n >= parallel_min)
+  {
+    const auto team = static_cast<std::int64_t>(omp_get_num_threads());
+    const auto t = static_cast<std::int64_t>(omp_get_thread_num());
+    reduce_body_range(spheres, bodies, share_begin(n, t, team), share_begin(n, t + 1, team));
+  }
+}
+
+void reduce_body_range(const SphereStore& spheres, BodyStore& bodies, std::int64_t b0,
+                       std::int64_t b1) {
+  for (std::int64_t b = b0; b < b1; ++b) {
     Vec3 f, t;
     for (std::int32_t s = bodies.sphere_begin[b]; s < bodies.sphere_begin[b + 1]; ++s) {
       f += spheres.force[s];

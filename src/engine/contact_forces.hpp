@@ -33,6 +33,14 @@ struct ForceStage {
   bool body_rolling_limit = false;
   std::vector<ContactBatch>* scratch = nullptr;  ///< per-thread batches, reused across steps
   std::int64_t parallel_min = 4096;              ///< fewest spheres worth a thread team
+  /// Run by every thread of the stage's team, in the same parallel region, once every load is in
+  /// (after a barrier): the body stage's loops on the thread's share of the bodies, with no fork
+  /// and join of their own (engine/simulation_team.cpp). `run` null: nothing.
+  struct Tail {
+    void (*run)(void* context, std::int64_t thread, std::int64_t team) = nullptr;
+    void* context = nullptr;
+  };
+  Tail tail;
 };
 
 /// Evaluates all contacts; leaves the contact force and torque of every sphere in
@@ -43,5 +51,8 @@ void evaluate_contacts(const ForceStage& stage);
 /// each take their spheres' arrays by a swap (the force stage overwrites the spheres' loads).
 void reduce_to_bodies(SphereStore& spheres, BodyStore& bodies, bool single_spheres,
                       std::int64_t parallel_min);
+/// reduce_to_bodies' sums for bodies [b0, b1) of clumps (any body), on the calling thread.
+void reduce_body_range(const SphereStore& spheres, BodyStore& bodies, std::int64_t b0,
+                       std::int64_t b1);
 
 }  // namespace clod

@@ -14,23 +14,10 @@
 #include "engine/bond_forces.hpp"
 #include "engine/clump_drift.hpp"
 #include "engine/contact_forces.hpp"
+#include "engine/stage_timer.hpp"
 
 namespace clod {
 namespace {
-
-class StageTimer {
- public:
-  StageTimer(std::array<double, static_cast<int>(Stage::count)>& acc, Stage s)
-      : acc_(acc), s_(s), start_(omp_get_wtime()) {}
-  ~StageTimer() { acc_[static_cast<int>(s_)] += omp_get_wtime() - start_; }
-  StageTimer(const StageTimer&) = delete;
-  StageTimer& operator=(const StageTimer&) = delete;
-
- private:
-  std::array<double, static_cast<int>(Stage::count)>& acc_;
-  Stage s_;
-  double start_;
-};
 
 double default_skin(const Scenario& sc) {
   if (sc.simulation.skin > 0.0) {
@@ -193,30 +180,6 @@ void Simulation::resolve_special_bodies() {
   }
 }
 
-void Simulation::hold_prescribed(Hold when) {
-  for (const std::int32_t index : prescribed_) {
-    SpecialBody& sb = special_[static_cast<std::size_t>(index)];
-    const auto k = static_cast<std::size_t>(sb.local);
-    if (when == Hold::before_drift) {
-      sb.saved_position = bodies_.position[k];
-      sb.saved_orientation = bodies_.orientation[k];
-      continue;
-    }
-    if (when == Hold::after_drift) {
-      // The prescribed motion, exactly: x + V dt and the rotation by W dt.
-      bodies_.position[k] = sb.saved_position + sb.velocity * dt_;
-      bodies_.orientation[k] =
-          normalized(from_rotation_vector(sb.angular_velocity * dt_) * sb.saved_orientation);
-    }
-    bodies_.velocity[k] = sb.velocity;
-    bodies_.angular_velocity[k] = sb.angular_velocity;
-    hold_angular_momentum(k);
-    if (when == Hold::after_drift && single_spheres_) {
-      pack_single_sphere(k);  // (clumps: update_spheres repacks every sphere after)
-    }
-  }
-}
-
 void Simulation::hold_angular_momentum(std::size_t k) {
   // The clump path integrates the angular momentum: keep it consistent with the prescribed spin.
   if (single_spheres_) {
@@ -225,14 +188,6 @@ void Simulation::hold_angular_momentum(std::size_t k) {
   const Quat& q = bodies_.orientation[k];
   bodies_.angular_momentum[k] =
       rotate(q, cmul(bodies_.inertia[k], rotate_inverse(q, bodies_.angular_velocity[k])));
-}
-
-void Simulation::add_external_loads() {
-  for (const SpecialBody& sb : special_) {
-    const auto k = static_cast<std::size_t>(sb.local);
-    bodies_.force[k] += sb.force;
-    bodies_.torque[k] += sb.torque;
-  }
 }
 
 void Simulation::form_due_bonds(double at_time) {
@@ -422,74 +377,6 @@ void Simulation::accumulate_loads() {
     if (f > 0.0) {
       s.sum += f;
       ++s.active_steps;
-    }
-  }
-}
-
-void Simulation::integrate_stage() {
-  if (factories_pending_) {
-    run_factories(true);
-  }
-  hold_prescribed(Hold::before_drift);
-  kick_drift();  // one-sphere bodies: also packs their spheres (no second pass)
-  hold_prescribed(Hold::after_drift);
-  if (!single_spheres_) {
-    update_spheres();
-  }
-  // The walls where they are at the end of the step, like the spheres.
-  if (!meshes_.empty()) {
-    move_meshes(static_cast<double>(step_ + 1) * dt_);
-  }
-}
-
-void Simulation::neighbor_stage() {
-  // A wall that appears or goes (its activity window) changes the candidates: rebuild.
-  const bool switched = update_activity(time_ + dt_);
-  const NeighborList::Due due = neighbors_.due(spheres_, mesh_travel());
-  if (switched || due == NeighborList::Due::all) {
-    rebuild_neighbors();
-  } else if (due == NeighborList::Due::meshes) {
-    // Only the moving meshes have outrun the skin: their candidates alone, no reorder.
-    neighbors_.rebuild_meshes(spheres_, walls_, meshes_, ranges_);
-    build_mesh_time_ = mesh_time_;
-  }
-}
-
-void Simulation::contact_stage() {
-  form_due_bonds(time_ + dt_);
-  compute_contacts(dt_, dt_);  // times its own stages: contacts, bonds
-}
-
-void Simulation::body_stage() {
-  reduce_to_bodies(spheres_, bodies_, single_spheres_, light_min_);
-  add_external_loads();
-  limit_body_rolling();
-  kick();
-  hold_prescribed(Hold::after_kick);
-  time_ = static_cast<double>(step_ + 1) * dt_;
-  ++step_;
-}
-
-void Simulation::load_stage() { accumulate_loads(); }
-
-void Simulation::step() {
-  // The stages in order, each timed under its name (the contact stage times its contacts and
-  // its bonds apart: Stage::count here).
-  struct Entry {
-    Stage timed;
-    void (Simulation::*run)();
-  };
-  static constexpr Entry kStages[] = {{Stage::integrate, &Simulation::integrate_stage},
-                                      {Stage::neighbor, &Simulation::neighbor_stage},
-                                      {Stage::count, &Simulation::contact_stage},
-                                      {Stage::bodies, &Simulation::body_stage},
-                                      {Stage::loads, &Simulation::load_stage}};
-  for (const Entry& e : kStages) {
-    if (e.timed == Stage::count) {
-      (this->*e.run)();
-    } else {
-      StageTimer t(stage_seconds_, e.timed);
-      (this->*e.run)();
     }
   }
 }

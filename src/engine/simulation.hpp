@@ -175,13 +175,27 @@ class Simulation {
   /// Explicitly placed spheres that overlap at the start (not of one saved specimen, not a
   /// contact carried over from a saved state): one warning naming the first few.
   void warn_start_overlaps();
-  void kick_drift();
-  void kick_drift_clumps();
+  /// The first half kick and the drift of every body, its spheres placed, and the neighbour
+  /// list's displacement check of those spheres, all in one parallel region: each thread its
+  /// share of the bodies (engine/simulation_motion.cpp). Returns what the check found.
+  NeighborList::Due kick_drift();
+  /// kick_drift's work on bodies [k0, k1) (one thread's share); returns the check's bits.
+  int kick_drift_range(std::int64_t k0, std::int64_t k1, bool check, double mesh_travel);
   /// rolling_limiter: body: a body's standard rolling torques act as one friction law of
   /// capacity sum mu_r |F_ne| R: they hold its spin at rest when that suffices, else act in full
   /// against the rotation (engine/simulation.cpp).
   void limit_body_rolling();
-  void kick();
+  /// limit_body_rolling's cap for bodies [k0, k1), on torques `t` (the bodies' or, before the
+  /// swap of one-sphere bodies' loads, the spheres').
+  void limit_rolling_range(std::int64_t k0, std::int64_t k1, Vec3* t);
+  /// The closing half kick of bodies [k0, k1) from loads `f`, `t`; true if a speed is above the
+  /// limit (or not finite).
+  bool kick_range(std::int64_t k0, std::int64_t k1, const Vec3* f, const Vec3* t);
+  /// The body stage's work on bodies [k0, k1) once their loads are summed in `f`, `t`: external
+  /// loads, the rolling cap, the half kick, the prescribed velocities. True: a speed is suspect.
+  bool body_range(std::int64_t k0, std::int64_t k1, Vec3* f, Vec3* t);
+  /// Spheres of bodies [k0, k1) of clumps placed and packed from their bodies.
+  void update_sphere_range(std::int64_t k0, std::int64_t k1);
   void update_spheres();
   /// One-sphere body k: its sphere's position and packed SphereHot / SphereSpin from the body.
   void pack_single_sphere(std::size_t k);
@@ -205,15 +219,22 @@ class Simulation {
   };
   /// The one place the prescribed bodies are patched (prescribed_, at the three points of Hold).
   void hold_prescribed(Hold when);
+  /// The same for the prescribed bodies in [k0, k1) alone (a thread's share of the bodies).
+  void hold_prescribed(Hold when, std::int64_t k0, std::int64_t k1);
   /// The context of every step, built once at set-up (after the stores exist).
   void build_step_context();
   // The stages of one step, in order (step()): each a named function over the context.
   void integrate_stage();  ///< factories, kick + drift, prescribed bodies, spheres, meshes
   void neighbor_stage();   ///< walls switched on or off, the lists rebuilt when due
-  void contact_stage();    ///< bonds due, contact forces, bond forces
+  void contact_stage();    ///< bonds due, contact forces, bond forces, then the body stage
   void body_stage();       ///< loads onto bodies, the closing half kick, the clock
-  void load_stage();       ///< the geometries' loads and their statistics
+  /// Without bonds: the contact forces and the body stage in one parallel region (the body
+  /// loops as the force stage's tail), timed apart on thread 0.
+  void contacts_and_bodies();
+  void advance_clock();
+  void load_stage();  ///< the geometries' loads and their statistics
   void add_external_loads();
+  void add_external_loads(std::int64_t k0, std::int64_t k1, Vec3* f, Vec3* t);
   void hold_angular_momentum(std::size_t body);
   void accumulate_loads();
   void move_meshes(double t);
@@ -331,6 +352,8 @@ class Simulation {
   std::vector<LoadStats> load_stats_;
   std::vector<std::string> warnings_;
   double speed_limit_ = 0.0;
+  /// Set by the integration, read by the neighbour stage: the displacement check's answer.
+  NeighborList::Due drift_due_ = NeighborList::Due::all;
   bool motion_suspect_ = false;  ///< the last kick saw a speed above the limit (or not finite)
   mutable ContactSummary summary_;
   mutable bool summary_valid_ = false;         ///< summary_ is that of the current contacts

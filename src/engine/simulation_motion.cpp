@@ -64,60 +64,82 @@ CLOD_MULTIVERSION_AVX2 void kick_drift_spheres(const SphereKickDrift& a, std::in
 
 }  // namespace
 
-void Simulation::kick_drift() {
-  if (!single_spheres_) {
-    kick_drift_clumps();
-    return;
+NeighborList::Due Simulation::kick_drift() {
+  const auto n = static_cast<std::int64_t>(bodies_.size());
+  spheres_.hot.resize(spheres_.size());  // a factory may have added bodies this step
+  spheres_.spin.resize(spheres_.size());
+  const bool check = neighbors_.checkable(spheres_);
+  const double travel = mesh_travel();
+  int exceeded = 0;
+  // Each thread its share of the bodies, the share of its ranges in the force stage; the share's
+  // spheres are checked against the neighbour list's bounds while they are in cache, and the
+  // bits or'd at the join, which is the step's only wait between the drift and the force stage.
+#pragma omp parallel if (n >= light_min_) reduction(| : exceeded)
+  {
+    const auto team = static_cast<std::int64_t>(omp_get_num_threads());
+    const auto th = static_cast<std::int64_t>(omp_get_thread_num());
+    exceeded |=
+        kick_drift_range(share_begin(n, th, team), share_begin(n, th + 1, team), check, travel);
   }
+  return check ? NeighborList::due_of(exceeded) : NeighborList::Due::all;
+}
+
+int Simulation::kick_drift_range(std::int64_t k0, std::int64_t k1, bool check, double mesh_travel) {
   const double h = 0.5 * dt_, dt = dt_;
   const Vec3 g = scenario_.simulation.gravity;
   BodyStore& b = bodies_;
-  const auto n = static_cast<std::int64_t>(b.size());
-  spheres_.hot.resize(spheres_.size());  // a factory may have added bodies this step
-  spheres_.spin.resize(spheres_.size());
-  const SphereKickDrift a{
-      b.position.data(),        b.velocity.data(),        b.angular_velocity.data(),
-      b.orientation.data(),     b.force.data(),           b.torque.data(),
-      b.inv_mass.data(),        b.inv_inertia.data(),     spheres_.radius.data(),
-      spheres_.material.data(), spheres_.position.data(), spheres_.hot.data(),
-      spheres_.spin.data()};
-  // The exponential map keeps |q| = 1 to round-off; renormalising every 64 steps bounds the drift.
-  const bool renormalise = (step_ & 63) == 0;
-  // Each thread its share of the bodies, the share of its ranges in the force stage.
-#pragma omp parallel if (n >= light_min_)
-  {
-    const auto team = static_cast<std::int64_t>(omp_get_num_threads());
-    const auto th = static_cast<std::int64_t>(omp_get_thread_num());
-    kick_drift_spheres(a, share_begin(n, th, team), share_begin(n, th + 1, team), h, dt, g,
-                       renormalise);
+  hold_prescribed(Hold::before_drift, k0, k1);
+  if (single_spheres_) {
+    const SphereKickDrift a{
+        b.position.data(),        b.velocity.data(),        b.angular_velocity.data(),
+        b.orientation.data(),     b.force.data(),           b.torque.data(),
+        b.inv_mass.data(),        b.inv_inertia.data(),     spheres_.radius.data(),
+        spheres_.material.data(), spheres_.position.data(), spheres_.hot.data(),
+        spheres_.spin.data()};
+    // The exponential map keeps |q| = 1 to round-off; renormalising every 64 steps bounds the
+    // drift.
+    kick_drift_spheres(a, k0, k1, h, dt, g, (step_ & 63) == 0);
+  } else {
+    // Rigid bodies of any shape (MODELS.md section 5): velocity Verlet for the translation; the
+    // world angular momentum gets the half kick and the orientation the torque-free motion over
+    // the drift by the implicit midpoint rule (engine/clump_drift.cpp). It is symmetric in time;
+    // |L| is kept exactly and the kinetic energy L.w/2 to O((|w| dt)^2) without drift.
+    const ClumpDrift a{b.position.data(),         b.velocity.data(),    b.angular_velocity.data(),
+                       b.angular_momentum.data(), b.orientation.data(), b.force.data(),
+                       b.torque.data(),           b.inv_mass.data(),    b.inv_inertia.data()};
+    drift_clumps(a, k0, k1, h, dt, g);
   }
-}
-
-void Simulation::kick_drift_clumps() {
-  // Rigid bodies of any shape (MODELS.md section 5): velocity Verlet for the translation; the
-  // world angular momentum gets the half kick and the orientation the torque-free motion over the
-  // drift by the implicit midpoint rule (engine/clump_drift.cpp). It is symmetric in time; |L| is
-  // kept exactly and the kinetic energy L.w/2 to O((|w| dt)^2) without drift.
-  BodyStore& b = bodies_;
-  const auto n = static_cast<std::int64_t>(b.size());
-  const ClumpDrift a{b.position.data(),         b.velocity.data(),    b.angular_velocity.data(),
-                     b.angular_momentum.data(), b.orientation.data(), b.force.data(),
-                     b.torque.data(),           b.inv_mass.data(),    b.inv_inertia.data()};
-#pragma omp parallel if (n >= light_min_)
-  {
-    const auto team = static_cast<std::int64_t>(omp_get_num_threads());
-    const auto th = static_cast<std::int64_t>(omp_get_thread_num());
-    drift_clumps(a, share_begin(n, th, team), share_begin(n, th + 1, team), 0.5 * dt_, dt_,
-                 scenario_.simulation.gravity);
+  hold_prescribed(Hold::after_drift, k0, k1);
+  if (!single_spheres_) {
+    update_sphere_range(k0, k1);
   }
+  if (!check) {
+    return 0;
+  }
+  const auto s0 = static_cast<std::size_t>(single_spheres_ ? k0 : b.sphere_begin[k0]);
+  const auto s1 = static_cast<std::size_t>(single_spheres_ ? k1 : b.sphere_begin[k1]);
+  return neighbors_.displaced(spheres_, s0, s1, mesh_travel);
 }
 
 void Simulation::limit_body_rolling() {
   if (!body_rolling_limit_ || !(dt_ > 0.0)) {
     return;
   }
-  BodyStore& b = bodies_;
-  const auto n = static_cast<std::int64_t>(b.size());
+  const auto n = static_cast<std::int64_t>(bodies_.size());
+#pragma omp parallel if (n >= light_min_)
+  {
+    const auto team = static_cast<std::int64_t>(omp_get_num_threads());
+    const auto th = static_cast<std::int64_t>(omp_get_thread_num());
+    limit_rolling_range(share_begin(n, th, team), share_begin(n, th + 1, team),
+                        bodies_.torque.data());
+  }
+}
+
+void Simulation::limit_rolling_range(std::int64_t k0, std::int64_t k1, Vec3* torque) {
+  if (!body_rolling_limit_ || !(dt_ > 0.0)) {
+    return;
+  }
+  const BodyStore& b = bodies_;
   const double* moment = spheres_.rolling_moment.data();
   // The standard rolling torque as a friction law (MODELS.md section 2; docs/scenario.md): a
   // body's contacts can resist its rotation with at most M = sum mu_r |F_ne| R. The force stage
@@ -125,8 +147,7 @@ void Simulation::limit_body_rolling() {
   // rest over the step, -I w / dt less the body's other torques, when that needs no more than M
   // (the body sticks, and stays at rest under a torque it can resist), else M against that
   // tendency (it rolls: -M u to round-off while I w / dt dominates, as EDEM's standard model).
-#pragma omp parallel for schedule(static) if (n >= light_min_)
-  for (std::int64_t k = 0; k < n; ++k) {
+  for (std::int64_t k = k0; k < k1; ++k) {
     double m = 0.0;
     for (std::int32_t s = b.sphere_begin[k]; s < b.sphere_begin[k + 1]; ++s) {
       m += moment[s];
@@ -138,7 +159,7 @@ void Simulation::limit_body_rolling() {
     const Vec3 w = b.angular_velocity[k];
     const double rate = norm(w);
     const Vec3 u = rate > 0.0 ? w * (1.0 / rate) : Vec3{};
-    const Vec3 other = b.torque[k] + u * m;
+    const Vec3 other = torque[k] + u * m;
     Vec3 stop;  // -I w / dt, I in the world frame
     if (single_spheres_) {
       stop = w * (-1.0 / (inv_i.x * dt_));
@@ -149,19 +170,17 @@ void Simulation::limit_body_rolling() {
     }
     const Vec3 need = stop - other;
     const double need2 = norm2(need);
-    b.torque[k] = need2 <= m * m ? stop : other + need * (m / std::sqrt(need2));
+    torque[k] = need2 <= m * m ? stop : other + need * (m / std::sqrt(need2));
   }
 }
 
-void Simulation::kick() {
+bool Simulation::kick_range(std::int64_t k0, std::int64_t k1, const Vec3* __restrict f,
+                            const Vec3* __restrict t) {
   const double h = 0.5 * dt_;
   const Vec3 g = scenario_.simulation.gravity;
   BodyStore& b = bodies_;
-  const auto n = static_cast<std::int64_t>(b.size());
   Vec3* __restrict v = b.velocity.data();
   Vec3* __restrict w = b.angular_velocity.data();
-  const Vec3* __restrict f = b.force.data();
-  const Vec3* __restrict t = b.torque.data();
   const double* __restrict inv_m = b.inv_mass.data();
   const Vec3* __restrict inv_i = b.inv_inertia.data();
   // The blow-up check's first look (check_motion), where the velocities are in registers anyway.
@@ -171,8 +190,7 @@ void Simulation::kick() {
     // Clumps: kick the world angular momentum, then w = R I^-1 R^T L.
     Vec3* __restrict am = b.angular_momentum.data();
     const Quat* __restrict q = b.orientation.data();
-#pragma omp parallel for schedule(static) reduction(| : bad) if (n >= light_min_)
-    for (std::int64_t k = 0; k < n; ++k) {
+    for (std::int64_t k = k0; k < k1; ++k) {
       const Vec3 vk = v[k] + (f[k] * inv_m[k] + g) * h;
       v[k] = vk;
       bad |= static_cast<int>(!(norm2(vk) <= limit2));
@@ -180,17 +198,23 @@ void Simulation::kick() {
       am[k] = L;
       w[k] = rotate(q[k], cmul(inv_i[k], rotate_inverse(q[k], L)));
     }
-    motion_suspect_ = bad != 0;
-    return;
+    return bad != 0;
   }
-#pragma omp parallel for schedule(static) reduction(| : bad) if (n >= light_min_)
-  for (std::int64_t k = 0; k < n; ++k) {
+  for (std::int64_t k = k0; k < k1; ++k) {
     const Vec3 vk = v[k] + (f[k] * inv_m[k] + g) * h;
     v[k] = vk;
     bad |= static_cast<int>(!(norm2(vk) <= limit2));  // also true for NaN
     w[k] += cmul(t[k], inv_i[k]) * h;
   }
-  motion_suspect_ = bad != 0;
+  return bad != 0;
+}
+
+bool Simulation::body_range(std::int64_t k0, std::int64_t k1, Vec3* f, Vec3* t) {
+  add_external_loads(k0, k1, f, t);
+  limit_rolling_range(k0, k1, t);
+  const bool bad = kick_range(k0, k1, f, t);
+  hold_prescribed(Hold::after_kick, k0, k1);
+  return bad;
 }
 
 void Simulation::pack_single_sphere(std::size_t k) {
@@ -206,8 +230,6 @@ void Simulation::update_spheres() {
   const auto n = static_cast<std::int64_t>(bodies_.size());
   spheres_.hot.resize(spheres_.size());
   spheres_.spin.resize(spheres_.size());
-  SphereHot* hot = spheres_.hot.data();
-  SphereSpin* spin = spheres_.spin.data();
   if (single_spheres_) {
 #pragma omp parallel for schedule(static) if (n >= light_min_)
     for (std::int64_t k = 0; k < n; ++k) {
@@ -215,8 +237,18 @@ void Simulation::update_spheres() {
     }
     return;
   }
-#pragma omp parallel for schedule(static) if (n >= light_min_)
-  for (std::int64_t k = 0; k < n; ++k) {
+#pragma omp parallel if (n >= light_min_)
+  {
+    const auto team = static_cast<std::int64_t>(omp_get_num_threads());
+    const auto th = static_cast<std::int64_t>(omp_get_thread_num());
+    update_sphere_range(share_begin(n, th, team), share_begin(n, th + 1, team));
+  }
+}
+
+void Simulation::update_sphere_range(std::int64_t k0, std::int64_t k1) {
+  SphereHot* hot = spheres_.hot.data();
+  SphereSpin* spin = spheres_.spin.data();
+  for (std::int64_t k = k0; k < k1; ++k) {
     for (std::int32_t s = bodies_.sphere_begin[k]; s < bodies_.sphere_begin[k + 1]; ++s) {
       const Vec3 offset = rotate(bodies_.orientation[k], spheres_.local_offset[s]);
       spheres_.offset[s] = offset;

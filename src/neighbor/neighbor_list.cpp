@@ -36,45 +36,59 @@ std::int32_t NeighborList::Grid::index(const Vec3& x) const {
   return (k * ny + j) * nx + i;
 }
 
-NeighborList::Due NeighborList::due(const SphereStore& spheres, double mesh_travel) const {
+bool NeighborList::checkable(const SphereStore& spheres) const {
   const std::size_t n = spheres.size();
-  if (reference_.size() != n || mesh_reference_.size() != n || allow2_.size() != n ||
-      mesh_allow_.size() != n) {
-    return Due::all;
-  }
+  return reference_.size() == n && mesh_reference_.size() == n && allow2_.size() == n &&
+         mesh_allow_.size() == n;
+}
+
+int NeighborList::displaced(const SphereStore& spheres, std::size_t s0, std::size_t s1,
+                            double mesh_travel) const {
   const Vec3* x = spheres.position.data();
   const Vec3* x0 = reference_.data();
   const Vec3* xm = mesh_reference_.data();
-  const double* allow2 = allow2_.data();
-  const double* mesh_allow = mesh_allow_.data();
   int exceeded = 0;
   // A pair of spheres missing from the list was more than the skin apart at the build and both
   // may have moved: half the skin each (or half a fast sphere's clearance, see `widen`). A sphere
   // and a moving mesh's triangle missing from it were more than the skin apart too, but only the
   // sphere's displacement and the mesh's travel add up: the whole skin (or the clearance). A mesh
   // that has travelled its bound makes the candidates stale whatever the spheres did (the limit
-  // is then negative and every sphere passes); the pairs are still checked. Bit 2: pairs stale;
-  // bit 1: mesh candidates stale.
-  const bool parallel = static_cast<std::int64_t>(n) >= kLightLoopFactor * parallel_min_;
+  // is then negative and every sphere passes); the pairs are still checked.
   if (wide_.empty()) {
     // No fast sphere since the last full build: every bound is the plain one, so the loop reads
     // no bound arrays (the reference bed's check costs what it did before the per-sphere bounds).
     const double half2 = 0.25 * skin_ * skin_;
     const double mesh_limit = skin_ - mesh_travel;
     const double mesh2 = mesh_limit > 0.0 ? mesh_limit * mesh_limit : -1.0;
-#pragma omp parallel for schedule(static) reduction(| : exceeded) if (parallel)
-    for (std::size_t s = 0; s < n; ++s) {
+    for (std::size_t s = s0; s < s1; ++s) {
       exceeded |= (norm2(x[s] - x0[s]) > half2 ? 2 : 0) | (norm2(x[s] - xm[s]) > mesh2 ? 1 : 0);
     }
-  } else {
-#pragma omp parallel for schedule(static) reduction(| : exceeded) if (parallel)
-    for (std::size_t s = 0; s < n; ++s) {
-      const double mesh_limit = mesh_allow[s] - mesh_travel;
-      const double mesh2 = mesh_limit > 0.0 ? mesh_limit * mesh_limit : -1.0;
-      exceeded |= (norm2(x[s] - x0[s]) > allow2[s] ? 2 : 0) | (norm2(x[s] - xm[s]) > mesh2 ? 1 : 0);
-    }
+    return exceeded;
   }
-  return (exceeded & 2) != 0 ? Due::all : (exceeded & 1) != 0 ? Due::meshes : Due::nothing;
+  const double* allow2 = allow2_.data();
+  const double* mesh_allow = mesh_allow_.data();
+  for (std::size_t s = s0; s < s1; ++s) {
+    const double mesh_limit = mesh_allow[s] - mesh_travel;
+    const double mesh2 = mesh_limit > 0.0 ? mesh_limit * mesh_limit : -1.0;
+    exceeded |= (norm2(x[s] - x0[s]) > allow2[s] ? 2 : 0) | (norm2(x[s] - xm[s]) > mesh2 ? 1 : 0);
+  }
+  return exceeded;
+}
+
+NeighborList::Due NeighborList::due(const SphereStore& spheres, double mesh_travel) const {
+  if (!checkable(spheres)) {
+    return Due::all;
+  }
+  const auto n = static_cast<std::int64_t>(spheres.size());
+  int exceeded = 0;
+#pragma omp parallel reduction(| : exceeded) if (n >= kLightLoopFactor * parallel_min_)
+  {
+    const auto team = static_cast<std::int64_t>(omp_get_num_threads());
+    const auto t = static_cast<std::int64_t>(omp_get_thread_num());
+    exceeded |= displaced(spheres, static_cast<std::size_t>(share_begin(n, t, team)),
+                          static_cast<std::size_t>(share_begin(n, t + 1, team)), mesh_travel);
+  }
+  return due_of(exceeded);
 }
 
 namespace {

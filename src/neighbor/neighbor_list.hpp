@@ -59,6 +59,17 @@ class NeighborList {
   /// the skin, or a fast sphere's clearance from the meshes' boxes (a sphere and a triangle may
   /// close it).
   Due due(const SphereStore& spheres, double mesh_travel = 0.0) const;
+  /// due()'s check of spheres [s0, s1) alone, for a thread team that has just moved them (the
+  /// step's integration, engine/simulation_team.cpp): bit 2 pairs stale, bit 1 mesh candidates
+  /// stale. The bits of all the ranges or'd together, given to due_of, are due()'s answer, for any
+  /// split; `checkable` false (the bounds are not of these spheres) makes it Due::all whatever
+  /// the bits.
+  int displaced(const SphereStore& spheres, std::size_t s0, std::size_t s1,
+                double mesh_travel) const;
+  bool checkable(const SphereStore& spheres) const;
+  static Due due_of(int bits) {
+    return (bits & 2) != 0 ? Due::all : (bits & 1) != 0 ? Due::meshes : Due::nothing;
+  }
   /// Rebuilds pairs and wall pairs; with `reorder` it first sorts the bodies by cell (which
   /// renumbers bodies and spheres). Histories of pairs still in the list are kept. Mesh
   /// walls are searched through each mesh's own tree, so a sphere tests only the triangles near it.
