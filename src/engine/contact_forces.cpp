@@ -291,48 +291,53 @@ ContactViews views_of(const ForceStage& st) {
 
 }  // namespace
 
-void evaluate_contacts(const ForceStage& st) {
-  const ContactViews v = views_of(st);
+void prepare_contacts(const ForceStage& st) {
   std::vector<ContactBatch>& scratch = *st.scratch;
   const int threads = omp_get_max_threads();
   if (scratch.size() < 2 * static_cast<std::size_t>(threads)) {
     scratch.resize(2 * static_cast<std::size_t>(threads));
   }
+}
+
+void contacts_in_team(const ForceStage& st, std::int64_t t, std::int64_t team, double& max_fn) {
+  const ContactViews v = views_of(st);
+  std::vector<ContactBatch>& scratch = *st.scratch;
   const std::int64_t n = v.n, ranges = v.ranges;
   const std::int32_t* range_begin = v.range_begin;
-
   // Even ranges, then odd ones: range r writes only ranges r and r + 1, so the ranges of one
   // phase are independent, and each sphere's loads come in the same order on any thread count.
   // A thread takes the ranges that start in its share of the spheres (share_begin), the share the
   // one-sphere integration gives it: the spheres' lines then stay in its core's cache (with
   // ranges handed out dynamically, half of them moved between the cores twice a step, and two
   // threads ran the integration slower than one).
+  auto first_range_from = [&](std::int64_t sphere) {
+    return static_cast<std::int64_t>(std::lower_bound(range_begin, range_begin + ranges, sphere) -
+                                     range_begin);
+  };
+  const std::int64_t r0 = first_range_from(share_begin(n, t, team));
+  const std::int64_t r1 = t + 1 == team ? ranges : first_range_from(share_begin(n, t + 1, team));
+  for (std::int64_t phase = 0; phase < 2; ++phase) {
+    for (std::int64_t r = r0 + ((r0 % 2) != phase ? 1 : 0); r < r1; r += 2) {
+      run_range(v, scratch, r, max_fn);
+    }
+    // After the odd phase the region's own join is the barrier (one wait less), unless a tail
+    // runs in the region: it reads every sphere's loads.
+    if (phase == 0 || (st.tail.run != nullptr && team > 1)) {
+#pragma omp barrier
+    }
+  }
+  if (st.tail.run != nullptr) {
+    st.tail.run(st.tail.context, t, team);
+  }
+}
+
+void evaluate_contacts(const ForceStage& st) {
+  prepare_contacts(st);
+  const auto n = static_cast<std::int64_t>(st.spheres->size());
   // The largest |F.n| of the sphere pairs: a maximum, the same for any order and thread count.
   double max_fn = 0.0;
 #pragma omp parallel if (n >= st.parallel_min) reduction(max : max_fn)
-  {
-    const auto team = static_cast<std::int64_t>(omp_get_num_threads());
-    const auto t = static_cast<std::int64_t>(omp_get_thread_num());
-    auto first_range_from = [&](std::int64_t sphere) {
-      return static_cast<std::int64_t>(std::lower_bound(range_begin, range_begin + ranges, sphere) -
-                                       range_begin);
-    };
-    const std::int64_t r0 = first_range_from(share_begin(n, t, team));
-    const std::int64_t r1 = t + 1 == team ? ranges : first_range_from(share_begin(n, t + 1, team));
-    for (std::int64_t phase = 0; phase < 2; ++phase) {
-      for (std::int64_t r = r0 + ((r0 % 2) != phase ? 1 : 0); r < r1; r += 2) {
-        run_range(v, scratch, r, max_fn);
-      }
-      // After the odd phase the region's own join is the barrier (one wait less), unless a tail
-      // runs in the region: it reads every sphere's loads.
-      if (phase == 0 || (st.tail.run != nullptr && team > 1)) {
-#pragma omp barrier
-      }
-    }
-    if (st.tail.run != nullptr) {
-      st.tail.run(st.tail.context, t, team);
-    }
-  }
+  { contacts_in_team(st, omp_get_thread_num(), omp_get_num_threads(), max_fn); }
   st.pairs->max_normal_force = max_fn;
 }
 

@@ -46,6 +46,13 @@ struct ForceStage {
 /// Evaluates all contacts; leaves the contact force and torque of every sphere in
 /// spheres.force / spheres.torque.
 void evaluate_contacts(const ForceStage& stage);
+/// evaluate_contacts in a parallel region of the caller's (engine/simulation_step.cpp): first
+/// prepare_contacts on one thread outside the region, then contacts_in_team on every thread t of
+/// the team (t, team size), which passes barriers of the region; `max_fn` gets the thread's
+/// largest |F.n| of the sphere pairs, to be reduced by max into pairs->max_normal_force.
+void prepare_contacts(const ForceStage& stage);
+void contacts_in_team(const ForceStage& stage, std::int64_t thread, std::int64_t team,
+                      double& max_fn);
 
 /// Sums sphere forces onto their bodies (torque about the centre of mass). Bodies of one sphere
 /// each take their spheres' arrays by a swap (the force stage overwrites the spheres' loads).

@@ -5,6 +5,7 @@
 //   -> loads. Output happens only between steps, by observers reading the stores.
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -224,13 +225,37 @@ class Simulation {
   /// The context of every step, built once at set-up (after the stores exist).
   void build_step_context();
   // The stages of one step, in order (step()): each a named function over the context.
-  void integrate_stage();  ///< factories, kick + drift, prescribed bodies, spheres, meshes
-  void neighbor_stage();   ///< walls switched on or off, the lists rebuilt when due
-  void contact_stage();    ///< bonds due, contact forces, bond forces, then the body stage
-  void body_stage();       ///< loads onto bodies, the closing half kick, the clock
+  /// Factories, meshes, walls switched, kick + drift, prescribed bodies, spheres; true when the
+  /// rest of the step ran in the drift's parallel region too (step_in_one_region).
+  bool integrate_stage();
+  void neighbor_stage();  ///< walls switched on or off, the lists rebuilt when due
+  void contact_stage();   ///< bonds due, contact forces, bond forces, then the body stage
+  void body_stage();      ///< loads onto bodies, the closing half kick, the clock
   /// Without bonds: the contact forces and the body stage in one parallel region (the body
   /// loops as the force stage's tail), timed apart on thread 0.
   void contacts_and_bodies();
+  /// The whole step after its serial start in one parallel region when the neighbour lists are
+  /// not due: kick + drift + displacement check, a barrier, the contact forces, the body stage.
+  /// False (and the lists' answer in drift_due_) if they are due: the drift is done, the rest
+  /// of the step is for the neighbour and contact stages.
+  bool step_in_one_region();
+  /// What the body stage's tail (ForceStage::Tail) works on, and what it hands back.
+  struct BodyTail {
+    Simulation* sim;
+    Vec3* f;
+    Vec3* t;
+    std::atomic<bool> bad{false};
+    double split = 0.0;  ///< thread 0's clock when every load was in
+  };
+  ForceStage::Tail body_tail(BodyTail& tail);
+  /// After a region with the body tail: the one-sphere loads swapped in, the clock, the
+  /// contact and body stages' times (the contacts from `contacts_from`, thread 0's clock).
+  void finish_body_tail(const BodyTail& tail, double contacts_from);
+  /// The body stage can run as the force stage's tail (no bonds between them).
+  bool bodies_in_tail() const;
+  ForceStage force_stage_now() const;
+  /// A bond law forms its bonds by time t (form_due_bonds would add some).
+  bool bonds_due_by(double t) const;
   void advance_clock();
   void load_stage();  ///< the geometries' loads and their statistics
   void add_external_loads();
@@ -354,6 +379,8 @@ class Simulation {
   double speed_limit_ = 0.0;
   /// Set by the integration, read by the neighbour stage: the displacement check's answer.
   NeighborList::Due drift_due_ = NeighborList::Due::all;
+  bool switched_ = false;        ///< a wall's activity changed this step (its lists are stale)
+  std::vector<int> team_bits_;   ///< step_in_one_region: each thread's displacement bits
   bool motion_suspect_ = false;  ///< the last kick saw a speed above the limit (or not finite)
   mutable ContactSummary summary_;
   mutable bool summary_valid_ = false;         ///< summary_ is that of the current contacts

@@ -73,7 +73,7 @@ NeighborList::Due Simulation::kick_drift() {
   int exceeded = 0;
   // Each thread its share of the bodies, the share of its ranges in the force stage; the share's
   // spheres are checked against the neighbour list's bounds while they are in cache, and the
-  // bits or'd at the join, which is the step's only wait between the drift and the force stage.
+  // bits or'd at the join. (Most steps do this in step_in_one_region instead.)
 #pragma omp parallel if (n >= light_min_) reduction(| : exceeded)
   {
     const auto team = static_cast<std::int64_t>(omp_get_num_threads());

@@ -1,11 +1,12 @@
 // One step's stages (MODELS.md section 6) and the thread team they run on. A fork and a join of
 // an OpenMP team, or a barrier, is a point where one thread waits for the other, and on a step of
 // half a millisecond each costs: with libgomp's short spin (cli/openmp_wait.cpp) a futex sleep
-// and wake, tens of microseconds (ARCHITECTURE.md, "Threads that wait"). So the step has two
-// parallel regions: the kick, drift and displacement check (kick_drift), and the contact forces
-// with the body stage as their tail (contacts_and_bodies); between them the serial neighbour
-// stage, whose rebuilds have teams of their own. Every thread takes the same share of the bodies
-// (share_begin) in both, so the work needs no barrier beyond the force stage's own.
+// and wake, tens of microseconds (ARCHITECTURE.md, "Threads that wait"). So a step whose
+// neighbour lists are not due (nearly all) is one parallel region: kick, drift and displacement
+// check, a barrier, the contact forces with their phase barrier, a barrier, the body stage
+// (step_in_one_region). A step that rebuilds, or one with bonds, takes two or more. Every thread
+// takes the same share of the bodies (share_begin) throughout, so the body work needs no barrier
+// beyond those.
 #include <omp.h>
 
 #include <atomic>
@@ -61,7 +62,8 @@ void Simulation::add_external_loads(std::int64_t k0, std::int64_t k1, Vec3* f, V
   }
 }
 
-void Simulation::integrate_stage() {
+bool Simulation::integrate_stage() {
+  const double start = omp_get_wtime();
   if (factories_pending_) {
     run_factories(true);
   }
@@ -70,14 +72,70 @@ void Simulation::integrate_stage() {
   if (!meshes_.empty()) {
     move_meshes(static_cast<double>(step_ + 1) * dt_);
   }
+  // A wall that appears or goes (its activity window) changes the candidates: rebuild.
+  switched_ = update_activity(time_ + dt_);
+  stage_seconds_[static_cast<int>(Stage::integrate)] += omp_get_wtime() - start;
+  if (!switched_ && bodies_in_tail() && !bonds_due_by(time_ + dt_) &&
+      neighbors_.checkable(spheres_)) {
+    return step_in_one_region();
+  }
+  StageTimer t(stage_seconds_, Stage::integrate);
   drift_due_ = kick_drift();
+  return false;
+}
+
+bool Simulation::step_in_one_region() {
+  const double start = omp_get_wtime();
+  const auto n = static_cast<std::int64_t>(bodies_.size());
+  const auto spheres = static_cast<std::int64_t>(spheres_.size());
+  spheres_.hot.resize(spheres_.size());
+  spheres_.spin.resize(spheres_.size());
+  const double travel = mesh_travel();
+  ForceStage stage = force_stage_now();
+  BodyTail tail{this, nullptr, nullptr};
+  stage.tail = body_tail(tail);
+  prepare_contacts(stage);
+  team_bits_.assign(static_cast<std::size_t>(omp_get_max_threads()), 0);
+  int* bits = team_bits_.data();
+  double max_fn = 0.0, drifted = start;
+  // The neighbour stage between the drift and the forces is a barrier here when the lists are
+  // not due (nearly every step): every thread ors the same bits, in the same order.
+#pragma omp parallel if (spheres >= heavy_min_) reduction(max : max_fn)
+  {
+    const auto team = static_cast<std::int64_t>(omp_get_num_threads());
+    const auto th = static_cast<std::int64_t>(omp_get_thread_num());
+    bits[th] =
+        kick_drift_range(share_begin(n, th, team), share_begin(n, th + 1, team), true, travel);
+#pragma omp barrier
+    int due = 0;
+    for (std::int64_t k = 0; k < team; ++k) {
+      due |= bits[k];
+    }
+    if (th == 0) {
+      drifted = omp_get_wtime();
+    }
+    if (due == 0) {
+      contacts_in_team(stage, th, team, max_fn);
+    }
+  }
+  stage_seconds_[static_cast<int>(Stage::integrate)] += drifted - start;
+  int due = 0;
+  for (const int b : team_bits_) {
+    due |= b;
+  }
+  if (due != 0) {
+    drift_due_ = NeighborList::due_of(due);
+    return false;
+  }
+  summary_valid_ = false;  // the contacts changed
+  pairs_.max_normal_force = max_fn;
+  finish_body_tail(tail, drifted);
+  return true;
 }
 
 void Simulation::neighbor_stage() {
-  // A wall that appears or goes (its activity window) changes the candidates: rebuild.
-  const bool switched = update_activity(time_ + dt_);
   const NeighborList::Due due = drift_due_;  // checked by the drift's team
-  if (switched || due == NeighborList::Due::all) {
+  if (switched_ || due == NeighborList::Due::all) {
     rebuild_neighbors();
   } else if (due == NeighborList::Due::meshes) {
     // Only the moving meshes have outrun the skin: their candidates alone, no reorder.
@@ -86,9 +144,22 @@ void Simulation::neighbor_stage() {
   }
 }
 
+bool Simulation::bodies_in_tail() const {
+  return bonds_.size() == 0 && (!single_spheres_ || spheres_.force.size() == bodies_.force.size());
+}
+
+bool Simulation::bonds_due_by(double t) const {
+  for (std::size_t k = 0; k < bonds_due_.size(); ++k) {
+    if (bonds_due_[k] && bond_table_.laws()[k].form_at <= t) {
+      return true;
+    }
+  }
+  return false;
+}
+
 void Simulation::contact_stage() {
   form_due_bonds(time_ + dt_);
-  if (bonds_.size() == 0 && (!single_spheres_ || spheres_.force.size() == bodies_.force.size())) {
+  if (bodies_in_tail()) {
     contacts_and_bodies();
     return;
   }
@@ -97,24 +168,22 @@ void Simulation::contact_stage() {
   body_stage();
 }
 
-void Simulation::contacts_and_bodies() {
-  summary_valid_ = false;  // the contacts change
+ForceStage Simulation::force_stage_now() const {
   ForceStage stage = context_.force;
   stage.history_dt = dt_;
-  stage.single_spheres = single_spheres_;
+  stage.single_spheres = single_spheres_;  // a factory's clumps may end it
+  return stage;
+}
+
+ForceStage::Tail Simulation::body_tail(BodyTail& tail) {
   // One-sphere bodies' loads are the spheres' (reduce_to_bodies swaps the arrays): the tail
-  // works on the spheres' arrays, swapped after the region.
-  struct Tail {
-    Simulation* sim;
-    Vec3* f;
-    Vec3* t;
-    std::atomic<bool> bad{false};
-    double split = 0.0;  ///< thread 0's clock when the loads were in
-  } tail{this, single_spheres_ ? spheres_.force.data() : bodies_.force.data(),
-         single_spheres_ ? spheres_.torque.data() : bodies_.torque.data()};
-  stage.tail.context = &tail;
-  stage.tail.run = [](void* context, std::int64_t th, std::int64_t team) {
-    Tail& a = *static_cast<Tail*>(context);
+  // works on the spheres' arrays, swapped after the region (finish_body_tail).
+  tail.f = single_spheres_ ? spheres_.force.data() : bodies_.force.data();
+  tail.t = single_spheres_ ? spheres_.torque.data() : bodies_.torque.data();
+  ForceStage::Tail out;
+  out.context = &tail;
+  out.run = [](void* context, std::int64_t th, std::int64_t team) {
+    BodyTail& a = *static_cast<BodyTail*>(context);
     Simulation& s = *a.sim;
     if (th == 0) {
       a.split = omp_get_wtime();
@@ -128,15 +197,27 @@ void Simulation::contacts_and_bodies() {
       a.bad.store(true, std::memory_order_relaxed);
     }
   };
-  const double start = omp_get_wtime();
-  evaluate_contacts(stage);
+  return out;
+}
+
+void Simulation::finish_body_tail(const BodyTail& tail, double contacts_from) {
   if (single_spheres_) {
     reduce_to_bodies(spheres_, bodies_, true, light_min_);  // the swap
   }
   motion_suspect_ = tail.bad.load(std::memory_order_relaxed);
   advance_clock();
-  stage_seconds_[static_cast<int>(Stage::contacts)] += tail.split - start;
+  stage_seconds_[static_cast<int>(Stage::contacts)] += tail.split - contacts_from;
   stage_seconds_[static_cast<int>(Stage::bodies)] += omp_get_wtime() - tail.split;
+}
+
+void Simulation::contacts_and_bodies() {
+  summary_valid_ = false;  // the contacts change
+  ForceStage stage = force_stage_now();
+  BodyTail tail{this, nullptr, nullptr};
+  stage.tail = body_tail(tail);
+  const double start = omp_get_wtime();
+  evaluate_contacts(stage);
+  finish_body_tail(tail, start);
 }
 
 void Simulation::body_stage() {
@@ -163,24 +244,17 @@ void Simulation::advance_clock() {
 void Simulation::load_stage() { accumulate_loads(); }
 
 void Simulation::step() {
-  // The stages in order, each timed under its name (the contact stage times its contacts, its
-  // bonds and the body stage apart: Stage::count here).
-  struct Entry {
-    Stage timed;
-    void (Simulation::*run)();
-  };
-  static constexpr Entry kStages[] = {{Stage::integrate, &Simulation::integrate_stage},
-                                      {Stage::neighbor, &Simulation::neighbor_stage},
-                                      {Stage::count, &Simulation::contact_stage},
-                                      {Stage::loads, &Simulation::load_stage}};
-  for (const Entry& e : kStages) {
-    if (e.timed == Stage::count) {
-      (this->*e.run)();
-    } else {
-      StageTimer t(stage_seconds_, e.timed);
-      (this->*e.run)();
+  // The stages in order, each timed under its name (integrate_stage and contact_stage time
+  // their parts themselves).
+  if (!integrate_stage()) {
+    {
+      StageTimer t(stage_seconds_, Stage::neighbor);
+      neighbor_stage();
     }
+    contact_stage();
   }
+  StageTimer t(stage_seconds_, Stage::loads);
+  load_stage();
 }
 
 }  // namespace clod
