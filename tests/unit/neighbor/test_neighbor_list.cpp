@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/parallel.hpp"
 #include "neighbor_world.hpp"
 
 namespace clod {
@@ -220,6 +221,47 @@ TEST_F(NeighborListTest, MovingMeshOutrunsTheWholeSkinNotHalf) {
             Due::all);  // a mesh past the skin: pairs still checked
   EXPECT_EQ(list.stats().builds, 1);
   EXPECT_EQ(list.stats().mesh_builds, 1);
+}
+
+TEST_F(NeighborListTest, DisplacedOverSharesIsDue) {
+  // The one-region step (engine/simulation_step.cpp) checks each thread's share of the spheres
+  // (displaced) and ors the bits: for any split the answer must be due()'s, and only the share
+  // that holds the moved sphere may report it.
+  World w = random_world(5);
+  const double skin = 4e-4;
+  NeighborList list(skin);
+  EXPECT_FALSE(list.checkable(w.spheres));  // never built: no bounds for these spheres
+  list.build(w.bodies, w.spheres, w.pairs, w.walls, {}, ranges(2, 0.0), true);
+  ASSERT_TRUE(list.checkable(w.spheres));
+  const auto n = static_cast<std::int64_t>(w.spheres.size());
+  ASSERT_GT(n, 78);
+  auto ored = [&](std::int64_t team, double travel) {
+    int bits = 0;
+    for (std::int64_t t = 0; t < team; ++t) {
+      bits |= list.displaced(w.spheres, static_cast<std::size_t>(share_begin(n, t, team)),
+                             static_cast<std::size_t>(share_begin(n, t + 1, team)), travel);
+    }
+    return bits;
+  };
+  const Vec3 dir = normalized(Vec3{2.0, 1.0, -2.0});
+  std::vector<NeighborList::Due> seen;
+  for (const double move : {0.0, 0.3, 0.21}) {  // 0, 0.3 and 0.51 of the skin in all
+    w.spheres.position[77] += dir * (move * skin);
+    for (const double travel : {0.0, 0.71 * skin, 2.0 * skin}) {
+      const NeighborList::Due want = list.due(w.spheres, travel);
+      seen.push_back(want);
+      for (std::int64_t team = 1; team <= 5; ++team) {
+        EXPECT_EQ(NeighborList::due_of(ored(team, travel)), want) << team << " " << travel;
+      }
+    }
+  }
+  // Every answer was reached: nothing, meshes (0.3 skin and 0.71 travel) and all.
+  EXPECT_EQ(seen[0], NeighborList::Due::nothing);
+  EXPECT_EQ(seen[4], NeighborList::Due::meshes);
+  EXPECT_EQ(seen[6], NeighborList::Due::all);
+  EXPECT_EQ(list.displaced(w.spheres, 0, 77, 0.0), 0);
+  EXPECT_EQ(list.displaced(w.spheres, 77, 78, 0.0), 2);  // pairs stale, the meshes not
+  EXPECT_EQ(list.displaced(w.spheres, 78, static_cast<std::size_t>(n), 0.0), 0);
 }
 
 /// Three unit spheres on the x axis; the cell size is 2 r + skin = 2.1, the grid starts at C.
