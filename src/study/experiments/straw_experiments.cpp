@@ -364,8 +364,8 @@ std::vector<ParamDef> straw_keys(const ExperimentOptions& o, bool cut, bool seed
     k.push_back({"stop_margin", 0.005, "m",
                  "the disk is clear when its circle is this far past the tube's outside", 0, 1,
                  true});
-    k.push_back({"quiet_time", 0.1, "s", "the cut ends when no bond has broken for this long",
-                 1e-4, 100, true});
+    k.push_back({"quiet_time", 0.1, "s", "the cut ends when no bond has broken for this long", 1e-4,
+                 100, true});
     k.push_back({"quiet_speed", 0.0, "m/s",
                  "and every body is slower than this (0: not checked: chips ride with the disk)", 0,
                  100, true});
