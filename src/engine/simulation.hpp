@@ -47,10 +47,11 @@ struct LoadStats {
 
 /// What the blow-up checks saw (docs/checkpoints.md "Blow-ups"): the first body found.
 struct HealthIssue {
-  enum class Kind { none, non_finite, too_fast, overlap, mesh_too_fast } kind = Kind::none;
+  enum class Kind { none, non_finite, too_fast, overlap, mesh_too_fast, stiff_step } kind = Kind::none;
   std::int64_t body_id = -1;
   double value =
-      0.0;  ///< the speed (m/s), the overlap / radius, or a mesh's travel per step / radius
+      0.0;  ///< the speed (m/s), the overlap / radius, a mesh's travel per step / radius, or
+            ///< dt x the stiffest body's contact frequency bound
   double limit = 0.0;
   int mesh_geometry = -1;  ///< an overlap with this mesh geometry (-1: another contact)
   explicit operator bool() const { return kind != Kind::none; }
@@ -134,6 +135,12 @@ class Simulation {
   /// The deepest contact relative to the smaller radius, when it is above `ratio` (a pass over
   /// the contacts: called every few steps).
   HealthIssue check_overlaps(double ratio) const;
+  /// The time step against the stiffness the contacts have reached: dt x omega_max above
+  /// `ratio`, where omega_max^2 bounds the largest normal-mode frequency of the contacts' springs
+  /// (Gershgorin over each body's row: twice the tangent normal stiffnesses of its pair contacts
+  /// plus those of its wall contacts, over its mass). Velocity Verlet is stable below 2; the
+  /// Rayleigh step assumes small overlaps, this follows the overlaps reached (a pressed bed).
+  HealthIssue check_step(double ratio) const;
   /// m/s: kSpeedFactor times the largest speed the scenario gives anything (factories, moving
   /// geometries, prescribed bodies) or that a fall through the domain would reach.
   double speed_limit() const { return speed_limit_; }
@@ -152,6 +159,9 @@ class Simulation {
   double max_overlap() const;
   /// Largest normal force of any contact, sphere or wall (N).
   double max_normal_force() const;
+  /// dt x the largest contact frequency bound of any body (check_step): velocity Verlet is
+  /// unstable above 2 for the contact springs alone (0 without contacts).
+  double step_ratio() const;
 
   /// Everything that decides the later bits of the run (checkpoints, docs/checkpoints.md).
   void save_state(StateWriter& out) const;
@@ -283,8 +293,10 @@ class Simulation {
   double mesh_travel() const;
   double reference_speed() const;
   /// One active contact as the post-step walk sees it (for_each_contact).
+  static constexpr std::size_t kNoSphere = static_cast<std::size_t>(-1);
   struct ContactSample {
     std::size_t i = 0;         ///< its sphere (the first of a pair)
+    std::size_t j = kNoSphere;  ///< the pair's other sphere (kNoSphere for a wall)
     double overlap = 0.0;      ///< m (negative for a JKR pair beyond touching)
     double radius = 0.0;       ///< m: the smaller of a pair's, the sphere's for a wall
     double r_eff = 0.0;        ///< m, R* of the Hertz energy
@@ -306,8 +318,12 @@ class Simulation {
     double deepest = 0.0;           ///< the largest overlap / radius (first in walk order)
     std::int64_t deepest_body = -1;
     int deepest_mesh = -1;
+    double step_ratio = 0.0;  ///< dt x omega_max (check_step)
+    std::int64_t stiffest_body = -1;
   };
   const ContactSummary& contact_summary() const;
+  /// One contact's tangent normal stiffness into body_stiffness_ (contact_summary).
+  void add_contact_stiffness(const ContactSample& c, const PairLaw& law) const;
 
   Scenario scenario_;
   std::vector<TemplateMass> template_mass_;  ///< before time_report_: the step depends on them
@@ -385,6 +401,7 @@ class Simulation {
   mutable ContactSummary summary_;
   mutable bool summary_valid_ = false;         ///< summary_ is that of the current contacts
   mutable std::vector<double> sphere_energy_;  ///< scratch of contact_summary()
+  mutable std::vector<double> body_stiffness_;  ///< scratch of contact_summary(), N/m
   std::array<double, static_cast<int>(Stage::count)> stage_seconds_{};
 };
 

@@ -44,7 +44,7 @@ void Simulation::for_each_contact(F&& f) const {
       }
       const auto j = static_cast<std::size_t>(pairs_.j[static_cast<std::size_t>(p)]);
       const double rj = spheres_.radius[j];
-      f(ContactSample{i, ri + rj - norm(spheres_.position[i] - spheres_.position[j]),
+      f(ContactSample{i, j, ri + rj - norm(spheres_.position[i] - spheres_.position[j]),
                       std::min(ri, rj), ri * rj / (ri + rj), spheres_.material[j], -1, -1.0});
     }
     for (std::int32_t k = walls_.begin[i]; k < walls_.begin[i + 1]; ++k) {
@@ -55,16 +55,33 @@ void Simulation::for_each_contact(F&& f) const {
       const Primitive& prim = primitives_[static_cast<std::size_t>(walls_.primitive[q])];
       const WallDistance wd = wall_distance(prim, spheres_.position[i], ri);
       if (wd.found) {
-        f(ContactSample{i, ri - wd.gap, ri, ri, prim.material, -1,
+        f(ContactSample{i, kNoSphere, ri - wd.gap, ri, ri, prim.material, -1,
                         std::fabs(dot(walls_.force[q], wd.normal))});
       }
     }
     for_mesh_rows(i, [&](std::size_t q) {
       const int mat = meshes_[static_cast<std::size_t>(mesh_of(walls_.geometry[q]))].material;
-      f(ContactSample{i, walls_.overlap[q], ri, ri, mat, walls_.geometry[q],
+      f(ContactSample{i, kNoSphere, walls_.overlap[q], ri, ri, mat, walls_.geometry[q],
                       std::fabs(dot(walls_.force[q], walls_.normal[q]))});
     });
   }
+}
+
+void Simulation::add_contact_stiffness(const ContactSample& c, const PairLaw& law) const {
+  // The tangent of Hertz's normal force, 2 E* sqrt(R* delta); EEPA's reloading branch is
+  // 1 / (1 - lambda_p) stiffer than its loading one at the same overlap (contact/eepa.hpp). A
+  // body's Gershgorin row counts a pair contact twice (its diagonal and its neighbour's entry).
+  double k = 2.0 * law.hertz.e_star * std::sqrt(c.r_eff * c.overlap);
+  if (law.eepa) {
+    k /= 1.0 - law.eepa_params.plasticity;
+  }
+  const auto bi = static_cast<std::size_t>(spheres_.body[c.i]);
+  if (c.j == kNoSphere) {
+    body_stiffness_[bi] += k;
+    return;
+  }
+  body_stiffness_[bi] += 2.0 * k;
+  body_stiffness_[static_cast<std::size_t>(spheres_.body[c.j])] += 2.0 * k;
 }
 
 const Simulation::ContactSummary& Simulation::contact_summary() const {
@@ -75,11 +92,13 @@ const Simulation::ContactSummary& Simulation::contact_summary() const {
   s.max_normal_force = pairs_.max_normal_force;  // the force stage's, over the sphere pairs
   s.deepest = -std::numeric_limits<double>::infinity();
   sphere_energy_.assign(spheres_.size(), 0.0);
+  body_stiffness_.assign(bodies_.size(), 0.0);
   for_each_contact([&](const ContactSample& c) {
     s.max_overlap = std::max(s.max_overlap, c.overlap);
     if (c.overlap > 0.0) {
-      sphere_energy_[c.i] += hertz_normal_energy(
-          laws_(spheres_.material[c.i], c.material).hertz.e_star, c.r_eff, c.overlap);
+      const PairLaw& law = laws_(spheres_.material[c.i], c.material);
+      sphere_energy_[c.i] += hertz_normal_energy(law.hertz.e_star, c.r_eff, c.overlap);
+      add_contact_stiffness(c, law);
     }
     if (c.normal_force >= 0.0) {
       s.max_normal_force = std::max(s.max_normal_force, c.normal_force);
@@ -91,6 +110,13 @@ const Simulation::ContactSummary& Simulation::contact_summary() const {
       s.deepest_mesh = c.mesh_geometry;
     }
   });
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    const double w2 = body_stiffness_[b] / bodies_.mass[b];
+    if (dt_ * dt_ * w2 > s.step_ratio * s.step_ratio) {
+      s.step_ratio = dt_ * std::sqrt(w2);
+      s.stiffest_body = bodies_.id[b];
+    }
+  }
   s.elastic_energy = deterministic_sum(
       sphere_energy_.size(), [&](std::size_t i) { return sphere_energy_[i]; }, heavy_min_);
   summary_ = s;
@@ -114,5 +140,7 @@ std::int64_t Simulation::contact_count() const {
 double Simulation::max_overlap() const { return contact_summary().max_overlap; }
 
 double Simulation::max_normal_force() const { return contact_summary().max_normal_force; }
+
+double Simulation::step_ratio() const { return contact_summary().step_ratio; }
 
 }  // namespace clod

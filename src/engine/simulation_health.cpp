@@ -99,6 +99,18 @@ HealthIssue Simulation::check_overlaps(double ratio) const {
   return worst;
 }
 
+HealthIssue Simulation::check_step(double ratio) const {
+  const ContactSummary& s = contact_summary();
+  HealthIssue h;
+  if (s.step_ratio > ratio) {
+    h.kind = HealthIssue::Kind::stiff_step;
+    h.value = s.step_ratio;
+    h.limit = ratio;
+    h.body_id = s.stiffest_body;
+  }
+  return h;
+}
+
 HealthIssue Simulation::check_meshes(double ratio) const {
   if (meshes_.empty() || spheres_.size() == 0) {
     return {};

@@ -123,7 +123,7 @@ void ResultsWriter::open_timeseries(const Simulation& sim, const ObserverState* 
       header += fmt::format(",{}.{}", g.name, c);
     }
   }
-  header += ",elastic_energy,max_normal_force\n";
+  header += ",elastic_energy,max_normal_force,step_ratio\n";
   std::fputs(header.c_str(), timeseries_);
 }
 
@@ -156,7 +156,8 @@ void ResultsWriter::sample(const Simulation& sim) {
     row += fmt::format(",{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}", l.force.x, l.force.y,
                        l.force.z, norm(l.force), l.torque.x, l.torque.y, l.torque.z);
   }
-  row += fmt::format(",{:.9g},{:.9g}\n", sim.elastic_energy(), sim.max_normal_force());
+  row += fmt::format(",{:.9g},{:.9g},{:.4g}\n", sim.elastic_energy(), sim.max_normal_force(),
+                     sim.step_ratio());
   std::fputs(row.c_str(), timeseries_);
 }
 

@@ -127,6 +127,17 @@ constexpr double kOverlapStop = 1.0;
 constexpr std::int64_t kOverlapEvery = 64;
 /// A mesh touching particles may move at most this fraction of the smallest radius in one step.
 constexpr double kMeshStep = 0.5;
+/// dt x omega_max (Simulation::check_step) that draws a warning, once per run. Velocity Verlet
+/// loses stability at 2 for an undamped spring; the bound is an upper one (Gershgorin), but the
+/// tangential springs with the spheres' rotation ring about 1.6 times faster than the normal ones
+/// it counts, so the warning comes at half the limit.
+constexpr double kStepWarning = 1.0;
+
+/// The warnings given once per run.
+struct Warned {
+  bool overlap = false;
+  bool step = false;
+};
 
 std::string describe(const HealthIssue& h, const Simulation& sim) {
   switch (h.kind) {
@@ -151,6 +162,12 @@ std::string describe(const HealthIssue& h, const Simulation& sim) {
           "in one step (limit {:.3g})",
           sim.scenario().geometries[static_cast<std::size_t>(h.mesh_geometry)].name, h.body_id,
           h.value, h.limit);
+    case HealthIssue::Kind::stiff_step:
+      return fmt::format(
+          "dt x omega_max is {:.3g} for the contacts of body {} (warning above {:.3g}, unstable "
+          "from 2): its overlaps have stiffened them beyond what the Rayleigh step assumes; lower "
+          "simulation.time_step.rayleigh_fraction",
+          h.value, h.body_id, h.limit);
     case HealthIssue::Kind::none:
       break;
   }
@@ -159,7 +176,15 @@ std::string describe(const HealthIssue& h, const Simulation& sim) {
 
 /// The blow-up checks after a step: the motion and the meshes every step, the overlaps every
 /// kOverlapEvery steps (the first deep one warned about once, through `warned_overlap`).
-HealthIssue check_health(const Simulation& sim, bool& warned_overlap) {
+void warn_once(bool& warned, const HealthIssue& h, const Simulation& sim) {
+  if (h && !warned) {
+    warned = true;
+    std::fprintf(stderr, "clod: warning: step %lld, t = %.6g s: %s\n",
+                 static_cast<long long>(sim.step_count()), sim.time(), describe(h, sim).c_str());
+  }
+}
+
+HealthIssue check_health(const Simulation& sim, Warned& warned) {
   const std::int64_t s = sim.step_count();
   HealthIssue issue = sim.check_motion();
   if (!issue) {
@@ -170,11 +195,10 @@ HealthIssue check_health(const Simulation& sim, bool& warned_overlap) {
     if (deep && deep.value > kOverlapStop) {
       issue = deep;
       issue.limit = kOverlapStop;
-    } else if (deep && !warned_overlap) {
-      warned_overlap = true;
-      std::fprintf(stderr, "clod: warning: step %lld, t = %.6g s: %s\n", static_cast<long long>(s),
-                   sim.time(), describe(deep, sim).c_str());
+    } else {
+      warn_once(warned.overlap, deep, sim);
     }
+    warn_once(warned.step, sim.check_step(kStepWarning), sim);
   }
   return issue;
 }
@@ -222,7 +246,7 @@ RunReport run_to_end(Simulation& sim, const RunOptions& opt) {
   progress.set_first_step(sim.step_count());
   const double start = omp_get_wtime();
   const std::int64_t first = sim.step_count();
-  bool warned_overlap = false;
+  Warned warned;
   double polled = start;
   double saved = start;  // wall time of the last checkpoint_wall_every checkpoint
   while (sim.step_count() < total) {
@@ -231,7 +255,7 @@ RunReport run_to_end(Simulation& sim, const RunOptions& opt) {
       opt.on_step(sim);
     }
     const std::int64_t s = sim.step_count();
-    const HealthIssue issue = check_health(sim, warned_overlap);
+    const HealthIssue issue = check_health(sim, warned);
     if (issue) {
       // The state that blew up, for inspection (not in checkpoints/: a resume must not take it).
       const std::string stem = fmt::format("{}/blowup_{:06d}", opt.out_dir, s);

@@ -37,6 +37,7 @@ std::vector<ParamDef> soil_contact_keys() {
     {"pull_off_force", 0, "N", "EEPA constant pull-off force f0 (soil_model: eepa)", 0, 1, true},
     {"eepa_surface_energy", 0.74, "J/m^2", "EEPA surface energy of the adhesive branch (soil_model: eepa; the paper's JKR value)", 0, 1e3, true},
     {"slope_exponent", 1.5, "-", "EEPA slope exponent n (soil_model: eepa)", 1, 2, true},
+    {"soil_shear_modulus", 1e8, "Pa", "shear modulus of the soil particles (the paper's 1e8; EEPA's k1 = 4/3 E* sqrt(R*) and the soil-steel Hertz contact follow it)", 1e4, 1e11, true},
   };
   // clang-format on
 }
@@ -44,6 +45,7 @@ std::vector<ParamDef> soil_contact_keys() {
 bool eepa_soil(const Params& p) { return p.word("soil_model") == "eepa"; }
 
 void apply_soil_contact(YAML::Node& root, const Params& p) {
+  root["materials"][kStudySoil.name]["shear_modulus"] = num(p["soil_shear_modulus"]);
   if (!eepa_soil(p)) {
     return;
   }

@@ -105,6 +105,32 @@ TEST(Simulation, SphereOnAPlaneSettlesAtTheHertzOverlap) {
   // And it holds the elastic energy 8/15 E* sqrt(R) delta^(5/2).
   const double energy = 8.0 / 15.0 * e_star * std::sqrt(r) * std::pow(delta, 2.5);
   EXPECT_NEAR(sim.elastic_energy(), energy, 3e-3 * energy);
+  // The step check: one sphere on one spring of tangent stiffness 2 E* sqrt(R delta), where the
+  // bound is the sphere's exact frequency.
+  const double ratio = sim.dt() * std::sqrt(2.0 * e_star * std::sqrt(r * delta) / m);
+  EXPECT_NEAR(sim.step_ratio(), ratio, 1e-3 * ratio);
+  EXPECT_EQ(sim.check_step(0.9 * ratio).kind, HealthIssue::Kind::stiff_step);
+  EXPECT_EQ(sim.check_step(0.9 * ratio).body_id, sim.bodies().id[0]);
+  EXPECT_FALSE(sim.check_step(1.1 * ratio));
+}
+
+TEST(Simulation, StepRatioOfTwoPressedSpheresIsTheirFrequency) {
+  // Two equal spheres pressed together, no gravity: the normal mode has k / m* = 2 k / m, which
+  // is also each body's Gershgorin row (2 k over m): the bound is exact.
+  Scenario sc = one_material(0.5, 0.3);
+  sc.simulation.gravity = {0, 0, 0};
+  const double r = 0.01, delta = 2e-4;
+  const int ball = add_ball(sc, r);
+  add_particle(sc, ball, {0, 0, 0});
+  add_particle(sc, ball, {2.0 * r - delta, 0, 0});
+  Simulation sim(sc);
+  sim.step();
+  const double d = sim.max_overlap();
+  ASSERT_NEAR(d, delta, 0.05 * delta);
+  const double e_star = effective_youngs(sc.materials[0], sc.materials[0]);
+  const double k = 2.0 * e_star * std::sqrt(0.5 * r * d);
+  const double ratio = sim.dt() * std::sqrt(2.0 * k / sphere_mass(sc, r));
+  EXPECT_NEAR(sim.step_ratio(), ratio, 1e-9 * ratio);
 }
 
 /// Two spheres in an oblique collision with spin, no gravity.
