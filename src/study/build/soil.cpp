@@ -368,6 +368,7 @@ nlohmann::ordered_json measure_bed(const Simulation& sim, const Params& p) {
   j["bed_height_measure"] = fmt::format(
       "median over {} x {} columns of the top of the highest sphere (z + r) in each", nx, ny);
   j["bulk_density"] = height > 0 ? mass / (l * w * height) : 0.0;
+  j["bed_top"] = n > 0 ? sorted.back() : 0.0;  // the highest sphere: where a tool may start
   j["plate_height"] = plate_height(p);
   j["density_under_plate"] = mass / (l * w * plate_height(p));
   j["target_bulk_density"] = p["target_bulk_density"];

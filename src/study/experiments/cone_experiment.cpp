@@ -31,7 +31,7 @@ std::vector<ParamDef> cone_keys() {
     {"shaft_diameter", 0.00953, "m", "driving shaft (ASABE: 9.53 mm with the small cone, 15.88 mm with the large)", 0.0005, 1},
     {"speed", 0.030, "m/s", "penetration speed", 1e-4, 10},
     {"max_depth", 0.020, "m", "the tip's deepest point below the bed's surface", 0.001, 10, true},
-    {"start_gap", 0.003, "m", "the tip above the surface at t = 0", 0, 1, true},
+    {"start_gap", 0.003, "m", "the tip above the bed's highest sphere at t = 0", 0, 1, true},
     {"cone_x", 0, "m", "x of the cone's axis (0: the middle of the bin)", 0, 10, true},
     {"timeseries_every", 0.002, "s", "rows of timeseries.csv (and of cone.csv)", 1e-6, 10},
     {"cut_vtk_every", 0, "s", "VTK frames of the penetration (0: none)", 0, 100},
@@ -150,10 +150,12 @@ void write_curve(const ConeCurve& c, const std::string& dir) {
 
 /// The penetration's scenario: the bed's bodies (from its checkpoint `bed_state`), the bin, the
 /// cone.
-YAML::Node cone_scenario(const Context& c, const std::string& bed_state, const Vec3& tip) {
+YAML::Node cone_scenario(const Context& c, const std::string& bed_state, const Vec3& tip,
+                         double surface) {
   const Params& p = c.keys;
   YAML::Node root = soil_model(p, c.seed());
-  root["simulation"]["duration"] = num((p["start_gap"] + p["max_depth"]) / p["speed"]);
+  const double gap = tip.z - surface;
+  root["simulation"]["duration"] = num((gap + p["max_depth"]) / p["speed"]);
   root["simulation"]["max_speed"] = num(std::max(1.0, p["speed"]));
   add_bed(root, bed_state);
   add_bin(root, p);
@@ -196,23 +198,25 @@ void run_cone(Context& c) {
   const double surface = bed.measures["bed_height"];
   check_depth(p, surface);
   const double x = p["cone_x"] > 0 ? p["cone_x"] : 0.5 * p["bin_length"];
-  const Vec3 tip{x, 0.5 * p["bin_width"], surface + p["start_gap"]};
+  // Above the highest sphere, not the (median) surface: a particle standing above the surface
+  // would start inside the cone (as in compress's plate_start). The depth stays the depth below
+  // the surface.
+  const double top = std::max(surface, bed.measures.value("bed_top", surface));
+  const Vec3 tip{x, 0.5 * p["bin_width"], top + p["start_gap"]};
   // Validated first with the bed named from the cache: nothing goes into the results folder
   // before the whole scenario has passed (as the cuts do).
-  (void)resolve_scenario(cone_scenario(c, relative_to(final_checkpoint(bed), c.cache), tip),
-                         c.run_overrides, (fs::path(c.cache) / "probe.yaml").string());
+  (void)resolve_scenario(
+      cone_scenario(c, relative_to(final_checkpoint(bed), c.cache), tip, surface), c.run_overrides,
+      (fs::path(c.cache) / "probe.yaml").string());
   fs::create_directories(c.out);
-  const YAML::Node root = cone_scenario(c, relative_to(final_checkpoint(bed), c.out), tip);
+  const YAML::Node root = cone_scenario(c, relative_to(final_checkpoint(bed), c.out), tip, surface);
   run_stage(c.out, root, c.stage("cone", true));
   const double area = std::numbers::pi * 0.25 * p["cone_diameter"] * p["cone_diameter"];
-  const ConeCurve curve = read_curve(c.out + "/timeseries.csv", p["speed"], p["start_gap"], area);
+  const ConeCurve curve = read_curve(c.out + "/timeseries.csv", p["speed"], tip.z - surface, area);
   write_curve(curve, c.out);
   cone_figures(c, curve, area);
-  c.json["cone"] = {{"length", cone_length(p)},
-                    {"base_area", area},
-                    {"tip", {tip.x, tip.y, tip.z}},
-                    {"surface", surface},
-                    {"rows", curve.depth.size()}};
+  c.json["cone"] = {{"length", cone_length(p)}, {"base_area", area}, {"tip", {tip.x, tip.y, tip.z}},
+                    {"surface", surface},       {"bed_top", top},    {"rows", curve.depth.size()}};
 }
 
 }  // namespace
