@@ -47,11 +47,17 @@ struct LoadStats {
 
 /// What the blow-up checks saw (docs/checkpoints.md "Blow-ups"): the first body found.
 struct HealthIssue {
-  enum class Kind { none, non_finite, too_fast, overlap, mesh_too_fast, stiff_step } kind = Kind::none;
+  enum class Kind {
+    none,
+    non_finite,
+    too_fast,
+    overlap,
+    mesh_too_fast,
+    stiff_step
+  } kind = Kind::none;
   std::int64_t body_id = -1;
-  double value =
-      0.0;  ///< the speed (m/s), the overlap / radius, a mesh's travel per step / radius, or
-            ///< dt x the stiffest body's contact frequency bound
+  double value = 0.0;  ///< the speed (m/s), the overlap / radius, a mesh's travel per step /
+                       ///< radius, or dt x the stiffest body's contact frequency bound
   double limit = 0.0;
   int mesh_geometry = -1;  ///< an overlap with this mesh geometry (-1: another contact)
   explicit operator bool() const { return kind != Kind::none; }
@@ -295,14 +301,14 @@ class Simulation {
   /// One active contact as the post-step walk sees it (for_each_contact).
   static constexpr std::size_t kNoSphere = static_cast<std::size_t>(-1);
   struct ContactSample {
-    std::size_t i = 0;         ///< its sphere (the first of a pair)
+    std::size_t i = 0;          ///< its sphere (the first of a pair)
     std::size_t j = kNoSphere;  ///< the pair's other sphere (kNoSphere for a wall)
-    double overlap = 0.0;      ///< m (negative for a JKR pair beyond touching)
-    double radius = 0.0;       ///< m: the smaller of a pair's, the sphere's for a wall
-    double r_eff = 0.0;        ///< m, R* of the Hertz energy
-    int material = 0;          ///< the other side's material
-    int mesh_geometry = -1;    ///< a mesh slot's geometry, else -1
-    double normal_force = -1;  ///< N, |F.n| on a wall (-1 for a pair: the force stage has it)
+    double overlap = 0.0;       ///< m (negative for a JKR pair beyond touching)
+    double radius = 0.0;        ///< m: the smaller of a pair's, the sphere's for a wall
+    double r_eff = 0.0;         ///< m, R* of the Hertz energy
+    int material = 0;           ///< the other side's material
+    int mesh_geometry = -1;     ///< a mesh slot's geometry, else -1
+    double normal_force = -1;   ///< N, |F.n| on a wall (-1 for a pair: the force stage has it)
   };
   /// Calls f(sample) for every active contact of every sphere, in sphere order: its sphere pairs,
   /// its analytic walls (the wall distance computed once), its mesh slots. The one walk behind
@@ -399,8 +405,8 @@ class Simulation {
   std::vector<int> team_bits_;   ///< step_in_one_region: each thread's displacement bits
   bool motion_suspect_ = false;  ///< the last kick saw a speed above the limit (or not finite)
   mutable ContactSummary summary_;
-  mutable bool summary_valid_ = false;         ///< summary_ is that of the current contacts
-  mutable std::vector<double> sphere_energy_;  ///< scratch of contact_summary()
+  mutable bool summary_valid_ = false;          ///< summary_ is that of the current contacts
+  mutable std::vector<double> sphere_energy_;   ///< scratch of contact_summary()
   mutable std::vector<double> body_stiffness_;  ///< scratch of contact_summary(), N/m
   std::array<double, static_cast<int>(Stage::count)> stage_seconds_{};
 };

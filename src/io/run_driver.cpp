@@ -128,10 +128,12 @@ constexpr std::int64_t kOverlapEvery = 64;
 /// A mesh touching particles may move at most this fraction of the smallest radius in one step.
 constexpr double kMeshStep = 0.5;
 /// dt x omega_max (Simulation::check_step) that draws a warning, once per run. Velocity Verlet
-/// loses stability at 2 for an undamped spring; the bound is an upper one (Gershgorin), but the
-/// tangential springs with the spheres' rotation ring about 1.6 times faster than the normal ones
-/// it counts, so the warning comes at half the limit.
-constexpr double kStepWarning = 1.0;
+/// loses stability at 2 for one undamped spring, and the tangential springs with the spheres'
+/// rotation ring faster than the normal ones counted. Measured: the EEPA bed pressed at its
+/// default step reaches 1.25 and is converged (the density it keeps changes by 0.03 % at 0.8 of
+/// the step); the JKR soil pressed to 1028 kg/m^3 at 0.2 of the Rayleigh step heats up (kinetic
+/// energy 1e-4 J at 0.68, 0.014 J at 0.92, 1.5 J at 1.52); the EEPA bed at 0.2 blew up.
+constexpr double kStepWarning = 1.5;
 
 /// The warnings given once per run.
 struct Warned {

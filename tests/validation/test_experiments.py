@@ -148,11 +148,14 @@ for name, extra, sets, what in (
         ("soil-seeding", ["--speed", "4"], BED, "unknown speed without rpm"),
         ("soil-cutting", [], BED + ["depth=0.015"], "a depth beyond the bed"),
         ("soil-cutting", [], BED + ["depht=0.015"], "an unknown key"),
-        ("soil-bin", [], ["target_bulk_density=1028"], "a bulk density no packing reaches")):
+        ("soil-bin", [], ["target_bulk_density=1028"], "a bulk density no packing reaches"),
+        ("soil-bin", [], ["press_bulk_density=1100"], "a press no packing reaches")):
     out = "bad_" + what.replace(" ", "_")
     p = t.run(["experiment", name, "--out", t.path(out), "--cache", cache, *extra, "--set", *sets])
     lines = p.stderr.strip().splitlines()
     t.check(p.returncode == 2 and len(lines) == 1 and not os.path.exists(t.path(out)),
             "%s: exit %d, %d line(s), nothing written: %s" % (what, p.returncode, len(lines), lines[-1] if lines else ""))
+    if "press" in what:
+        t.check(lines and "press_bulk_density" in lines[-1], "the line names the press key: %s" % lines)
 
 t.finish()

@@ -11,7 +11,7 @@ std::vector<ParamDef> calibration_model_keys() {
   // clang-format off
   return {
     {"surface_energy", 0.74, "J/m^2", "JKR surface energy soil-soil", 0, 1e3},
-    {"rolling_limiter", 1, "0/1/2", "standard rolling torque capped: 0 never, 1 per contact at I|w|/dt, 2 per body, sticking", 0, 2, true},
+    {"rolling_limiter", 1, "0/1/2", "standard rolling torque capped: 0 never, 1 per contact at I|w|/dt, 2 per body, sticking (soil_model eepa: 2 by default)", 0, 2, true},
     {"rayleigh_fraction", 0.2, "-", "time step as a fraction of the Rayleigh step", 0.001, 1},
   };
   // clang-format on

@@ -15,6 +15,13 @@ namespace {
 constexpr double kSoilDensity = kStudySoil.density;  ///< kg/m^3, particle density
 constexpr double kMaxSolidFraction = 0.7405;         ///< the densest packing of equal spheres
 constexpr double kPaperBulkDensity = 1028.0;         ///< kg/m^3, STUDY.md section 3
+/// kg/m^3: where the plate presses the EEPA soil so that it keeps the paper's 1028 once the plate
+/// has left (compress in the 50 mm cylinder, plasticity ratio 0.95, rolling_limiter 2: pressed to
+/// 1150, kept 1030.5; docs/experiments.md, "The soil model").
+constexpr double kEepaPressDensity = 1150.0;
+/// Pa: the EEPA soil's particle shear modulus (docs/experiments.md, "The soil model": the cone
+/// index of the pressed bed against field black soils').
+constexpr double kEepaShearModulus = 1e7;
 }  // namespace
 
 std::vector<ParamDef> soil_clump_keys() {
@@ -33,11 +40,11 @@ std::vector<ParamDef> soil_contact_keys() {
   // clang-format off
   return {
     {"soil_model", 0, "-", "soil-soil contact: jkr (Hertz-Mindlin with JKR, the paper) or eepa (Edinburgh elasto-plastic adhesion, docs/contact-models.md)", 0, 1, true, {"jkr", "eepa"}},
-    {"plasticity_ratio", 0.8, "-", "EEPA lambda_p = 1 - k1/k2 (soil_model: eepa)", 0, 0.99, true},
+    {"plasticity_ratio", 0.95, "-", "EEPA lambda_p = 1 - k1/k2 (soil_model: eepa)", 0, 0.99, true},
     {"pull_off_force", 0, "N", "EEPA constant pull-off force f0 (soil_model: eepa)", 0, 1, true},
     {"eepa_surface_energy", 0.74, "J/m^2", "EEPA surface energy of the adhesive branch (soil_model: eepa; the paper's JKR value)", 0, 1e3, true},
     {"slope_exponent", 1.5, "-", "EEPA slope exponent n (soil_model: eepa)", 1, 2, true},
-    {"soil_shear_modulus", 1e8, "Pa", "shear modulus of the soil particles (the paper's 1e8; EEPA's k1 = 4/3 E* sqrt(R*) and the soil-steel Hertz contact follow it)", 1e4, 1e11, true},
+    {"soil_shear_modulus", 1e8, "Pa", "shear modulus of the soil particles (the paper's 1e8; soil_model eepa: 1e7 by default, calibrated to field cone indices; EEPA's k1 = 4/3 E* sqrt(R*) and the soil-steel Hertz contact follow it)", 1e4, 1e11, true},
   };
   // clang-format on
 }
@@ -73,7 +80,7 @@ std::vector<ParamDef> soil_bin_keys() {
   };
   const std::vector<ParamDef> rest = {
     {"surface_energy", 0.74, "J/m^2", "JKR surface energy soil-soil", 0, 1e3},
-    {"rolling_limiter", 1, "0/1/2", "standard rolling torque capped: 0 never, 1 per contact at I|w|/dt, 2 per body, sticking (docs/experiments.md)", 0, 2, true},
+    {"rolling_limiter", 1, "0/1/2", "standard rolling torque capped: 0 never, 1 per contact at I|w|/dt, 2 per body, sticking (docs/experiments.md; soil_model eepa: 2 by default)", 0, 2, true},
     {"plate_start", 0.200, "m", "height of the plate's lower face at t = 0", 0.001, 10, true},
     {"plate_thickness", 0.010, "m", "plate thickness", 0.0001, 1},
     {"plate_gap", 0.0025, "m", "gap between the plate and each wall (295 x 45 mm in 300 x 50)", 0, 1},
@@ -82,8 +89,9 @@ std::vector<ParamDef> soil_bin_keys() {
     {"lift_speed", 1.0, "m/s", "the plate leaves upwards at this speed", 1e-3, 100, true},
     {"lift_time", 0.1, "s", "then it is removed", 1e-4, 10, true},
     {"settle_time", 0.4, "s", "the bed settles after the plate is gone", 0, 100, true},
-    {"target_bulk_density", 650, "kg/m^3", "the plate's lowest height fills the bin at this density (soil_model eepa: 1028 by default, the paper's)", 1, 1e5},
-    {"plate_height", 0, "m", "the plate's lowest height above the floor; 0: from target_bulk_density", 0, 10},
+    {"target_bulk_density", 650, "kg/m^3", "the bulk density the bed is made for: the plate's lowest height fills the bin at it unless press_bulk_density is given (soil_model eepa: 1028 by default, the paper's)", 1, 1e5},
+    {"press_bulk_density", 0, "kg/m^3", "the plate's lowest height fills the bin at this density; 0: target_bulk_density (soil_model eepa: 1150 by default, so that the bed keeps 1028 after the plate has left)", 0, 1e5},
+    {"plate_height", 0, "m", "the plate's lowest height above the floor; 0: from press_bulk_density", 0, 10},
     {"rayleigh_fraction", 0.2, "-", "time step as a fraction of the Rayleigh step (soil_model eepa: 0.05 by default at plasticity ratio 0.8, times sqrt((1 - ratio) / 0.2) at another)", 0.001, 1},
     {"column_size", 0.010, "m", "column width of the bed-height measure", 0.001, 1, true},
     {"vtk_every", 0.1, "s", "VTK frames of the bed's making (0: none)", 0, 100},
@@ -102,7 +110,18 @@ double particle_size(const Params& p) {
   return 0.005 * p["scale_max"];
 }
 
+double press_bulk_density(const Params& p) {
+  return p["press_bulk_density"] > 0.0 ? p["press_bulk_density"] : p["target_bulk_density"];
+}
+
 double plate_height(const Params& p) {
+  if (p["plate_height"] > 0.0) {
+    return p["plate_height"];
+  }
+  return p["mass"] / (press_bulk_density(p) * p["bin_length"] * p["bin_width"]);
+}
+
+double nominal_bed_height(const Params& p) {
   if (p["plate_height"] > 0.0) {
     return p["plate_height"];
   }
@@ -113,20 +132,31 @@ void soil_model_defaults(Params& p) {
   // The EEPA soil pressed to the paper's density holds overlaps of half a radius on its reloading
   // branch, 1 / (1 - lambda_p) times stiffer than Hertz's loading branch: at 0.2 of the Rayleigh
   // step such a bed gains energy (it boils, then blows up), at 0.09 it still does; at 0.05 (with
-  // lambda_p 0.8) it comes to rest as the JKR bed does (docs/experiments.md, "The soil model": the
-  // compression test to 1028 kg/m^3 at several steps). A contact's period goes with
-  // sqrt(1 - lambda_p), so the step does too.
+  // lambda_p 0.8) it comes to rest, and the density it keeps is the same at 0.025 and 0.0125
+  // (docs/experiments.md, "The soil model"). A contact's period goes with sqrt(1 - lambda_p), so
+  // the step does too. Its particles are softer than the paper's (kEepaShearModulus): the overlaps
+  // a solid fraction of 0.79 needs are set by the geometry, so the plate's pressure and the step's
+  // cost scale with the modulus.
   if (eepa_soil(p)) {
     p.set_default("rayleigh_fraction",
                   kEepaRayleighFraction * std::sqrt((1.0 - p["plasticity_ratio"]) / 0.2));
+    p.set_default("soil_shear_modulus", kEepaShearModulus);
+    // The per-contact cap I|w|/dt grows as the step shrinks, and type A without it chatters:
+    // either way the pressed bed's plate pressure changes with the step (87, 108, 117 kPa at 0.05,
+    // 0.025, 0.0125 of the Rayleigh step). The per-body stick-slip law does not (139.7 and 139.6
+    // kPa at 0.05 and 0.025): docs/experiments.md, "The soil model".
+    p.set_default("rolling_limiter", 2);
   }
 }
 
 void soil_bin_defaults(Params& p) {
   soil_model_defaults(p);
-  // The elasto-plastic soil keeps what the plate presses, so its bed can be the paper's.
+  // The elasto-plastic soil keeps most of what the plate presses, so its bed can be the paper's:
+  // pressed a little deeper, for the tenth it gives back (its contacts with the steel are
+  // elastic, and its friction lets it dilate).
   if (eepa_soil(p)) {
     p.set_default("target_bulk_density", kPaperBulkDensity);
+    p.set_default("press_bulk_density", kEepaPressDensity);
   }
 }
 
@@ -136,14 +166,15 @@ void check_soil_bin(const Params& p) {
   // whole run and spring back, which is a wrong input, not a result. EEPA's contacts keep a
   // plastic overlap, so its solid fraction (counted from the particles' volumes) may pass it.
   if (!eepa_soil(p) && !p.given("plate_height") &&
-      p["target_bulk_density"] > kMaxSolidFraction * kSoilDensity) {
-    option_error("--set target_bulk_density",
-                 fmt::format("{:.4g} kg/m^3 is a solid fraction of {:.2f} for particles of {:.4g} "
-                             "kg/m^3, above any packing of spheres ({:.2f}); the study's measured "
-                             "1028 cannot be held at rest by the elastic soil (--set "
-                             "soil_model=eepa keeps it: docs/experiments.md)",
-                             p["target_bulk_density"], p["target_bulk_density"] / kSoilDensity,
-                             kSoilDensity, kMaxSolidFraction));
+      press_bulk_density(p) > kMaxSolidFraction * kSoilDensity) {
+    option_error(
+        p.given("press_bulk_density") ? "--set press_bulk_density" : "--set target_bulk_density",
+        fmt::format("{:.4g} kg/m^3 is a solid fraction of {:.2f} for particles of {:.4g} "
+                    "kg/m^3, above any packing of spheres ({:.2f}); the study's measured "
+                    "1028 cannot be held at rest by the elastic soil (--set "
+                    "soil_model=eepa keeps it: docs/experiments.md)",
+                    press_bulk_density(p), press_bulk_density(p) / kSoilDensity, kSoilDensity,
+                    kMaxSolidFraction));
   }
   if (p["fill_length"] > p["bin_length"] || p["fill_width"] > p["bin_width"]) {
     option_error("--set fill_length", "the factory rectangle must fit in the bin");
@@ -156,7 +187,9 @@ void check_soil_bin(const Params& p) {
   }
   const double h = plate_height(p);
   if (h < 2.0 * particle_size(p)) {
-    option_error(p.given("plate_height") ? "--set plate_height" : "--set target_bulk_density",
+    option_error(p.given("plate_height")         ? "--set plate_height"
+                 : p.given("press_bulk_density") ? "--set press_bulk_density"
+                                                 : "--set target_bulk_density",
                  fmt::format("the plate would come down to {:.4g} m, within two particles of the "
                              "floor",
                              h));
@@ -372,6 +405,7 @@ nlohmann::ordered_json measure_bed(const Simulation& sim, const Params& p) {
   j["plate_height"] = plate_height(p);
   j["density_under_plate"] = mass / (l * w * plate_height(p));
   j["target_bulk_density"] = p["target_bulk_density"];
+  j["press_bulk_density"] = press_bulk_density(p);
   j["kinetic_energy"] = sim.kinetic_energy();
   j["weight"] = weight;
   j["floor_load"] = floor;

@@ -59,9 +59,15 @@ void add_bed(YAML::Node& root, const std::string& bed_checkpoint);
 /// The bed: pour, compact, hold, lift the plate, settle (docs/experiments.md "soil-bin").
 YAML::Node soil_bin_scenario(const Params& p, std::uint64_t seed);
 
+/// kg/m^3: the density at which the soil fills the bin below the plate's lowest height
+/// (press_bulk_density, else target_bulk_density).
+double press_bulk_density(const Params& p);
 /// The plate's lowest height (m above the floor): `plate_height`, or the height at which the
-/// poured mass fills the bin at `target_bulk_density`.
+/// poured mass fills the bin at press_bulk_density().
 double plate_height(const Params& p);
+/// The bed's height expected at rest, for the checks before anything runs (m): where the poured
+/// mass fills the bin at target_bulk_density (the plate's lowest height if `plate_height` is given).
+double nominal_bed_height(const Params& p);
 
 /// The largest extent of one soil particle (m): the 2-sphere clump at the largest scale.
 double particle_size(const Params& p);

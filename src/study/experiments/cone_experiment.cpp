@@ -65,7 +65,7 @@ void check_cone(Context& c) {
   if (p["cone_diameter"] > 0.8 * std::min(p["bin_width"], p["bin_length"])) {
     option_error("--set cone_diameter", "the cone does not fit in the bin");
   }
-  check_depth(p, plate_height(p));
+  check_depth(p, nominal_bed_height(p));
 }
 
 YAML::Node moving_down(double speed) {

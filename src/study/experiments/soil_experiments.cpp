@@ -26,8 +26,8 @@ StageResult prepare_soil_bed(Context& c, bool last) {
   if (!p.given("plate_height") && std::abs(rho - target) > 0.02 * target) {
     c.warn(
         fmt::format("the bed rests at {:.4g} kg/m^3, {:+.1f} % off its target {:.4g} kg/m^3 "
-                    "(pressed to {:.4g} kg/m^3 under the plate, it sprang back: "
-                    "docs/experiments.md, \"Open\")",
+                    "(pressed to {:.4g} kg/m^3 under the plate; press_bulk_density sets the "
+                    "press: docs/experiments.md, \"The soil model\")",
                     rho, 100.0 * (rho - target) / target, target,
                     static_cast<double>(bed.measures["density_under_plate"])));
   }
@@ -159,7 +159,7 @@ void check_cut(Context& c, bool seeding) {
                                         c.options.speed_kmh));
   }
   // The depth against the bed the plate makes (the measured bed is checked again later).
-  const double nominal = plate_height(c.keys);
+  const double nominal = nominal_bed_height(c.keys);
   if (c.keys["depth"] > nominal - particle_size(c.keys)) {
     option_error("--set depth",
                  fmt::format("{:.4g} m reaches within one particle ({:.3g} m) of the floor: the "
