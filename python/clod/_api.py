@@ -276,6 +276,12 @@ class Simulation:
         """m, the largest overlap of any contact."""
         return self._sim.max_overlap()
 
+    def step_ratio(self):
+        """dt x the largest contact frequency bound of any body, the time step check of
+        docs/checkpoints.md ("Blow-ups"): a warning above 1.5, unstable from 2; 0 without contacts.
+        Timeseries.csv's ``step_ratio``."""
+        return self._sim.step_ratio()
+
     def audit_neighbors(self):
         """The neighbour lists checked by brute force against every touching sphere pair,
         sphere-primitive and sphere-triangle pair: a dict of counts (``touching_pairs``,

@@ -366,6 +366,7 @@ void bind_simulation(py::module_& m) {
       .def("kinetic_energy", [](S& s) { return s.sim().kinetic_energy(); })
       .def("contact_count", [](S& s) { return s.sim().contact_count(); })
       .def("max_overlap", [](S& s) { return s.sim().max_overlap(); })
+      .def("step_ratio", [](S& s) { return s.sim().step_ratio(); })
       // The lists checked by brute force (Simulation::audit_neighbors): for a suspected missed
       // contact, every Nth step of a real case.
       .def("audit_neighbors",

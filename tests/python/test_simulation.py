@@ -29,6 +29,9 @@ def test_stepping_gives_the_bits_of_clod_run(cli, work):
     last = clod.Results(ref, pandas=False).timeseries[-1]
     load = sim.load("plate")
     assert load["force"][2] == pytest.approx(last["plate.fz"], rel=1e-8, abs=1e-12)
+    # and the step check is the timeseries' (written to 4 digits)
+    assert 0.0 < sim.step_ratio() < 2.0
+    assert sim.step_ratio() == pytest.approx(last["step_ratio"], rel=1e-3)
 
 
 def test_arrays_are_views_of_the_stores():
