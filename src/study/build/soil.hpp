@@ -66,7 +66,8 @@ double press_bulk_density(const Params& p);
 /// poured mass fills the bin at press_bulk_density().
 double plate_height(const Params& p);
 /// The bed's height expected at rest, for the checks before anything runs (m): where the poured
-/// mass fills the bin at target_bulk_density (the plate's lowest height if `plate_height` is given).
+/// mass fills the bin at target_bulk_density (the plate's lowest height if `plate_height` is
+/// given).
 double nominal_bed_height(const Params& p);
 
 /// The largest extent of one soil particle (m): the 2-sphere clump at the largest scale.
