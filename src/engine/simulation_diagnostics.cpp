@@ -111,7 +111,7 @@ const Simulation::ContactSummary& Simulation::contact_summary() const {
     }
   });
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
-    const double w2 = body_stiffness_[b] / bodies_.mass[b];
+    const double w2 = body_stiffness_[b] * bodies_.inv_mass[b];  // as the kicks: no division
     if (dt_ * dt_ * w2 > s.step_ratio * s.step_ratio) {
       s.step_ratio = dt_ * std::sqrt(w2);
       s.stiffest_body = bodies_.id[b];
