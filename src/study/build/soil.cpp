@@ -19,9 +19,6 @@ constexpr double kPaperBulkDensity = 1028.0;         ///< kg/m^3, STUDY.md secti
 /// has left (compress in the 50 mm cylinder, plasticity ratio 0.95, rolling_limiter 2: pressed to
 /// 1150, kept 1030.5; docs/experiments.md, "The soil model").
 constexpr double kEepaPressDensity = 1150.0;
-/// Pa: the EEPA soil's particle shear modulus (docs/experiments.md, "The soil model": the cone
-/// index of the pressed bed against field black soils').
-constexpr double kEepaShearModulus = 1e7;
 }  // namespace
 
 std::vector<ParamDef> soil_clump_keys() {
@@ -44,7 +41,7 @@ std::vector<ParamDef> soil_contact_keys() {
     {"pull_off_force", 0, "N", "EEPA constant pull-off force f0 (soil_model: eepa)", 0, 1, true},
     {"eepa_surface_energy", 0.74, "J/m^2", "EEPA surface energy of the adhesive branch (soil_model: eepa; the paper's JKR value)", 0, 1e3, true},
     {"slope_exponent", 1.5, "-", "EEPA slope exponent n (soil_model: eepa)", 1, 2, true},
-    {"soil_shear_modulus", 1e8, "Pa", "shear modulus of the soil particles (the paper's 1e8; soil_model eepa: 1e7 by default, calibrated to field cone indices; EEPA's k1 = 4/3 E* sqrt(R*) and the soil-steel Hertz contact follow it)", 1e4, 1e11, true},
+    {"soil_shear_modulus", 1e8, "Pa", "shear modulus of the soil particles (the paper's 1e8, for both soil models: the EEPA bed's cone index against field soils' in docs/experiments.md; EEPA's k1 = 4/3 E* sqrt(R*) and the soil-steel Hertz contact follow it)", 1e4, 1e11, true},
   };
   // clang-format on
 }
@@ -134,13 +131,11 @@ void soil_model_defaults(Params& p) {
   // step such a bed gains energy (it boils, then blows up), at 0.09 it still does; at 0.05 (with
   // lambda_p 0.8) it comes to rest, and the density it keeps is the same at 0.025 and 0.0125
   // (docs/experiments.md, "The soil model"). A contact's period goes with sqrt(1 - lambda_p), so
-  // the step does too. Its particles are softer than the paper's (kEepaShearModulus): the overlaps
-  // a solid fraction of 0.79 needs are set by the geometry, so the plate's pressure and the step's
-  // cost scale with the modulus.
+  // the step does too. The step check (dt x omega_max) does not depend on the modulus: a contact's
+  // stiffness and the Rayleigh step scale with it alike.
   if (eepa_soil(p)) {
     p.set_default("rayleigh_fraction",
                   kEepaRayleighFraction * std::sqrt((1.0 - p["plasticity_ratio"]) / 0.2));
-    p.set_default("soil_shear_modulus", kEepaShearModulus);
     // The per-contact cap I|w|/dt grows as the step shrinks, and type A without it chatters:
     // either way the pressed bed's plate pressure changes with the step (87, 108, 117 kPa at 0.05,
     // 0.025, 0.0125 of the Rayleigh step). The per-body stick-slip law does not (139.7 and 139.6
