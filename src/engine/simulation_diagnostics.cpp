@@ -71,7 +71,8 @@ void Simulation::add_contact_stiffness(const ContactSample& c, const PairLaw& la
   // The tangent of Hertz's normal force, 2 E* sqrt(R* delta); EEPA's reloading branch is
   // 1 / (1 - lambda_p) stiffer than its loading one at the same overlap (contact/eepa.hpp). A
   // body's Gershgorin row counts a pair contact twice (its diagonal and its neighbour's entry).
-  double k = 2.0 * law.hertz.e_star * std::sqrt(c.r_eff * c.overlap);
+  // Bonds are not counted: a bonded specimen may ring faster than this bound says.
+  double k = 2.0 * law.hertz.e_star * hertz_contact_radius(c.r_eff, c.overlap);
   if (law.eepa) {
     k /= 1.0 - law.eepa_params.plasticity;
   }
