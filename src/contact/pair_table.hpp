@@ -35,7 +35,8 @@ struct PairLaw {
 constexpr SubmodelTraits pair_law_traits(const PairLaw& law) {
   return HertzNormal::traits | ViscoelasticDamping::traits | MindlinTangential::traits |
          when(law.cohesive, JkrNormal::traits) | when(law.eepa, EepaNormal::traits) |
-         when(law.rolling.model == RollingModel::standard, RollingStandard::traits) |
+         when(law.rolling.model == RollingModel::standard && law.rolling.friction > 0.0,
+              RollingStandard::traits) |
          when(law.rolling.model == RollingModel::epsd, RollingEpsd::traits) |
          when(law.rolling.limiter, RollingContactLimiter::traits) |
          when(law.rolling.body_limiter, RollingBodyLimiter::traits);

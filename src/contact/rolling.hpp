@@ -40,7 +40,8 @@ inline RollingParams rolling_params(const InteractionSpec& row) {
 }
 
 /// The rolling sub-models (contact/submodel.hpp), with RollingParams. None and type A (standard, a
-/// torque capped by mu_r R F_ne) keep no history and need only the plain columns; type C (EPSD)
+/// torque capped by mu_r R F_ne) keep no history; type A needs the spin directions (a batch
+/// without a type A row with mu_r > 0 neither computes them nor its zero moments); type C (EPSD)
 /// owns the rolling spring (kMkx.. in and out) and takes the extended arithmetic. The limiter caps
 /// each torque (kLimitI/J) or sums them per body (kRollMi/J).
 struct RollingNone {
@@ -49,7 +50,7 @@ struct RollingNone {
 };
 struct RollingStandard {
   using Params = RollingParams;
-  static constexpr SubmodelTraits traits{};
+  static constexpr SubmodelTraits traits{0, 0, kColumnsRollingA};
 };
 struct RollingEpsd {
   using Params = RollingParams;

@@ -23,6 +23,7 @@ enum BatchColumns : unsigned {
   kColumnsJkr = 1u << 3,        ///< kCbrtR and the JKR solve
   kColumnsRollingC = 1u << 4,   ///< kMkx.., kInvIi, kInvIj: the type C spring
   kColumnsEepa = 1u << 5,       ///< kEepaMax .. kEepaTan
+  kColumnsRollingA = 1u << 6,   ///< kSix .. kSjz (the spin directions) and the type A moments
 };
 
 /// One sub-model's declaration, or the union of a pair law's sub-models.

@@ -113,7 +113,7 @@ struct UniformLaw {
 
 /// The batch's loop over its rows: reads a row's fields, calls the law (contact/hertz_mindlin.hpp,
 /// jkr.hpp, rolling.hpp: branch-free, so the loop stays vectorised) and writes the results.
-template <bool kMixed, bool kLimiter, bool kJkr, bool kEpsd, bool kEepa>
+template <bool kMixed, bool kRollingA, bool kLimiter, bool kJkr, bool kEpsd, bool kEepa>
 [[gnu::always_inline]] inline void hertz_rows(ContactBatch& b, double hdt, const UniformLaw u) {
   using F = ContactBatch::Field;
   const std::size_t n = b.size;
@@ -164,13 +164,18 @@ template <bool kMixed, bool kLimiter, bool kJkr, bool kEpsd, bool kEepa>
     // The contact force about each centre, l_i x F = -lever_i (n x F) and l_j x (-F) =
     // -lever_j (n x F), plus the standard rolling torque of each body.
     const Vec3 nxf = cross(nrm, force);
-    const double mu_roll = law(F::kMuRoll, u.mu_roll);
-    const double mi = rolling_standard_moment(mu_roll, fn.elastic, b.f[F::kRollI][k],
-                                              kLimiter ? b.f[F::kLimitI][k] : kInf);
-    const double mj = rolling_standard_moment(mu_roll, fn.elastic, b.f[F::kRollJ][k],
-                                              kLimiter ? b.f[F::kLimitJ][k] : kInf);
-    Vec3 ti = nxf * -lever_i + get3(b, F::kSix, k) * -mi;
-    Vec3 tj = nxf * -lever_j + get3(b, F::kSjx, k) * -mj;
+    Vec3 ti = nxf * -lever_i;
+    Vec3 tj = nxf * -lever_j;
+    double mi = 0.0, mj = 0.0;
+    if constexpr (kRollingA) {
+      const double mu_roll = law(F::kMuRoll, u.mu_roll);
+      mi = rolling_standard_moment(mu_roll, fn.elastic, b.f[F::kRollI][k],
+                                   kLimiter ? b.f[F::kLimitI][k] : kInf);
+      mj = rolling_standard_moment(mu_roll, fn.elastic, b.f[F::kRollJ][k],
+                                   kLimiter ? b.f[F::kLimitJ][k] : kInf);
+      ti = ti + get3(b, F::kSix, k) * -mi;
+      tj = tj + get3(b, F::kSjx, k) * -mj;
+    }
     // The magnitudes, for the cap on their sum per body (rolling_limiter: body).
     b.f[F::kRollMi][k] = touching ? mi : 0.0;
     b.f[F::kRollMj][k] = touching ? mj : 0.0;
@@ -275,18 +280,22 @@ void eepa_pass(ContactBatch& b) {
   }
 }
 
-/// Runs hertz_rows with the flags of `which` (bit 3 limiter, 2 JKR, 1 type C, 0 EEPA), a chain
-/// of constant tests the compiler folds into a jump.
+/// Runs hertz_rows with the flags of `which` (bit 4 type A rolling, 3 limiter, 2 JKR, 1 type C,
+/// 0 EEPA), a chain of constant tests the compiler folds into a jump. The limiter caps type A
+/// moments only: without type A it is never set (dispatch), and not instantiated.
 template <bool kMixed, int kWhich = 0>
 [[gnu::always_inline]] inline void rows_for(int which, ContactBatch& b, double hdt,
                                             const UniformLaw& u) {
-  if constexpr (kWhich < 16) {
-    if (which == kWhich) {
-      hertz_rows<kMixed, (kWhich & 8) != 0, (kWhich & 4) != 0, (kWhich & 2) != 0,
-                 (kWhich & 1) != 0>(b, hdt, u);
-    } else {
-      rows_for<kMixed, kWhich + 1>(which, b, hdt, u);
+  if constexpr (kWhich < 32) {
+    constexpr bool kRollingA = (kWhich & 16) != 0, kLimiter = (kWhich & 8) != 0;
+    if constexpr (!kLimiter || kRollingA) {
+      if (which == kWhich) {
+        hertz_rows<kMixed, kRollingA, kLimiter, (kWhich & 4) != 0, (kWhich & 2) != 0,
+                   (kWhich & 1) != 0>(b, hdt, u);
+        return;
+      }
     }
+    rows_for<kMixed, kWhich + 1>(which, b, hdt, u);
   }
 }
 
@@ -299,8 +308,8 @@ template <bool kMixed>
   if (b.eepa) {
     eepa_pass(b);
   }
-  const int which =
-      (b.limiter ? 8 : 0) | (b.cohesive ? 4 : 0) | (b.epsd ? 2 : 0) | (b.eepa ? 1 : 0);
+  const int which = (b.rolling_a ? 16 : 0) | (b.rolling_a && b.limiter ? 8 : 0) |
+                    (b.cohesive ? 4 : 0) | (b.epsd ? 2 : 0) | (b.eepa ? 1 : 0);
   rows_for<kMixed>(which, b, hdt, u);
 }
 

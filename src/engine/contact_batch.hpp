@@ -122,6 +122,11 @@ struct ContactBatch {
   bool epsd = false;        ///< some row has type C rolling (then kActive is written)
   bool eepa = false;        ///< some row has the EEPA normal model (then kActive is written)
   bool body_limit = false;  ///< some row's rolling is capped per body (kRollMi/J are summed)
+  /// Some row has type A rolling with mu_r > 0: the spin directions kSix.. are filled and the
+  /// moments computed. Without, a row's torque is the contact force's alone and kRollMi/J are 0:
+  /// the loads the same bits, since a moment of 0 adds only a signed zero to a torque, and a sum
+  /// that starts at +0 never becomes -0.
+  bool rolling_a = false;
 };
 
 /// Pairs only: normal, overlap, levers r - delta/2 (also set as the rolling levers, right for

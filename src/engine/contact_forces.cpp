@@ -43,6 +43,7 @@ void set_flags(ContactBatch& b) {
   b.epsd = rows.needs(kColumnsRollingC);
   b.body_limit = rows.needs(kColumnsBodyLimit);
   b.eepa = rows.needs(kColumnsEepa);
+  b.rolling_a = rows.needs(kColumnsRollingA);
 }
 
 }  // namespace contact_rows
@@ -90,7 +91,9 @@ void flush_pairs(const ContactViews& v, ContactBatch& bp, double& max_out) {
       bp.f[F::kRollJ][k] = norm(v.d[j] + bp.f[F::kLeverJ][k] * nrm);
     }
   }
-  batch_spin_directions(bp);
+  if (bp.rolling_a) {
+    batch_spin_directions(bp);
+  }
   batch_hertz_mindlin(bp, v.hdt);
   add_pair_loads(v, bp, max_out);
   if (bp.body_limit) {
@@ -176,6 +179,7 @@ template <bool kRange>
 void pair_contacts(const ContactViews& v, ContactBatch& b, std::int64_t i0, std::int64_t i1,
                    double& max_out) {
   constexpr int kList = 256;
+  constexpr std::int32_t kPrefetch = 8;
   std::int32_t listed_pairs[kList];
   int listed = 0;
   const std::int32_t* const first = v.pb;
@@ -187,7 +191,12 @@ void pair_contacts(const ContactViews& v, ContactBatch& b, std::int64_t i0, std:
   const PairLaw* const table = v.laws->data();
   const int materials = v.laws->material_count();
   b.size = 0;
-  for (std::int32_t p = first[i0]; p < first[i1]; ++p) {
+  const std::int32_t p_end = first[i1];
+  for (std::int32_t p = first[i0]; p < p_end; ++p) {
+    // The second spheres a few pairs ahead, and this one's spin for its row if it touches: the
+    // loop waits on these random reads otherwise (perf: most of its time on the load of hj).
+    __builtin_prefetch(&hs[js[std::min(p + kPrefetch, p_end - 1)]]);
+    __builtin_prefetch(&v.spin[js[p]]);
     const SphereHot& hi = hs[is[p]];
     const SphereHot& hj = hs[js[p]];
     const double dist2 = norm2(hi.position - hj.position);
@@ -291,11 +300,76 @@ ContactViews views_of(const ForceStage& st) {
 
 }  // namespace
 
+namespace {
+
+/// The first range that starts at or after `sphere`.
+std::int64_t first_range_from(const std::int32_t* range_begin, std::int64_t ranges,
+                              std::int64_t sphere) {
+  return static_cast<std::int64_t>(std::lower_bound(range_begin, range_begin + ranges, sphere) -
+                                   range_begin);
+}
+
+}  // namespace
+
+void RangeClaims::reset(const std::int32_t* range_begin, std::int64_t ranges, std::int64_t n,
+                        int team) {
+  if (team > capacity_) {
+    slots_ = std::make_unique<Slot[]>(2 * static_cast<std::size_t>(team));
+    capacity_ = team;
+  }
+  team_ = team;
+  for (int t = 0; t < team; ++t) {
+    const std::int64_t r0 = first_range_from(range_begin, ranges, share_begin(n, t, team));
+    const std::int64_t r1 =
+        t + 1 == team ? ranges : first_range_from(range_begin, ranges, share_begin(n, t + 1, team));
+    for (int phase = 0; phase < 2; ++phase) {  // range r = 2 i + phase
+      const auto front = static_cast<std::uint64_t>((r0 - phase + 1) / 2);
+      const auto back = static_cast<std::uint64_t>((r1 - phase + 1) / 2);
+      slots_[(static_cast<std::size_t>(phase) * static_cast<std::size_t>(team)) +
+             static_cast<std::size_t>(t)]
+          .span.store(front << 32 | std::max(front, back), std::memory_order_relaxed);
+    }
+  }
+}
+
+bool RangeClaims::take(Slot& slot, bool front, std::int64_t& index) {
+  std::uint64_t span = slot.span.load(std::memory_order_relaxed);
+  for (;;) {
+    const std::uint64_t f = span >> 32, b = span & 0xffffffffU;
+    if (f >= b) {
+      return false;
+    }
+    const std::uint64_t rest = front ? (f + 1) << 32 | b : f << 32 | (b - 1);
+    if (slot.span.compare_exchange_weak(span, rest, std::memory_order_relaxed)) {
+      index = static_cast<std::int64_t>(front ? f : b - 1);
+      return true;
+    }
+  }
+}
+
+std::int64_t RangeClaims::next(int phase, int t) {
+  Slot* const row = &slots_[static_cast<std::size_t>(phase) * static_cast<std::size_t>(team_)];
+  std::int64_t i = 0;
+  bool got = take(row[t], true, i);
+  // Then the nearest shares first: the lower one's back and the higher one's front border t's.
+  for (int d = 1; !got && d < team_; ++d) {
+    got =
+        (t - d >= 0 && take(row[t - d], false, i)) || (t + d < team_ && take(row[t + d], true, i));
+  }
+  return got ? 2 * i + phase : -1;
+}
+
 void prepare_contacts(const ForceStage& st) {
   std::vector<ContactBatch>& scratch = *st.scratch;
   const int threads = omp_get_max_threads();
   if (scratch.size() < 2 * static_cast<std::size_t>(threads)) {
     scratch.resize(2 * static_cast<std::size_t>(threads));
+  }
+  if (st.claims != nullptr && threads > 1) {
+    const SpherePairs& pairs = *st.pairs;
+    st.claims->reset(pairs.range_begin.data(),
+                     static_cast<std::int64_t>(pairs.range_begin.size()) - 1,
+                     static_cast<std::int64_t>(st.spheres->size()), threads);
   }
 }
 
@@ -303,22 +377,27 @@ void contacts_in_team(const ForceStage& st, std::int64_t t, std::int64_t team, d
   const ContactViews v = views_of(st);
   std::vector<ContactBatch>& scratch = *st.scratch;
   const std::int64_t n = v.n, ranges = v.ranges;
-  const std::int32_t* range_begin = v.range_begin;
   // Even ranges, then odd ones: range r writes only ranges r and r + 1, so the ranges of one
   // phase are independent, and each sphere's loads come in the same order on any thread count.
   // A thread takes the ranges that start in its share of the spheres (share_begin), the share the
   // one-sphere integration gives it: the spheres' lines then stay in its core's cache (with
   // ranges handed out dynamically, half of them moved between the cores twice a step, and two
-  // threads ran the integration slower than one).
-  auto first_range_from = [&](std::int64_t sphere) {
-    return static_cast<std::int64_t>(std::lower_bound(range_begin, range_begin + ranges, sphere) -
-                                     range_begin);
-  };
-  const std::int64_t r0 = first_range_from(share_begin(n, t, team));
-  const std::int64_t r1 = t + 1 == team ? ranges : first_range_from(share_begin(n, t + 1, team));
-  for (std::int64_t phase = 0; phase < 2; ++phase) {
-    for (std::int64_t r = r0 + ((r0 % 2) != phase ? 1 : 0); r < r1; r += 2) {
-      run_range(v, scratch, r, max_fn);
+  // threads ran the integration slower than one); only when its share is done does it take the
+  // others' nearest ranges (RangeClaims).
+  const bool claimed = team > 1 && st.claims != nullptr && st.claims->team() == team;
+  const std::int64_t r0 = first_range_from(v.range_begin, ranges, share_begin(n, t, team));
+  const std::int64_t r1 =
+      t + 1 == team ? ranges : first_range_from(v.range_begin, ranges, share_begin(n, t + 1, team));
+  for (int phase = 0; phase < 2; ++phase) {
+    if (claimed) {
+      for (std::int64_t r = st.claims->next(phase, static_cast<int>(t)); r >= 0;
+           r = st.claims->next(phase, static_cast<int>(t))) {
+        run_range(v, scratch, r, max_fn);
+      }
+    } else {
+      for (std::int64_t r = r0 + ((r0 % 2) != phase ? 1 : 0); r < r1; r += 2) {
+        run_range(v, scratch, r, max_fn);
+      }
     }
     // After the odd phase the region's own join is the barrier (one wait less), unless a tail
     // runs in the region: it reads every sphere's loads.

@@ -5,6 +5,9 @@
 // adds its pairs' loads on i and on j directly to the spheres, in pair order. Every sphere gets its
 // loads from at most two ranges, always in the same order: no atomics, no allocation, and the same
 // bits for any thread count.
+#include <atomic>
+#include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "contact/pair_table.hpp"
@@ -15,6 +18,37 @@
 #include "state/stores.hpp"
 
 namespace clod {
+
+/// The ranges of each phase handed out to a team. Thread t first takes, from the front, the ranges
+/// that start in its share of the spheres (share_begin: the share the one-sphere integration gives
+/// it, so that their lines stay in its core's cache); a thread that has run out then takes the
+/// ranges of the others' shares nearest its own (from the back of a lower share, the front of a
+/// higher one), so that no thread waits at the phase's barrier for the other's extra pairs (perf,
+/// reference bed on 2 threads: thread 0 busy 13 % longer than thread 1, 3.4 % more pairs). Any
+/// hand-out gives the same bits: the ranges of one phase write disjoint spheres.
+class RangeClaims {
+ public:
+  RangeClaims() = default;
+  RangeClaims(const RangeClaims&) {}  // scratch: a copy starts empty
+  RangeClaims& operator=(const RangeClaims&) { return *this; }
+  ~RangeClaims() = default;
+  /// Before the team's region, on one thread: each thread's ranges of both phases, of the
+  /// `ranges` ranges (range_begin) of n spheres.
+  void reset(const std::int32_t* range_begin, std::int64_t ranges, std::int64_t n, int team);
+  /// The team size reset was given (0: none).
+  int team() const { return team_; }
+  /// Thread t's next range of `phase` (0 even, 1 odd), or -1 when every range of it is taken.
+  std::int64_t next(int phase, int t);
+
+ private:
+  struct alignas(64) Slot {
+    std::atomic<std::uint64_t> span{0};  ///< (front << 32) | back, phase indices still to take
+  };
+  /// Takes one phase index of `slot` from its front or back: false when it is empty.
+  static bool take(Slot& slot, bool front, std::int64_t& index);
+  std::unique_ptr<Slot[]> slots_;  ///< [phase * team + t]
+  int capacity_ = 0, team_ = 0;
+};
 
 /// What the force stage reads and writes: plain views, no back-pointer to the simulation.
 struct ForceStage {
@@ -32,6 +66,7 @@ struct ForceStage {
   /// Some law caps its rolling per body: the spheres' rolling_moment sums are written.
   bool body_rolling_limit = false;
   std::vector<ContactBatch>* scratch = nullptr;  ///< per-thread batches, reused across steps
+  RangeClaims* claims = nullptr;                 ///< the phases' hand-out to the team (scratch)
   std::int64_t parallel_min = 4096;              ///< fewest spheres worth a thread team
   /// Run by every thread of the stage's team, in the same parallel region, once every load is in
   /// (after a barrier): the body stage's loops on the thread's share of the bodies, with no fork

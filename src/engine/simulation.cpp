@@ -311,6 +311,7 @@ void Simulation::build_step_context() {
   stage.dt = dt_;
   stage.body_rolling_limit = body_rolling_limit_;
   stage.scratch = &batches_;
+  stage.claims = &claims_;
   stage.parallel_min = heavy_min_;
 }
 

@@ -357,6 +357,7 @@ class Simulation {
   std::int64_t heavy_min_;             ///< fewest spheres for a parallel contact loop
   std::int64_t light_min_;             ///< fewest elements for a parallel light loop
   std::vector<ContactBatch> batches_;  ///< scratch of the force stage, reused
+  RangeClaims claims_;                 ///< scratch of the force stage: its ranges' hand-out
 
   BondTable bond_table_;
   BondStore bonds_;

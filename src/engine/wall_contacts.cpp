@@ -184,7 +184,7 @@ void mesh_rows(const ContactViews& v, ContactBatch& bw, std::int64_t i) {
         fresh[k] = true;
       }
       if (fresh[k]) {
-        v.wall_history.reset(static_cast<std::size_t>(row + k));
+        v.wall_history.reset(static_cast<std::size_t>(row) + static_cast<std::size_t>(k));
       }
     }
     for (int h = 0; h < count; ++h) {
@@ -203,7 +203,9 @@ void mesh_rows(const ContactViews& v, ContactBatch& bw, std::int64_t i) {
 void flush_walls(const ContactViews& v, ContactBatch& bw) {
   set_flags(bw);
   fill_laws(bw);
-  batch_spin_directions(bw);
+  if (bw.rolling_a) {
+    batch_spin_directions(bw);
+  }
   batch_hertz_mindlin(bw, v.hdt);
   for (std::size_t k = 0; k < bw.size; ++k) {
     const std::int32_t q = bw.index[k];

@@ -60,6 +60,15 @@ int NeighborList::displaced(const SphereStore& spheres, std::size_t s0, std::siz
     const double half2 = 0.25 * skin_ * skin_;
     const double mesh_limit = skin_ - mesh_travel;
     const double mesh2 = mesh_limit > 0.0 ? mesh_limit * mesh_limit : -1.0;
+    if (!mesh_reference_moved_ && mesh2 >= half2) {
+      // The mesh test's reference is the pairs' and its limit no tighter: a sphere past it is
+      // past the half skin too, and Due::all includes the meshes. Not reading mesh_reference_
+      // saves a third of the check's memory traffic (the reference bed's integration stage).
+      for (std::size_t s = s0; s < s1; ++s) {
+        exceeded |= norm2(x[s] - x0[s]) > half2 ? 2 : 0;
+      }
+      return exceeded;
+    }
     for (std::size_t s = s0; s < s1; ++s) {
       exceeded |= (norm2(x[s] - x0[s]) > half2 ? 2 : 0) | (norm2(x[s] - xm[s]) > mesh2 ? 1 : 0);
     }
@@ -462,6 +471,7 @@ void NeighborList::rebuild_meshes(const SphereStore& spheres, WallPairs& walls,
   build_mesh_walls(spheres, walls, meshes, ranges);
   old.restore(spheres, nullptr, walls);
   mesh_reference_ = spheres.position;
+  mesh_reference_moved_ = true;
   widen_meshes(spheres, meshes, ranges);  // no reorder since the full build: wide_ still holds
   ++stats_.mesh_builds;
 }
@@ -493,6 +503,7 @@ void NeighborList::build(BodyStore& bodies, SphereStore& spheres, SpherePairs& p
 
   reference_ = spheres.position;
   mesh_reference_ = spheres.position;
+  mesh_reference_moved_ = false;
   widen(spheres, primitives, meshes, ranges, grid, r_max, fast);
   ++stats_.builds;
   stats_.pairs = pairs.size();

@@ -87,6 +87,7 @@ class NeighborList {
   void visit_state(A& a) {
     a.field("neighbor.reference", reference_);
     a.field("neighbor.mesh_reference", mesh_reference_);
+    mesh_reference_moved_ = true;  // a restored reference is not known to be reference_
     a.field("neighbor.allow2", allow2_);
     a.field("neighbor.mesh_allow", mesh_allow_);
     a.field("neighbor.wide", wide_);
@@ -129,6 +130,10 @@ class NeighborList {
   std::int64_t parallel_min_;
   std::vector<Vec3> reference_;       ///< sphere positions at the last full build
   std::vector<Vec3> mesh_reference_;  ///< sphere positions at the last build of mesh candidates
+  /// The mesh candidates were rebuilt since the last full build (mesh_reference_ may differ from
+  /// reference_); false: they are the same positions, and `displaced` skips the mesh test when
+  /// the half-skin test implies it.
+  bool mesh_reference_moved_ = true;
   /// m^2, per sphere: the squared displacement since the last full build that makes it stale
   std::vector<double> allow2_;
   /// m, per sphere: the displacement since the last mesh build plus the mesh travel that makes

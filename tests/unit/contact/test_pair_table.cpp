@@ -102,7 +102,7 @@ TEST(PairTable, PairsNotGivenStayUndefined) {
 
 TEST(PairTable, LawsCombineTheirSubModelsDeclarations) {
   // Hertz-Mindlin alone carries the tangential spring (3 doubles) and no extra columns; type A
-  // rolling with the contact limiter adds the limiter's columns only.
+  // rolling (mu_r > 0) with the contact limiter adds the spin directions and the limiter's columns.
   Scenario sc = three_materials();
   {
     const PairTable t = PairTable::build(sc);
@@ -111,7 +111,7 @@ TEST(PairTable, LawsCombineTheirSubModelsDeclarations) {
     EXPECT_EQ(plain.history_width, 3);
     EXPECT_EQ(plain.columns, 0u);
     EXPECT_FALSE(t(0, 0).extended);
-    EXPECT_EQ(t(0, 1).traits.columns, unsigned{kColumnsLimiter});
+    EXPECT_EQ(t(0, 1).traits.columns, unsigned{kColumnsLimiter | kColumnsRollingA});
     EXPECT_FALSE(t(0, 1).extended);
   }
   // JKR with type C: the rolling spring too (6 doubles), the extended arithmetic, the JKR and

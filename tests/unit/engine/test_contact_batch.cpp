@@ -36,7 +36,7 @@ void fill(ContactBatch& b, const PairLaw* const* laws, std::size_t n, unsigned s
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   b.size = 0;
-  b.mixed = b.limiter = b.extended = b.cohesive = b.epsd = false;
+  b.mixed = b.limiter = b.extended = b.cohesive = b.epsd = b.rolling_a = false;
   for (std::size_t k = 0; k < n; ++k) {
     const PairLaw* law = laws[k];
     b.index[k] = static_cast<std::int32_t>(k);
@@ -46,6 +46,7 @@ void fill(ContactBatch& b, const PairLaw* const* laws, std::size_t n, unsigned s
     b.extended = b.extended || law->extended;
     b.cohesive = b.cohesive || law->cohesive;
     b.epsd = b.epsd || law->rolling.model == RollingModel::epsd;
+    b.rolling_a = b.rolling_a || law->traits.needs(kColumnsRollingA);
     const double ri = 2.5e-3 + 5e-4 * u(rng), rj = 2.5e-3 + 5e-4 * u(rng);
     double nx = u(rng), ny = u(rng), nz = u(rng);
     const double len = std::sqrt(nx * nx + ny * ny + nz * nz);
@@ -143,6 +144,51 @@ TEST(ContactBatch, JkrNormalForceIsTheScalarLaw) {
       EXPECT_EQ(fn, 0.0);
     }
   }
+}
+
+TEST(ContactBatch, RowsWithoutRollingFrictionSkipItWithTheSameLoads) {
+  // Type A with mu_r = 0 declares no type A columns: the batch skips the spin directions and the
+  // moments. Against the full arithmetic on the same rows (rolling_a forced on): the same force
+  // and spring bits, and the same torque bits once added to a load that starts at +0 (a moment
+  // of 0 adds only a signed zero). Row 0 is a head-on contact along x with no spin, whose torque
+  // is exactly zero, signed zeros included.
+  PairLaw law = make_law(0.0, false, RollingModel::standard);
+  law.rolling.friction = 0.0;
+  derive_pair_law(law);
+  ASSERT_FALSE(law.traits.needs(kColumnsRollingA));
+  const std::size_t n = ContactBatch::kCapacity;
+  std::vector<const PairLaw*> laws(n, &law);
+  auto a = std::make_unique<ContactBatch>();
+  fill(*a, laws.data(), n, 11);
+  ASSERT_FALSE(a->rolling_a);
+  a->f[ContactBatch::kDy][0] = a->f[ContactBatch::kDz][0] = 0.0;
+  a->f[ContactBatch::kDx][0] = a->f[ContactBatch::kRi][0] + a->f[ContactBatch::kRj][0] - 1e-5;
+  for (int c = 0; c < 3; ++c) {
+    a->f[ContactBatch::kDvx + c][0] = c == 0 ? -0.05 : 0.0;
+    a->f[ContactBatch::kWix + c][0] = a->f[ContactBatch::kWjx + c][0] = 0.0;
+    a->f[ContactBatch::kXix + c][0] = 0.0;
+  }
+  batch_pair_geometry(*a);
+  auto b = std::make_unique<ContactBatch>(*a);
+  b->rolling_a = true;
+  batch_spin_directions(*b);
+  batch_hertz_mindlin(*a, 1e-5);
+  batch_hertz_mindlin(*b, 1e-5);
+  for (std::size_t k = 0; k < n; ++k) {
+    for (int field : {ContactBatch::kFx, ContactBatch::kFy, ContactBatch::kFz, ContactBatch::kXix,
+                      ContactBatch::kXiy, ContactBatch::kXiz}) {
+      EXPECT_TRUE(same_bits(a->f[field][k], b->f[field][k])) << "row " << k << " field " << field;
+    }
+    for (int field : {ContactBatch::kTix, ContactBatch::kTiy, ContactBatch::kTiz,
+                      ContactBatch::kTjx, ContactBatch::kTjy, ContactBatch::kTjz}) {
+      EXPECT_TRUE(same_bits(0.0 + a->f[field][k], 0.0 + b->f[field][k]))
+          << "row " << k << " field " << field;
+    }
+    EXPECT_EQ(a->f[ContactBatch::kRollMi][k], 0.0);
+    EXPECT_EQ(a->f[ContactBatch::kRollMj][k], 0.0);
+  }
+  EXPECT_EQ(a->f[ContactBatch::kTiy][0], 0.0);  // the head-on row has no torque
+  EXPECT_NE(a->f[ContactBatch::kTix][1], 0.0);  // the others do
 }
 
 TEST(ContactBatch, LimiterRowsInAMixedBatch) {
