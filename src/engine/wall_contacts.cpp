@@ -239,7 +239,9 @@ void flush_walls(const ContactViews& v, ContactBatch& bw) {
 void wall_contacts(const ContactViews& v, ContactBatch& bw, std::int64_t i0, std::int64_t i1) {
   bw.size = 0;
   for (std::int64_t i = i0; i < i1; ++i) {
-    analytic_rows(v, bw, i);
+    if (v.wb[i] != v.wb[i + 1]) {  // most spheres have no analytic wall near: no call for them
+      analytic_rows(v, bw, i);
+    }
     if (v.any_mesh) {
       mesh_rows(v, bw, i);
     }
