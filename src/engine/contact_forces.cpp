@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "core/parallel.hpp"
 #include "engine/contact_batch.hpp"
@@ -309,6 +310,16 @@ std::int64_t first_range_from(const std::int32_t* range_begin, std::int64_t rang
                                    range_begin);
 }
 
+/// Thread t's own ranges [first, second): those that start in its share of the n spheres
+/// (share_begin), the share the one-sphere integration gives it.
+std::pair<std::int64_t, std::int64_t> share_ranges(const std::int32_t* range_begin,
+                                                   std::int64_t ranges, std::int64_t n,
+                                                   std::int64_t t, std::int64_t team) {
+  return {
+      first_range_from(range_begin, ranges, share_begin(n, t, team)),
+      t + 1 == team ? ranges : first_range_from(range_begin, ranges, share_begin(n, t + 1, team))};
+}
+
 }  // namespace
 
 void RangeClaims::reset(const std::int32_t* range_begin, std::int64_t ranges, std::int64_t n,
@@ -319,9 +330,7 @@ void RangeClaims::reset(const std::int32_t* range_begin, std::int64_t ranges, st
   }
   team_ = team;
   for (int t = 0; t < team; ++t) {
-    const std::int64_t r0 = first_range_from(range_begin, ranges, share_begin(n, t, team));
-    const std::int64_t r1 =
-        t + 1 == team ? ranges : first_range_from(range_begin, ranges, share_begin(n, t + 1, team));
+    const auto [r0, r1] = share_ranges(range_begin, ranges, n, t, team);
     for (int phase = 0; phase < 2; ++phase) {  // range r = 2 i + phase
       const auto front = static_cast<std::uint64_t>((r0 - phase + 1) / 2);
       const auto back = static_cast<std::uint64_t>((r1 - phase + 1) / 2);
@@ -385,9 +394,7 @@ void contacts_in_team(const ForceStage& st, std::int64_t t, std::int64_t team, d
   // threads ran the integration slower than one); only when its share is done does it take the
   // others' nearest ranges (RangeClaims).
   const bool claimed = team > 1 && st.claims != nullptr && st.claims->team() == team;
-  const std::int64_t r0 = first_range_from(v.range_begin, ranges, share_begin(n, t, team));
-  const std::int64_t r1 =
-      t + 1 == team ? ranges : first_range_from(v.range_begin, ranges, share_begin(n, t + 1, team));
+  const auto [r0, r1] = share_ranges(v.range_begin, ranges, n, t, team);
   for (int phase = 0; phase < 2; ++phase) {
     if (claimed) {
       for (std::int64_t r = st.claims->next(phase, static_cast<int>(t)); r >= 0;

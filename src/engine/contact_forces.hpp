@@ -28,10 +28,6 @@ namespace clod {
 /// hand-out gives the same bits: the ranges of one phase write disjoint spheres.
 class RangeClaims {
  public:
-  RangeClaims() = default;
-  RangeClaims(const RangeClaims&) {}  // scratch: a copy starts empty
-  RangeClaims& operator=(const RangeClaims&) { return *this; }
-  ~RangeClaims() = default;
   /// Before the team's region, on one thread: each thread's ranges of both phases, of the
   /// `ranges` ranges (range_begin) of n spheres.
   void reset(const std::int32_t* range_begin, std::int64_t ranges, std::int64_t n, int team);

@@ -87,7 +87,9 @@ class NeighborList {
   void visit_state(A& a) {
     a.field("neighbor.reference", reference_);
     a.field("neighbor.mesh_reference", mesh_reference_);
-    mesh_reference_moved_ = true;  // a restored reference is not known to be reference_
+    // A restored mesh reference is not known to be reference_ (set on a save too, which a visit
+    // cannot tell apart: the check then reads both references until the next full build).
+    mesh_reference_moved_ = true;
     a.field("neighbor.allow2", allow2_);
     a.field("neighbor.mesh_allow", mesh_allow_);
     a.field("neighbor.wide", wide_);

@@ -89,7 +89,7 @@ std::vector<ParamDef> soil_bin_keys() {
     {"target_bulk_density", 650, "kg/m^3", "the bulk density the bed is made for: the plate's lowest height fills the bin at it unless press_bulk_density is given (soil_model eepa: 1028 by default, the paper's)", 1, 1e5},
     {"press_bulk_density", 0, "kg/m^3", "the plate's lowest height fills the bin at this density; 0: target_bulk_density (soil_model eepa: 1150 by default, so that the bed keeps 1028 after the plate has left)", 0, 1e5},
     {"plate_height", 0, "m", "the plate's lowest height above the floor; 0: from press_bulk_density", 0, 10},
-    {"rayleigh_fraction", 0.2, "-", "time step as a fraction of the Rayleigh step (soil_model eepa: 0.05 by default at plasticity ratio 0.8, times sqrt((1 - ratio) / 0.2) at another)", 0.001, 1},
+    {"rayleigh_fraction", 0.2, "-", "time step as a fraction of the Rayleigh step (soil_model eepa: 0.05 x sqrt((1 - plasticity_ratio) / 0.2), 0.025 at its default ratio 0.95)", 0.001, 1},
     {"column_size", 0.010, "m", "column width of the bed-height measure", 0.001, 1, true},
     {"vtk_every", 0.1, "s", "VTK frames of the bed's making (0: none)", 0, 100},
   };
@@ -111,19 +111,19 @@ double press_bulk_density(const Params& p) {
   return p["press_bulk_density"] > 0.0 ? p["press_bulk_density"] : p["target_bulk_density"];
 }
 
-double plate_height(const Params& p) {
+namespace {
+/// The height at which the bin's mass fills it at `density`, or the plate_height given.
+double height_at(const Params& p, double density) {
   if (p["plate_height"] > 0.0) {
     return p["plate_height"];
   }
-  return p["mass"] / (press_bulk_density(p) * p["bin_length"] * p["bin_width"]);
+  return p["mass"] / (density * p["bin_length"] * p["bin_width"]);
 }
+}  // namespace
 
-double nominal_bed_height(const Params& p) {
-  if (p["plate_height"] > 0.0) {
-    return p["plate_height"];
-  }
-  return p["mass"] / (p["target_bulk_density"] * p["bin_length"] * p["bin_width"]);
-}
+double plate_height(const Params& p) { return height_at(p, press_bulk_density(p)); }
+
+double nominal_bed_height(const Params& p) { return height_at(p, p["target_bulk_density"]); }
 
 void soil_model_defaults(Params& p) {
   // The EEPA soil pressed to the paper's density holds overlaps of half a radius on its reloading
