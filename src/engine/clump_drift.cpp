@@ -80,7 +80,11 @@ CLOD_MULTIVERSION_AVX2 void drift_clumps(const ClumpDrift& a, std::int64_t k0, s
       wz[r] = inv_i.z * lb.z;
       worst[r] = 0.0;
     }
+    // A block whose iterates all repeat exactly stops: the map is a fixed function of w, so every
+    // later iterate would be the same bits, and the result is the full count's. (Slow bodies,
+    // most of a settled bed, and bodies that do not turn, reach it in one to three iterations.)
     for (int it = 0; it < kMidpointIterations; ++it) {
+      int moved = 0;
 #pragma GCC ivdep
       for (std::int64_t r = 0; r < n; ++r) {
         const double px = wx[r] * h, py = wy[r] * h, pz = wz[r] * h;
@@ -91,9 +95,17 @@ CLOD_MULTIVERSION_AVX2 void drift_clumps(const ClumpDrift& a, std::int64_t k0, s
         const double ux = lx[r], uy = ly[r], uz = lz[r];
         const double cx = py * uz - pz * uy, cy = pz * ux - px * uz, cz = px * uy - py * ux;
         const double dx = py * cz - pz * cy, dy = pz * cx - px * cz, dz = px * cy - py * cx;
-        wx[r] = ix[r] * ((ux - s * cx) + c * dx);
-        wy[r] = iy[r] * ((uy - s * cy) + c * dy);
-        wz[r] = iz[r] * ((uz - s * cz) + c * dz);
+        const double nx = ix[r] * ((ux - s * cx) + c * dx);
+        const double ny = iy[r] * ((uy - s * cy) + c * dy);
+        const double nz = iz[r] * ((uz - s * cz) + c * dz);
+        moved |= static_cast<int>(nx != wx[r]) | static_cast<int>(ny != wy[r]) |
+                 static_cast<int>(nz != wz[r]);
+        wx[r] = nx;
+        wy[r] = ny;
+        wz[r] = nz;
+      }
+      if (moved == 0) {
+        break;
       }
     }
     // The step q1 = q0 exp(w_b dt) by the small-rotation series, then normalised, and
