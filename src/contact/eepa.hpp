@@ -39,6 +39,12 @@ struct EepaParams {
   /// cost a tenth of std::pow and vectorise (eepa_contact); plastic_root = lambda_p^{2/3}.
   bool three_halves = false;
   double plastic_root = 0.0;
+  /// The constants of that path, so that a row costs three square roots and two divisions:
+  /// 1 / (1 - lambda_p), sqrt(2 lambda_p^{2/3}) (a_p = it sqrt(R*) sqrt(delta_max)) and 3/2 pi
+  /// gamma.
+  double unload_factor = 1.0;
+  double plastic_circle = 0.0;
+  double adhesion_factor = 0.0;
 };
 
 /// The EEPA normal sub-model (contact/submodel.hpp): it owns the largest overlap (its one history
@@ -61,6 +67,9 @@ inline EepaParams eepa_params(const EepaSpec& spec, double e_star) {
   e.tangential_multiplier = spec.tangential_stiffness_multiplier;
   e.three_halves = e.exponent == 1.5 && e.adhesion_exponent == 1.5;
   e.plastic_root = std::pow(e.plasticity, 1.0 / e.exponent);
+  e.unload_factor = 1.0 / (1.0 - e.plasticity);
+  e.plastic_circle = std::sqrt(2.0 * e.plastic_root);
+  e.adhesion_factor = 1.5 * M_PI * e.surface_energy;
   return e;
 }
 
@@ -97,18 +106,22 @@ struct EepaAdhesion {
 /// far was `max_overlap`. Idempotent: evaluating the same state twice gives the same result.
 /// eepa_contact at n = chi = 3/2: x^{3/2} = x sqrt(x), delta_p = lambda_p^{2/3} delta_max and
 /// delta_min^{chi/n} = delta_min, the same law in square roots (within a few ulps of the powers).
+/// Branch-free, with no call but the square roots, so that a loop over rows vectorises
+/// (engine/contact_batch.cpp eepa_pass).
 [[gnu::always_inline]] inline EepaContact eepa_contact_three_halves(const EepaParams& p,
                                                                     double r_eff, double overlap,
                                                                     double max_overlap) {
   const double d_max = std::max(max_overlap, overlap);
-  const double k1 = p.k1_factor * std::sqrt(r_eff);
-  const double k2 = k1 / (1.0 - p.plasticity);
+  const double sqrt_r = std::sqrt(r_eff), sqrt_max = std::sqrt(d_max);
+  const double k1 = p.k1_factor * sqrt_r;
+  const double k2 = k1 * p.unload_factor;
   const double dn = overlap * std::sqrt(overlap);
-  const double delta_pn = p.plasticity * (d_max * std::sqrt(d_max));
-  const double a_p = std::sqrt(2.0 * r_eff * (p.plastic_root * d_max));
-  const double f_min = std::min(1.5 * M_PI * p.surface_energy * a_p, 0.5 * k2 * delta_pn);
+  const double delta_pn = p.plasticity * (d_max * sqrt_max);
+  const double a_p = p.plastic_circle * (sqrt_r * sqrt_max);
+  const double f_min = std::min(p.adhesion_factor * a_p, 0.5 * k2 * delta_pn);
   const double min_n = delta_pn - f_min / k2;
-  const double k_adh = min_n > 0.0 ? f_min / min_n : 0.0;
+  const bool adhesive = min_n > 0.0;  // the divisor is made safe before the select
+  const double k_adh = adhesive ? f_min / (adhesive ? min_n : 1.0) : 0.0;
   const double branch = std::min(k1 * dn, k2 * (dn - delta_pn));
   return {-p.pull_off + std::max(branch, -k_adh * dn), std::max(branch, 0.0), d_max};
 }

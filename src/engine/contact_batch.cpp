@@ -88,6 +88,23 @@ CLOD_MULTIVERSION void batch_spin_directions(ContactBatch& b) {
   }
 }
 
+CLOD_MULTIVERSION void batch_clump_levers(ContactBatch& b) {
+  const std::size_t n = b.size;
+  auto& f = b.f;
+#pragma GCC ivdep
+  for (std::size_t k = 0; k < n; ++k) {
+    const double nx = f[ContactBatch::kNx][k], ny = f[ContactBatch::kNy][k],
+                 nz = f[ContactBatch::kNz][k];
+    const double li = f[ContactBatch::kLeverI][k], lj = f[ContactBatch::kLeverJ][k];
+    const double ix = f[ContactBatch::kDix][k] - li * nx, iy = f[ContactBatch::kDiy][k] - li * ny,
+                 iz = f[ContactBatch::kDiz][k] - li * nz;
+    const double jx = f[ContactBatch::kDjx][k] + lj * nx, jy = f[ContactBatch::kDjy][k] + lj * ny,
+                 jz = f[ContactBatch::kDjz][k] + lj * nz;
+    f[ContactBatch::kRollI][k] = std::sqrt(ix * ix + iy * iy + iz * iz);
+    f[ContactBatch::kRollJ][k] = std::sqrt(jx * jx + jy * jy + jz * jz);
+  }
+}
+
 namespace {
 
 /// The law of a batch whose rows share one (`mixed` unset); a mixed batch reads each row's law
@@ -253,13 +270,37 @@ template <bool kMixed>
   }
 }
 
-/// The EEPA normal state of every row (contact/eepa.hpp eepa_contact), a scalar pass of its own:
-/// its powers are calls that would keep the law's loop from vectorising. Other rows get the
-/// neutral values (no EEPA force, multiplier 1); without JKR rows the pass marks every row in
-/// contact (an EEPA contact ends at zero overlap, where the distance test drops it).
+/// The EEPA normal state of every row (contact/eepa.hpp eepa_contact), in a pass of its own. A
+/// batch of one EEPA law at n = chi = 3/2 (the usual soil) runs the vectorised loop below; other
+/// batches a scalar loop, where a row may have its own law or none: those rows get the neutral
+/// values (no EEPA force, multiplier 1). Without JKR rows the pass marks every row in contact (an
+/// EEPA contact ends at zero overlap, where the distance test drops it).
+CLOD_MULTIVERSION void eepa_rows_three_halves(ContactBatch& b, const EepaParams p) {
+  using F = ContactBatch::Field;
+  auto& f = b.f;
+  const std::size_t n = b.size;
+#pragma GCC ivdep
+  for (std::size_t k = 0; k < n; ++k) {
+    const EepaContact c =
+        eepa_contact_three_halves(p, f[F::kREff][k], f[F::kOverlap][k], f[F::kEepaMax][k]);
+    f[F::kEepaMax][k] = c.max_overlap;
+    f[F::kEepaForce][k] = c.force;
+    f[F::kEepaRep][k] = c.repulsive;
+    f[F::kEepaOn][k] = 1.0;
+    f[F::kEepaTan][k] = p.tangential_multiplier;
+  }
+  if (!b.cohesive) {
+    std::fill(f[F::kActive], f[F::kActive] + n, 1.0);
+  }
+}
+
 void eepa_pass(ContactBatch& b) {
   using F = ContactBatch::Field;
   auto& f = b.f;
+  if (!b.mixed && b.law[0]->eepa && b.law[0]->eepa_params.three_halves) {
+    eepa_rows_three_halves(b, b.law[0]->eepa_params);
+    return;
+  }
   for (std::size_t k = 0; k < b.size; ++k) {
     const PairLaw& law = *b.law[k];
     if (!b.cohesive) {

@@ -108,6 +108,13 @@ struct ContactBatch {
     kEepaRep,    ///< the branches' repulsive part (N): caps friction and rolling
     kEepaOn,     ///< 1 on EEPA rows, 0 on the others
     kEepaTan,    ///< the tangential stiffness multiplier (1 on the other rows)
+    // Clump pairs: each sphere's offset d from its body's centre of mass (batch_clump_levers)
+    kDix,
+    kDiy,
+    kDiz,
+    kDjx,
+    kDjy,
+    kDjz,
     kFieldCount
   };
   alignas(64) double f[kFieldCount][kCapacity];
@@ -140,6 +147,9 @@ void batch_pair_geometry(ContactBatch& b);
 /// The spin directions w/|w| (kSix.., kSjx..; zero where w = 0) from the angular velocities, to
 /// the bit what spin_of gives.
 void batch_spin_directions(ContactBatch& b);
+/// Clump pairs: the rolling levers, the distances from each body's centre of mass to the contact
+/// point, |d_i - l_i n| and |d_j + l_j n| (kRollI, kRollJ) from the offsets kDix.., kDjx...
+void batch_clump_levers(ContactBatch& b);
 /// Hertz-Mindlin with the tangential spring and standard rolling resistance (MODELS.md 1-2) on
 /// every row; `history_dt` advances the springs (0 = set-up evaluation). A batch with `extended`
 /// set also evaluates JKR cohesion (MODELS.md 3: the force on the contact radius, damping and

@@ -84,13 +84,14 @@ void flush_pairs(const ContactViews& v, ContactBatch& bp, double& max_out) {
   fill_laws(bp);
   batch_pair_geometry(bp);
   if (!v.single) {
-    // Clumps: the rolling lever is the distance from the body's centre of mass to the contact.
+    // Clumps: the rolling lever is the distance from the body's centre of mass to the contact;
+    // the offsets are gathered here and the levers computed in a vectorised pass.
     for (std::size_t k = 0; k < bp.size; ++k) {
-      const Vec3 nrm = get3(bp, F::kNx, k);
       const std::int32_t i = bp.owner[k], j = v.pj[bp.index[k]];
-      bp.f[F::kRollI][k] = norm(v.d[i] - bp.f[F::kLeverI][k] * nrm);
-      bp.f[F::kRollJ][k] = norm(v.d[j] + bp.f[F::kLeverJ][k] * nrm);
+      put3(bp, F::kDix, k, v.d[i]);
+      put3(bp, F::kDjx, k, v.d[j]);
     }
+    batch_clump_levers(bp);
   }
   if (bp.rolling_a) {
     batch_spin_directions(bp);
