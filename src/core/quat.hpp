@@ -11,6 +11,14 @@ struct Quat {
   constexpr bool operator==(const Quat&) const = default;
 };
 
+/// dst = q, one component at a time (for the reason of store3, core/vec3.hpp).
+constexpr void store4(Quat& dst, const Quat& q) {
+  dst.w = q.w;
+  dst.x = q.x;
+  dst.y = q.y;
+  dst.z = q.z;
+}
+
 constexpr Quat operator*(const Quat& a, const Quat& b) {
   return {
       a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,

@@ -41,6 +41,15 @@ constexpr double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.
 constexpr Vec3 cross(const Vec3& a, const Vec3& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
+/// dst = v, one component at a time. In the integration's loops GCC assembled a Vec3 assignment
+/// into a 16-byte store built through the stack, where the 16-byte reload of two 8-byte stores
+/// stalls store forwarding (on Zen 5 most of the loop's time); stored this way the components
+/// stay in registers.
+constexpr void store3(Vec3& dst, const Vec3& v) {
+  dst.x = v.x;
+  dst.y = v.y;
+  dst.z = v.z;
+}
 constexpr double norm2(const Vec3& a) { return dot(a, a); }
 inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
 inline Vec3 normalized(const Vec3& a) {

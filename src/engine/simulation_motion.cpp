@@ -20,8 +20,13 @@ namespace {
 [[gnu::always_inline]] inline void pack_sphere(SphereHot& hot, SphereSpin& spin, const Vec3& x,
                                                double radius, const Vec3& v, std::int32_t material,
                                                std::int64_t k, const Vec3& w, double inv_mass) {
-  hot = {x, radius, v, material, static_cast<std::int32_t>(k)};
-  spin = {w, inv_mass};
+  store3(hot.position, x);  // by fields: see store3
+  hot.radius = radius;
+  store3(hot.velocity, v);
+  hot.material = material;
+  hot.body = static_cast<std::int32_t>(k);
+  store3(spin.angular_velocity, w);
+  spin.inv_mass = inv_mass;
 }
 
 /// The arrays of one-sphere bodies that kick_drift_spheres reads and writes.
@@ -50,14 +55,14 @@ CLOD_MULTIVERSION_AVX2 void kick_drift_spheres(const SphereKickDrift& a, std::in
                                                bool renormalise) {
   for (std::int64_t k = k0; k < k1; ++k) {
     const Vec3 vk = a.v[k] + (a.f[k] * a.inv_m[k] + g) * h;
-    a.v[k] = vk;
+    store3(a.v[k], vk);
     const Vec3 xk = a.x[k] + vk * dt;
-    a.x[k] = xk;
+    store3(a.x[k], xk);
     const Vec3 wk = a.w[k] + cmul(a.t[k], a.inv_i[k]) * h;
-    a.w[k] = wk;
+    store3(a.w[k], wk);
     const Quat qk = from_rotation_vector(wk * dt) * a.q[k];
-    a.q[k] = renormalise ? normalized(qk) : qk;
-    a.sphere_x[k] = xk;
+    store4(a.q[k], renormalise ? normalized(qk) : qk);
+    store3(a.sphere_x[k], xk);
     pack_sphere(a.hot[k], a.spin[k], xk, a.radius[k], vk, a.material[k], k, wk, a.inv_m[k]);
   }
 }
@@ -192,19 +197,19 @@ bool Simulation::kick_range(std::int64_t k0, std::int64_t k1, const Vec3* __rest
     const Quat* __restrict q = b.orientation.data();
     for (std::int64_t k = k0; k < k1; ++k) {
       const Vec3 vk = v[k] + (f[k] * inv_m[k] + g) * h;
-      v[k] = vk;
+      store3(v[k], vk);
       bad |= static_cast<int>(!(norm2(vk) <= limit2));
       const Vec3 L = am[k] + t[k] * h;
-      am[k] = L;
-      w[k] = rotate(q[k], cmul(inv_i[k], rotate_inverse(q[k], L)));
+      store3(am[k], L);
+      store3(w[k], rotate(q[k], cmul(inv_i[k], rotate_inverse(q[k], L))));
     }
     return bad != 0;
   }
   for (std::int64_t k = k0; k < k1; ++k) {
     const Vec3 vk = v[k] + (f[k] * inv_m[k] + g) * h;
-    v[k] = vk;
+    store3(v[k], vk);
     bad |= static_cast<int>(!(norm2(vk) <= limit2));  // also true for NaN
-    w[k] += cmul(t[k], inv_i[k]) * h;
+    store3(w[k], w[k] + cmul(t[k], inv_i[k]) * h);
   }
   return bad != 0;
 }
@@ -246,16 +251,35 @@ void Simulation::update_spheres() {
 }
 
 void Simulation::update_sphere_range(std::int64_t k0, std::int64_t k1) {
-  SphereHot* hot = spheres_.hot.data();
-  SphereSpin* spin = spheres_.spin.data();
+  // Local pointers (with the members' arrays GCC reloaded every pointer after each store), and
+  // each value stored by fields (store3: half of this loop's time was a store-forwarding stall).
+  SphereHot* __restrict hot = spheres_.hot.data();
+  SphereSpin* __restrict spin = spheres_.spin.data();
+  Vec3* __restrict offset_out = spheres_.offset.data();
+  Vec3* __restrict position_out = spheres_.position.data();
+  const Vec3* __restrict local = spheres_.local_offset.data();
+  const double* __restrict radius = spheres_.radius.data();
+  const std::int32_t* __restrict material = spheres_.material.data();
+  const std::int32_t* __restrict first = bodies_.sphere_begin.data();
+  const BodyStore& b = bodies_;
   for (std::int64_t k = k0; k < k1; ++k) {
-    for (std::int32_t s = bodies_.sphere_begin[k]; s < bodies_.sphere_begin[k + 1]; ++s) {
-      const Vec3 offset = rotate(bodies_.orientation[k], spheres_.local_offset[s]);
-      spheres_.offset[s] = offset;
-      spheres_.position[s] = bodies_.position[k] + offset;
-      const Vec3 velocity = bodies_.velocity[k] + cross(bodies_.angular_velocity[k], offset);
-      pack_sphere(hot[s], spin[s], spheres_.position[s], spheres_.radius[s], velocity,
-                  spheres_.material[s], k, bodies_.angular_velocity[k], bodies_.inv_mass[k]);
+    const Quat q = b.orientation[k];
+    const Vec3 xb = b.position[k], vb = b.velocity[k], wb = b.angular_velocity[k];
+    const double inv_m = b.inv_mass[k];
+    for (std::int32_t s = first[k]; s < first[k + 1]; ++s) {
+      const Vec3 d = rotate(q, local[s]);
+      const Vec3 x = xb + d;
+      const Vec3 v = vb + cross(wb, d);
+      store3(offset_out[s], d);
+      store3(position_out[s], x);
+      SphereHot& h = hot[s];
+      store3(h.position, x);
+      h.radius = radius[s];
+      store3(h.velocity, v);
+      h.material = material[s];
+      h.body = static_cast<std::int32_t>(k);
+      store3(spin[s].angular_velocity, wb);
+      spin[s].inv_mass = inv_m;
     }
   }
 }
