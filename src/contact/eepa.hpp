@@ -40,8 +40,9 @@ struct EepaParams {
   bool three_halves = false;
   double plastic_root = 0.0;
   /// The constants of that path, so that a row costs three square roots and two divisions:
-  /// 1 / (1 - lambda_p), sqrt(2 lambda_p^{2/3}) (a_p = it sqrt(R*) sqrt(delta_max)) and 3/2 pi
-  /// gamma.
+  /// unload_factor = 1 / (1 - lambda_p) (k2 = k1 unload_factor), plastic_circle =
+  /// sqrt(2 lambda_p^{2/3}) (a_p = plastic_circle sqrt(R*) sqrt(delta_max)), adhesion_factor =
+  /// 3/2 pi gamma.
   double unload_factor = 1.0;
   double plastic_circle = 0.0;
   double adhesion_factor = 0.0;

@@ -270,11 +270,8 @@ template <bool kMixed>
   }
 }
 
-/// The EEPA normal state of every row (contact/eepa.hpp eepa_contact), in a pass of its own. A
-/// batch of one EEPA law at n = chi = 3/2 (the usual soil) runs the vectorised loop below; other
-/// batches a scalar loop, where a row may have its own law or none: those rows get the neutral
-/// values (no EEPA force, multiplier 1). Without JKR rows the pass marks every row in contact (an
-/// EEPA contact ends at zero overlap, where the distance test drops it).
+/// eepa_pass on a batch of one EEPA law at n = chi = 3/2 (the usual soil): the law's constants in
+/// registers and no call but square roots, so the loop vectorises.
 CLOD_MULTIVERSION void eepa_rows_three_halves(ContactBatch& b, const EepaParams p) {
   using F = ContactBatch::Field;
   auto& f = b.f;
@@ -294,6 +291,11 @@ CLOD_MULTIVERSION void eepa_rows_three_halves(ContactBatch& b, const EepaParams 
   }
 }
 
+/// The EEPA normal state of every row (contact/eepa.hpp eepa_contact), in a pass of its own; a
+/// batch of one n = 3/2 law takes eepa_rows_three_halves, any other the scalar loop, where a row
+/// may have its own law or none: those rows get the neutral values (no EEPA force, multiplier 1).
+/// Without JKR rows the pass marks every row in contact (an EEPA contact ends at zero overlap,
+/// where the distance test drops it).
 void eepa_pass(ContactBatch& b) {
   using F = ContactBatch::Field;
   auto& f = b.f;

@@ -272,14 +272,7 @@ void Simulation::update_sphere_range(std::int64_t k0, std::int64_t k1) {
       const Vec3 v = vb + cross(wb, d);
       store3(offset_out[s], d);
       store3(position_out[s], x);
-      SphereHot& h = hot[s];
-      store3(h.position, x);
-      h.radius = radius[s];
-      store3(h.velocity, v);
-      h.material = material[s];
-      h.body = static_cast<std::int32_t>(k);
-      store3(spin[s].angular_velocity, wb);
-      spin[s].inv_mass = inv_m;
+      pack_sphere(hot[s], spin[s], x, radius[s], v, material[s], k, wb, inv_m);
     }
   }
 }
