@@ -9,6 +9,7 @@
 #include <memory>
 #include <random>
 
+#include "contact/eepa.hpp"
 #include "contact/jkr.hpp"
 
 namespace clod {
@@ -36,7 +37,7 @@ void fill(ContactBatch& b, const PairLaw* const* laws, std::size_t n, unsigned s
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   b.size = 0;
-  b.mixed = b.limiter = b.extended = b.cohesive = b.epsd = b.rolling_a = false;
+  b.mixed = b.limiter = b.extended = b.cohesive = b.epsd = b.rolling_a = b.eepa = false;
   for (std::size_t k = 0; k < n; ++k) {
     const PairLaw* law = laws[k];
     b.index[k] = static_cast<std::int32_t>(k);
@@ -46,6 +47,7 @@ void fill(ContactBatch& b, const PairLaw* const* laws, std::size_t n, unsigned s
     b.extended = b.extended || law->extended;
     b.cohesive = b.cohesive || law->cohesive;
     b.epsd = b.epsd || law->rolling.model == RollingModel::epsd;
+    b.eepa = b.eepa || law->eepa;
     b.rolling_a = b.rolling_a || law->traits.needs(kColumnsRollingA);
     const double ri = 2.5e-3 + 5e-4 * u(rng), rj = 2.5e-3 + 5e-4 * u(rng);
     double nx = u(rng), ny = u(rng), nz = u(rng);
@@ -144,6 +146,65 @@ TEST(ContactBatch, JkrNormalForceIsTheScalarLaw) {
       EXPECT_EQ(fn, 0.0);
     }
   }
+}
+
+/// EEPA rows at n = 3/2: a batch of the one law takes the vectorised pass, a batch that mixes in
+/// Hertz rows the scalar one. Both give the same bits, and at rest the normal force is the scalar
+/// law's (eepa_force), on loading, unloading and in the adhesive branch.
+TEST(ContactBatch, EepaRowsAreTheScalarLawInAUniformAndAMixedBatch) {
+  PairLaw soil = make_law(0.0, false, RollingModel::none);
+  EepaSpec spec;
+  spec.plasticity_ratio = 0.95;
+  spec.surface_energy = 0.74;
+  spec.pull_off_force = 1e-4;
+  soil.eepa = true;
+  soil.eepa_params = eepa_params(spec, soil.hertz.e_star);
+  derive_pair_law(soil);
+  ASSERT_TRUE(soil.eepa_params.three_halves);
+  const PairLaw plain = make_law(0.0, false, RollingModel::none);
+  const std::size_t n = ContactBatch::kCapacity;
+  std::vector<const PairLaw*> only_soil(n, &soil), mixed(n, &soil);
+  for (std::size_t k = 1; k < n; k += 3) mixed[k] = &plain;
+  auto a = std::make_unique<ContactBatch>(), b = std::make_unique<ContactBatch>();
+  fill(*a, only_soil.data(), n, 11);
+  fill(*b, mixed.data(), n, 11);
+  ASSERT_TRUE(a->eepa && !a->mixed);
+  ASSERT_TRUE(b->eepa && b->mixed);
+  for (ContactBatch* batch : {a.get(), b.get()}) {
+    for (std::size_t k = 0; k < n; ++k) {
+      for (int c = 0; c < 3; ++c) {
+        batch->f[ContactBatch::kDvx + c][k] = batch->f[ContactBatch::kWix + c][k] =
+            batch->f[ContactBatch::kWjx + c][k] = batch->f[ContactBatch::kXix + c][k] = 0.0;
+      }
+      // Histories from none (loading) to four times the overlap (unloading, adhesive branch).
+      batch->f[ContactBatch::kEepaMax][k] =
+          batch->f[ContactBatch::kOverlap][k] * static_cast<double>(k % 5);
+    }
+  }
+  batch_hertz_mindlin(*a, 0.0);
+  batch_hertz_mindlin(*b, 0.0);
+  int pulling = 0, pushing = 0;  // both branches' signs are among the rows
+  for (std::size_t k = 0; k < n; ++k) {
+    const double r = a->f[ContactBatch::kREff][k], ov = a->f[ContactBatch::kOverlap][k];
+    const double history = ov * static_cast<double>(k % 5);
+    const double fn = a->f[ContactBatch::kFx][k] * a->f[ContactBatch::kNx][k] +
+                      a->f[ContactBatch::kFy][k] * a->f[ContactBatch::kNy][k] +
+                      a->f[ContactBatch::kFz][k] * a->f[ContactBatch::kNz][k];
+    const double expected = eepa_force(soil.eepa_params, soil.hertz.e_star, r, ov, history);
+    const double scale = eepa_k1(soil.eepa_params, r) * std::pow(std::max(ov, history), 1.5);
+    EXPECT_NEAR(fn, expected, 1e-12 * scale) << "row " << k;
+    pulling += expected < 0.0 ? 1 : 0;
+    pushing += expected > 0.0 ? 1 : 0;
+    EXPECT_EQ(a->f[ContactBatch::kEepaMax][k], std::max(ov, history));
+    if (mixed[k] != &soil) continue;
+    for (int field :
+         {ContactBatch::kFx, ContactBatch::kFy, ContactBatch::kFz, ContactBatch::kEepaMax,
+          ContactBatch::kEepaForce, ContactBatch::kEepaRep, ContactBatch::kActive}) {
+      EXPECT_TRUE(same_bits(a->f[field][k], b->f[field][k])) << "row " << k << " field " << field;
+    }
+  }
+  EXPECT_GT(pulling, 0);
+  EXPECT_GT(pushing, 0);
 }
 
 TEST(ContactBatch, RowsWithoutRollingFrictionSkipItWithTheSameLoads) {
