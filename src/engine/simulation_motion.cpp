@@ -46,24 +46,80 @@ struct SphereKickDrift {
   SphereSpin* spin;
 };
 
+/// Spheres per block of kick_drift_spheres: its orientation arrays (2.5 KiB) stay in L1.
+constexpr std::int64_t kSphereBlock = 64;
+
+/// The orientations of one block, q <- exp(phi) q by the small-rotation series (renormalised when
+/// kRenormalise), one pass over the block: the chains of the quaternion products of different
+/// spheres overlap and vectorise (one sphere's waited on its divisions and shuffles). Each lane
+/// does the scalar expressions of from_rotation_vector's series branch, so the bits are theirs;
+/// a2 keeps |phi|^2 for the spheres the series does not cover.
+template <bool kRenormalise>
+[[gnu::always_inline]] inline void rotate_block(std::int64_t n, const double* px, const double* py,
+                                                const double* pz, double* qw, double* qx,
+                                                double* qy, double* qz, double* a2) {
+#pragma GCC ivdep
+  for (std::int64_t r = 0; r < n; ++r) {
+    const Vec3 phi{px[r], py[r], pz[r]};
+    const double phi2 = norm2(phi);
+    const Quat q1 = from_small_rotation_vector(phi, phi2) * Quat{qw[r], qx[r], qy[r], qz[r]};
+    const Quat q = kRenormalise ? normalized(q1) : q1;
+    qw[r] = q.w;
+    qx[r] = q.x;
+    qy[r] = q.y;
+    qz[r] = q.z;
+    a2[r] = phi2;
+  }
+}
+
 /// Bodies [k0, k1) of one sphere each: the first half kick and the drift (velocity Verlet;
 /// dw/dt = T / I for an isotropic body, the orientation following w over the step), then their
-/// spheres packed while the bodies are in cache. A function of its own so that it gets an AVX2
-/// version (CLOD_MULTIVERSION_AVX2: not the AVX-512 one, see there).
+/// spheres packed while the bodies are in cache. In blocks: the translation, the spin and the
+/// packing sphere by sphere, then the orientations in a pass of their own (rotate_block), and a
+/// sphere that turns 0.01 rad or more in a step by the exact map. A function of its own so that it
+/// gets an AVX2 version (CLOD_MULTIVERSION_AVX2: not the AVX-512 one, see there).
 CLOD_MULTIVERSION_AVX2 void kick_drift_spheres(const SphereKickDrift& a, std::int64_t k0,
                                                std::int64_t k1, double h, double dt, const Vec3 g,
                                                bool renormalise) {
-  for (std::int64_t k = k0; k < k1; ++k) {
-    const Vec3 vk = a.v[k] + (a.f[k] * a.inv_m[k] + g) * h;
-    store3(a.v[k], vk);
-    const Vec3 xk = a.x[k] + vk * dt;
-    store3(a.x[k], xk);
-    const Vec3 wk = a.w[k] + cmul(a.t[k], a.inv_i[k]) * h;
-    store3(a.w[k], wk);
-    const Quat qk = from_rotation_vector(wk * dt) * a.q[k];
-    store4(a.q[k], renormalise ? normalized(qk) : qk);
-    store3(a.sphere_x[k], xk);
-    pack_sphere(a.hot[k], a.spin[k], xk, a.radius[k], vk, a.material[k], k, wk, a.inv_m[k]);
+  alignas(64) double px[kSphereBlock], py[kSphereBlock], pz[kSphereBlock];  // w dt
+  alignas(64) double qw[kSphereBlock], qx[kSphereBlock], qy[kSphereBlock], qz[kSphereBlock];
+  alignas(64) double a2[kSphereBlock];
+  for (std::int64_t base = k0; base < k1; base += kSphereBlock) {
+    const std::int64_t n = std::min(kSphereBlock, k1 - base);
+    for (std::int64_t r = 0; r < n; ++r) {
+      const std::int64_t k = base + r;
+      const Vec3 vk = a.v[k] + (a.f[k] * a.inv_m[k] + g) * h;
+      store3(a.v[k], vk);
+      const Vec3 xk = a.x[k] + vk * dt;
+      store3(a.x[k], xk);
+      const Vec3 wk = a.w[k] + cmul(a.t[k], a.inv_i[k]) * h;
+      store3(a.w[k], wk);
+      store3(a.sphere_x[k], xk);
+      pack_sphere(a.hot[k], a.spin[k], xk, a.radius[k], vk, a.material[k], k, wk, a.inv_m[k]);
+      const Vec3 phi = wk * dt;
+      px[r] = phi.x;
+      py[r] = phi.y;
+      pz[r] = phi.z;
+      const Quat& q = a.q[k];
+      qw[r] = q.w;
+      qx[r] = q.x;
+      qy[r] = q.y;
+      qz[r] = q.z;
+    }
+    if (renormalise) {
+      rotate_block<true>(n, px, py, pz, qw, qx, qy, qz, a2);
+    } else {
+      rotate_block<false>(n, px, py, pz, qw, qx, qy, qz, a2);
+    }
+    for (std::int64_t r = 0; r < n; ++r) {
+      const std::int64_t k = base + r;
+      if (a2[r] >= kSmallRotation2) {  // beyond the series: the exact map
+        const Quat qk = from_rotation_vector(Vec3{px[r], py[r], pz[r]}) * a.q[k];
+        store4(a.q[k], renormalise ? normalized(qk) : qk);
+        continue;
+      }
+      store4(a.q[k], Quat{qw[r], qx[r], qy[r], qz[r]});
+    }
   }
 }
 
