@@ -82,6 +82,44 @@ TEST(Simulation, FreeFallIsExact) {
   EXPECT_EQ(sim.contact_count(), 0);
 }
 
+TEST(Simulation, FreeSpheresTurnByTheirSpinInBlocksSlowAndFast) {
+  // 70 free spheres, more than a block of kick_drift_spheres (64), every third turning 0.1 rad
+  // a step (|w dt|^2 = 0.01, past the small-rotation series: the exact map) and the others
+  // slowly (the block's vectorised series): each ends at exp(w t), within round-off of the steps.
+  Scenario sc = one_material(0.5, 0.3);
+  sc.simulation.time_step = 1e-4;
+  sc.simulation.gravity = {0, 0, 0};
+  const int ball = add_ball(sc, 0.01);
+  std::vector<Vec3> spins;
+  for (int k = 0; k < 70; ++k) {
+    const double s = k % 3 == 0 ? 1000.0 : 1.0;
+    spins.push_back(Vec3{0.5 * k - 10.0, 300.0, -200.0 + 3.0 * k} * (s / 360.0));
+    add_particle(sc, ball, {0.05 * k, 0.0, 0.0}, {}, spins.back());
+  }
+  Simulation sim(sc);
+  ASSERT_EQ(sim.dt(), 1e-4);
+  const int steps = 1000;
+  sim.run_steps(steps);
+  ASSERT_EQ(sim.contact_count(), 0);
+  const double t = steps * 1e-4;
+  for (std::size_t b = 0; b < 70; ++b) {
+    // Body b is sphere k of the scenario, which sits still at x = 0.05 k (the set-up's sort by
+    // cell may renumber the bodies).
+    const auto k = static_cast<std::size_t>(std::lround(sim.bodies().position[b].x / 0.05));
+    ASSERT_LT(k, spins.size());
+    ASSERT_EQ(sim.bodies().angular_velocity[b], spins[k]) << "sphere " << k;
+    Quat q = sim.bodies().orientation[b];
+    const Quat e = from_rotation_vector(spins[k] * t);
+    if (q.w * e.w + q.x * e.x + q.y * e.y + q.z * e.z < 0.0) {  // q and -q: the same rotation
+      q = {-q.w, -q.x, -q.y, -q.z};
+    }
+    EXPECT_NEAR(q.w, e.w, 1e-11) << "sphere " << k;
+    EXPECT_NEAR(q.x, e.x, 1e-11) << "sphere " << k;
+    EXPECT_NEAR(q.y, e.y, 1e-11) << "sphere " << k;
+    EXPECT_NEAR(q.z, e.z, 1e-11) << "sphere " << k;
+  }
+}
+
 TEST(Simulation, SphereOnAPlaneSettlesAtTheHertzOverlap) {
   Scenario sc = one_material(0.05, 0.3);  // heavily damped
   const double r = 0.01;
