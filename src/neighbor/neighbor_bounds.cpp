@@ -14,6 +14,7 @@
 // box, which bounds the gap to each triangle from below.
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 
 #include "neighbor/neighbor_list.hpp"
@@ -90,29 +91,50 @@ double wall_clearance(const SphereStore& spheres, const std::vector<Primitive>& 
 
 double NeighborList::pair_clearance(const SphereStore& spheres, const RangeTable& ranges,
                                     const Grid& grid, double r_max, std::size_t s) const {
-  // A sphere outside the block is at least a cell away (the clamp of Grid::index is monotone).
-  const double outside = grid.cell - spheres.radius[s] - r_max - ranges.max();
+  // Shell by shell of cells around s's own: after shell k every sphere not yet seen lies at least
+  // k cells away (the clamp of Grid::index is monotone), so its gap is at least k * cell less the
+  // radii and the range; once the nearest gap seen is no more than that, it is the clearance. The
+  // minimum over a set that holds the nearest is the minimum over all: the same bits as a pass over
+  // every sphere, which is what a sphere far from all others (a fragment flung away) gets once the
+  // shells have cost as many cells as there are spheres.
+  const double margin = spheres.radius[s] + r_max + ranges.max();
   const std::int32_t c = cell_of_[s];
   const std::int32_t cx = c % grid.nx, cy = (c / grid.nx) % grid.ny, cz = c / (grid.nx * grid.ny);
+  const std::int32_t widest =
+      std::max({cx, grid.nx - 1 - cx, cy, grid.ny - 1 - cy, cz, grid.nz - 1 - cz});
+  auto scan_cell = [&](std::int32_t x, std::int32_t y, std::int32_t z, double& near) {
+    const auto k = (static_cast<std::size_t>(z) * static_cast<std::size_t>(grid.ny) +
+                    static_cast<std::size_t>(y)) *
+                       static_cast<std::size_t>(grid.nx) +
+                   static_cast<std::size_t>(x);
+    for (std::int32_t q = cell_start_[k]; q < cell_start_[k + 1]; ++q) {
+      const auto b = static_cast<std::size_t>(cell_items_[static_cast<std::size_t>(q)]);
+      near = std::min(near, unlisted_gap(spheres, ranges, s, b, skin_));
+    }
+  };
   double near = kFarAway;
-  for (std::int32_t z = std::max(0, cz - 1); z <= std::min(grid.nz - 1, cz + 1); ++z) {
-    for (std::int32_t y = std::max(0, cy - 1); y <= std::min(grid.ny - 1, cy + 1); ++y) {
-      for (std::int32_t x = std::max(0, cx - 1); x <= std::min(grid.nx - 1, cx + 1); ++x) {
-        const auto k = (static_cast<std::size_t>(z) * static_cast<std::size_t>(grid.ny) +
-                        static_cast<std::size_t>(y)) *
-                           static_cast<std::size_t>(grid.nx) +
-                       static_cast<std::size_t>(x);
-        for (std::int32_t q = cell_start_[k]; q < cell_start_[k + 1]; ++q) {
-          const auto b = static_cast<std::size_t>(cell_items_[static_cast<std::size_t>(q)]);
-          near = std::min(near, unlisted_gap(spheres, ranges, s, b, skin_));
+  std::size_t cells_seen = 0;
+  for (std::int32_t k = 0; k <= widest; ++k) {
+    for (std::int32_t z = std::max(0, cz - k); z <= std::min(grid.nz - 1, cz + k); ++z) {
+      for (std::int32_t y = std::max(0, cy - k); y <= std::min(grid.ny - 1, cy + k); ++y) {
+        // Inside the shell's box only its two ends in x belong to shell k.
+        const bool face = std::abs(z - cz) == k || std::abs(y - cy) == k;
+        const std::int32_t step = face || k == 0 ? 1 : 2 * k;
+        for (std::int32_t x = cx - k; x <= cx + k; x += step) {
+          if (x >= 0 && x < grid.nx) {
+            scan_cell(x, y, z, near);
+            ++cells_seen;
+          }
         }
       }
     }
+    if (k == widest || (k >= 1 && near <= static_cast<double>(k) * grid.cell - margin)) {
+      return near;  // every cell seen, or no sphere beyond shell k can be nearer
+    }
+    if (cells_seen > spheres.size()) {
+      break;  // far from everything: one pass over the spheres is cheaper than more shells
+    }
   }
-  if (near <= outside) {
-    return near;  // no sphere outside the block can be nearer
-  }
-  // Alone in its block (a fragment flung away, perhaps clamped into a border cell): every sphere.
   for (std::size_t b = 0; b < spheres.size(); ++b) {
     near = std::min(near, unlisted_gap(spheres, ranges, s, b, skin_));
   }

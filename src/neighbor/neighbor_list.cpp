@@ -254,7 +254,9 @@ void NeighborList::build_pairs(const SphereStore& spheres, SpherePairs& pairs, c
     std::vector<std::int32_t>& counts = thread_count_[t];
     js.clear();
     counts.clear();
+    const std::int32_t* const items = cell_items_.data();
     for (std::size_t i = chunk[t]; i < chunk[t + 1]; ++i) {
+      const auto self = static_cast<std::int32_t>(i);
       const std::int32_t ci = cell_of_[i];
       const std::int32_t cx = ci % grid.nx, cy = (ci / grid.nx) % grid.ny,
                          cz = ci / (grid.nx * grid.ny);
@@ -278,9 +280,14 @@ void NeighborList::build_pairs(const SphereStore& spheres, SpherePairs& pairs, c
                             static_cast<std::size_t>(y)) *
                                static_cast<std::size_t>(grid.nx) +
                            static_cast<std::size_t>(xx);
-            for (std::int32_t q = cell_start_[c]; q < cell_start_[c + 1]; ++q) {
-              const std::int32_t j = cell_items_[static_cast<std::size_t>(q)];
-              if (j <= static_cast<std::int32_t>(i) || body[j] == body[i]) {
+            // A cell's spheres are listed in increasing index (the fill above), so those up to
+            // i, which pair with i from their own side, are passed at once (after a sort by cell,
+            // every cell before i's): the same pairs, half the candidates tested.
+            const std::int32_t* const q_end = items + cell_start_[c + 1];
+            for (const std::int32_t* q = std::upper_bound(items + cell_start_[c], q_end, self);
+                 q < q_end; ++q) {
+              const std::int32_t j = *q;
+              if (body[j] == body[i]) {
                 continue;
               }
               const double cut = r[i] + r[j] + ranges(mat[i], mat[j]) + skin;

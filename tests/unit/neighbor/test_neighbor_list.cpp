@@ -9,6 +9,8 @@
 #include <map>
 #include <random>
 #include <set>
+#include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -168,6 +170,87 @@ TEST_F(NeighborListTest, ListsAreSortedAndTheJSideIndexIsComplete) {
     EXPECT_TRUE(
         std::all_of(p.active.begin(), p.active.end(), [](std::uint8_t a) { return a == 0; }));
     EXPECT_EQ(p.tangential.size(), p.size());
+  }
+}
+
+/// The displacement bounds a build gave (NeighborList::visit_state's "neighbor.allow2").
+struct AllowGrab {
+  std::vector<double> allow2;
+  template <typename T>
+  void field(const char* name, std::vector<T>& v) {
+    if constexpr (std::is_same_v<T, double>) {
+      if (std::string(name) == "neighbor.allow2") allow2 = v;
+    }
+  }
+  template <typename T>
+  void scalar(const char* /*name*/, T& /*value*/) {}
+};
+
+TEST_F(NeighborListTest, FastSpheresGetHalfTheirBruteForceClearance) {
+  // Spheres moved more than a quarter of the skin since the last build (the fast ones) may move
+  // half their clearance, the smallest gap to a sphere not in their lists, before the next: the
+  // build's bound is checked against that gap over every sphere, for spheres nudged (clearance
+  // from their own cell's block), flung a few cells (the search's outer shells) and flung far
+  // beyond the cloud (every sphere), on a dense grid and on one stretched by outliers.
+  for (int variant = 0; variant < 12; ++variant) {
+    const bool outliers = variant == 1, cavity = variant >= 2;
+    const double offset =
+        1e-3 * (variant - 2);  // cavity: the fast sphere's distance from its centre
+    SCOPED_TRACE(cavity ? "cavity" : outliers ? "with outliers" : "dense");
+    World w = random_world(11, outliers);
+    const Vec3 centre{0.025, 0.025, 0.025};
+    if (cavity) {  // the cloud without its spheres near the centre: an empty ball of 15 mm
+      World hollow;
+      for (std::size_t b = 0; b < w.bodies.size(); ++b) {
+        const auto s0 = static_cast<std::size_t>(w.bodies.sphere_begin[b]);
+        const auto s1 = static_cast<std::size_t>(w.bodies.sphere_begin[b + 1]);
+        if (s1 - s0 == 1 && norm(w.spheres.position[s0] - centre) > 0.015) {
+          hollow.add_sphere(w.bodies.id[b], w.spheres.position[s0], w.spheres.radius[s0],
+                            w.spheres.material[s0]);
+        }
+      }
+      w = hollow;
+    }
+    const double skin = 4e-4;
+    const RangeTable rt = ranges(2, 1e-3);
+    NeighborList list(skin);
+    list.build(w.bodies, w.spheres, w.pairs, w.walls, {}, rt, true);
+    const std::vector<double> moves = {0.3 * skin, 0.45 * skin, 0.8 * skin, 2e-3, 6e-3,
+                                       1.2e-2,     2.5e-2,      0.08,       0.4,  3.0};
+    std::set<std::uint64_t> fast;
+    for (std::size_t k = 0; k < moves.size(); ++k) {
+      const std::size_t s = 97 * k + 13;
+      const Vec3 dir = normalized(Vec3{1.0 + 0.3 * static_cast<double>(k), -0.7, 0.4});
+      if (cavity && k == 9) {  // into the empty ball, `offset` from its centre
+        w.move(s, centre + dir * offset - w.spheres.position[s]);
+      } else {
+        w.move(s, dir * moves[k]);
+      }
+      fast.insert(w.spheres.key[s]);
+    }
+    list.build(w.bodies, w.spheres, w.pairs, w.walls, {}, rt, false);
+    ASSERT_EQ(list.stats().widened, static_cast<std::int64_t>(moves.size()));
+    AllowGrab grab;
+    list.visit_state(grab);
+    const SphereStore& sp = w.spheres;
+    ASSERT_EQ(grab.allow2.size(), sp.size());
+    for (std::size_t s = 0; s < sp.size(); ++s) {
+      if (fast.count(sp.key[s]) == 0) {
+        ASSERT_EQ(grab.allow2[s], 0.25 * skin * skin) << "sphere " << s;
+        continue;
+      }
+      double near = 1e100;
+      for (std::size_t b = 0; b < sp.size(); ++b) {
+        if (b == s || sp.body[b] == sp.body[s]) continue;
+        const double reach = sp.radius[s] + sp.radius[b] + rt(sp.material[s], sp.material[b]);
+        const double cut = reach + skin;
+        const double d2 = norm2(sp.position[s] - sp.position[b]);
+        if (d2 < cut * cut) continue;  // in the lists
+        near = std::min(near, std::sqrt(d2) - reach);
+      }
+      const double a = std::min(1e100, std::max(0.5 * skin, 0.5 * near));
+      EXPECT_EQ(grab.allow2[s], a * a) << "fast sphere " << s << ", clearance " << near;
+    }
   }
 }
 
