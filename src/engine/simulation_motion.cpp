@@ -46,7 +46,7 @@ struct SphereKickDrift {
   SphereSpin* spin;
 };
 
-/// Spheres per block of kick_drift_spheres: its orientation arrays (2.5 KiB) stay in L1.
+/// Spheres per block of kick_drift_spheres: its eight arrays of the block (4 KiB) stay in L1.
 constexpr std::int64_t kSphereBlock = 64;
 
 /// The orientations of one block, q <- exp(phi) q by the small-rotation series (renormalised when
