@@ -117,6 +117,45 @@ void flush_pairs(const ContactViews& v, ContactBatch& bp, double& max_out) {
   bp.size = 0;
 }
 
+/// Pair rows of the touching pairs listed when the spheres are of one material whose law reads
+/// none of the extra columns (the reference bed, most soils): the law is known, so a row reads
+/// only its two spheres and its spring, with no material lookup and no branch on the law. The
+/// same fields as fill_pair_rows writes for such a row, so the same bits.
+void fill_plain_pair_rows(const ContactViews& v, ContactBatch& b, const std::int32_t* listed_pairs,
+                          int listed, double& max_out) {
+  const std::int32_t* const is = v.pi;
+  const std::int32_t* const js = v.pj;
+  const SphereHot* const hs = v.hot;
+  const SphereSpin* const ss = v.spin;
+  const Vec3* const springs = v.pair_history.tangential;
+  const PairLaw* const law = v.laws->data();
+  for (int m = 0; m < listed; ++m) {
+    const std::int32_t p = listed_pairs[m];
+    const std::int32_t i = is[p], j = js[p];
+    if (b.size == ContactBatch::kCapacity) {
+      flush_pairs(v, b, max_out);
+    }
+    const std::size_t k = begin_row(b, p, i, law);
+    const SphereHot& hi = hs[i];
+    const SphereHot& hj = hs[j];
+    put3(b, F::kDx, k, hi.position - hj.position);
+    b.f[F::kRi][k] = hi.radius;
+    b.f[F::kRj][k] = hj.radius;
+    const SphereSpin& wi = ss[i];
+    const SphereSpin& wj = ss[j];
+    b.f[F::kInvMi][k] = wi.inv_mass;
+    b.f[F::kInvMj][k] = wj.inv_mass;
+    put3(b, F::kDvx, k, hi.velocity - hj.velocity);
+    put3(b, F::kWix, k, wi.angular_velocity);
+    put3(b, F::kWjx, k, wj.angular_velocity);
+    put3(b, F::kXix, k, springs[p]);
+  }
+}
+
+/// The columns a law may need beyond a plain row's (fill_plain_pair_rows).
+constexpr unsigned kColumnsNotPlain =
+    kColumnsLimiter | kColumnsExtended | kColumnsJkr | kColumnsRollingC | kColumnsEepa;
+
 /// Pair rows of the touching pairs listed: their spheres, velocities, springs and the law's
 /// extra inputs (flushed whenever the batch is full).
 void fill_pair_rows(const ContactViews& v, ContactBatch& b, const std::int32_t* listed_pairs,
@@ -192,6 +231,8 @@ void pair_contacts(const ContactViews& v, ContactBatch& b, std::int64_t i0, std:
   const HistoryColumns h = v.pair_history;
   const PairLaw* const table = v.laws->data();
   const int materials = v.laws->material_count();
+  const bool plain = materials == 1 && (table[0].traits.columns & kColumnsNotPlain) == 0;
+  const auto fill = plain ? fill_plain_pair_rows : fill_pair_rows;
   b.size = 0;
   const std::int32_t p_end = first[i1];
   for (std::int32_t p = first[i0]; p < p_end; ++p) {
@@ -215,11 +256,11 @@ void pair_contacts(const ContactViews& v, ContactBatch& b, std::int64_t i0, std:
       h.reset(static_cast<std::size_t>(p));  // leaves contact
     }
     if (listed == kList) {
-      fill_pair_rows(v, b, listed_pairs, listed, max_out);
+      fill(v, b, listed_pairs, listed, max_out);
       listed = 0;
     }
   }
-  fill_pair_rows(v, b, listed_pairs, listed, max_out);
+  fill(v, b, listed_pairs, listed, max_out);
   flush_pairs(v, b, max_out);
 }
 

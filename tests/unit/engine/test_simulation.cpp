@@ -120,6 +120,51 @@ TEST(Simulation, FreeSpheresTurnByTheirSpinInBlocksSlowAndFast) {
   }
 }
 
+TEST(Simulation, OneMaterialsPlainRowsGiveTheBitsOfTheGeneralRows) {
+  // A pile of 64 spheres in contact, moving and spinning, on a floor: with one material the
+  // force stage fills its pair rows by the plain path (no law looked up per row); with a second,
+  // identical material that no sphere uses, by the general one. The trajectories must be the same
+  // to the bit.
+  auto pile = [](bool second_material) {
+    Scenario sc = one_material(0.5, 0.3, 0.0, 1.0e7);
+    if (second_material) {
+      sc.materials.push_back(test::make_material("spare", 2500.0, 1.0e7, 0.3));
+      for (const int b : {0, 1}) {
+        InteractionSpec row = sc.interactions[0];
+        row.material_a = b;
+        row.material_b = 1;
+        sc.interactions.push_back(row);
+      }
+    }
+    const double r = 0.01;
+    const int ball = add_ball(sc, r);
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int k = 0; k < 64; ++k) {
+      const Vec3 x{0.0199 * (k % 4), 0.0199 * ((k / 4) % 4), r + 0.0199 * (k / 16)};
+      add_particle(sc, ball, x, Vec3{u(rng), u(rng), u(rng)} * 0.05,
+                   Vec3{u(rng), u(rng), u(rng)} * 20.0);
+    }
+    add_geometry(sc, "floor", PlaneSpec{{0, 0, 0}, {0, 0, 1}});
+    return sc;
+  };
+  Simulation plain(pile(false));
+  Simulation general(pile(true));
+  ASSERT_EQ(plain.dt(), general.dt());
+  plain.run_steps(500);
+  general.run_steps(500);
+  EXPECT_GT(plain.contact_count(), 64);
+  ASSERT_EQ(plain.contact_count(), general.contact_count());
+  const BodyStore& a = plain.bodies();
+  const BodyStore& b = general.bodies();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    ASSERT_EQ(a.position[k], b.position[k]) << "body " << k;
+    ASSERT_EQ(a.velocity[k], b.velocity[k]) << "body " << k;
+    ASSERT_EQ(a.angular_velocity[k], b.angular_velocity[k]) << "body " << k;
+  }
+}
+
 TEST(Simulation, SphereOnAPlaneSettlesAtTheHertzOverlap) {
   Scenario sc = one_material(0.05, 0.3);  // heavily damped
   const double r = 0.01;
