@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """clod sweep: a tiny study (2 designs x 2 replicates x 1 speed of a short straw seeding) run
-serially; the same sweep killed with SIGKILL while cases run and resumed; two shards run
+serially; the same sweep killed with SIGKILL while cases run and resumed (the killed cases go on
+from their checkpoints, also when they are killed with the sweep); two shards run
 concurrently; two unsharded sweeps on one folder: every case runs once and every summary.csv is
 byte-identical to the serial one. The statistics are recomputed here from cases.csv (Student t
 and Welch from the t distribution integrated numerically: no Boost, no scipy). A bad key of the
@@ -111,6 +112,17 @@ for _ in range(200):
     if not orphans:
         break
 T.check(not orphans, "no case outlives the killed sweep (processes: %s)" % orphans)
+
+
+def leftover_checkpoints(out):
+    return [os.path.join(d, f) for d, _, fs in os.walk(os.path.join(out, "cases")) for f in fs
+            if f.endswith(".clod")]
+
+
+# A case stopped in its own run has its SIGTERM checkpoint in its folder (one stopped while its
+# tube was made has none there, and runs again from the start).
+stopped_in_run = sorted({os.path.relpath(c, os.path.join(killed, "cases")).split(os.sep)[0]
+                         for c in leftover_checkpoints(killed)})
 status = T.run(["sweep", "--status", killed])
 T.check(status.returncode == 0 and "interrupted" in status.stdout,
         "--status reports the interrupted case: %s" % status.stdout.strip().splitlines()[-1:])
@@ -121,6 +133,36 @@ T.check(read(os.path.join(killed, "summary.csv")) == reference,
 attempts = {n: c["attempt"] for n, c in cases(killed).items()}
 T.check(max(attempts.values()) == 2 and min(attempts.values()) == 1,
         "the interrupted case ran again, the finished ones did not: %s" % attempts)
+resumed = sorted(n for n, c in cases(killed).items() if c.get("resumed"))
+T.check(resumed == stopped_in_run,
+        "the cases stopped in their run (a checkpoint in the folder: %s) went on from it: %s"
+        % (stopped_in_run, resumed))
+
+T.check(not leftover_checkpoints(killed), "no checkpoint is left in the finished case folders: %s"
+        % leftover_checkpoints(killed))
+
+# 3b. Sweep and cases killed at once with SIGKILL (a session's end): the cases' wall-clock
+# checkpoints (every 0.2 s here, through the test hook) let them go on where they stopped.
+dead = T.path("dead")
+env = dict(os.environ, CLOD_STAGE_CHECKPOINT_SECONDS="0.2")
+p = subprocess.Popen([T.clod, "sweep", study, "--out", dead, "--cache", CACHE, "--quiet", "--jobs", "2"],
+                     stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env, start_new_session=True)
+deadline = time.time() + 300
+while time.time() < deadline and p.poll() is None and not leftover_checkpoints(dead):
+    time.sleep(0.02)
+had = leftover_checkpoints(dead)
+os.killpg(p.pid, signal.SIGKILL)
+p.wait()
+T.check(bool(had), "a case wrote a wall-clock checkpoint before the kill: %s" % had)
+r = T.run(["sweep", study, "--out", dead, "--cache", CACHE, "--quiet", "--jobs", "2"])
+T.check(r.returncode == 0, "the sweep after the kill exits 0")
+resumed = [n for n, c in cases(dead).items() if c.get("resumed")]
+T.check(len(resumed) >= 1, "a killed case went on from its checkpoint: %s" % resumed)
+T.check(all(json.load(open(os.path.join(dead, "cases", n, "run.json"))).get("restarted_from")
+            for n in resumed), "its run.json names the checkpoint it went on from")
+T.check(read(os.path.join(dead, "summary.csv")) == reference,
+        "killed with its cases and resumed: summary.csv byte-identical to the serial sweep's")
+T.check(not leftover_checkpoints(dead), "no checkpoint is left in the finished case folders")
 
 # 4. Two shards at once, and two unsharded sweeps at once, on one folder each.
 for label, argsets in (("shards", (["--shard", "0/2"], ["--shard", "1/2"])),

@@ -152,16 +152,23 @@ std::string resume_point(const std::string& dir, Simulation& sim, ObserverState&
   return from;
 }
 
-/// Runs the resolved scenario in `dir`; with `resume`, from the newest checkpoint there (else
-/// `dir` is cleared first). A stage stopped by SIGINT/SIGTERM throws RunInterrupted, its
-/// checkpoint written: nothing may be measured on half a stage.
+/// Where a stage starts: from the beginning, or from the newest checkpoint in its folder, and
+/// without one either in a folder cleared first (a cached stage's partial folder holds nothing
+/// else) or in the folder as it is (an experiment's own folder: the sweep's case.json and log.txt,
+/// the opener's STL).
+enum class StartFrom { beginning, checkpoint_else_clear, checkpoint_else_beginning };
+
+/// Runs the resolved scenario in `dir`, started as `start` says. A stage stopped by
+/// SIGINT/SIGTERM throws RunInterrupted, its checkpoint written: nothing may be measured on half
+/// a stage.
 StageResult run_resolved(const std::string& dir, const Resolved& r, const StageOptions& o,
-                         const Measure& measure, bool resume = false,
+                         const Measure& measure, StartFrom start = StartFrom::beginning,
                          double checkpoint_wall_every = 0.0) {
   Simulation sim(r.load.scenario);
   ObserverState observers;
-  const std::string from = resume ? resume_point(dir, sim, observers, o) : std::string{};
-  if (resume && from.empty()) {
+  const std::string from =
+      start != StartFrom::beginning ? resume_point(dir, sim, observers, o) : std::string{};
+  if (start == StartFrom::checkpoint_else_clear && from.empty()) {
     fs::remove_all(dir);  // a partial folder with nothing to resume from
   }
   fs::create_directories(dir);
@@ -217,13 +224,37 @@ class FileLock {
   int fd_;
 };
 
+/// After a finished run: the checkpoints kept only for a resume go. What the scenario asked for
+/// stays: its final checkpoint (the state a later stage starts from; the newest) or, with
+/// output.checkpoint_every, its own (pruned to checkpoint_keep by the run).
+void drop_wall_checkpoints(const std::string& dir, const OutputSpec& output) {
+  if (output.checkpoint_every > 0.0) {
+    return;
+  }
+  if (output.final_checkpoint) {
+    prune_checkpoints(dir, 1);
+    return;
+  }
+  fs::remove_all(fs::path(dir) / "checkpoints");
+}
+
 }  // namespace
 
 StageResult run_stage(const std::string& dir, const YAML::Node& tree, const StageOptions& options,
                       const Measure& measure) {
   const Resolved r =
       resolve_scenario(tree, options.overrides, (fs::path(dir) / "scenario.yaml").string());
-  return run_resolved(dir, r, options, measure);
+  if (options.watch) {
+    // Watched step by step: the watcher's state is in no checkpoint, so no resume.
+    return run_resolved(dir, r, options, measure);
+  }
+  // A checkpoint every stage_checkpoint_wall() s of wall time, and a start from the newest one
+  // the folder holds: an experiment killed in its own run (a sweep's case when a session ends)
+  // goes on where it stopped when run again into the same folder, to the same bits.
+  StageResult s = run_resolved(dir, r, options, measure, StartFrom::checkpoint_else_beginning,
+                               stage_checkpoint_wall());
+  drop_wall_checkpoints(dir, r.load.scenario.output);
+  return s;
 }
 
 namespace {
@@ -288,8 +319,8 @@ StageResult cached_stage(const std::string& cache, const std::string& name, cons
   // ended, a sweep's job) resumes from its newest one, to the same bits.
   const fs::path partial = fs::path(cache) / (stem + ".partial");
   adopt_old_partial(cache, stem, partial);
-  StageResult s =
-      run_resolved(partial.string(), r, options, measure, true, stage_checkpoint_wall());
+  StageResult s = run_resolved(partial.string(), r, options, measure,
+                               StartFrom::checkpoint_else_clear, stage_checkpoint_wall());
   prune_checkpoints(partial.string(), 1);  // the final one: what the experiments start from
   nlohmann::ordered_json j;
   j["status"] = "finished";

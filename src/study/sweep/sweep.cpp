@@ -73,7 +73,8 @@ std::vector<std::string> child_args(const SweepCase& c, const std::string& dir,
 /// Starts `clod experiment` for the case with its output in the case's log.txt. The child gets
 /// SIGTERM when the sweep dies (PR_SET_PDEATHSIG), so a killed sweep leaves no orphan holding a
 /// case, and a bed or tube being built writes its checkpoint first (it resumes from it).
-pid_t spawn(const std::vector<std::string>& args, const fs::path& log, std::string exe) {
+pid_t spawn(const std::vector<std::string>& args, const fs::path& log, std::string exe,
+            bool append) {
   std::vector<char*> argv;
   argv.reserve(args.size() + 1);
   for (const std::string& s : args) {
@@ -93,7 +94,7 @@ pid_t spawn(const std::vector<std::string>& args, const fs::path& log, std::stri
     if (::getppid() != parent) {
       ::_exit(127);
     }
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | (append ? O_APPEND : O_TRUNC), 0644);
     if (fd >= 0) {
       ::dup2(fd, 1);
       ::dup2(fd, 2);
@@ -103,6 +104,29 @@ pid_t spawn(const std::vector<std::string>& args, const fs::path& log, std::stri
     ::_exit(127);
   }
   return pid;
+}
+
+/// Whether a case's folder is kept for its experiment to go on from the checkpoint its stopped
+/// run left (study/build/stage.cpp, run_stage): the same case (digest), stopped from outside (the
+/// sweep gone while it ran, or the case killed by a signal: SIGTERM exits 143, SIGINT 130), and a
+/// checkpoint there. A case that failed by itself starts again from nothing. Read with the case's
+/// lock held: a case.json that still says "running" is then a run that stopped.
+bool resumable(const CaseState& before, const fs::path& folder) {
+  const bool stopped = before.status == CaseStatus::running ||
+                       before.status == CaseStatus::interrupted ||
+                       (before.status == CaseStatus::failed &&
+                        (before.exit_code == -1 || before.exit_code == 128 + SIGTERM ||
+                         before.exit_code == 128 + SIGINT));
+  if (!stopped) {
+    return false;
+  }
+  std::error_code ec;  // (an experiment of several runs has a folder for each: the shear box)
+  for (const auto& e : fs::recursive_directory_iterator(folder, ec)) {
+    if (e.path().extension() == ".clod" && e.path().parent_path().filename() == "checkpoints") {
+      return true;
+    }
+  }
+  return false;
 }
 
 // ---- the runner ------------------------------------------------------------------------------
@@ -154,7 +178,10 @@ bool Runner::start(std::size_t index, int threads) {
     return false;
   }
   const fs::path folder = case_dir(dir_, c);
-  fs::remove_all(folder);
+  const bool resume = resumable(before, folder);
+  if (!resume) {
+    fs::remove_all(folder);
+  }
   fs::create_directories(folder);
   const std::string cache = o_.cache.empty() ? (fs::path(dir_) / "cache").string() : o_.cache;
   const std::vector<std::string> args = child_args(c, dir_, cache, threads);
@@ -170,8 +197,12 @@ bool Runner::start(std::size_t index, int threads) {
   j["host"] = host_name();
   j["started"] = utc_now();
   j["command"] = command;
+  if (resume) {
+    j["resumed"] =
+        true;  // from the checkpoint its stopped run left (experiment/run.json say which)
+  }
   write_json_file(folder / "case.json", j);
-  const pid_t pid = spawn(args, folder / "log.txt", o_.executable);
+  const pid_t pid = spawn(args, folder / "log.txt", o_.executable, resume);
   running_[pid] = Running{index, lock, omp_get_wtime()};
   return true;
 }

@@ -40,9 +40,9 @@ std::vector<Figure> read_headline(const Json& experiment);
 }  // namespace
 
 fs::path case_dir(const std::string& dir, const SweepCase& c) {
-  const fs::path named = fs::path(dir) / "cases" / c.name;
+  fs::path named = fs::path(dir) / "cases" / c.name;
   // A sweep folder from before the plain disk lost its "_1000x" is read where it is.
-  const fs::path legacy = fs::path(dir) / "cases" / legacy_case_name(c.options);
+  fs::path legacy = fs::path(dir) / "cases" / legacy_case_name(c.options);
   std::error_code ec;
   if (legacy != named && !fs::exists(named, ec) && fs::is_directory(legacy, ec)) {
     return legacy;
@@ -104,6 +104,7 @@ CaseState read_state(const std::string& dir, const SweepCase& c) {
   } else if (status == "failed") {
     s.status = CaseStatus::failed;
     s.reason = j->value("reason", "");
+    s.exit_code = j->value("exit_code", 0);
   }
   return s;
 }

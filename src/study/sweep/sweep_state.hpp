@@ -21,6 +21,7 @@ struct CaseState {
   std::string reason;  ///< failed: the last line the case printed
   double wall_seconds = 0.0;
   int attempt = 0;
+  int exit_code = 0;             ///< failed: the case's exit code (-1: killed by a signal)
   std::vector<Figure> headline;  ///< finished: experiment.json's headline figures, in order
   std::vector<std::string> warnings;
 };
