@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -117,47 +118,23 @@ void flush_pairs(const ContactViews& v, ContactBatch& bp, double& max_out) {
   bp.size = 0;
 }
 
-/// Pair rows of the touching pairs listed when the spheres are of one material whose law reads
-/// none of the extra columns (the reference bed, most soils): the law is known, so a row reads
-/// only its two spheres and its spring, with no material lookup and no branch on the law. The
-/// same fields as fill_pair_rows writes for such a row, so the same bits.
-void fill_plain_pair_rows(const ContactViews& v, ContactBatch& b, const std::int32_t* listed_pairs,
-                          int listed, double& max_out) {
-  const std::int32_t* const is = v.pi;
-  const std::int32_t* const js = v.pj;
-  const SphereHot* const hs = v.hot;
-  const SphereSpin* const ss = v.spin;
-  const Vec3* const springs = v.pair_history.tangential;
-  const PairLaw* const law = v.laws->data();
-  for (int m = 0; m < listed; ++m) {
-    const std::int32_t p = listed_pairs[m];
-    const std::int32_t i = is[p], j = js[p];
-    if (b.size == ContactBatch::kCapacity) {
-      flush_pairs(v, b, max_out);
-    }
-    const std::size_t k = begin_row(b, p, i, law);
-    const SphereHot& hi = hs[i];
-    const SphereHot& hj = hs[j];
-    put3(b, F::kDx, k, hi.position - hj.position);
-    b.f[F::kRi][k] = hi.radius;
-    b.f[F::kRj][k] = hj.radius;
-    const SphereSpin& wi = ss[i];
-    const SphereSpin& wj = ss[j];
-    b.f[F::kInvMi][k] = wi.inv_mass;
-    b.f[F::kInvMj][k] = wj.inv_mass;
-    put3(b, F::kDvx, k, hi.velocity - hj.velocity);
-    put3(b, F::kWix, k, wi.angular_velocity);
-    put3(b, F::kWjx, k, wj.angular_velocity);
-    put3(b, F::kXix, k, springs[p]);
-  }
-}
-
-/// The columns a law may need beyond a plain row's (fill_plain_pair_rows).
-constexpr unsigned kColumnsNotPlain =
-    kColumnsLimiter | kColumnsExtended | kColumnsJkr | kColumnsRollingC | kColumnsEepa;
+/// The extra inputs a uniform batch's law takes (fill_pair_rows<kUniform>), one bit each.
+enum FillExtras : int {
+  kFillLimiter = 1,
+  kFillJkr = 2,
+  kFillEpsd = 4,
+  kFillEepa = 8,
+  kFillAll = 16
+};
 
 /// Pair rows of the touching pairs listed: their spheres, velocities, springs and the law's
-/// extra inputs (flushed whenever the batch is full).
+/// extra inputs (flushed whenever the batch is full). kUniform < 0: each row's law from its
+/// spheres' materials. kUniform >= 0: every sphere is of one material (SpherePairs::material),
+/// so every row has its law, whose extra inputs are the FillExtras bits of kUniform: a row then
+/// reads only its two spheres, its histories and those inputs, with no material lookup (the chain
+/// sphere -> material -> law per row) and no branch on the law. Both write the same fields for
+/// a row, so the same bits.
+template <int kUniform>
 void fill_pair_rows(const ContactViews& v, ContactBatch& b, const std::int32_t* listed_pairs,
                     int listed, double& max_out) {
   // Local copies of the arrays: those of the views would be reloaded after every store of a row.
@@ -170,12 +147,18 @@ void fill_pair_rows(const ContactViews& v, ContactBatch& b, const std::int32_t* 
   const Vec3* const inv_i = v.inv_i;
   const PairLaw* const table = v.laws->data();
   const int materials = v.laws->material_count();
+  const PairLaw* const uniform = v.uniform_law;
   for (int m = 0; m < listed; ++m) {
     const std::int32_t p = listed_pairs[m];
     const std::int32_t i = is[p], j = js[p];
     const SphereHot& hi = hs[i];
     const SphereHot& hj = hs[j];
-    const PairLaw& law = table[static_cast<std::ptrdiff_t>(hi.material) * materials + hj.material];
+    const PairLaw& law =
+        kUniform < 0 ? table[static_cast<std::ptrdiff_t>(hi.material) * materials + hj.material]
+                     : *uniform;
+    auto takes = [&](int extra, bool of_law) {
+      return kUniform < 0 ? of_law : (kUniform & extra) != 0;
+    };
     if (b.size == ContactBatch::kCapacity) {
       flush_pairs(v, b, max_out);
     }
@@ -190,23 +173,44 @@ void fill_pair_rows(const ContactViews& v, ContactBatch& b, const std::int32_t* 
     put3(b, F::kDvx, k, hi.velocity - hj.velocity);
     put3(b, F::kWix, k, wi.angular_velocity);
     put3(b, F::kWjx, k, wj.angular_velocity);
-    if (law.rolling.limiter) {  // the other rows of a limiter batch: fill_laws
+    if (takes(kFillLimiter, law.rolling.limiter)) {  // the other rows of a limiter batch: fill_laws
       b.f[F::kLimitI][k] = v.limit_of(hi.body);
       b.f[F::kLimitJ][k] = v.limit_of(hj.body);
     }
     put3(b, F::kXix, k, h.tangential[p]);
-    if (law.cohesive) {
+    if (takes(kFillJkr, law.cohesive)) {
       b.f[F::kCbrtR][k] = cbrt_r[p];
     }
-    if (law.rolling.model == RollingModel::epsd) {
+    if (takes(kFillEpsd, law.rolling.model == RollingModel::epsd)) {
       put3(b, F::kMkx, k, h.rolling[p]);
       b.f[F::kInvIi][k] = inv_i[hi.body].x;
       b.f[F::kInvIj][k] = inv_i[hj.body].x;
     }
-    if (law.eepa) {
+    if (takes(kFillEepa, law.eepa)) {
       b.f[F::kEepaMax][k] = h.max_overlap[p];
     }
   }
+}
+
+using FillRows = void (*)(const ContactViews&, ContactBatch&, const std::int32_t*, int, double&);
+
+template <int... kExtras>
+constexpr std::array<FillRows, sizeof...(kExtras)> uniform_fills(
+    std::integer_sequence<int, kExtras...> /*extras*/) {
+  return {fill_pair_rows<kExtras>...};
+}
+
+/// The row filler of the views' pairs: the uniform one of their law's extra inputs when every
+/// sphere is of one material, else the general one.
+FillRows pair_row_filler(const ContactViews& v) {
+  static constexpr auto kFills = uniform_fills(std::make_integer_sequence<int, kFillAll>{});
+  const PairLaw* law = v.uniform_law;
+  if (law == nullptr) {
+    return fill_pair_rows<-1>;
+  }
+  return kFills[(law->rolling.limiter ? kFillLimiter : 0) | (law->cohesive ? kFillJkr : 0) |
+                (law->rolling.model == RollingModel::epsd ? kFillEpsd : 0) |
+                (law->eepa ? kFillEepa : 0)];
 }
 
 /// The sphere pairs of spheres [i0, i1): the touching ones in pair order, evaluated in batches.
@@ -231,8 +235,7 @@ void pair_contacts(const ContactViews& v, ContactBatch& b, std::int64_t i0, std:
   const HistoryColumns h = v.pair_history;
   const PairLaw* const table = v.laws->data();
   const int materials = v.laws->material_count();
-  const bool plain = materials == 1 && (table[0].traits.columns & kColumnsNotPlain) == 0;
-  const auto fill = plain ? fill_plain_pair_rows : fill_pair_rows;
+  const FillRows fill = pair_row_filler(v);
   b.size = 0;
   const std::int32_t p_end = first[i1];
   for (std::int32_t p = first[i0]; p < p_end; ++p) {
@@ -311,6 +314,9 @@ ContactViews views_of(const ForceStage& st) {
   v.pb = pairs.begin.data();
   v.pi = pairs.owner.data();
   v.pj = pairs.j.data();
+  v.uniform_law = pairs.material >= 0 && pairs.material < st.laws->material_count()
+                      ? &(*st.laws)(pairs.material, pairs.material)
+                      : nullptr;
   v.active = pairs.active.data();
   v.pair_history = pairs.history();
   v.cbrt_r = pairs.cbrt_r_eff.data();

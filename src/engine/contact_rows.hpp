@@ -74,6 +74,7 @@ struct ContactViews {
   const std::int32_t* pb = nullptr;  ///< CSR begin over spheres
   const std::int32_t* pi = nullptr;  ///< owner
   const std::int32_t* pj = nullptr;
+  const PairLaw* uniform_law = nullptr;  ///< every pair's law, when all spheres share a material
   std::uint8_t* active = nullptr;
   HistoryColumns pair_history;
   const double* cbrt_r = nullptr;

@@ -81,6 +81,7 @@ void Simulation::visit_state(A& a) {
       factory_reports_[f].failed = failed[f];
       factory_reports_[f].placed_mass = placed_mass[f];
     }
+    pairs_.material = spheres_.common_material();  // derived, as at a build
     // The meshes' vertices are a function of their time.
     for (MeshWall& m : meshes_) {
       m.move_to(mesh_time_);

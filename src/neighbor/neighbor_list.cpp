@@ -502,6 +502,7 @@ void NeighborList::build(BodyStore& bodies, SphereStore& spheres, SpherePairs& p
     sort_bodies(bodies, spheres, grid);
   }
   build_pairs(spheres, pairs, grid, ranges);
+  pairs.material = spheres.common_material();
   build_walls(spheres, walls, primitives, ranges);
   build_mesh_walls(spheres, walls, meshes, ranges);
 

@@ -53,6 +53,10 @@ struct SpherePairs {
   /// Ranges of spheres i, [range_begin[k], range_begin[k+1]): every pair of range k has its j in
   /// range k or k+1 (neighbor/make_ranges). Ranges of one parity write disjoint spheres.
   std::vector<std::int32_t> range_begin;
+  /// The one material of every sphere at the last build or restore (SphereStore::common_material;
+  /// -1: they differ): the force stage then knows every pair's law without a lookup per pair
+  /// (the same bits either way). Derived, so not in a checkpoint.
+  std::int32_t material = -1;
   /// N: the largest |F.n| of any pair at the last evaluation (0 when none touches).
   double max_normal_force = 0.0;
 

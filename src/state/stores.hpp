@@ -1,6 +1,7 @@
 #pragma once
 // The per-body and per-sphere state, struct of arrays. Indices are local and change when the
 // engine reorders for locality; `id` (bodies) and `key` (spheres) are stable and global.
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -68,6 +69,14 @@ struct SphereStore {
   std::vector<SphereSpin> spin;  ///< packed copy for the force stage (derived, per step)
 
   std::size_t size() const { return position.size(); }
+  /// The material of every sphere, or -1 when they differ (or there are none).
+  std::int32_t common_material() const {
+    const std::int32_t first = material.empty() ? -1 : material.front();
+    return std::all_of(material.begin(), material.end(),
+                       [first](std::int32_t m) { return m == first; })
+               ? first
+               : -1;
+  }
 };
 
 inline std::uint64_t sphere_key(std::int64_t body_id, int component) {
