@@ -22,8 +22,9 @@
 namespace clod::study {
 namespace fs = std::filesystem;
 
-/// Wall seconds between the checkpoints of a cached stage (a full-size bed is 1-2 h on one core);
-/// the test hook CLOD_STAGE_CHECKPOINT_SECONDS sets another (test_stage_resume.py).
+/// Wall seconds between the checkpoints of a cached stage (a full-size bed is hours on one core)
+/// and of an experiment's own run (run_stage: a full-size EEPA cut is about 1 h); the test hook
+/// CLOD_STAGE_CHECKPOINT_SECONDS sets another (test_stage_resume.py, test_sweep.py).
 double stage_checkpoint_wall() {
   const char* e = std::getenv("CLOD_STAGE_CHECKPOINT_SECONDS");
   return e != nullptr ? std::strtod(e, nullptr) : 300.0;

@@ -72,7 +72,8 @@ std::vector<std::string> child_args(const SweepCase& c, const std::string& dir,
 
 /// Starts `clod experiment` for the case with its output in the case's log.txt. The child gets
 /// SIGTERM when the sweep dies (PR_SET_PDEATHSIG), so a killed sweep leaves no orphan holding a
-/// case, and a bed or tube being built writes its checkpoint first (it resumes from it).
+/// case, and the run that was going (a bed or tube being built, or the case's own) writes its
+/// checkpoint first (it resumes from it). `append`: a resumed case keeps its earlier log.
 pid_t spawn(const std::vector<std::string>& args, const fs::path& log, std::string exe,
             bool append) {
   std::vector<char*> argv;

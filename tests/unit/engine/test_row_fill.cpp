@@ -11,15 +11,10 @@
 namespace clod {
 namespace {
 
-using test::add_ball;
-using test::add_geometry;
-using test::add_particle;
-using test::one_material;
-
 /// A pile of 64 spheres in contact, moving and spinning, on a floor, with `law` for every pair;
 /// with `second_sphere_material`, sphere 0 is of a second material, identical to the first.
 Scenario pile_of_64(const InteractionSpec& law, bool second_sphere_material) {
-  Scenario sc = one_material(0.5, 0.3, 0.0, 1.0e7);
+  Scenario sc = test::one_material(0.5, 0.3, 0.0, 1.0e7);
   sc.interactions[0] = law;
   sc.materials.push_back(test::make_material("spare", 2500.0, 1.0e7, 0.3));
   for (const int b : {0, 1}) {
@@ -29,17 +24,17 @@ Scenario pile_of_64(const InteractionSpec& law, bool second_sphere_material) {
     sc.interactions.push_back(row);
   }
   const double r = 0.01;
-  const int ball = add_ball(sc, r);
-  const int spare = add_ball(sc, r, "spare_ball");
+  const int ball = test::add_ball(sc, r);
+  const int spare = test::add_ball(sc, r, "spare_ball");
   sc.templates[static_cast<std::size_t>(spare)].material = 1;
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int k = 0; k < 64; ++k) {
     const Vec3 x{0.0199 * (k % 4), 0.0199 * ((k / 4) % 4), r + 0.0199 * (k / 16)};
-    add_particle(sc, k == 0 && second_sphere_material ? spare : ball, x,
-                 Vec3{u(rng), u(rng), u(rng)} * 0.05, Vec3{u(rng), u(rng), u(rng)} * 20.0);
+    test::add_particle(sc, k == 0 && second_sphere_material ? spare : ball, x,
+                       Vec3{u(rng), u(rng), u(rng)} * 0.05, Vec3{u(rng), u(rng), u(rng)} * 20.0);
   }
-  add_geometry(sc, "floor", PlaneSpec{{0, 0, 0}, {0, 0, 1}});
+  test::add_geometry(sc, "floor", PlaneSpec{{0, 0, 0}, {0, 0, 1}});
   return sc;
 }
 
