@@ -7,6 +7,7 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -310,11 +311,11 @@ class Simulation {
     int mesh_geometry = -1;     ///< a mesh slot's geometry, else -1
     double normal_force = -1;   ///< N, |F.n| on a wall (-1 for a pair: the force stage has it)
   };
-  /// Calls f(sample) for every active contact of every sphere, in sphere order: its sphere pairs,
-  /// its analytic walls (the wall distance computed once), its mesh slots. The one walk behind
-  /// contact_summary().
+  /// Calls f(sample) for every active contact of the spheres [i0, i1), in sphere order: its
+  /// sphere pairs, its analytic walls (the wall distance computed once), its mesh slots. The one
+  /// walk behind contact_summary().
   template <typename F>
-  void for_each_contact(F&& f) const;
+  void for_each_contact(std::size_t i0, std::size_t i1, F&& f) const;
   /// The diagnostics and the overlap check of the current state, from one walk (cached until
   /// the contacts are evaluated again or a state is restored).
   struct ContactSummary {
@@ -328,7 +329,20 @@ class Simulation {
     std::int64_t stiffest_body = -1;
   };
   const ContactSummary& contact_summary() const;
-  /// One contact's tangent normal stiffness into body_stiffness_ (contact_summary).
+  /// What the walk of one range of spheres finds (contact_summary combines them in range order).
+  struct SummaryPart {
+    double max_overlap = 0.0;  ///< m
+    double max_normal_force = 0.0;
+    double deepest = -std::numeric_limits<double>::infinity();  ///< first in walk order
+    std::size_t deepest_sphere = 0;
+    int deepest_mesh = -1;
+  };
+  /// The walk of the spheres [i0, i1): their energies and stiffnesses into the per-sphere
+  /// scratch, the rest into part.
+  void summarise_spheres(std::size_t i0, std::size_t i1, SummaryPart& part) const;
+  /// Every sphere's walk, by the pair list's ranges in parallel (summary_parts_, one per range).
+  void summarise_ranges() const;
+  /// One contact's tangent normal stiffness into sphere_stiffness_ (contact_summary).
   void add_contact_stiffness(const ContactSample& c, const PairLaw& law) const;
 
   Scenario scenario_;
@@ -406,9 +420,11 @@ class Simulation {
   std::vector<int> team_bits_;   ///< step_in_one_region: each thread's displacement bits
   bool motion_suspect_ = false;  ///< the last kick saw a speed above the limit (or not finite)
   mutable ContactSummary summary_;
-  mutable bool summary_valid_ = false;          ///< summary_ is that of the current contacts
-  mutable std::vector<double> sphere_energy_;   ///< scratch of contact_summary()
-  mutable std::vector<double> body_stiffness_;  ///< scratch of contact_summary(), N/m
+  mutable bool summary_valid_ = false;              ///< summary_ is that of the current contacts
+  mutable std::vector<double> sphere_energy_;       ///< scratch of contact_summary()
+  mutable std::vector<double> body_stiffness_;      ///< scratch of contact_summary(), N/m
+  mutable std::vector<double> sphere_stiffness_;    ///< scratch of contact_summary(), N/m
+  mutable std::vector<SummaryPart> summary_parts_;  ///< scratch of contact_summary()
   std::array<double, static_cast<int>(Stage::count)> stage_seconds_{};
 };
 
