@@ -5,7 +5,8 @@ from their checkpoints, also when they are killed with the sweep); two shards ru
 concurrently; two unsharded sweeps on one folder: every case runs once and every summary.csv is
 byte-identical to the serial one. The statistics are recomputed here from cases.csv (Student t
 and Welch from the t distribution integrated numerically: no Boost, no scipy). A bad key of the
-study file is one line with file, line and key, exit 2. docs/sweep.md."""
+study file is one line with file, line and key, exit 2. Every shipped study file
+(examples/study/) passes its dry run. docs/sweep.md."""
 import csv
 import json
 import math
@@ -292,5 +293,16 @@ for text, line, key in ((TINY.replace("replicates: 2", "replicatez: 2"), 2, "rep
             "bad key %s: exit %d, one line naming bad.yaml:%d: %s" % (key, r.returncode, line, lines))
     T.check(not os.path.exists(out) and not os.path.exists(out + "_cache"),
             "nothing written for the bad study file")
+
+# 9. Every shipped study file (examples/study/) is checked and planned by its dry run: each case
+#    valid, nothing written.
+shipped = os.path.join(T.args.source, "examples", "study")
+for name in sorted(n for n in os.listdir(shipped) if n.endswith(".yaml")):
+    out = T.path("dry_" + name)
+    r = T.run(["sweep", os.path.join(shipped, name), "--dry-run", "--out", out], timeout=120)
+    planned = [l for l in r.stdout.splitlines() if " cases: " in l]
+    T.check(r.returncode == 0 and len(planned) == 1 and not os.path.exists(out),
+            "examples/study/%s: dry run exit %d, %s" % (name, r.returncode,
+                                                        planned[0] if planned else r.stderr.strip()))
 
 T.finish()
