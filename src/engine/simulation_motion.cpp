@@ -123,6 +123,92 @@ CLOD_MULTIVERSION_AVX2 void kick_drift_spheres(const SphereKickDrift& a, std::in
   }
 }
 
+/// What the per-body rolling law (limit_rolling_range) reads and writes.
+struct RollingLaw {
+  const std::int32_t* sphere_begin;
+  const double* moment;  ///< per sphere: its contacts' mu_r |F_ne| R
+  const Vec3* w;
+  const Vec3* inv_i;
+  const Quat* q;  ///< null: one-sphere bodies (isotropic: I = 1 / inv_i.x)
+  Vec3* torque;
+  double dt;
+};
+
+/// Bodies per block of the rolling law: the block's sums first, then the law.
+constexpr std::int64_t kRollingBlock = 64;
+
+/// The rolling law of bodies [base, base + n): first the block's sums M of its spheres' moments
+/// (the loop of varying length on its own), then the law, each body the scalar expressions of the
+/// law with its branches as selects (the same bits: a lane's unused side is computed from safe
+/// operands and dropped). perf on the pressed EEPA bed put 11.6 % of the step in the law's loop
+/// when each body ran its sums, its stick-or-roll branch and its chain of roots and divisions in
+/// turn (the branches on the sphere count and on sticking mispredicted).
+template <bool kSingle>
+[[gnu::always_inline]] inline void rolling_law_block(const RollingLaw& a, std::int64_t base,
+                                                     std::int64_t n) {
+  constexpr std::int64_t B = kRollingBlock;
+  alignas(64) double sm[B], wx[B], wy[B], wz[B], ix[B], iy[B], iz[B], tx[B], ty[B], tz[B];
+  alignas(64) double qw[B], qx[B], qy[B], qz[B];
+  for (std::int64_t r = 0; r < n; ++r) {
+    const std::int64_t k = base + r;
+    double m = 0.0;
+    for (std::int32_t s = a.sphere_begin[k]; s < a.sphere_begin[k + 1]; ++s) {
+      m += a.moment[s];
+    }
+    sm[r] = m;
+    wx[r] = a.w[k].x, wy[r] = a.w[k].y, wz[r] = a.w[k].z;
+    ix[r] = a.inv_i[k].x, iy[r] = a.inv_i[k].y, iz[r] = a.inv_i[k].z;
+    tx[r] = a.torque[k].x, ty[r] = a.torque[k].y, tz[r] = a.torque[k].z;
+    if constexpr (!kSingle) {
+      qw[r] = a.q[k].w, qx[r] = a.q[k].x, qy[r] = a.q[k].y, qz[r] = a.q[k].z;
+    }
+  }
+  const double minus_inv_dt = -1.0 / a.dt;
+#pragma GCC ivdep
+  for (std::int64_t r = 0; r < n; ++r) {
+    const double m = sm[r];
+    const Vec3 w{wx[r], wy[r], wz[r]}, inv_i{ix[r], iy[r], iz[r]}, t{tx[r], ty[r], tz[r]};
+    // No standard rolling here, or a body that nothing turns: its torque stays.
+    const bool active = (m > 0.0) & (inv_i.x > 0.0) & (inv_i.y > 0.0) & (inv_i.z > 0.0);
+    const double rate = norm(w);
+    const double inv_rate = 1.0 / (rate > 0.0 ? rate : 1.0);
+    const double ur = rate > 0.0 ? inv_rate : 0.0;  // u = w / |w|, or 0
+    const Vec3 u{rate > 0.0 ? w.x * ur : 0.0, rate > 0.0 ? w.y * ur : 0.0,
+                 rate > 0.0 ? w.z * ur : 0.0};
+    const Vec3 other = t + u * m;
+    Vec3 stop;  // -I w / dt, I in the world frame
+    if constexpr (kSingle) {
+      stop = w * (-1.0 / (inv_i.x * a.dt));
+    } else {
+      const Quat q{qw[r], qx[r], qy[r], qz[r]};
+      const Vec3 wb = rotate_inverse(q, w);
+      stop = rotate(q, Vec3{wb.x / inv_i.x, wb.y / inv_i.y, wb.z / inv_i.z} * minus_inv_dt);
+    }
+    const Vec3 need = stop - other;
+    const double need2 = norm2(need);
+    const double f = m / std::sqrt(need2 > 0.0 ? need2 : 1.0);
+    const bool sticks = need2 <= m * m;
+    const Vec3 roll = other + need * f;
+    tx[r] = active ? (sticks ? stop.x : roll.x) : t.x;
+    ty[r] = active ? (sticks ? stop.y : roll.y) : t.y;
+    tz[r] = active ? (sticks ? stop.z : roll.z) : t.z;
+  }
+  for (std::int64_t r = 0; r < n; ++r) {
+    store3(a.torque[base + r], Vec3{tx[r], ty[r], tz[r]});
+  }
+}
+
+CLOD_MULTIVERSION_AVX2 void rolling_law(const RollingLaw& a, std::int64_t k0, std::int64_t k1) {
+  for (std::int64_t base = k0; base < k1; base += kRollingBlock) {
+    const std::int64_t n = std::min(kRollingBlock, k1 - base);
+    if (a.q == nullptr) {
+      rolling_law_block<true>(a, base, n);
+    } else {
+      rolling_law_block<false>(a, base, n);
+    }
+  }
+}
+
 }  // namespace
 
 NeighborList::Due Simulation::kick_drift() {
@@ -200,39 +286,21 @@ void Simulation::limit_rolling_range(std::int64_t k0, std::int64_t k1, Vec3* tor
   if (!body_rolling_limit_ || !(dt_ > 0.0)) {
     return;
   }
-  const BodyStore& b = bodies_;
-  const double* moment = spheres_.rolling_moment.data();
   // The standard rolling torque as a friction law (MODELS.md section 2; docs/scenario.md): a
   // body's contacts can resist its rotation with at most M = sum mu_r |F_ne| R. The force stage
   // put -M u (u = w/|w|) into the body's torque; here it becomes the torque that brings w to
   // rest over the step, -I w / dt less the body's other torques, when that needs no more than M
   // (the body sticks, and stays at rest under a torque it can resist), else M against that
   // tendency (it rolls: -M u to round-off while I w / dt dominates, as EDEM's standard model).
-  for (std::int64_t k = k0; k < k1; ++k) {
-    double m = 0.0;
-    for (std::int32_t s = b.sphere_begin[k]; s < b.sphere_begin[k + 1]; ++s) {
-      m += moment[s];
-    }
-    const Vec3 inv_i = b.inv_inertia[k];
-    if (!(m > 0.0) || !(inv_i.x > 0.0 && inv_i.y > 0.0 && inv_i.z > 0.0)) {
-      continue;  // no standard rolling here, or a body that nothing turns
-    }
-    const Vec3 w = b.angular_velocity[k];
-    const double rate = norm(w);
-    const Vec3 u = rate > 0.0 ? w * (1.0 / rate) : Vec3{};
-    const Vec3 other = torque[k] + u * m;
-    Vec3 stop;  // -I w / dt, I in the world frame
-    if (single_spheres_) {
-      stop = w * (-1.0 / (inv_i.x * dt_));
-    } else {
-      const Quat& q = b.orientation[k];
-      const Vec3 wb = rotate_inverse(q, w);
-      stop = rotate(q, Vec3{wb.x / inv_i.x, wb.y / inv_i.y, wb.z / inv_i.z} * (-1.0 / dt_));
-    }
-    const Vec3 need = stop - other;
-    const double need2 = norm2(need);
-    torque[k] = need2 <= m * m ? stop : other + need * (m / std::sqrt(need2));
-  }
+  const BodyStore& b = bodies_;
+  const RollingLaw a{b.sphere_begin.data(),
+                     spheres_.rolling_moment.data(),
+                     b.angular_velocity.data(),
+                     b.inv_inertia.data(),
+                     single_spheres_ ? nullptr : b.orientation.data(),
+                     torque,
+                     dt_};
+  rolling_law(a, k0, k1);
 }
 
 bool Simulation::kick_range(std::int64_t k0, std::int64_t k1, const Vec3* __restrict f,
