@@ -117,12 +117,13 @@ void Simulation::summarise_ranges() const {
     return;
   }
   summary_parts_.assign(static_cast<std::size_t>(ranges), SummaryPart{});
+  const auto count = static_cast<std::int64_t>(n);
   // In the force stage's ranges and phases (even ranges, then odd ones: a range's pairs reach
   // only into the next range), each thread on about the share of the spheres it integrates: the
   // walk stays in the cores' caches, where one thread's walk of all spheres pulled them to one
   // core every 64 steps (3 % of a 2-thread step on the reference bed). The sums per sphere come in
   // the same order on any thread count.
-#pragma omp parallel if (static_cast <std::int64_t>(n) >= heavy_min_)
+#pragma omp parallel if (count >= heavy_min_)
   for (std::int64_t phase = 0; phase < 2; ++phase) {
 #pragma omp for schedule(static)
     for (std::int64_t r = phase; r < ranges; r += 2) {

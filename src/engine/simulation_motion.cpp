@@ -140,9 +140,10 @@ constexpr std::int64_t kRollingBlock = 64;
 /// The rolling law of bodies [base, base + n): first the block's sums M of its spheres' moments
 /// (the loop of varying length on its own), then the law, each body the scalar expressions of the
 /// law with its branches as selects (the same bits: a lane's unused side is computed from safe
-/// operands and dropped). perf on the pressed EEPA bed put 11.6 % of the step in the law's loop
-/// when each body ran its sums, its stick-or-roll branch and its chain of roots and divisions in
-/// turn (the branches on the sphere count and on sticking mispredicted).
+/// operands and dropped). perf on the EEPA bed (7,770 clumps at rest before the press) put 11.6 %
+/// of the step in the law's loop when each body ran its sums, its stick-or-roll branch and its
+/// chain of roots and divisions in turn (the branches on the sphere count and on sticking
+/// mispredicted).
 template <bool kSingle>
 [[gnu::always_inline]] inline void rolling_law_block(const RollingLaw& a, std::int64_t base,
                                                      std::int64_t n) {
