@@ -306,8 +306,7 @@ ContactViews views_of(const ForceStage& st) {
   v.f_out = spheres.force.data();
   v.t_out = spheres.torque.data();
   if (st.body_rolling_limit) {
-    spheres.rolling_moment.resize(spheres.size());
-    v.roll_out = spheres.rolling_moment.data();
+    v.roll_out = spheres.rolling_moment.data();  // sized by prepare_contacts, on one thread
   }
   v.hot = spheres.hot.data();
   v.spin = spheres.spin.data();
@@ -417,6 +416,12 @@ std::int64_t RangeClaims::next(int phase, int t) {
 }
 
 void prepare_contacts(const ForceStage& st) {
+  // Before the team's region: every thread's views_of takes this array's data, and a resize in
+  // the region by two threads at once (the first evaluation, when it was still empty) left one
+  // thread's moments in a freed buffer, so 1 and 2 threads differed with rolling_limiter: body.
+  if (st.body_rolling_limit) {
+    st.spheres->rolling_moment.resize(st.spheres->size());
+  }
   std::vector<ContactBatch>& scratch = *st.scratch;
   const int threads = omp_get_max_threads();
   if (scratch.size() < 2 * static_cast<std::size_t>(threads)) {
