@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstring>
 #include <vector>
+#include "../thread_count.hpp"
 
 namespace clod {
 namespace {
@@ -34,16 +35,7 @@ std::uint64_t bits(double x) {
   return u;
 }
 
-class ThreadCount {
- public:
-  explicit ThreadCount(int n) : saved_(omp_get_max_threads()) { omp_set_num_threads(n); }
-  ~ThreadCount() { omp_set_num_threads(saved_); }
-  ThreadCount(const ThreadCount&) = delete;
-  ThreadCount& operator=(const ThreadCount&) = delete;
-
- private:
-  int saved_;
-};
+using test::ThreadCount;
 
 TEST(DeterministicSum, EmptyAndSmall) {
   EXPECT_EQ(deterministic_sum(0, term), 0.0);

@@ -1,11 +1,10 @@
 #pragma once
 // Scenarios built in C++ for the engine tests (no YAML): one material "glass" unless told,
 // one-sphere templates, explicit particles.
-#include <omp.h>
-
 #include <cstdint>
 #include <string>
 
+#include "../thread_count.hpp"
 #include "model/scenario.hpp"
 
 namespace clod::test {
@@ -69,17 +68,5 @@ inline void add_geometry(Scenario& sc, const std::string& name, const ShapeSpec&
   g.torque_point = torque_point;
   sc.geometries.push_back(g);
 }
-
-/// OpenMP's thread count for a scope (restored after it).
-class ThreadCount {
- public:
-  explicit ThreadCount(int n) : saved_(omp_get_max_threads()) { omp_set_num_threads(n); }
-  ~ThreadCount() { omp_set_num_threads(saved_); }
-  ThreadCount(const ThreadCount&) = delete;
-  ThreadCount& operator=(const ThreadCount&) = delete;
-
- private:
-  int saved_;
-};
 
 }  // namespace clod::test
