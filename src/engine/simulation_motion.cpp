@@ -34,7 +34,7 @@ struct SphereKickDrift {
   Vec3* x;
   Vec3* v;
   Vec3* w;
-  Quat* q;
+  Quat* q;  ///< null: the orientations are not integrated (simulation.sphere_orientation)
   const Vec3* f;
   const Vec3* t;
   const double* inv_m;
@@ -72,53 +72,83 @@ template <bool kRenormalise>
   }
 }
 
-/// Bodies [k0, k1) of one sphere each: the first half kick and the drift (velocity Verlet;
-/// dw/dt = T / I for an isotropic body, the orientation following w over the step), then their
-/// spheres packed while the bodies are in cache. In blocks: the translation, the spin and the
-/// packing sphere by sphere, then the orientations in a pass of their own (rotate_block), and a
-/// sphere that turns 0.01 rad or more in a step by the exact map. A function of its own so that it
-/// gets an AVX2 version (CLOD_MULTIVERSION_AVX2: not the AVX-512 one, see there).
-CLOD_MULTIVERSION_AVX2 void kick_drift_spheres(const SphereKickDrift& a, std::int64_t k0,
-                                               std::int64_t k1, double h, double dt, const Vec3 g,
-                                               bool renormalise) {
+/// The first half kick and the drift of one-sphere bodies [k0, k1) (velocity Verlet; dw/dt = T / I
+/// for an isotropic body), their spheres packed while the bodies are in cache. Local restrict
+/// pointers: through the struct's, GCC reloads every pointer after each store.
+[[gnu::always_inline]] inline void kick_drift_block(const SphereKickDrift& a, std::int64_t k0,
+                                                    std::int64_t k1, double h, double dt,
+                                                    const Vec3 g) {
+  Vec3* __restrict x = a.x;
+  Vec3* __restrict v = a.v;
+  Vec3* __restrict w = a.w;
+  const Vec3* __restrict f = a.f;
+  const Vec3* __restrict t = a.t;
+  const double* __restrict inv_m = a.inv_m;
+  const Vec3* __restrict inv_i = a.inv_i;
+  const double* __restrict radius = a.radius;
+  const std::int32_t* __restrict material = a.material;
+  Vec3* __restrict sphere_x = a.sphere_x;
+  SphereHot* __restrict hot = a.hot;
+  SphereSpin* __restrict spin = a.spin;
+  for (std::int64_t k = k0; k < k1; ++k) {
+    const Vec3 vk = v[k] + (f[k] * inv_m[k] + g) * h;
+    store3(v[k], vk);
+    const Vec3 xk = x[k] + vk * dt;
+    store3(x[k], xk);
+    const Vec3 wk = w[k] + cmul(t[k], inv_i[k]) * h;
+    store3(w[k], wk);
+    store3(sphere_x[k], xk);
+    pack_sphere(hot[k], spin[k], xk, radius[k], vk, material[k], k, wk, inv_m[k]);
+  }
+}
+
+/// The orientations of one-sphere bodies [base, base + n), n <= kSphereBlock, following w over
+/// the step: gathered by component, turned in a pass of their own (rotate_block), and a sphere
+/// that turns 0.01 rad or more in a step by the exact map.
+[[gnu::always_inline]] inline void turn_block(Quat* __restrict q, const Vec3* __restrict w,
+                                              std::int64_t base, std::int64_t n, double dt,
+                                              bool renormalise) {
   alignas(64) double px[kSphereBlock], py[kSphereBlock], pz[kSphereBlock];  // w dt
   alignas(64) double qw[kSphereBlock], qx[kSphereBlock], qy[kSphereBlock], qz[kSphereBlock];
   alignas(64) double a2[kSphereBlock];
+  for (std::int64_t r = 0; r < n; ++r) {
+    const std::int64_t k = base + r;
+    const Vec3 phi = w[k] * dt;
+    px[r] = phi.x;
+    py[r] = phi.y;
+    pz[r] = phi.z;
+    qw[r] = q[k].w;
+    qx[r] = q[k].x;
+    qy[r] = q[k].y;
+    qz[r] = q[k].z;
+  }
+  if (renormalise) {
+    rotate_block<true>(n, px, py, pz, qw, qx, qy, qz, a2);
+  } else {
+    rotate_block<false>(n, px, py, pz, qw, qx, qy, qz, a2);
+  }
+  for (std::int64_t r = 0; r < n; ++r) {
+    const std::int64_t k = base + r;
+    if (a2[r] >= kSmallRotation2) {  // beyond the series: the exact map
+      const Quat qk = from_rotation_vector(Vec3{px[r], py[r], pz[r]}) * q[k];
+      store4(q[k], renormalise ? normalized(qk) : qk);
+      continue;
+    }
+    store4(q[k], Quat{qw[r], qx[r], qy[r], qz[r]});
+  }
+}
+
+/// One-sphere bodies [k0, k1): kick_drift_block, then turn_block (unless the orientations are not
+/// integrated), a block at a time so that the orientation pass finds w in L1. A function of its
+/// own so that it gets an AVX2 version (CLOD_MULTIVERSION_AVX2: not the AVX-512 one, see there).
+CLOD_MULTIVERSION_AVX2 void kick_drift_spheres(const SphereKickDrift& a, std::int64_t k0,
+                                               std::int64_t k1, double h, double dt, const Vec3 g,
+                                               bool renormalise) {
   for (std::int64_t base = k0; base < k1; base += kSphereBlock) {
-    const std::int64_t n = std::min(kSphereBlock, k1 - base);
-    for (std::int64_t r = 0; r < n; ++r) {
-      const std::int64_t k = base + r;
-      const Vec3 vk = a.v[k] + (a.f[k] * a.inv_m[k] + g) * h;
-      store3(a.v[k], vk);
-      const Vec3 xk = a.x[k] + vk * dt;
-      store3(a.x[k], xk);
-      const Vec3 wk = a.w[k] + cmul(a.t[k], a.inv_i[k]) * h;
-      store3(a.w[k], wk);
-      store3(a.sphere_x[k], xk);
-      pack_sphere(a.hot[k], a.spin[k], xk, a.radius[k], vk, a.material[k], k, wk, a.inv_m[k]);
-      const Vec3 phi = wk * dt;
-      px[r] = phi.x;
-      py[r] = phi.y;
-      pz[r] = phi.z;
-      const Quat& q = a.q[k];
-      qw[r] = q.w;
-      qx[r] = q.x;
-      qy[r] = q.y;
-      qz[r] = q.z;
-    }
-    if (renormalise) {
-      rotate_block<true>(n, px, py, pz, qw, qx, qy, qz, a2);
-    } else {
-      rotate_block<false>(n, px, py, pz, qw, qx, qy, qz, a2);
-    }
-    for (std::int64_t r = 0; r < n; ++r) {
-      const std::int64_t k = base + r;
-      if (a2[r] >= kSmallRotation2) {  // beyond the series: the exact map
-        const Quat qk = from_rotation_vector(Vec3{px[r], py[r], pz[r]}) * a.q[k];
-        store4(a.q[k], renormalise ? normalized(qk) : qk);
-        continue;
-      }
-      store4(a.q[k], Quat{qw[r], qx[r], qy[r], qz[r]});
+    const std::int64_t end = std::min(base + kSphereBlock, k1);
+    kick_drift_block(a, base, end, h, dt, g);
+    if (a.q != nullptr) {
+      turn_block(a.q, a.w, base, end - base, dt, renormalise);
     }
   }
 }
@@ -239,10 +269,18 @@ int Simulation::kick_drift_range(std::int64_t k0, std::int64_t k1, bool check, d
   hold_prescribed(Hold::before_drift, k0, k1);
   if (single_spheres_) {
     const SphereKickDrift a{
-        b.position.data(),        b.velocity.data(),        b.angular_velocity.data(),
-        b.orientation.data(),     b.force.data(),           b.torque.data(),
-        b.inv_mass.data(),        b.inv_inertia.data(),     spheres_.radius.data(),
-        spheres_.material.data(), spheres_.position.data(), spheres_.hot.data(),
+        b.position.data(),
+        b.velocity.data(),
+        b.angular_velocity.data(),
+        scenario_.simulation.sphere_orientation ? b.orientation.data() : nullptr,
+        b.force.data(),
+        b.torque.data(),
+        b.inv_mass.data(),
+        b.inv_inertia.data(),
+        spheres_.radius.data(),
+        spheres_.material.data(),
+        spheres_.position.data(),
+        spheres_.hot.data(),
         spheres_.spin.data()};
     // The exponential map keeps |q| = 1 to round-off; renormalising every 64 steps bounds the
     // drift.

@@ -18,10 +18,12 @@ namespace {
 /// names the key gives a value, so 0 is wrong there (the other ranges are model/validate's).
 void parse_simulation(const YamlValue& v, Scenario& sc) {
   v.expect_map({"duration", "time_step", "gravity", "seed", "skin", "max_speed", "parallel_min",
-                "allow_unstable_time_step", "overlap_warning", "stop_when_quiet"});
+                "allow_unstable_time_step", "overlap_warning", "sphere_orientation",
+                "stop_when_quiet"});
   SimulationSpec& s = sc.simulation;
   s.allow_unstable_time_step = v.get_bool("allow_unstable_time_step", false);
   s.overlap_warning = v.get_double("overlap_warning", s.overlap_warning);
+  s.sphere_orientation = v.get_bool("sphere_orientation", s.sphere_orientation);
   s.duration = v["duration"].as_double();
   if (auto ts = v.optional("time_step"); ts && ts->is_map()) {
     ts->expect_map({"rayleigh_fraction"});

@@ -259,6 +259,10 @@ struct SimulationSpec {
   std::int64_t parallel_min = kDefaultParallelMin;  ///< fewest spheres for an OpenMP team
   /// The deepest overlap / smaller radius that draws a warning (once per run; the stop is at 1).
   double overlap_warning = 0.25;
+  /// One-sphere bodies' orientations integrated (EDEM keeps them; LIGGGHTS' spheres have none).
+  /// Output only: an isotropic sphere's motion does not depend on it, so false changes no other
+  /// bit and leaves each orientation at its initial value. Clumps always integrate theirs.
+  bool sphere_orientation = true;
   QuietStop stop_when_quiet;
 };
 

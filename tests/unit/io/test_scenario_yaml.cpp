@@ -95,6 +95,11 @@ TEST(ScenarioYaml, FullScenarioParses) {
   EXPECT_EQ(sc.simulation.skin, 2.0e-4);
   EXPECT_EQ(sc.simulation.max_speed, 3.5);
   EXPECT_EQ(sc.simulation.parallel_min, 512);
+  EXPECT_TRUE(sc.simulation.sphere_orientation);  // the default
+  EXPECT_FALSE(
+      load_scenario_text(edited("skin: 2.0e-4", "skin: 2.0e-4\n  sphere_orientation: false"),
+                         "scenario.yaml")
+          .scenario.simulation.sphere_orientation);
   // materials, in file order
   ASSERT_EQ(sc.materials.size(), 2u);
   EXPECT_EQ(sc.materials[0].name, "soil");
@@ -307,6 +312,10 @@ TEST(ScenarioYaml, EveryValidationErrorNamesTheKey) {
        edited("skin: 2.0e-4", "skin: 2.0e-4\n  overlap_warning: 1.5"),
        "simulation.overlap_warning",
        {"(0, 1]"}},
+      {"sphere orientation not a bool",
+       edited("skin: 2.0e-4", "skin: 2.0e-4\n  sphere_orientation: 3"),
+       "simulation.sphere_orientation",
+       {"true or false"}},
   };
   for (const BadCase& c : cases) {
     SCOPED_TRACE(c.what);

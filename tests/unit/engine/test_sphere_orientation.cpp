@@ -1,0 +1,95 @@
+// simulation.sphere_orientation: false leaves one-sphere bodies' orientations where they started
+// and changes no other bit (an isotropic sphere's motion does not depend on its orientation), on
+// 1 and 2 threads; clumps integrate theirs whatever the key says (their spheres' positions follow
+// them).
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "engine/simulation.hpp"
+#include "scenario_fixtures.hpp"
+
+namespace clod {
+namespace {
+
+/// 1,200 spinning spheres at 0.95 diameters in a box (every sphere in contact), or the same
+/// positions as two-sphere clumps.
+Scenario spinning_bed(bool clumps) {
+  Scenario sc = test::one_material(0.5, 0.3, 0.2);
+  const double r = 0.005;
+  const int ball = test::add_ball(sc, r);
+  if (clumps) {
+    TemplateSpec& t = sc.templates[static_cast<std::size_t>(ball)];
+    t.spheres = {{Vec3{-0.3 * r, 0, 0}, 0.8 * r}, {Vec3{0.3 * r, 0, 0}, 0.8 * r}};
+  }
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> spin(-30, 30);
+  for (int i = 0; i < 15; ++i) {
+    for (int j = 0; j < 8; ++j) {
+      for (int k = 0; k < 10; ++k) {
+        test::add_particle(sc, ball, {0.006 + 0.0095 * i, 0.006 + 0.0095 * j, 0.006 + 0.0095 * k},
+                           {}, {spin(rng), spin(rng), spin(rng)});
+      }
+    }
+  }
+  BoxSpec box;
+  box.min = {0, 0, 0};
+  box.max = {0.15, 0.09, 0.11};
+  test::add_geometry(sc, "box", box);
+  sc.simulation.parallel_min = 1;
+  return sc;
+}
+
+struct Motion {
+  std::vector<Vec3> x, v, w;
+  std::vector<Quat> q;
+};
+
+Motion run(Scenario sc, bool orientation, int threads, int steps) {
+  sc.simulation.sphere_orientation = orientation;
+  test::ThreadCount t(threads);
+  Simulation sim(sc);
+  sim.run_steps(steps);
+  const BodyStore& b = sim.bodies();
+  return {b.position, b.velocity, b.angular_velocity, b.orientation};
+}
+
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+TEST(SphereOrientation, OffChangesNoOtherBitAndKeepsTheStart) {
+  const Scenario sc = spinning_bed(false);
+  const Motion on = run(sc, true, 1, 50);
+  for (int threads : {1, 2}) {
+    const Motion off = run(sc, false, threads, 50);
+    EXPECT_TRUE(same_bits(off.x, on.x)) << threads << " thread(s)";
+    EXPECT_TRUE(same_bits(off.v, on.v)) << threads << " thread(s)";
+    EXPECT_TRUE(same_bits(off.w, on.w)) << threads << " thread(s)";
+    std::size_t turned = 0;
+    for (std::size_t k = 0; k < off.q.size(); ++k) {
+      EXPECT_EQ(off.q[k].w, 1.0);  // the particles start unrotated
+      EXPECT_EQ(off.q[k].x, 0.0);
+      EXPECT_EQ(off.q[k].y, 0.0);
+      EXPECT_EQ(off.q[k].z, 0.0);
+      turned += on.q[k].w < 1.0 - 1e-9 ? 1 : 0;
+    }
+    // 50 steps at up to 50 rad/s: with the key on, every sphere has turned.
+    EXPECT_EQ(turned, on.q.size());
+  }
+}
+
+TEST(SphereOrientation, ClumpsIntegrateTheirsWhateverTheKey) {
+  const Scenario sc = spinning_bed(true);
+  const Motion on = run(sc, true, 1, 50);
+  const Motion off = run(sc, false, 2, 50);
+  EXPECT_TRUE(same_bits(off.q, on.q));
+  EXPECT_TRUE(same_bits(off.x, on.x));
+  EXPECT_TRUE(same_bits(off.w, on.w));
+}
+
+}  // namespace
+}  // namespace clod
