@@ -20,7 +20,10 @@ double Simulation::kinetic_energy() const {
   return deterministic_sum(
       b.size(),
       [&](std::size_t k) {
-        const Vec3 wb = rotate_inverse(b.orientation[k], b.angular_velocity[k]);
+        // One-sphere bodies are isotropic: in the world frame, so that the value does not depend
+        // on an orientation that simulation.sphere_orientation may leave where it started.
+        const Vec3 wb = single_spheres_ ? b.angular_velocity[k]
+                                        : rotate_inverse(b.orientation[k], b.angular_velocity[k]);
         return 0.5 * b.mass[k] * norm2(b.velocity[k]) + 0.5 * dot(wb, cmul(b.inertia[k], wb));
       },
       light_min_);

@@ -45,6 +45,7 @@ Scenario spinning_bed(bool clumps) {
 struct Motion {
   std::vector<Vec3> x, v, w;
   std::vector<Quat> q;
+  double kinetic_energy = 0.0;
 };
 
 Motion run(Scenario sc, bool orientation, int threads, int steps) {
@@ -53,7 +54,7 @@ Motion run(Scenario sc, bool orientation, int threads, int steps) {
   Simulation sim(sc);
   sim.run_steps(steps);
   const BodyStore& b = sim.bodies();
-  return {b.position, b.velocity, b.angular_velocity, b.orientation};
+  return {b.position, b.velocity, b.angular_velocity, b.orientation, sim.kinetic_energy()};
 }
 
 template <class T>
@@ -69,6 +70,7 @@ TEST(SphereOrientation, OffChangesNoOtherBitAndKeepsTheStart) {
     EXPECT_TRUE(same_bits(off.x, on.x)) << threads << " thread(s)";
     EXPECT_TRUE(same_bits(off.v, on.v)) << threads << " thread(s)";
     EXPECT_TRUE(same_bits(off.w, on.w)) << threads << " thread(s)";
+    EXPECT_EQ(off.kinetic_energy, on.kinetic_energy) << threads << " thread(s)";
     std::size_t turned = 0;
     for (std::size_t k = 0; k < off.q.size(); ++k) {
       EXPECT_EQ(off.q[k].w, 1.0);  // the particles start unrotated
