@@ -2,6 +2,7 @@
 // Scenarios built in C++ for the engine tests (no YAML): one material "glass" unless told,
 // one-sphere templates, explicit particles.
 #include <cstdint>
+#include <random>
 #include <string>
 
 #include "../thread_count.hpp"
@@ -67,6 +68,27 @@ inline void add_geometry(Scenario& sc, const std::string& name, const ShapeSpec&
   g.material = 0;
   g.torque_point = torque_point;
   sc.geometries.push_back(g);
+}
+
+/// nx x ny x nz spheres of template `ball` (radius 5 mm) 9.5 mm apart, so every sphere is in
+/// contact, each spinning at a random rate up to `spin` rad/s about each axis (from `seed`), in a
+/// box around them.
+inline void add_spinning_pack(Scenario& sc, int ball, int nx, int ny, int nz, double spin,
+                              std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> rate(-spin, spin);
+  for (int i = 0; i < nx; ++i) {
+    for (int j = 0; j < ny; ++j) {
+      for (int k = 0; k < nz; ++k) {
+        add_particle(sc, ball, {0.006 + 0.0095 * i, 0.006 + 0.0095 * j, 0.006 + 0.0095 * k}, {},
+                     {rate(rng), rate(rng), rate(rng)});
+      }
+    }
+  }
+  BoxSpec box;
+  box.min = {0, 0, 0};
+  box.max = {0.01 * nx, 0.01 * ny + 0.01, 0.01 * nz + 0.01};
+  add_geometry(sc, "box", box);
 }
 
 }  // namespace clod::test

@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
-#include <random>
 #include <vector>
 
 #include "engine/simulation.hpp"
@@ -18,21 +17,7 @@ TEST(BodyRolling, SameBitsOnOneAndTwoThreadsFromTheFirstStep) {
   Scenario sc = test::one_material(0.5, 0.3, 0.4);
   sc.interactions[0].rolling_limiter = RollingLimiter::body;
   const double r = 0.005;
-  const int ball = test::add_ball(sc, r);
-  std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> spin(-20, 20);
-  for (int i = 0; i < 30; ++i) {
-    for (int j = 0; j < 8; ++j) {
-      for (int k = 0; k < 10; ++k) {
-        test::add_particle(sc, ball, {0.006 + 0.0095 * i, 0.006 + 0.0095 * j, 0.006 + 0.0095 * k},
-                           {}, {spin(rng), spin(rng), spin(rng)});
-      }
-    }
-  }
-  BoxSpec box;
-  box.min = {0, 0, 0};
-  box.max = {0.3, 0.09, 0.11};
-  test::add_geometry(sc, "box", box);
+  test::add_spinning_pack(sc, test::add_ball(sc, r), 30, 8, 10, 20.0, 3);
   sc.simulation.parallel_min = 1;
   std::vector<std::vector<Vec3>> runs;
   for (int threads : {1, 2, 2, 2}) {

@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
-#include <random>
 #include <vector>
 
 #include "engine/simulation.hpp"
@@ -24,20 +23,7 @@ Scenario spinning_bed(bool clumps) {
     TemplateSpec& t = sc.templates[static_cast<std::size_t>(ball)];
     t.spheres = {{Vec3{-0.3 * r, 0, 0}, 0.8 * r}, {Vec3{0.3 * r, 0, 0}, 0.8 * r}};
   }
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> spin(-30, 30);
-  for (int i = 0; i < 15; ++i) {
-    for (int j = 0; j < 8; ++j) {
-      for (int k = 0; k < 10; ++k) {
-        test::add_particle(sc, ball, {0.006 + 0.0095 * i, 0.006 + 0.0095 * j, 0.006 + 0.0095 * k},
-                           {}, {spin(rng), spin(rng), spin(rng)});
-      }
-    }
-  }
-  BoxSpec box;
-  box.min = {0, 0, 0};
-  box.max = {0.15, 0.09, 0.11};
-  test::add_geometry(sc, "box", box);
+  test::add_spinning_pack(sc, ball, 15, 8, 10, 30.0, 7);
   sc.simulation.parallel_min = 1;
   return sc;
 }
