@@ -74,7 +74,8 @@ template <bool kRenormalise>
 
 /// The first half kick and the drift of one-sphere bodies [k0, k1) (velocity Verlet; dw/dt = T / I
 /// for an isotropic body), their spheres packed while the bodies are in cache. Local restrict
-/// pointers: through the struct's, GCC reloads every pointer after each store.
+/// pointers: through the struct's, GCC may reload each pointer after every store (the stores
+/// could alias the struct).
 [[gnu::always_inline]] inline void kick_drift_block(const SphereKickDrift& a, std::int64_t k0,
                                                     std::int64_t k1, double h, double dt,
                                                     const Vec3 g) {
