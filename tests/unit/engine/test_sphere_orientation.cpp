@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <random>
 #include <vector>
 
 #include "engine/simulation.hpp"
@@ -77,6 +78,23 @@ TEST(SphereOrientation, ClumpsIntegrateTheirsWhateverTheKey) {
   EXPECT_TRUE(same_bits(off.q, on.q));
   EXPECT_TRUE(same_bits(off.x, on.x));
   EXPECT_TRUE(same_bits(off.w, on.w));
+}
+
+TEST(SphereOrientation, KineticEnergyDoesNotReadIt) {
+  // One spinning sphere at rest otherwise, turned 100 ways: its kinetic energy is that of the
+  // sphere unturned, bit for bit (in the body frame, the rounding of R^T w changes the last bits
+  // most times).
+  Scenario sc = test::one_material(0.5, 0.3);
+  test::add_particle(sc, test::add_ball(sc, 0.002), {}, {}, {37.1, -12.9, 25.3});
+  const double unturned = Simulation(sc).kinetic_energy();
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int differ = 0;
+  for (int i = 0; i < 100; ++i) {
+    sc.particles[0].orientation = normalized(Quat{u(rng), u(rng), u(rng), u(rng)});
+    differ += Simulation(sc).kinetic_energy() != unturned ? 1 : 0;
+  }
+  EXPECT_EQ(differ, 0);
 }
 
 }  // namespace
