@@ -36,8 +36,10 @@ void Simulation::hold_prescribed(Hold when, std::int64_t k0, std::int64_t k1) {
     if (when == Hold::after_drift) {
       // The prescribed motion, exactly: x + V dt and the rotation by W dt.
       bodies_.position[k] = sb.saved_position + sb.velocity * dt_;
-      bodies_.orientation[k] =
-          normalized(from_rotation_vector(sb.angular_velocity * dt_) * sb.saved_orientation);
+      if (!single_spheres_ || scenario_.simulation.sphere_orientation) {  // as the free spheres
+        bodies_.orientation[k] =
+            normalized(from_rotation_vector(sb.angular_velocity * dt_) * sb.saved_orientation);
+      }
     }
     bodies_.velocity[k] = sb.velocity;
     bodies_.angular_velocity[k] = sb.angular_velocity;

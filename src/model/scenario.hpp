@@ -261,7 +261,8 @@ struct SimulationSpec {
   double overlap_warning = 0.25;
   /// One-sphere bodies' orientations integrated (EDEM keeps them; LIGGGHTS' spheres have none).
   /// Output only: an isotropic sphere's motion does not depend on it, so false changes no other
-  /// bit and leaves each orientation at its initial value. Clumps always integrate theirs.
+  /// bit and leaves each orientation at its initial value, the fixed spheres' too. Only while
+  /// every body is one sphere: with clumps, every body takes the clump path, which integrates.
   bool sphere_orientation = true;
   QuietStop stop_when_quiet;
 };

@@ -80,6 +80,21 @@ TEST(SphereOrientation, ClumpsIntegrateTheirsWhateverTheKey) {
   EXPECT_TRUE(same_bits(off.w, on.w));
 }
 
+TEST(SphereOrientation, FixedSpheresKeepTheirsToo) {
+  // A fixed sphere spun by its prescribed motion turns with the key on and not with it off.
+  Scenario sc = test::one_material(0.5, 0.3);
+  test::add_particle(sc, test::add_ball(sc, 0.002), {}, {}, {0, 0, 50.0});
+  sc.particles[0].fixed = true;
+  for (bool orientation : {true, false}) {
+    sc.simulation.sphere_orientation = orientation;
+    Simulation sim(sc);
+    sim.run_steps(20);
+    const Quat q = sim.bodies().orientation[0];
+    EXPECT_EQ(q.w < 1.0 - 1e-9, orientation) << "q.w " << q.w;
+    EXPECT_EQ(sim.bodies().angular_velocity[0].z, 50.0);
+  }
+}
+
 TEST(SphereOrientation, KineticEnergyDoesNotReadIt) {
   // One spinning sphere at rest otherwise, turned 100 ways: its kinetic energy is that of the
   // sphere unturned, bit for bit (in the body frame, the rounding of R^T w changes the last bits
